@@ -1,0 +1,28 @@
+# One static library `mpcgen_solver_<name>` per checked-in solver under generated/<name>/.
+# These are the thesis variants, emitted by mpcgen and compared with a fresh generation by
+# the golden test; the harness, tests and benchmarks link them.
+set(MPCGEN_GENERATED_DIR ${PROJECT_SOURCE_DIR}/generated)
+file(GLOB MPCGEN_GENERATED_SOLVERS LIST_DIRECTORIES true RELATIVE ${MPCGEN_GENERATED_DIR} ${MPCGEN_GENERATED_DIR}/*)
+list(SORT MPCGEN_GENERATED_SOLVERS)
+set(MPCGEN_SOLVER_NAMES "")
+foreach(name IN LISTS MPCGEN_GENERATED_SOLVERS)
+  if(IS_DIRECTORY ${MPCGEN_GENERATED_DIR}/${name} AND EXISTS ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp)
+    add_library(mpcgen_solver_${name} STATIC ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp)
+    target_include_directories(mpcgen_solver_${name} PUBLIC ${MPCGEN_GENERATED_DIR}/${name})
+    # The emitted code's contract: warning-free, no exceptions, no RTTI.
+    target_compile_options(mpcgen_solver_${name} PRIVATE -Wall -Wextra -Werror -fno-exceptions -fno-rtti)
+    list(APPEND MPCGEN_SOLVER_NAMES ${name})
+  endif()
+endforeach()
+
+# `cmake --build build --target regenerate` rewrites generated/ from examples/thesis/ with the
+# freshly built generator (the only way generated/ is ever changed).
+file(GLOB MPCGEN_THESIS_DESCRIPTIONS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/thesis/*.yaml)
+list(SORT MPCGEN_THESIS_DESCRIPTIONS)
+set(regenerate_commands "")
+foreach(description IN LISTS MPCGEN_THESIS_DESCRIPTIONS)
+  get_filename_component(stem ${description} NAME_WE)
+  list(APPEND regenerate_commands COMMAND $<TARGET_FILE:mpcgen> ${description} -o ${MPCGEN_GENERATED_DIR}/${stem})
+endforeach()
+add_custom_target(regenerate ${regenerate_commands} DEPENDS mpcgen
+                  COMMENT "Regenerating generated/ from examples/thesis/*.yaml" VERBATIM)

@@ -1,0 +1,92 @@
+// The problem description as read from YAML: checked for shape, names and ranges, with the
+// source location of everything a later stage may still have to complain about
+// (expressions are parsed symbolically only when lowering to the IR).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "diagnostics.h"
+
+namespace mpcgen {
+
+enum class ModelType { kNonlinear, kLinear };
+enum class Discretization { kEuler, kRk4 };
+enum class Precision { kDouble, kFloat };
+
+struct NamedConstant {
+  std::string name;
+  double value = 0;  // SI units
+  std::string source_text;  // as written, e.g. "2278 kg"
+  SourceLocation where;
+};
+
+struct DynamicsEquation {
+  int state = -1;            // index into Model::states
+  std::string expression;    // right-hand side of d(state)/dt, as written
+  SourceLocation where;      // location of expression[0]
+};
+
+struct Model {
+  ModelType type = ModelType::kNonlinear;
+  std::vector<std::string> states, inputs, parameters;
+  std::vector<NamedConstant> constants;
+  std::vector<DynamicsEquation> dynamics;  // one per state, in state order
+  Discretization discretization = Discretization::kEuler;
+  double sampling_time = 0;                // Ts [s]
+};
+
+// A symmetric positive (semi)definite weight, stored dense row-major.
+struct WeightMatrix {
+  int size = 0;
+  bool diagonal = true;
+  std::vector<double> values;  // size*size entries
+  double at(int r, int c) const { return values[static_cast<std::size_t>(r * size + c)]; }
+};
+
+struct SoftPenalty {
+  double linear_weight = 0;     // exact-penalty weight rho on the slack
+  double quadratic_weight = 0;  // keeps the QP strictly convex in the slack
+};
+
+struct InputBound { int input; double lower, upper; };  // SI, absolute
+struct InputRate { int input; double per_step; };       // |u_{i+1} - u_i| <= per_step
+struct TubeLimit { int state; double epsilon; };        // |z_i - zref_i| <= epsilon
+struct StateBound { int state; double lower, upper; };  // lower <= z_i <= upper
+
+template <class Limit>
+struct ConstraintSet {
+  std::vector<Limit> limits;
+  std::optional<SoftPenalty> soft;
+  bool empty() const { return limits.empty(); }
+};
+
+struct Constraints {
+  ConstraintSet<InputBound> input_bounds;
+  ConstraintSet<InputRate> input_rates;
+  ConstraintSet<TubeLimit> tube;
+  ConstraintSet<StateBound> state_bounds;
+};
+
+struct SolverOptions {
+  double tolerance = 1e-9;
+  int max_iterations = 200;
+  bool warm_start = true;
+  Precision precision = Precision::kDouble;
+};
+
+struct Description {
+  std::string file;         // path as given on the command line
+  std::string file_name;    // base name, for the DO NOT EDIT banner
+  std::string name;         // C++ identifier; namespace of the emitted code
+  std::string summary;      // optional one-line description
+  Model model;
+  int horizon = 0;          // Hp
+  int control_horizon = 0;  // Hc (defaults to Hp)
+  WeightMatrix Q, R, P;
+  Constraints constraints;
+  SolverOptions solver;
+};
+
+}  // namespace mpcgen

@@ -1,0 +1,394 @@
+#include "description/description_reader.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "description/yaml_access.h"
+
+namespace mpcgen {
+namespace {
+
+using namespace yaml_access;
+
+const std::set<std::string>& reserved_words() {
+  // C++ keywords and names the expression language or the emitted code already uses.
+  static const std::set<std::string> words = {
+      "alignas", "alignof", "and", "asm", "auto", "bool", "break", "case", "catch", "char",
+      "class", "const", "constexpr", "continue", "default", "delete", "do", "double", "else",
+      "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto", "if",
+      "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "nullptr",
+      "operator", "or", "private", "protected", "public", "register", "return", "short",
+      "signed", "sizeof", "static", "struct", "switch", "template", "this", "throw", "true",
+      "try", "typedef", "typename", "union", "unsigned", "using", "virtual", "void", "volatile",
+      "while", "xor", "std", "Scalar", "Input", "Settings", "Solution", "Info", "Workspace",
+      "Status", "Traits", "state", "input", "parameter", "sin", "cos", "tan", "asin", "acos",
+      "atan", "atan2", "sinh", "cosh", "tanh", "exp", "log", "sqrt", "abs", "pow", "pi"};
+  return words;
+}
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  if (s[0] == '_' || s.find("__") != std::string::npos) return false;  // reserved in C++
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+void check_identifier(const std::string& name, const SourceLocation& where, const std::string& what) {
+  if (!is_identifier(name)) {
+    throw DescriptionError(where, "expected " + what + " to be an identifier (letters, digits, "
+                                  "single underscores, not starting with a digit or '_'), got '" +
+                                      name + "'");
+  }
+  if (reserved_words().count(name)) {
+    throw DescriptionError(where, what + " '" + name + "' is a reserved word; choose another name");
+  }
+}
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  Description read(const YAML::Node& root) {
+    Description d;
+    d.file = file_;
+    d.file_name = file_.substr(file_.find_last_of('/') == std::string::npos ? 0 : file_.find_last_of('/') + 1);
+    if (!root || root.IsNull()) throw DescriptionError({file_, 1, 1}, "the description is empty; expected a mapping with 'name', 'model', 'horizon', 'cost'");
+    const Mapping top(file_, root, "description",
+                      {"name", "description", "model", "horizon", "cost", "constraints", "solver"});
+    const YAML::Node name = top.require("name");
+    d.name = scalar(file_, name, "name");
+    check_identifier(d.name, text_location_of(file_, name), "'name'");
+    if (top.has("description")) d.summary = scalar(file_, top.get("description"), "description");
+    read_model(top.require("model"), d.model);
+    read_horizon(top.require("horizon"), d);
+    read_cost(top.require("cost"), d);
+    if (top.has("constraints")) read_constraints(top.get("constraints"), d);
+    if (top.has("solver")) read_solver(top.get("solver"), d.solver);
+    return d;
+  }
+
+ private:
+  std::string file_;
+  std::map<std::string, SourceLocation> names_;  // every declared name, for duplicate checks
+
+  std::vector<std::string> read_names(const YAML::Node& node, const std::string& what) {
+    std::vector<std::string> names;
+    for (const auto& item : sequence(file_, node, what)) {
+      const std::string name = scalar(file_, item, what);
+      const SourceLocation where = text_location_of(file_, item);
+      check_identifier(name, where, "a name in '" + what + "'");
+      declare(name, where);
+      names.push_back(name);
+    }
+    return names;
+  }
+
+  void declare(const std::string& name, const SourceLocation& where) {
+    const auto [it, inserted] = names_.emplace(name, where);
+    if (!inserted) {
+      throw DescriptionError(where, "duplicate name '" + name + "' (first declared at line " +
+                                        std::to_string(it->second.line) + ")");
+    }
+  }
+
+  void read_model(const YAML::Node& node, Model& m) {
+    const Mapping model(file_, node, "model",
+                        {"type", "states", "inputs", "parameters", "constants", "dynamics",
+                         "discretization", "Ts"});
+    if (model.has("type")) {
+      const std::string type = scalar(file_, model.get("type"), "model.type");
+      if (type == "nonlinear") m.type = ModelType::kNonlinear;
+      else if (type == "linear") m.type = ModelType::kLinear;
+      else throw DescriptionError(text_location_of(file_, model.get("type")),
+                                  "expected 'model.type' to be 'nonlinear' or 'linear', got '" + type + "'");
+    }
+    m.states = read_names(model.require("states"), "model.states");
+    if (m.states.empty()) throw DescriptionError(location_of(file_, model.get("states")), "'model.states' must name at least one state");
+    m.inputs = read_names(model.require("inputs"), "model.inputs");
+    if (m.inputs.empty()) throw DescriptionError(location_of(file_, model.get("inputs")), "'model.inputs' must name at least one input");
+    if (model.has("parameters")) m.parameters = read_names(model.get("parameters"), "model.parameters");
+    if (model.has("constants")) {
+      for (const auto& entry : entries(file_, model.get("constants"), "model.constants")) {
+        check_identifier(entry.key, entry.key_where, "a constant name");
+        declare(entry.key, entry.key_where);
+        m.constants.push_back({entry.key, quantity(file_, entry.value, "model.constants." + entry.key),
+                               scalar(file_, entry.value, entry.key), entry.key_where});
+      }
+    }
+    const YAML::Node ts = model.require("Ts");
+    m.sampling_time = quantity(file_, ts, "model.Ts");
+    if (!(m.sampling_time > 0)) throw DescriptionError(text_location_of(file_, ts), "expected 'model.Ts' to be a positive sampling time, got '" + ts.Scalar() + "'");
+
+    if (m.type == ModelType::kLinear) {
+      for (const char* key : {"dynamics", "discretization"}) {
+        if (model.has(key)) {
+          throw DescriptionError(location_of(file_, model.get(key)),
+                                 std::string("'model.") + key + "' does not apply to a linear model: its A_i, B_i, c_i are given at solve time");
+        }
+      }
+      return;
+    }
+    const YAML::Node dynamics = model.require("dynamics");
+    std::vector<DynamicsEquation> equations(m.states.size());
+    for (const auto& entry : entries(file_, dynamics, "model.dynamics")) {
+      const auto it = std::find(m.states.begin(), m.states.end(), entry.key);
+      if (it == m.states.end()) {
+        const std::string hint = closest_match(entry.key, m.states);
+        throw DescriptionError(entry.key_where, "'" + entry.key + "' in 'model.dynamics' is not a state" +
+                                                    (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                                                    "; states are: " + join(m.states));
+      }
+      const int index = static_cast<int>(it - m.states.begin());
+      std::string text;
+      if (entry.value.IsScalar()) text = entry.value.Scalar();
+      if (text.empty()) {
+        throw DescriptionError(location_of(file_, entry.value),
+                               "expected an expression for d(" + entry.key + ")/dt");
+      }
+      equations[static_cast<std::size_t>(index)] = {index, text, text_location_of(file_, entry.value)};
+    }
+    for (std::size_t i = 0; i < equations.size(); ++i) {
+      if (equations[i].state < 0) {
+        throw DescriptionError(location_of(file_, dynamics),
+                               "state '" + m.states[i] + "' has no dynamics; add '" + m.states[i] +
+                                   ": <expression for d(" + m.states[i] + ")/dt>' to 'model.dynamics'");
+      }
+    }
+    m.dynamics = equations;
+    if (model.has("discretization")) {
+      const YAML::Node node = model.get("discretization");
+      const std::string method = scalar(file_, node, "model.discretization");
+      if (method == "euler") m.discretization = Discretization::kEuler;
+      else if (method == "rk4") m.discretization = Discretization::kRk4;
+      else throw DescriptionError(text_location_of(file_, node),
+                                  "expected 'model.discretization' to be 'euler' or 'rk4', got '" + method + "'");
+    }
+  }
+
+  void read_horizon(const YAML::Node& node, Description& d) {
+    const Mapping horizon(file_, node, "horizon", {"prediction", "control"});
+    const YAML::Node hp = horizon.require("prediction");
+    const long prediction = integer(file_, hp, "horizon.prediction");
+    if (prediction < 1 || prediction > 500) {
+      throw DescriptionError(text_location_of(file_, hp),
+                             "expected 'horizon.prediction' between 1 and 500, got " + std::to_string(prediction));
+    }
+    d.horizon = static_cast<int>(prediction);
+    d.control_horizon = d.horizon;
+    if (horizon.has("control")) {
+      const YAML::Node hc = horizon.get("control");
+      const long control = integer(file_, hc, "horizon.control");
+      if (control < 1 || control > prediction) {
+        throw DescriptionError(text_location_of(file_, hc),
+                               "expected 'horizon.control' between 1 and the prediction horizon " +
+                                   std::to_string(prediction) + ", got " + std::to_string(control));
+      }
+      d.control_horizon = static_cast<int>(control);
+    }
+  }
+
+  WeightMatrix read_weight(const YAML::Node& node, const std::string& what, int size, bool definite) {
+    WeightMatrix w;
+    w.size = size;
+    w.values.assign(static_cast<std::size_t>(size * size), 0.0);
+    const auto rows = sequence(file_, node, what);
+    if (static_cast<int>(rows.size()) != size) {
+      throw DescriptionError(location_of(file_, node),
+                             "expected '" + what + "' to have " + std::to_string(size) +
+                                 " entries (one per " + (what == "cost.R" ? "input" : "state") +
+                                 "), got " + std::to_string(rows.size()));
+    }
+    w.diagonal = !rows.empty() && rows[0].IsScalar();
+    for (int r = 0; r < size; ++r) {
+      const YAML::Node& row = rows[static_cast<std::size_t>(r)];
+      if (w.diagonal) {
+        const double value = number(file_, row, what);
+        if (value < 0 || (definite && value <= 0)) {
+          throw DescriptionError(text_location_of(file_, row),
+                                 "expected '" + what + "' entries to be " + (definite ? "positive" : "non-negative") +
+                                     ", got " + row.Scalar());
+        }
+        w.values[static_cast<std::size_t>(r * size + r)] = value;
+        continue;
+      }
+      const auto cols = sequence(file_, row, what + " row");
+      if (static_cast<int>(cols.size()) != size) {
+        throw DescriptionError(location_of(file_, row), "expected each row of '" + what + "' to have " +
+                                                            std::to_string(size) + " entries, got " +
+                                                            std::to_string(cols.size()));
+      }
+      for (int c = 0; c < size; ++c) w.values[static_cast<std::size_t>(r * size + c)] = number(file_, cols[static_cast<std::size_t>(c)], what);
+    }
+    if (!w.diagonal) {
+      Eigen::MatrixXd m = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(w.values.data(), size, size);
+      if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1 + m.cwiseAbs().maxCoeff())) {
+        throw DescriptionError(location_of(file_, node), "expected '" + what + "' to be symmetric");
+      }
+      const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues().minCoeff();
+      const double scale = 1e-12 * (1 + m.cwiseAbs().maxCoeff());
+      if (smallest < -scale || (definite && smallest <= scale)) {
+        throw DescriptionError(location_of(file_, node), "expected '" + what + "' to be positive " +
+                                                             (definite ? "definite" : "semidefinite") +
+                                                             "; its smallest eigenvalue is " + std::to_string(smallest));
+      }
+    }
+    return w;
+  }
+
+  void read_cost(const YAML::Node& node, Description& d) {
+    const Mapping cost(file_, node, "cost", {"Q", "R", "P"});
+    const int nx = static_cast<int>(d.model.states.size());
+    d.Q = read_weight(cost.require("Q"), "cost.Q", nx, false);
+    // R > 0 keeps the condensed Hessian positive definite whatever Q and P are.
+    d.R = read_weight(cost.require("R"), "cost.R", static_cast<int>(d.model.inputs.size()), true);
+    d.P = cost.has("P") ? read_weight(cost.get("P"), "cost.P", nx, false) : d.Q;
+  }
+
+  int index_of(const std::vector<std::string>& names, const KeyValue& entry, const std::string& kind,
+               const std::string& what) {
+    const auto it = std::find(names.begin(), names.end(), entry.key);
+    if (it == names.end()) {
+      const std::string hint = closest_match(entry.key, names);
+      throw DescriptionError(entry.key_where, "'" + entry.key + "' in '" + what + "' is not " + kind +
+                                                  (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                                                  "; expected one of: " + join(names));
+    }
+    return static_cast<int>(it - names.begin());
+  }
+
+  std::pair<double, double> read_interval(const YAML::Node& node, const std::string& what) {
+    const auto pair = sequence(file_, node, what);
+    if (pair.size() != 2) {
+      throw DescriptionError(location_of(file_, node), "expected '" + what + "' to be [lower, upper], got " +
+                                                           std::to_string(pair.size()) + " entries");
+    }
+    const double lower = quantity(file_, pair[0], what);
+    const double upper = quantity(file_, pair[1], what);
+    if (lower > upper) {
+      throw DescriptionError(location_of(file_, node), "lower bound above upper bound in '" + what + "' (" +
+                                                           pair[0].Scalar() + " > " + pair[1].Scalar() + ")");
+    }
+    return {lower, upper};
+  }
+
+  std::optional<SoftPenalty> read_soft(const Mapping& set, const std::string& what) {
+    if (!set.has("soft")) return std::nullopt;
+    const std::string soft_what = what + ".soft";
+    const Mapping soft(file_, set.get("soft"), soft_what, {"weight", "quadratic_weight"});
+    SoftPenalty penalty;
+    const YAML::Node weight = soft.require("weight");
+    penalty.linear_weight = number(file_, weight, soft_what + ".weight");
+    if (!(penalty.linear_weight > 0)) throw DescriptionError(text_location_of(file_, weight), "expected '" + soft_what + ".weight' to be positive");
+    penalty.quadratic_weight = 1.0;
+    if (soft.has("quadratic_weight")) {
+      const YAML::Node q = soft.get("quadratic_weight");
+      penalty.quadratic_weight = number(file_, q, soft_what + ".quadratic_weight");
+      if (!(penalty.quadratic_weight > 0)) throw DescriptionError(text_location_of(file_, q), "expected '" + soft_what + ".quadratic_weight' to be positive (it keeps the QP strictly convex)");
+    }
+    return penalty;
+  }
+
+  void read_constraints(const YAML::Node& node, Description& d) {
+    const Mapping constraints(file_, node, "constraints", {"input_bounds", "input_rates", "tube", "state_bounds"});
+    const Model& m = d.model;
+    Constraints& c = d.constraints;
+    if (constraints.has("input_bounds")) {
+      const std::string what = "constraints.input_bounds";
+      const Mapping set(file_, constraints.get("input_bounds"), what, {"limits", "soft"});
+      for (const auto& e : entries(file_, set.require("limits"), what + ".limits")) {
+        const int input = index_of(m.inputs, e, "an input", what + ".limits");
+        const auto [lower, upper] = read_interval(e.value, what + ".limits." + e.key);
+        c.input_bounds.limits.push_back({input, lower, upper});
+      }
+      c.input_bounds.soft = read_soft(set, what);
+    }
+    if (constraints.has("input_rates")) {
+      const std::string what = "constraints.input_rates";
+      const Mapping set(file_, constraints.get("input_rates"), what, {"limits", "per", "soft"});
+      double scale = m.sampling_time;  // limits are per second unless said otherwise
+      if (set.has("per")) {
+        const std::string per = scalar(file_, set.get("per"), what + ".per");
+        if (per == "step") scale = 1.0;
+        else if (per != "second") throw DescriptionError(text_location_of(file_, set.get("per")), "expected '" + what + ".per' to be 'second' or 'step', got '" + per + "'");
+      }
+      for (const auto& e : entries(file_, set.require("limits"), what + ".limits")) {
+        const int input = index_of(m.inputs, e, "an input", what + ".limits");
+        const double limit = quantity(file_, e.value, what + ".limits." + e.key);
+        if (!(limit > 0)) throw DescriptionError(text_location_of(file_, e.value), "expected the rate limit of '" + e.key + "' to be positive, got '" + e.value.Scalar() + "'");
+        c.input_rates.limits.push_back({input, limit * scale});
+      }
+      c.input_rates.soft = read_soft(set, what);
+    }
+    if (constraints.has("tube")) {
+      const std::string what = "constraints.tube";
+      const Mapping set(file_, constraints.get("tube"), what, {"limits", "soft"});
+      for (const auto& e : entries(file_, set.require("limits"), what + ".limits")) {
+        const int state = index_of(m.states, e, "a state", what + ".limits");
+        const double epsilon = quantity(file_, e.value, what + ".limits." + e.key);
+        if (!(epsilon > 0)) throw DescriptionError(text_location_of(file_, e.value), "expected the tube half-width of '" + e.key + "' to be positive, got '" + e.value.Scalar() + "'");
+        c.tube.limits.push_back({state, epsilon});
+      }
+      c.tube.soft = read_soft(set, what);
+    }
+    if (constraints.has("state_bounds")) {
+      const std::string what = "constraints.state_bounds";
+      const Mapping set(file_, constraints.get("state_bounds"), what, {"limits", "soft"});
+      for (const auto& e : entries(file_, set.require("limits"), what + ".limits")) {
+        const int state = index_of(m.states, e, "a state", what + ".limits");
+        const auto [lower, upper] = read_interval(e.value, what + ".limits." + e.key);
+        c.state_bounds.limits.push_back({state, lower, upper});
+      }
+      c.state_bounds.soft = read_soft(set, what);
+    }
+  }
+
+  void read_solver(const YAML::Node& node, SolverOptions& s) {
+    const Mapping solver(file_, node, "solver", {"tolerance", "max_iterations", "warm_start", "precision"});
+    if (solver.has("tolerance")) {
+      const YAML::Node n = solver.get("tolerance");
+      s.tolerance = number(file_, n, "solver.tolerance");
+      if (!(s.tolerance > 0 && s.tolerance < 1)) throw DescriptionError(text_location_of(file_, n), "expected 'solver.tolerance' in (0, 1), got '" + n.Scalar() + "'");
+    }
+    if (solver.has("max_iterations")) {
+      const YAML::Node n = solver.get("max_iterations");
+      const long iterations = integer(file_, n, "solver.max_iterations");
+      if (iterations < 1 || iterations > 100000) throw DescriptionError(text_location_of(file_, n), "expected 'solver.max_iterations' between 1 and 100000, got '" + n.Scalar() + "'");
+      s.max_iterations = static_cast<int>(iterations);
+    }
+    if (solver.has("warm_start")) s.warm_start = boolean(file_, solver.get("warm_start"), "solver.warm_start");
+    if (solver.has("precision")) {
+      const YAML::Node n = solver.get("precision");
+      const std::string p = scalar(file_, n, "solver.precision");
+      if (p == "double") s.precision = Precision::kDouble;
+      else if (p == "float") s.precision = Precision::kFloat;
+      else throw DescriptionError(text_location_of(file_, n), "expected 'solver.precision' to be 'double' or 'float', got '" + p + "'");
+    }
+  }
+};
+
+}  // namespace
+
+Description read_description_text(const std::string& text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw DescriptionError({file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
+  }
+  return Reader(file).read(root);
+}
+
+Description read_description_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DescriptionError({path, 0, 0}, "cannot open the description file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return read_description_text(text.str(), path);
+}
+
+}  // namespace mpcgen

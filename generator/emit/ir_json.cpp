@@ -1,0 +1,127 @@
+#include "emit/ir_json.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <sstream>
+
+#include "version.h"
+
+namespace mpcgen {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::string to_text(const GiNaC::ex& e) {
+  std::ostringstream out;
+  out << e;
+  return out.str();
+}
+
+const char* kind_name(EntryKind kind) {
+  switch (kind) {
+    case EntryKind::kZero: return "zero";
+    case EntryKind::kOne: return "one";
+    case EntryKind::kConstant: return "constant";
+    case EntryKind::kVariable: return "variable";
+  }
+  return "?";
+}
+
+Json structure(const JacobianStructure& J) {
+  Json rows = Json::array();
+  for (int r = 0; r < J.rows; ++r) {
+    Json row = Json::array();
+    for (int c = 0; c < J.cols; ++c) {
+      const JacobianEntry& e = J.at(r, c);
+      Json entry = {{"kind", kind_name(e.kind)}};
+      if (e.kind == EntryKind::kConstant) entry["value"] = e.constant;
+      if (e.kind == EntryKind::kVariable) {
+        entry["slot"] = e.value_index;
+        if (!e.expression.is_zero()) entry["expression"] = to_text(e.expression);
+      }
+      row.push_back(entry);
+    }
+    rows.push_back(row);
+  }
+  return {{"rows", J.rows}, {"cols", J.cols}, {"variable_entries", J.num_variable}, {"entries", rows}};
+}
+
+Json weight(const WeightMatrix& W) {
+  Json rows = Json::array();
+  for (int r = 0; r < W.size; ++r) {
+    Json row = Json::array();
+    for (int c = 0; c < W.size; ++c) row.push_back(W.at(r, c));
+    rows.push_back(row);
+  }
+  return {{"diagonal", W.diagonal}, {"matrix", rows}};
+}
+
+}  // namespace
+
+Json ir_to_json(const ProblemIR& ir) {
+  const Description& d = ir.description;
+  Json j;
+  j["format"] = "mpcgen-ir-1";
+  j["generator_version"] = kMpcgenVersion;
+  j["name"] = d.name;
+  j["description_file"] = d.file_name;
+  j["summary"] = d.summary;
+  j["dimensions"] = {{"states", ir.nx}, {"inputs", ir.nu}, {"parameters", ir.np}, {"horizon", ir.horizon},
+                     {"control_horizon", ir.control_horizon}, {"variables", ir.num_variables},
+                     {"constraints", ir.num_constraints}, {"slacks", ir.slacks.size()}};
+  j["states"] = d.model.states;
+  j["inputs"] = d.model.inputs;
+  j["parameters"] = d.model.parameters;
+  Json constants = Json::array();
+  for (const auto& c : d.model.constants) constants.push_back({{"name", c.name}, {"value", c.value}, {"as_written", c.source_text}});
+  j["constants"] = constants;
+  Json model = {{"type", ir.is_linear() ? "linear" : "nonlinear"}, {"sampling_time", ir.sampling_time}};
+  if (!ir.is_linear()) {
+    model["discretization"] = d.model.discretization == Discretization::kEuler ? "euler" : "rk4";
+    Json dynamics = Json::object();
+    for (const auto& eq : d.model.dynamics) dynamics[d.model.states[static_cast<std::size_t>(eq.state)]] = eq.expression;
+    model["dynamics"] = dynamics;
+  }
+  j["model"] = model;
+  j["jacobian_A"] = structure(ir.A);
+  j["jacobian_B"] = structure(ir.B);
+  j["cost"] = {{"Q", weight(d.Q)}, {"R", weight(d.R)}, {"P", weight(d.P)}};
+  Json slacks = Json::array();
+  for (const auto& s : ir.slacks) slacks.push_back({{"set", s.constraint_set}, {"linear_weight", s.linear_weight}, {"quadratic_weight", s.quadratic_weight}});
+  Json input_rows = Json::array();
+  for (const auto& r : ir.input_rows) {
+    input_rows.push_back({{"kind", r.is_rate ? "rate" : "bound"}, {"input", d.model.inputs[static_cast<std::size_t>(r.input)]},
+                          {"lower", r.lower}, {"upper", r.upper}, {"slack", r.slack}, {"local_row", r.local_row}});
+  }
+  Json state_rows = Json::array();
+  for (const auto& r : ir.state_rows) {
+    state_rows.push_back({{"kind", r.relative_to_reference ? "tube" : "bound"}, {"state", d.model.states[static_cast<std::size_t>(r.state)]},
+                          {"lower", r.lower}, {"upper", r.upper}, {"slack", r.slack}, {"local_row", r.local_row}});
+  }
+  j["qp_layout"] = {{"slacks", slacks},
+                    {"input_box_lower", ir.input_lower},
+                    {"input_box_upper", ir.input_upper},
+                    {"input_rows", input_rows},
+                    {"input_rows_per_step", ir.input_rows_per_stage},
+                    {"input_rows_offset", ir.input_rows_offset},
+                    {"state_rows", state_rows},
+                    {"state_rows_per_stage", ir.state_rows_per_stage},
+                    {"state_rows_offset", ir.state_rows_offset}};
+  j["solver"] = {{"tolerance", d.solver.tolerance}, {"max_iterations", d.solver.max_iterations},
+                 {"warm_start", d.solver.warm_start},
+                 {"precision", d.solver.precision == Precision::kDouble ? "double" : "float"}};
+  return j;
+}
+
+std::string ir_hash(const Json& ir_json) {
+  std::uint64_t hash = 14695981039346656037ull;  // FNV-1a: tiny, stable, no dependency
+  for (const unsigned char c : ir_json.dump()) {
+    hash ^= c;
+    hash *= 1099511628211ull;
+  }
+  char text[32];
+  std::snprintf(text, sizeof text, "fnv1a64:%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+}  // namespace mpcgen

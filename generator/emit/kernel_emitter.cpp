@@ -1,0 +1,184 @@
+#include "emit/kernel_emitter.h"
+
+#include "emit/number_format.h"
+#include "symbolic/cse_printer.h"
+
+namespace mpcgen {
+namespace {
+
+std::string idx(const std::string& array, int i) { return array + "[" + std::to_string(i) + "]"; }
+
+class KernelWriter {
+ public:
+  explicit KernelWriter(const ProblemIR& ir) : ir_(ir), precision_(ir.description.solver.precision) {}
+
+  std::vector<Kernel> all() {
+    std::vector<Kernel> kernels;
+    if (ir_.is_linear()) {
+      kernels.push_back(linear_stage());
+    } else {
+      kernels.push_back(model());
+      kernels.push_back(nonlinear_stage());
+    }
+    kernels.push_back(product("apply_A", "y = A x over the structural nonzeros of A", ir_.A, false, "a"));
+    kernels.push_back(product("apply_At", "y = A' x", ir_.A, true, "a"));
+    kernels.push_back(product("apply_B", "y = B x over the structural nonzeros of B", ir_.B, false, "b"));
+    kernels.push_back(product("apply_Bt", "y = B' x", ir_.B, true, "b"));
+    kernels.push_back(weight("apply_Q", "y = Q x (stage state weight)", ir_.description.Q));
+    kernels.push_back(weight("apply_P", "y = P x (terminal state weight)", ir_.description.P));
+    kernels.push_back(weight("apply_R", "y = R x (input weight)", ir_.description.R));
+    kernels.push_back(dot("dot_states", ir_.nx));
+    kernels.push_back(dot("dot_inputs", ir_.nu));
+    kernels.push_back(expand());
+    return kernels;
+  }
+
+ private:
+  const ProblemIR& ir_;
+  Precision precision_;
+
+  std::string literal(double v) const { return cpp_literal(v, precision_); }
+
+  symbolic::SymbolAccess access(const std::string& z, const std::string& u, const std::string& p) const {
+    symbolic::SymbolAccess names;
+    for (int i = 0; i < ir_.nx; ++i) names[ir_.state_symbols[static_cast<std::size_t>(i)]] = idx(z, i);
+    for (int i = 0; i < ir_.nu; ++i) names[ir_.input_symbols[static_cast<std::size_t>(i)]] = idx(u, i);
+    for (int i = 0; i < ir_.np; ++i) names[ir_.parameter_symbols[static_cast<std::size_t>(i)]] = idx(p, i);
+    for (const auto& c : ir_.constant_symbols) names[c] = "constant::" + c.get_name();
+    names[ir_.sampling_time_symbol] = "kSamplingTime";
+    return names;
+  }
+
+  std::vector<std::string> print(const std::vector<symbolic::Assignment>& assignments,
+                                 const symbolic::SymbolAccess& names) const {
+    symbolic::CseOptions options;
+    options.scalar_type = "Scalar";
+    options.literal_suffix = precision_ == Precision::kFloat ? "f" : "";
+    return symbolic::print_with_cse(assignments, names, options).lines;
+  }
+
+  Kernel model() const {
+    Kernel k{"g(z, u, p): the discretised model",
+             "void evaluate_model(const Scalar* z, const Scalar* u, const Scalar* p, Scalar* z_next)", {}};
+    std::vector<symbolic::Assignment> out;
+    for (int s = 0; s < ir_.nx; ++s) out.push_back({idx("z_next", s), ir_.discrete_rhs[static_cast<std::size_t>(s)]});
+    k.lines = {"(void)z; (void)u; (void)p;"};
+    for (auto& line : print(out, access("z", "u", "p"))) k.lines.push_back(line);
+    return k;
+  }
+
+  Kernel nonlinear_stage() const {
+    Kernel k{"g and its non-structural Jacobian entries at (zref_i, uref_i, p_i), sharing subexpressions",
+             "void evaluate_stage(const Input& in, int i, Scalar* g, Scalar* a, Scalar* b)", {}};
+    std::vector<symbolic::Assignment> out;
+    for (int s = 0; s < ir_.nx; ++s) out.push_back({idx("g", s), ir_.discrete_rhs[static_cast<std::size_t>(s)]});
+    for (const auto& e : ir_.A.entries) {
+      if (e.kind == EntryKind::kVariable) out.push_back({idx("a", e.value_index), e.expression});
+    }
+    for (const auto& e : ir_.B.entries) {
+      if (e.kind == EntryKind::kVariable) out.push_back({idx("b", e.value_index), e.expression});
+    }
+    k.lines = {"const Scalar* z = in.zref[i];", "const Scalar* u = in.uref[i];", "const Scalar* p = in.param[i];",
+               "(void)z; (void)u; (void)p; (void)a; (void)b;"};
+    for (auto& line : print(out, access("z", "u", "p"))) k.lines.push_back(line);
+    return k;
+  }
+
+  Kernel linear_stage() const {
+    Kernel k{"copies the caller's A_i, B_i and evaluates g = A_i zref_i + B_i uref_i + c_i",
+             "void evaluate_stage(const Input& in, int i, Scalar* g, Scalar* a, Scalar* b)", {}};
+    for (int r = 0; r < ir_.nx; ++r) {
+      std::string sum = "in.c[i][" + std::to_string(r) + "]";
+      for (int c = 0; c < ir_.nx; ++c) {
+        const std::string entry = "in.A[i][" + std::to_string(r) + "][" + std::to_string(c) + "]";
+        k.lines.push_back(idx("a", ir_.A.at(r, c).value_index) + " = " + entry + ";");
+        sum += " + " + entry + " * in.zref[i][" + std::to_string(c) + "]";
+      }
+      for (int c = 0; c < ir_.nu; ++c) {
+        const std::string entry = "in.B[i][" + std::to_string(r) + "][" + std::to_string(c) + "]";
+        k.lines.push_back(idx("b", ir_.B.at(r, c).value_index) + " = " + entry + ";");
+        sum += " + " + entry + " * in.uref[i][" + std::to_string(c) + "]";
+      }
+      k.lines.push_back(idx("g", r) + " = " + sum + ";");
+    }
+    return k;
+  }
+
+  // One unrolled matrix-vector product; structural zeros vanish and ones need no multiply.
+  Kernel product(const std::string& name, const std::string& comment, const JacobianStructure& J,
+                 bool transposed, const std::string& values) const {
+    Kernel k{comment, "void " + name + "(const Scalar* " + values + ", const Scalar* x, Scalar* y)", {}};
+    k.lines.push_back("(void)" + values + "; (void)x;");
+    const int out_size = transposed ? J.cols : J.rows;
+    const int in_size = transposed ? J.rows : J.cols;
+    for (int o = 0; o < out_size; ++o) {
+      std::string sum;
+      for (int i = 0; i < in_size; ++i) {
+        const JacobianEntry& e = transposed ? J.at(i, o) : J.at(o, i);
+        std::string term;
+        switch (e.kind) {
+          case EntryKind::kZero: continue;
+          case EntryKind::kOne: term = idx("x", i); break;
+          case EntryKind::kConstant: term = literal(e.constant) + " * " + idx("x", i); break;
+          case EntryKind::kVariable: term = idx(values, e.value_index) + " * " + idx("x", i); break;
+        }
+        sum += (sum.empty() ? "" : " + ") + term;
+      }
+      k.lines.push_back(idx("y", o) + " = " + (sum.empty() ? "Scalar(0)" : sum) + ";");
+    }
+    return k;
+  }
+
+  Kernel weight(const std::string& name, const std::string& comment, const WeightMatrix& W) const {
+    Kernel k{comment, "void " + name + "(const Scalar* x, Scalar* y)", {"(void)x;"}};
+    for (int r = 0; r < W.size; ++r) {
+      std::string sum;
+      for (int c = 0; c < W.size; ++c) {
+        const double w = W.at(r, c);
+        if (w == 0) continue;
+        sum += (sum.empty() ? "" : " + ") + (w == 1 ? idx("x", c) : literal(w) + " * " + idx("x", c));
+      }
+      k.lines.push_back(idx("y", r) + " = " + (sum.empty() ? "Scalar(0)" : sum) + ";");
+    }
+    return k;
+  }
+
+  Kernel dot(const std::string& name, int n) const {
+    Kernel k{"x' y", "Scalar " + name + "(const Scalar* x, const Scalar* y)", {}};
+    std::string sum;
+    for (int i = 0; i < n; ++i) sum += (i ? " + " : "") + idx("x", i) + " * " + idx("y", i);
+    k.lines.push_back("return " + sum + ";");
+    return k;
+  }
+
+  Kernel expand() const {
+    Kernel k{"dense A_i and B_i from their per-stage values (for tests and tools)",
+             "void expand_jacobians(const Scalar* a, const Scalar* b, Scalar A[kNumStates][kNumStates], "
+             "Scalar B[kNumStates][kNumInputs])",
+             {"(void)a; (void)b;"}};
+    auto fill = [&](const JacobianStructure& J, const std::string& matrix, const std::string& values) {
+      for (int r = 0; r < J.rows; ++r) {
+        for (int c = 0; c < J.cols; ++c) {
+          const JacobianEntry& e = J.at(r, c);
+          std::string value;
+          switch (e.kind) {
+            case EntryKind::kZero: value = "Scalar(0)"; break;
+            case EntryKind::kOne: value = "Scalar(1)"; break;
+            case EntryKind::kConstant: value = literal(e.constant); break;
+            case EntryKind::kVariable: value = idx(values, e.value_index); break;
+          }
+          k.lines.push_back(matrix + "[" + std::to_string(r) + "][" + std::to_string(c) + "] = " + value + ";");
+        }
+      }
+    };
+    fill(ir_.A, "A", "a");
+    fill(ir_.B, "B", "b");
+    return k;
+  }
+};
+
+}  // namespace
+
+std::vector<Kernel> emit_kernels(const ProblemIR& ir) { return KernelWriter(ir).all(); }
+
+}  // namespace mpcgen

@@ -1,0 +1,104 @@
+#include "emit/maths_comment.h"
+
+#include "emit/number_format.h"
+
+namespace mpcgen {
+namespace {
+
+std::string list_text(const std::vector<double>& v) {
+  std::string out;
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + round_trip(v[i]);
+  return out;
+}
+
+std::string names_text(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+  return out;
+}
+
+std::string weight_text(const WeightMatrix& W) {
+  if (W.diagonal) {
+    std::vector<double> diagonal;
+    for (int i = 0; i < W.size; ++i) diagonal.push_back(W.at(i, i));
+    return "diag(" + list_text(diagonal) + ")";
+  }
+  std::string out = "[";
+  for (int r = 0; r < W.size; ++r) {
+    std::vector<double> row;
+    for (int c = 0; c < W.size; ++c) row.push_back(W.at(r, c));
+    out += (r ? "; " : "") + list_text(row);
+  }
+  return out + "]";
+}
+
+std::string soft_text(int slack) {
+  return slack < 0 ? "" : "  (soft: slack s_" + std::to_string(slack) + ")";
+}
+
+}  // namespace
+
+std::vector<std::string> maths_comment(const ProblemIR& ir) {
+  const Description& d = ir.description;
+  const Model& m = d.model;
+  std::vector<std::string> out;
+  auto add = [&out](const std::string& line) { out.push_back(line); };
+  add("Solver '" + d.name + "'" + (d.summary.empty() ? "" : ": " + d.summary));
+  add("");
+  add("States z = [" + names_text(m.states) + "], inputs u = [" + names_text(m.inputs) + "], parameters p = [" +
+      names_text(m.parameters) + "]");
+  for (const auto& c : m.constants) add("Constant " + c.name + " = " + round_trip(c.value) + "  (" + c.source_text + ")");
+  add("Sampling time Ts = " + round_trip(m.sampling_time) + " s, prediction horizon Hp = " + std::to_string(ir.horizon) +
+      ", control horizon Hc = " + std::to_string(ir.control_horizon));
+  add("");
+  if (ir.is_linear()) {
+    add("Model (given per stage at solve time): z_{i+1} = A_i z_i + B_i u_i + c_i");
+  } else {
+    add("Model dz/dt = f(z, u, p):");
+    for (const auto& eq : m.dynamics) add("  d" + m.states[static_cast<std::size_t>(eq.state)] + "/dt = " + eq.expression);
+    add(m.discretization == Discretization::kEuler ? "Discretised by explicit Euler: g(z, u, p) = z + Ts f(z, u, p)"
+                                                   : "Discretised by classic Runge-Kutta 4: g(z, u, p) = z + Ts/6 (k1 + 2 k2 + 2 k3 + k4)");
+  }
+  add("");
+  add("Linearised at the references, with dz_i = z_i - zref_i and du_i = u_i - uref_i:");
+  add("  dz_{i+1} = A_i dz_i + B_i du_i + c_i,   A_i = dg/dz, B_i = dg/du at (zref_i, uref_i, p_i),");
+  add("  c_i = g(zref_i, uref_i, p_i) - zref_{i+1}  (exact for references that are not dynamically consistent)");
+  add("");
+  add("MPC problem solved every sampling period:");
+  std::string cost = "  minimise  sum_{i=1}^{Hp-1} dz_i' Q dz_i + dz_Hp' P dz_Hp + sum_{i=0}^{Hp-1} du_i' R du_i";
+  if (!ir.slacks.empty()) cost += " + sum_k (rho_k s_k + q_k s_k^2)";
+  add(cost);
+  add("  subject to  dz_0 = x0 - zref_0, the linearised dynamics, u_i = u_{Hc-1} for i >= Hc,");
+  const Constraints& c = d.constraints;
+  for (const auto& b : c.input_bounds.limits) {
+    add("    " + round_trip(b.lower) + " <= " + m.inputs[static_cast<std::size_t>(b.input)] + "_i <= " + round_trip(b.upper) +
+        soft_text(c.input_bounds.soft ? 0 : -1));
+  }
+  for (const auto& r : c.input_rates.limits) {
+    add("    |" + m.inputs[static_cast<std::size_t>(r.input)] + "_j - " + m.inputs[static_cast<std::size_t>(r.input)] +
+        "_{j-1}| <= " + round_trip(r.per_step) + " per step, j = 0..Hc-1, with u_{-1} = u_prev" +
+        (c.input_rates.soft ? "  (soft)" : ""));
+  }
+  for (const auto& t : c.tube.limits) {
+    add("    |" + m.states[static_cast<std::size_t>(t.state)] + "_i - zref_i| <= " + round_trip(t.epsilon) + ", i = 1..Hp" +
+        (c.tube.soft ? "  (soft)" : ""));
+  }
+  for (const auto& b : c.state_bounds.limits) {
+    add("    " + round_trip(b.lower) + " <= " + m.states[static_cast<std::size_t>(b.state)] + "_i <= " + round_trip(b.upper) +
+        ", i = 1..Hp" + (c.state_bounds.soft ? "  (soft)" : ""));
+  }
+  for (std::size_t k = 0; k < ir.slacks.size(); ++k) {
+    add("    soft set " + ir.slacks[k].constraint_set + ": every row relaxed by s_" + std::to_string(k) + " >= 0, rho = " +
+        round_trip(ir.slacks[k].linear_weight) + ", q = " + round_trip(ir.slacks[k].quadratic_weight));
+  }
+  add("  Q = " + weight_text(d.Q) + ", R = " + weight_text(d.R) + ", P = " + weight_text(d.P));
+  add("");
+  add("Condensed into a dense QP in x = [s; w_0 .. w_{Hc-1}], w_j = u_j - uref_j (n = " + std::to_string(ir.num_variables) +
+      ", m = " + std::to_string(ir.num_constraints) + " rows):");
+  add("  minimise 1/2 x'Hx + f'x  subject to  lbA <= A x <= ubA,  lb <= x <= ub;");
+  add("  the MPC cost is the QP objective plus a constant (Info::objective reports the MPC cost).");
+  add("Solved by a Goldfarb-Idnani dual active-set method, warm-started from the previous active set.");
+  return out;
+}
+
+}  // namespace mpcgen

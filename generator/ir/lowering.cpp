@@ -1,0 +1,171 @@
+#include "ir/lowering.h"
+
+#include <cmath>
+
+#include "ir/discretization.h"
+#include "symbolic/expression_parser.h"
+
+namespace mpcgen {
+namespace {
+
+constexpr double kInfinity = 1e20;  // the QP's "no bound", as in the QP file format
+
+bool depends_on_any(const GiNaC::ex& e, const std::vector<GiNaC::realsymbol>& symbols) {
+  for (const auto& s : symbols) {
+    if (e.has(s)) return true;
+  }
+  return false;
+}
+
+JacobianStructure classify(const std::vector<GiNaC::ex>& g, const std::vector<GiNaC::realsymbol>& wrt,
+                           const std::vector<GiNaC::realsymbol>& variables, const GiNaC::exmap& constant_values) {
+  JacobianStructure J;
+  J.rows = static_cast<int>(g.size());
+  J.cols = static_cast<int>(wrt.size());
+  for (const auto& gi : g) {
+    for (const auto& s : wrt) {
+      JacobianEntry entry;
+      entry.expression = gi.diff(s);
+      if (entry.expression.is_zero()) {
+        entry.kind = EntryKind::kZero;
+      } else if (!depends_on_any(entry.expression, variables)) {
+        const GiNaC::ex value = entry.expression.subs(constant_values).evalf();
+        if (!GiNaC::is_a<GiNaC::numeric>(value)) {
+          entry.kind = EntryKind::kVariable;
+        } else {
+          entry.constant = GiNaC::ex_to<GiNaC::numeric>(value).to_double();
+          entry.kind = entry.constant == 0 ? EntryKind::kZero
+                       : entry.constant == 1 ? EntryKind::kOne : EntryKind::kConstant;
+        }
+      } else {
+        entry.kind = EntryKind::kVariable;
+      }
+      if (entry.kind == EntryKind::kVariable) entry.value_index = J.num_variable++;
+      J.entries.push_back(entry);
+    }
+  }
+  return J;
+}
+
+// Linear models give A_i, B_i at solve time: every entry is a per-stage value.
+JacobianStructure dense_structure(int rows, int cols) {
+  JacobianStructure J;
+  J.rows = rows;
+  J.cols = cols;
+  for (int k = 0; k < rows * cols; ++k) {
+    JacobianEntry entry;
+    entry.kind = EntryKind::kVariable;
+    entry.value_index = J.num_variable++;
+    J.entries.push_back(entry);
+  }
+  return J;
+}
+
+void lower_dynamics(const Description& d, ProblemIR& ir) {
+  symbolic::SymbolTable table;
+  for (const auto& s : ir.state_symbols) table.symbols[s.get_name()] = s;
+  for (const auto& s : ir.input_symbols) table.symbols[s.get_name()] = s;
+  for (const auto& s : ir.parameter_symbols) table.symbols[s.get_name()] = s;
+  for (const auto& s : ir.constant_symbols) table.symbols[s.get_name()] = s;
+  for (const auto& eq : d.model.dynamics) {
+    const symbolic::ParseResult parsed = symbolic::parse_expression(eq.expression, table);
+    if (!parsed.ok()) {
+      throw DescriptionError(eq.where.shifted(static_cast<int>(parsed.error->offset)),
+                             "in the dynamics of '" + d.model.states[static_cast<std::size_t>(eq.state)] +
+                                 "': " + parsed.error->message);
+    }
+    ir.continuous_rhs.push_back(parsed.expression);
+  }
+  ir.discrete_rhs = discretize(ir.continuous_rhs, ir.state_symbols, ir.sampling_time_symbol, d.model.discretization);
+
+  GiNaC::exmap constant_values;
+  for (std::size_t i = 0; i < ir.constant_symbols.size(); ++i) {
+    constant_values[ir.constant_symbols[i]] = GiNaC::numeric(d.model.constants[i].value);
+  }
+  constant_values[ir.sampling_time_symbol] = GiNaC::numeric(d.model.sampling_time);
+  std::vector<GiNaC::realsymbol> variables = ir.state_symbols;
+  variables.insert(variables.end(), ir.input_symbols.begin(), ir.input_symbols.end());
+  variables.insert(variables.end(), ir.parameter_symbols.begin(), ir.parameter_symbols.end());
+  ir.A = classify(ir.discrete_rhs, ir.state_symbols, variables, constant_values);
+  ir.B = classify(ir.discrete_rhs, ir.input_symbols, variables, constant_values);
+}
+
+int add_slack(ProblemIR& ir, const std::optional<SoftPenalty>& soft, const std::string& set) {
+  if (!soft) return -1;
+  ir.slacks.push_back({set, soft->linear_weight, soft->quadratic_weight});
+  return static_cast<int>(ir.slacks.size()) - 1;
+}
+
+void lay_out_qp(const Description& d, ProblemIR& ir) {
+  const Constraints& c = d.constraints;
+  // Slacks come first in x, so that every row's nonzero columns form one contiguous span.
+  const int input_bound_slack = add_slack(ir, c.input_bounds.soft, "input_bounds");
+  const int rate_slack = add_slack(ir, c.input_rates.soft, "input_rates");
+  const int tube_slack = add_slack(ir, c.tube.soft, "tube");
+  const int state_bound_slack = add_slack(ir, c.state_bounds.soft, "state_bounds");
+  const int num_slacks = static_cast<int>(ir.slacks.size());
+  auto variable = [num_slacks](int slack) { return slack < 0 ? -1 : slack; };
+  ir.num_variables = num_slacks + ir.control_horizon * ir.nu;
+
+  ir.input_lower.assign(static_cast<std::size_t>(ir.nu), -kInfinity);
+  ir.input_upper.assign(static_cast<std::size_t>(ir.nu), kInfinity);
+  int row = 0;
+  auto rows_of = [](int slack) { return slack < 0 ? 1 : 2; };  // a soft two-sided row splits in two
+  for (const auto& b : c.input_bounds.limits) {
+    if (input_bound_slack < 0) {
+      ir.input_lower[static_cast<std::size_t>(b.input)] = b.lower;
+      ir.input_upper[static_cast<std::size_t>(b.input)] = b.upper;
+    } else {
+      ir.input_rows.push_back({false, b.input, b.lower, b.upper, variable(input_bound_slack), row});
+      row += rows_of(input_bound_slack);
+    }
+  }
+  for (const auto& r : c.input_rates.limits) {
+    ir.input_rows.push_back({true, r.input, -r.per_step, r.per_step, variable(rate_slack), row});
+    row += rows_of(rate_slack);
+  }
+  ir.input_rows_per_stage = row;
+  ir.input_rows_offset = 0;
+
+  row = 0;
+  for (const auto& t : c.tube.limits) {
+    ir.state_rows.push_back({t.state, true, -t.epsilon, t.epsilon, variable(tube_slack), row});
+    row += rows_of(tube_slack);
+  }
+  for (const auto& b : c.state_bounds.limits) {
+    ir.state_rows.push_back({b.state, false, b.lower, b.upper, variable(state_bound_slack), row});
+    row += rows_of(state_bound_slack);
+  }
+  ir.state_rows_per_stage = row;
+  ir.state_rows_offset = ir.input_rows_per_stage * ir.control_horizon;
+  ir.num_constraints = ir.state_rows_offset + ir.state_rows_per_stage * ir.horizon;
+}
+
+}  // namespace
+
+ProblemIR lower(const Description& d) {
+  ProblemIR ir;
+  ir.description = d;
+  ir.nx = static_cast<int>(d.model.states.size());
+  ir.nu = static_cast<int>(d.model.inputs.size());
+  ir.np = static_cast<int>(d.model.parameters.size());
+  ir.horizon = d.horizon;
+  ir.control_horizon = d.control_horizon;
+  ir.sampling_time = d.model.sampling_time;
+  for (const auto& n : d.model.states) ir.state_symbols.emplace_back(n);
+  for (const auto& n : d.model.inputs) ir.input_symbols.emplace_back(n);
+  for (const auto& n : d.model.parameters) ir.parameter_symbols.emplace_back(n);
+  for (const auto& c : d.model.constants) ir.constant_symbols.emplace_back(c.name);
+  ir.sampling_time_symbol = GiNaC::realsymbol("Ts");
+
+  if (ir.is_linear()) {
+    ir.A = dense_structure(ir.nx, ir.nx);
+    ir.B = dense_structure(ir.nx, ir.nu);
+  } else {
+    lower_dynamics(d, ir);
+  }
+  lay_out_qp(d, ir);
+  return ir;
+}
+
+}  // namespace mpcgen

@@ -1,0 +1,88 @@
+// The problem IR: everything the emitters need, derived once from a Description.
+// Emitters and templates only print what is here; no fact about the problem is computed twice.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+#include "description/description.h"
+
+namespace mpcgen {
+
+// Structure of one Jacobian entry of the discrete model, known at generation time.
+enum class EntryKind { kZero, kOne, kConstant, kVariable };
+
+struct JacobianEntry {
+  EntryKind kind = EntryKind::kZero;
+  double constant = 0;      // value for kConstant (and 1 for kOne)
+  int value_index = -1;     // slot in the per-stage value array for kVariable
+  GiNaC::ex expression;     // d g_row / d var_col (constants kept symbolic)
+};
+
+struct JacobianStructure {
+  int rows = 0, cols = 0;
+  std::vector<JacobianEntry> entries;  // row-major
+  int num_variable = 0;                // entries evaluated per stage
+  const JacobianEntry& at(int r, int c) const { return entries[static_cast<std::size_t>(r * cols + c)]; }
+};
+
+// One slack variable per soft constraint set (an L-infinity exact penalty): the set's rows
+// may all be violated by at most the slack, which costs linear_weight*s + quadratic_weight*s^2.
+struct SlackVariable {
+  std::string constraint_set;  // "input_bounds", "input_rates", "tube", "state_bounds"
+  double linear_weight = 0;
+  double quadratic_weight = 0;
+};
+
+// A constraint on the input change u_j - u_{j-1} (u_{-1} = u_prev) or, for soft input
+// bounds, on u_j itself; instantiated for every j < Hc.
+struct InputRowSpec {
+  bool is_rate = true;
+  int input = 0;
+  double lower = 0, upper = 0;  // absolute (bounds) or on the change (rates)
+  int slack = -1;               // QP variable index of the slack, -1 = hard
+  int local_row = 0;            // first row of this spec within one stage's block
+};
+
+// A constraint on one predicted state z_i, i = 1..Hp: either on the deviation from the
+// reference (a tube, relative_to_reference) or absolute (state bounds).
+struct StateRowSpec {
+  int state = 0;
+  bool relative_to_reference = true;
+  double lower = 0, upper = 0;
+  int slack = -1;
+  int local_row = 0;
+};
+
+struct ProblemIR {
+  Description description;
+
+  int nx = 0, nu = 0, np = 0;
+  int horizon = 0, control_horizon = 0;
+  double sampling_time = 0;
+
+  // Symbols of the expressions below, in declaration order.
+  std::vector<GiNaC::realsymbol> state_symbols, input_symbols, parameter_symbols, constant_symbols;
+  GiNaC::realsymbol sampling_time_symbol;
+
+  std::vector<GiNaC::ex> continuous_rhs;  // f(z, u, p), one per state (nonlinear models)
+  std::vector<GiNaC::ex> discrete_rhs;    // g(z, u, p) after discretisation
+  JacobianStructure A, B;                 // dg/dz, dg/du
+
+  // QP layout: x = [slacks..., w_0, ..., w_{Hc-1}], w_j = u_j - uref_j.
+  std::vector<SlackVariable> slacks;
+  int num_variables = 0;
+  std::vector<double> input_lower, input_upper;  // hard input bounds (box on w); +-inf if none
+  std::vector<InputRowSpec> input_rows;  // per stage j < Hc
+  int input_rows_per_stage = 0;
+  std::vector<StateRowSpec> state_rows;  // per stage i = 1..Hp
+  int state_rows_per_stage = 0;
+  int input_rows_offset = 0, state_rows_offset = 0;
+  int num_constraints = 0;
+
+  bool is_linear() const { return description.model.type == ModelType::kLinear; }
+};
+
+}  // namespace mpcgen

@@ -1,0 +1,41 @@
+// mpcgen: generates a fixed-size, allocation-free C++ MPC solver from a problem description.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "diagnostics.h"
+#include "generate.h"
+#include "version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"mpcgen: generate an allocation-free C++ LTV-MPC solver from a problem description (YAML)"};
+  std::string description;
+  std::string output;
+  bool check = false;
+  app.add_option("description", description, "problem description (YAML), see docs/problem-format.md")->required();
+  app.add_option("-o,--output", output, "folder to write <name>.h, <name>.cpp and <name>.json into")->required();
+  app.add_flag("--check", check, "write nothing; exit 1 if the folder differs from what would be generated");
+  app.set_version_flag("--version", std::string("mpcgen ") + mpcgen::kMpcgenVersion);
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const mpcgen::OutputSink sink = mpcgen::generate_from_file(description);
+    if (check) {
+      const auto differing = sink.differences_with(output);
+      for (const auto& name : differing) std::cerr << output << "/" << name << ": differs from a fresh generation\n";
+      if (!differing.empty()) {
+        std::cerr << "regenerate with: mpcgen " << description << " -o " << output << "\n";
+        return 1;
+      }
+      return 0;
+    }
+    sink.write_to(output);
+  } catch (const mpcgen::DescriptionError& e) {
+    std::cerr << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "mpcgen: error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

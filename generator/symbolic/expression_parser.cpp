@@ -1,0 +1,294 @@
+#include "expression_parser.h"
+
+#include "function_table.h"
+#include "number_scanner.h"
+
+#include <exception>
+#include <utility>
+#include <vector>
+
+namespace mpcgen::symbolic {
+namespace {
+
+// Guards the recursive descent against stack exhaustion on hostile input.
+constexpr int kMaxNesting = 256;
+
+// Thrown inside the parser only; parse_expression turns it into a result.
+struct ParseFailure {
+  SourceError error;
+};
+
+[[noreturn]] void fail(std::size_t offset, std::string message) {
+  throw ParseFailure{SourceError{offset, std::move(message)}};
+}
+
+bool is_identifier_start(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+}
+
+bool is_identifier_char(char c) { return is_identifier_start(c) || (c >= '0' && c <= '9'); }
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+bool is_grammar_char(char c) {
+  if (is_identifier_char(c) || is_space(c)) return true;
+  switch (c) {
+    case '.': case '+': case '-': case '*': case '/': case '^': case '(': case ')': case ',':
+      return true;
+    default:
+      return false;
+  }
+}
+
+// The character at `offset` for a message; a whole UTF-8 sequence if it starts one.
+std::string character_at(const std::string& text, std::size_t offset) {
+  std::size_t end = offset + 1;
+  if (static_cast<unsigned char>(text[offset]) >= 0xC0) {
+    while (end < text.size() && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) ++end;
+  }
+  return text.substr(offset, end - offset);
+}
+
+// True if the expression contains a non-real number, e.g. log(-1) = I*Pi.
+bool contains_imaginary(const GiNaC::ex& e) {
+  if (GiNaC::is_a<GiNaC::numeric>(e)) return !GiNaC::ex_to<GiNaC::numeric>(e).is_real();
+  for (std::size_t i = 0; i < e.nops(); ++i) {
+    if (contains_imaginary(e.op(i))) return true;
+  }
+  return false;
+}
+
+class Parser {
+ public:
+  Parser(const std::string& text, const SymbolTable& table) : text_(text), table_(table) {}
+
+  GiNaC::ex parse_all() {
+    skip_space();
+    if (at_end()) fail(0, "empty expression");
+    GiNaC::ex result = parse_sum();
+    skip_space();
+    if (!at_end()) {
+      const char c = text_[pos_];
+      if (!is_grammar_char(c)) fail(pos_, "unexpected character '" + character_at(text_, pos_) + "'");
+      if (c == ')') fail(pos_, "unmatched ')'");
+      fail(pos_, std::string("trailing input after expression: '") + c +
+                     "' cannot follow here (missing operator?)");
+    }
+    return result;
+  }
+
+ private:
+  GiNaC::ex parse_sum() {
+    GiNaC::ex result = parse_product();
+    while (true) {
+      skip_space();
+      if (at_end() || (peek() != '+' && peek() != '-')) return result;
+      const char op = text_[pos_++];
+      const GiNaC::ex rhs = parse_product();
+      result = op == '+' ? result + rhs : result - rhs;
+    }
+  }
+
+  GiNaC::ex parse_product() {
+    GiNaC::ex result = parse_unary();
+    while (true) {
+      skip_space();
+      if (at_end() || (peek() != '*' && peek() != '/')) return result;
+      const std::size_t op_offset = pos_;
+      const char op = text_[pos_++];
+      if (op == '*' && !at_end() && peek() == '*') fail(op_offset, "'**' is not an operator; use '^' for powers");
+      const GiNaC::ex rhs = parse_unary();
+      result = evaluate(op_offset, std::string("'") + op + "'", RealCheck::kNotNeeded,
+                        [&] { return op == '*' ? result * rhs : result / rhs; });
+    }
+  }
+
+  GiNaC::ex parse_unary() {
+    skip_space();
+    if (!at_end() && (peek() == '-' || peek() == '+')) {
+      const char op = text_[pos_++];
+      const NestingGuard guard(*this, pos_ - 1);
+      const GiNaC::ex operand = parse_unary();
+      return op == '-' ? -operand : operand;
+    }
+    return parse_power();
+  }
+
+  GiNaC::ex parse_power() {
+    const GiNaC::ex base = parse_primary();
+    skip_space();
+    if (at_end() || peek() != '^') return base;
+    const std::size_t op_offset = pos_++;
+    const NestingGuard guard(*this, op_offset);
+    const GiNaC::ex exponent = parse_unary();  // recursion makes '^' right-associative
+    return evaluate(op_offset, "'^'", RealCheck::kNeeded, [&] { return GiNaC::pow(base, exponent); });
+  }
+
+  GiNaC::ex parse_primary() {
+    skip_space();
+    if (at_end()) fail(pos_, "expected a number, symbol, function call or '(' but found end of input");
+    const char c = peek();
+    if (starts_number(text_, pos_)) return parse_number();
+    if (is_identifier_start(c)) return parse_identifier();
+    if (c == '(') {
+      const std::size_t open_offset = pos_++;
+      const NestingGuard guard(*this, open_offset);
+      const GiNaC::ex inner = parse_sum();
+      expect_close(open_offset);
+      return inner;
+    }
+    if (!is_grammar_char(c)) fail(pos_, "unexpected character '" + character_at(text_, pos_) + "'");
+    fail(pos_, std::string("expected a number, symbol, function call or '(' but found '") + c + "'");
+  }
+
+  GiNaC::ex parse_number() {
+    ScannedNumber number = scan_number(text_, pos_);
+    if (number.error) throw ParseFailure{*number.error};
+    pos_ = number.end;
+    return number.value;
+  }
+
+  GiNaC::ex parse_identifier() {
+    const std::size_t start = pos_;
+    while (!at_end() && is_identifier_char(peek())) ++pos_;
+    const std::string name = text_.substr(start, pos_ - start);
+    skip_space();
+    if (!at_end() && peek() == '(') return parse_call(name, start);
+
+    const auto found = table_.symbols.find(name);
+    if (found != table_.symbols.end()) return found->second;
+    if (name == "pi") return GiNaC::Pi;
+    if (find_function(name) != nullptr) {
+      fail(start, "function '" + name + "' needs an argument list, e.g. '" + name + "(x)'");
+    }
+    fail(start, "unknown symbol '" + name + "' (" + known_symbols() + ")");
+  }
+
+  GiNaC::ex parse_call(const std::string& name, std::size_t name_offset) {
+    const FunctionSpec* spec = find_function(name);
+    if (spec == nullptr) {
+      if (const char* reason = rejected_function_reason(name)) {
+        fail(name_offset, "function '" + name + "' is not supported: " + reason);
+      }
+      if (table_.symbols.count(name) != 0) {
+        fail(name_offset, "'" + name + "' is a symbol, not a function (missing operator?)");
+      }
+      fail(name_offset, "unknown function '" + name + "' (known: " + supported_function_names() + ")");
+    }
+    const std::size_t open_offset = pos_++;  // the '('
+    const NestingGuard guard(*this, open_offset);
+    std::vector<GiNaC::ex> arguments;
+    skip_space();
+    if (!at_end() && peek() == ')') {
+      ++pos_;
+    } else {
+      while (true) {
+        arguments.push_back(parse_sum());
+        skip_space();
+        if (!at_end() && peek() == ',') {
+          ++pos_;
+          continue;
+        }
+        if (!at_end() && peek() == ')') {
+          ++pos_;
+          break;
+        }
+        fail(pos_, "expected ',' or ')' in the arguments of '" + name + "' opened at offset " +
+                       std::to_string(open_offset) + found_suffix());
+      }
+    }
+    if (arguments.size() != spec->arity) {
+      fail(name_offset, "function '" + name + "' takes " + std::to_string(spec->arity) +
+                            (spec->arity == 1 ? " argument" : " arguments") + ", got " +
+                            std::to_string(arguments.size()));
+    }
+    return evaluate(name_offset, "'" + name + "(...)'", RealCheck::kNeeded, [&] { return spec->build(arguments); });
+  }
+
+  void expect_close(std::size_t open_offset) {
+    skip_space();
+    if (!at_end() && peek() == ')') {
+      ++pos_;
+      return;
+    }
+    fail(pos_, "expected ')' to close '(' at offset " + std::to_string(open_offset) + found_suffix());
+  }
+
+  // GiNaC evaluates eagerly and throws on e.g. 1/0, log(0), tan(pi/2); report
+  // those at the operator or function name. Complex results (log(-1), (-1)^0.5)
+  // are rejected too: the emitted solver works in real arithmetic. Only powers
+  // and functions can turn real operands complex, so only they are checked.
+  enum class RealCheck { kNeeded, kNotNeeded };
+  template <typename Build>
+  GiNaC::ex evaluate(std::size_t offset, const std::string& what, RealCheck check, Build build) {
+    GiNaC::ex result;
+    try {
+      result = build();
+    } catch (const std::exception& e) {
+      fail(offset, "cannot evaluate " + what + ": " + e.what());
+    }
+    if (check == RealCheck::kNeeded && contains_imaginary(result)) fail(offset, what + " gives a complex value here");
+    return result;
+  }
+
+  std::string known_symbols() const {
+    if (table_.symbols.empty()) return "no symbols are declared";
+    std::string names = "known: ";
+    bool first = true;
+    for (const auto& entry : table_.symbols) {
+      if (!first) names += ", ";
+      names += entry.first;
+      first = false;
+    }
+    return names;
+  }
+
+  std::string found_suffix() const {
+    if (at_end()) return ", found end of input";
+    return ", found '" + character_at(text_, pos_) + "'";
+  }
+
+  class NestingGuard {
+   public:
+    NestingGuard(Parser& parser, std::size_t offset) : parser_(parser) {
+      if (++parser_.depth_ > kMaxNesting) {
+        fail(offset, "expression nested too deeply (limit " + std::to_string(kMaxNesting) + ")");
+      }
+    }
+    ~NestingGuard() { --parser_.depth_; }
+    NestingGuard(const NestingGuard&) = delete;
+    NestingGuard& operator=(const NestingGuard&) = delete;
+
+   private:
+    Parser& parser_;
+  };
+
+  bool at_end() const { return pos_ >= text_.size(); }
+  char peek() const { return text_[pos_]; }
+  void skip_space() {
+    while (!at_end() && is_space(peek())) ++pos_;
+  }
+
+  const std::string& text_;
+  const SymbolTable& table_;
+  std::size_t pos_ = 0;
+  int depth_ = 0;
+};
+
+}  // namespace
+
+ParseResult parse_expression(const std::string& text, const SymbolTable& table) {
+  ParseResult result;
+  try {
+    result.expression = Parser(text, table).parse_all();
+  } catch (const ParseFailure& failure) {
+    result.error = failure.error;
+  } catch (const std::exception& e) {
+    result.error = SourceError{0, std::string("internal error while parsing: ") + e.what()};
+  } catch (...) {
+    result.error = SourceError{0, "internal error while parsing"};
+  }
+  return result;
+}
+
+}  // namespace mpcgen::symbolic

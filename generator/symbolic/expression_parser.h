@@ -1,0 +1,44 @@
+// Parses a maths expression string ("v*cos(psi + beta)") into a GiNaC
+// expression, with precise error offsets. GiNaC's own parser is not used
+// because it reports no error position.
+//
+// Grammar (whitespace allowed between tokens):
+//   sum     := product (('+' | '-') product)*
+//   product := unary (('*' | '/') unary)*
+//   unary   := ('-' | '+') unary | power
+//   power   := primary ('^' unary)?          right-associative: 2^3^2 = 2^9
+//   primary := number | identifier | identifier '(' sum (',' sum)* ')' | '(' sum ')'
+// so -x^2 = -(x^2) and 2^-x = 2^(-x). Numbers become exact rationals (see
+// number_scanner.h). `pi` is built in unless the symbol table defines it.
+#pragma once
+
+#include "source_error.h"
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <optional>
+#include <string>
+
+namespace mpcgen::symbolic {
+
+// What identifiers mean. A value may be a symbol (a state, an input, a
+// parameter) or an already known constant expression. Use GiNaC::realsymbol
+// for symbols: with complex symbols GiNaC differentiates abs() into
+// conjugate() terms, which cannot be emitted.
+struct SymbolTable {
+  std::map<std::string, GiNaC::ex> symbols;
+};
+
+struct ParseResult {
+  GiNaC::ex expression;              // valid when ok()
+  std::optional<SourceError> error;  // set when parsing failed
+  bool ok() const { return !error.has_value(); }
+};
+
+// No exception escapes. Errors carry the offset of the
+// offending token and a message naming what was expected, e.g.
+// "unknown symbol 'vz' (known: L, X, Y, delta, psi, v)".
+ParseResult parse_expression(const std::string& text, const SymbolTable& table);
+
+}  // namespace mpcgen::symbolic

@@ -1,0 +1,70 @@
+#include "function_table.h"
+
+#include <array>
+
+
+namespace mpcgen::symbolic {
+namespace {
+
+using Args = std::vector<GiNaC::ex>;
+
+const std::array<FunctionSpec, 15> kFunctions = {{
+    {"sin", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::sin(a[0]); }},
+    {"cos", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::cos(a[0]); }},
+    {"tan", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::tan(a[0]); }},
+    {"asin", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::asin(a[0]); }},
+    {"acos", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::acos(a[0]); }},
+    {"atan", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::atan(a[0]); }},
+    {"atan2", 2, [](const Args& a) -> GiNaC::ex { return GiNaC::atan2(a[0], a[1]); }},  // atan2(y, x)
+    {"sinh", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::sinh(a[0]); }},
+    {"cosh", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::cosh(a[0]); }},
+    {"tanh", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::tanh(a[0]); }},
+    {"exp", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::exp(a[0]); }},
+    {"log", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::log(a[0]); }},
+    {"sqrt", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::sqrt(a[0]); }},
+    {"abs", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::abs(a[0]); }},
+    {"pow", 2, [](const Args& a) -> GiNaC::ex { return GiNaC::pow(a[0], a[1]); }},
+}};
+
+struct RejectedFunction {
+  const char* name;
+  const char* reason;
+};
+
+const std::array<RejectedFunction, 8> kRejected = {{
+    {"min", "it is not differentiable; use a soft constraint or a smooth approximation"},
+    {"max", "it is not differentiable; use a soft constraint or a smooth approximation"},
+    {"sign", "it is not differentiable"},
+    {"floor", "it is not differentiable"},
+    {"ceil", "it is not differentiable"},
+    {"round", "it is not differentiable"},
+    {"mod", "it is not differentiable"},
+    {"fmod", "it is not differentiable"},
+}};
+
+}  // namespace
+
+const FunctionSpec* find_function(const std::string& name) {
+  for (const FunctionSpec& spec : kFunctions) {
+    if (name == spec.name) return &spec;
+  }
+  return nullptr;
+}
+
+const char* rejected_function_reason(const std::string& name) {
+  for (const RejectedFunction& rejected : kRejected) {
+    if (name == rejected.name) return rejected.reason;
+  }
+  return nullptr;
+}
+
+std::string supported_function_names() {
+  std::string names;
+  for (const FunctionSpec& spec : kFunctions) {
+    if (!names.empty()) names += ", ";
+    names += spec.name;
+  }
+  return names;
+}
+
+}  // namespace mpcgen::symbolic

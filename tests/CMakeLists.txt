@@ -1,0 +1,6 @@
+# GoogleTest suites, one folder per part of the project, all run by CTest.
+foreach(part symbolic reference qp generator solver runtime)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

@@ -1,0 +1,261 @@
+#include "symbolic/expression_parser.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+namespace mpcgen::symbolic {
+namespace {
+
+::testing::AssertionResult Same(const GiNaC::ex& actual, const GiNaC::ex& expected) {
+  if (actual.is_equal(expected)) return ::testing::AssertionSuccess();
+  std::ostringstream out;
+  out << "got " << actual << ", expected " << expected;
+  return ::testing::AssertionFailure() << out.str();
+}
+
+class ExpressionParserTest : public ::testing::Test {
+ protected:
+  GiNaC::ex parse_ok(const std::string& text) {
+    const ParseResult result = parse_expression(text, table);
+    EXPECT_TRUE(result.ok()) << "'" << text << "': " << (result.error ? result.error->message : "");
+    return result.expression;
+  }
+
+  SourceError parse_error(const std::string& text) {
+    const ParseResult result = parse_expression(text, table);
+    EXPECT_FALSE(result.ok()) << "'" << text << "' parsed as " << result.expression;
+    return result.error.value_or(SourceError{});
+  }
+
+  GiNaC::realsymbol x{"x"}, y{"y"}, psi{"psi"}, v{"v"};
+  SymbolTable table{{{"x", x}, {"y", y}, {"psi", psi}, {"v", v}, {"L", GiNaC::numeric(27, 10)}}};
+};
+
+TEST_F(ExpressionParserTest, PowerIsRightAssociative) {
+  EXPECT_TRUE(Same(parse_ok("2^3^2"), 512));
+  EXPECT_TRUE(Same(parse_ok("x^y^2"), GiNaC::pow(x, GiNaC::pow(y, 2))));
+}
+
+TEST_F(ExpressionParserTest, PowerBindsTighterThanUnaryMinus) {
+  EXPECT_TRUE(Same(parse_ok("-x^2"), -GiNaC::pow(x, 2)));
+  EXPECT_TRUE(Same(parse_ok("-2^2"), -4));
+  EXPECT_TRUE(Same(parse_ok("(-2)^2"), 4));
+}
+
+TEST_F(ExpressionParserTest, ExponentMayHaveASign) {
+  EXPECT_TRUE(Same(parse_ok("2^-1"), GiNaC::numeric(1, 2)));
+  EXPECT_TRUE(Same(parse_ok("2^-x^2"), GiNaC::pow(2, -GiNaC::pow(x, 2))));
+}
+
+TEST_F(ExpressionParserTest, BinaryOperatorsAreLeftAssociativeWithUsualPrecedence) {
+  EXPECT_TRUE(Same(parse_ok("1 - 2 - 3"), -4));
+  EXPECT_TRUE(Same(parse_ok("8/4/2"), 1));
+  EXPECT_TRUE(Same(parse_ok("2*3+4*5"), 26));
+  EXPECT_TRUE(Same(parse_ok("(2+3)*4"), 20));
+  EXPECT_TRUE(Same(parse_ok("x*y^2"), x * GiNaC::pow(y, 2)));
+  EXPECT_TRUE(Same(parse_ok("x - y/v"), x - y / v));
+}
+
+TEST_F(ExpressionParserTest, UnaryPlusAndRepeatedSigns) {
+  EXPECT_TRUE(Same(parse_ok("+x"), x));
+  EXPECT_TRUE(Same(parse_ok("--x"), x));
+  EXPECT_TRUE(Same(parse_ok("x - -y"), x + y));
+}
+
+TEST_F(ExpressionParserTest, DecimalsAreExactRationals) {
+  const GiNaC::ex half = parse_ok("0.5");
+  ASSERT_TRUE(GiNaC::is_a<GiNaC::numeric>(half));
+  EXPECT_TRUE(GiNaC::ex_to<GiNaC::numeric>(half).is_rational());
+  EXPECT_TRUE(Same(half, GiNaC::numeric(1, 2)));
+  EXPECT_TRUE(Same(parse_ok("1e-3"), GiNaC::numeric(1, 1000)));
+  EXPECT_TRUE(Same(parse_ok("2.4E+3"), 2400));
+  EXPECT_TRUE(Same(parse_ok(".5"), GiNaC::numeric(1, 2)));
+  EXPECT_TRUE(Same(parse_ok("5."), 5));
+  EXPECT_TRUE(Same(parse_ok("0.1 + 0.2 - 0.3"), 0));  // not true in binary floating point
+  EXPECT_TRUE(Same(parse_ok("x^0.5"), GiNaC::sqrt(x)));
+  EXPECT_TRUE(Same(parse_ok("007"), 7));
+  EXPECT_TRUE(Same(parse_ok("12345678901234567890"), GiNaC::numeric("12345678901234567890")));
+}
+
+TEST_F(ExpressionParserTest, TableConstantsAndBuiltinPi) {
+  EXPECT_TRUE(Same(parse_ok("L*2"), GiNaC::numeric(27, 5)));
+  EXPECT_TRUE(Same(parse_ok("pi/2"), GiNaC::Pi / 2));
+  SymbolTable shadowing{{{"pi", 3}}};
+  EXPECT_TRUE(Same(parse_expression("pi", shadowing).expression, 3));
+}
+
+TEST_F(ExpressionParserTest, EveryFunctionBuildsTheGinacFunction) {
+  EXPECT_TRUE(Same(parse_ok("sin(x)"), GiNaC::sin(x)));
+  EXPECT_TRUE(Same(parse_ok("cos(x)"), GiNaC::cos(x)));
+  EXPECT_TRUE(Same(parse_ok("tan(x)"), GiNaC::tan(x)));
+  EXPECT_TRUE(Same(parse_ok("asin(x)"), GiNaC::asin(x)));
+  EXPECT_TRUE(Same(parse_ok("acos(x)"), GiNaC::acos(x)));
+  EXPECT_TRUE(Same(parse_ok("atan(x)"), GiNaC::atan(x)));
+  EXPECT_TRUE(Same(parse_ok("atan2(y, x)"), GiNaC::atan2(y, x)));
+  EXPECT_FALSE(Same(parse_ok("atan2(y, x)"), GiNaC::atan2(x, y)));
+  EXPECT_TRUE(Same(parse_ok("sinh(x)"), GiNaC::sinh(x)));
+  EXPECT_TRUE(Same(parse_ok("cosh(x)"), GiNaC::cosh(x)));
+  EXPECT_TRUE(Same(parse_ok("tanh(x)"), GiNaC::tanh(x)));
+  EXPECT_TRUE(Same(parse_ok("exp(x)"), GiNaC::exp(x)));
+  EXPECT_TRUE(Same(parse_ok("log(x)"), GiNaC::log(x)));
+  EXPECT_TRUE(Same(parse_ok("sqrt(x)"), GiNaC::sqrt(x)));
+  EXPECT_TRUE(Same(parse_ok("abs(x)"), GiNaC::abs(x)));
+  EXPECT_TRUE(Same(parse_ok("pow(x, 3)"), GiNaC::pow(x, 3)));
+  EXPECT_TRUE(Same(parse_ok(" sin ( x + cos(y) ) "), GiNaC::sin(x + GiNaC::cos(y))));
+}
+
+TEST_F(ExpressionParserTest, EvaluatesToTheHandComputedValue) {
+  const GiNaC::ex e = parse_ok("v*cos(psi) + x^2/y - atan2(y, x) + sqrt(L)*exp(-x)");
+  const GiNaC::ex at_point = GiNaC::evalf(e.subs(GiNaC::lst{x == GiNaC::numeric(3, 10),
+                                                             y == GiNaC::numeric(-12, 10),
+                                                             psi == GiNaC::numeric(7, 10),
+                                                             v == GiNaC::numeric(25, 10)}));
+  ASSERT_TRUE(GiNaC::is_a<GiNaC::numeric>(at_point));
+  const double expected =
+      2.5 * std::cos(0.7) + 0.3 * 0.3 / -1.2 - std::atan2(-1.2, 0.3) + std::sqrt(2.7) * std::exp(-0.3);
+  EXPECT_NEAR(GiNaC::ex_to<GiNaC::numeric>(at_point).to_double(), expected, 1e-13);
+}
+
+TEST_F(ExpressionParserTest, UnknownSymbolListsTheKnownOnes) {
+  const SourceError error = parse_error("x + vz");
+  EXPECT_EQ(error.offset, 4u);
+  EXPECT_EQ(error.message, "unknown symbol 'vz' (known: L, psi, v, x, y)");
+}
+
+TEST_F(ExpressionParserTest, UnknownFunction) {
+  const SourceError error = parse_error("2*sinn(x)");
+  EXPECT_EQ(error.offset, 2u);
+  EXPECT_EQ(error.message.rfind("unknown function 'sinn' (known: sin, cos,", 0), 0u) << error.message;
+}
+
+TEST_F(ExpressionParserTest, NonDifferentiableFunctionsAreRejectedWithAReason) {
+  const SourceError error = parse_error("1 + min(x, y)");
+  EXPECT_EQ(error.offset, 4u);
+  EXPECT_EQ(error.message.rfind("function 'min' is not supported: it is not differentiable", 0), 0u)
+      << error.message;
+}
+
+TEST_F(ExpressionParserTest, WrongArgumentCount) {
+  SourceError error = parse_error("x + atan2(y)");
+  EXPECT_EQ(error.offset, 4u);
+  EXPECT_EQ(error.message, "function 'atan2' takes 2 arguments, got 1");
+  error = parse_error("sin(x, y)");
+  EXPECT_EQ(error.offset, 0u);
+  EXPECT_EQ(error.message, "function 'sin' takes 1 argument, got 2");
+  error = parse_error("cos()");
+  EXPECT_EQ(error.message, "function 'cos' takes 1 argument, got 0");
+}
+
+TEST_F(ExpressionParserTest, UnclosedParenthesis) {
+  SourceError error = parse_error("2*(x + y");
+  EXPECT_EQ(error.offset, 8u);
+  EXPECT_EQ(error.message, "expected ')' to close '(' at offset 2, found end of input");
+  error = parse_error("(x y)");
+  EXPECT_EQ(error.offset, 3u);
+  EXPECT_EQ(error.message, "expected ')' to close '(' at offset 0, found 'y'");
+}
+
+TEST_F(ExpressionParserTest, UnclosedArgumentList) {
+  SourceError error = parse_error("sin(x");
+  EXPECT_EQ(error.offset, 5u);
+  EXPECT_EQ(error.message, "expected ',' or ')' in the arguments of 'sin' opened at offset 3, found end of input");
+  error = parse_error("atan2(y x)");
+  EXPECT_EQ(error.offset, 8u);
+}
+
+TEST_F(ExpressionParserTest, UnexpectedCharacter) {
+  SourceError error = parse_error("x + $y");
+  EXPECT_EQ(error.offset, 4u);
+  EXPECT_EQ(error.message, "unexpected character '$'");
+  error = parse_error("x $");
+  EXPECT_EQ(error.offset, 2u);
+  EXPECT_EQ(error.message, "unexpected character '$'");
+  error = parse_error("x + \xC3\xA9");  // UTF-8 e-acute, reported whole
+  EXPECT_EQ(error.offset, 4u);
+  EXPECT_EQ(error.message, "unexpected character '\xC3\xA9'");
+}
+
+TEST_F(ExpressionParserTest, EmptyExpression) {
+  EXPECT_EQ(parse_error("").message, "empty expression");
+  const SourceError error = parse_error("  \t ");
+  EXPECT_EQ(error.offset, 0u);
+  EXPECT_EQ(error.message, "empty expression");
+}
+
+TEST_F(ExpressionParserTest, TrailingInput) {
+  SourceError error = parse_error("2 x");
+  EXPECT_EQ(error.offset, 2u);
+  EXPECT_EQ(error.message.rfind("trailing input after expression", 0), 0u) << error.message;
+  error = parse_error("x)");
+  EXPECT_EQ(error.offset, 1u);
+  EXPECT_EQ(error.message, "unmatched ')'");
+}
+
+TEST_F(ExpressionParserTest, MissingOperand) {
+  SourceError error = parse_error("x +");
+  EXPECT_EQ(error.offset, 3u);
+  EXPECT_EQ(error.message, "expected a number, symbol, function call or '(' but found end of input");
+  error = parse_error("x * / y");
+  EXPECT_EQ(error.offset, 4u);
+  EXPECT_EQ(error.message, "expected a number, symbol, function call or '(' but found '/'");
+  error = parse_error("x**2");
+  EXPECT_EQ(error.offset, 1u);
+  EXPECT_EQ(error.message, "'**' is not an operator; use '^' for powers");
+}
+
+TEST_F(ExpressionParserTest, MalformedOrHugeNumbers) {
+  SourceError error = parse_error("x + 1e+");
+  EXPECT_EQ(error.offset, 5u);
+  EXPECT_EQ(error.message, "expected digits after exponent 'e'");
+  error = parse_error("2*1e400");
+  EXPECT_EQ(error.offset, 2u);
+  EXPECT_EQ(error.message, "number '1e400' is out of the range of double");
+  EXPECT_EQ(parse_error("1e-400").offset, 0u);
+  EXPECT_EQ(parse_error("1e99999999999999999999").offset, 0u);  // no giant integer is built
+  parse_ok("1e308");
+}
+
+TEST_F(ExpressionParserTest, FunctionNameWithoutArguments) {
+  const SourceError error = parse_error("x + sin");
+  EXPECT_EQ(error.offset, 4u);
+  EXPECT_EQ(error.message, "function 'sin' needs an argument list, e.g. 'sin(x)'");
+}
+
+TEST_F(ExpressionParserTest, SymbolCalledAsFunction) {
+  const SourceError error = parse_error("v(2)");
+  EXPECT_EQ(error.offset, 0u);
+  EXPECT_EQ(error.message, "'v' is a symbol, not a function (missing operator?)");
+}
+
+TEST_F(ExpressionParserTest, EvaluationErrorsPointAtTheOperation) {
+  SourceError error = parse_error("x/0");
+  EXPECT_EQ(error.offset, 1u);
+  EXPECT_EQ(error.message.rfind("cannot evaluate '/'", 0), 0u) << error.message;
+  error = parse_error("1 + log(0)");
+  EXPECT_EQ(error.offset, 4u);
+  EXPECT_EQ(error.message.rfind("cannot evaluate 'log(...)'", 0), 0u) << error.message;
+  error = parse_error("(x-x)^-1");
+  EXPECT_EQ(error.offset, 5u);
+}
+
+TEST_F(ExpressionParserTest, ComplexResultsAreRejected) {
+  SourceError error = parse_error("x + log(-1)");
+  EXPECT_EQ(error.offset, 4u);
+  EXPECT_EQ(error.message, "'log(...)' gives a complex value here");
+  error = parse_error("(-1)^0.5");
+  EXPECT_EQ(error.offset, 4u);
+}
+
+TEST_F(ExpressionParserTest, NestingIsLimited) {
+  parse_ok(std::string(200, '(') + "x" + std::string(200, ')'));
+  const SourceError error = parse_error(std::string(300, '(') + "x" + std::string(300, ')'));
+  EXPECT_EQ(error.message, "expression nested too deeply (limit 256)");
+  EXPECT_EQ(error.offset, 256u);
+  EXPECT_EQ(parse_error(std::string(100000, '-') + "x").message, "expression nested too deeply (limit 256)");
+}
+
+}  // namespace
+}  // namespace mpcgen::symbolic
