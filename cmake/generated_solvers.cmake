@@ -2,7 +2,7 @@
 # These are the thesis variants, emitted by mpcgen and compared with a fresh generation by
 # the golden test; the harness, tests and benchmarks link them.
 set(MPCGEN_GENERATED_DIR ${PROJECT_SOURCE_DIR}/generated)
-file(GLOB MPCGEN_GENERATED_SOLVERS LIST_DIRECTORIES true RELATIVE ${MPCGEN_GENERATED_DIR} ${MPCGEN_GENERATED_DIR}/*)
+file(GLOB MPCGEN_GENERATED_SOLVERS LIST_DIRECTORIES true CONFIGURE_DEPENDS RELATIVE ${MPCGEN_GENERATED_DIR} ${MPCGEN_GENERATED_DIR}/*)
 list(SORT MPCGEN_GENERATED_SOLVERS)
 set(MPCGEN_SOLVER_NAMES "")
 foreach(name IN LISTS MPCGEN_GENERATED_SOLVERS)
@@ -15,14 +15,14 @@ foreach(name IN LISTS MPCGEN_GENERATED_SOLVERS)
   endif()
 endforeach()
 
-# `cmake --build build --target regenerate` rewrites generated/ from examples/thesis/ with the
-# freshly built generator (the only way generated/ is ever changed).
-file(GLOB MPCGEN_THESIS_DESCRIPTIONS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/thesis/*.yaml)
-list(SORT MPCGEN_THESIS_DESCRIPTIONS)
+# `cmake --build build --target regenerate` rewrites generated/ from every description under
+# examples/ with the freshly built generator (the only way generated/ is ever changed).
+file(GLOB_RECURSE MPCGEN_EXAMPLE_DESCRIPTIONS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.yaml)
+list(SORT MPCGEN_EXAMPLE_DESCRIPTIONS)
 set(regenerate_commands "")
-foreach(description IN LISTS MPCGEN_THESIS_DESCRIPTIONS)
+foreach(description IN LISTS MPCGEN_EXAMPLE_DESCRIPTIONS)
   get_filename_component(stem ${description} NAME_WE)
   list(APPEND regenerate_commands COMMAND $<TARGET_FILE:mpcgen> ${description} -o ${MPCGEN_GENERATED_DIR}/${stem})
 endforeach()
 add_custom_target(regenerate ${regenerate_commands} DEPENDS mpcgen
-                  COMMENT "Regenerating generated/ from examples/thesis/*.yaml" VERBATIM)
+                  COMMENT "Regenerating generated/ from examples/**/*.yaml" VERBATIM)

@@ -40,5 +40,5 @@ constraints:
       quadratic_weight: 1000
 solver:
   tolerance: 1e-9
-  max_iterations: 200
+  max_iterations: 1000
   warm_start: true

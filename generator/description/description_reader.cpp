@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -25,10 +27,51 @@ const std::set<std::string>& reserved_words() {
       "operator", "or", "private", "protected", "public", "register", "return", "short",
       "signed", "sizeof", "static", "struct", "switch", "template", "this", "throw", "true",
       "try", "typedef", "typename", "union", "unsigned", "using", "virtual", "void", "volatile",
-      "while", "xor", "std", "Scalar", "Input", "Settings", "Solution", "Info", "Workspace",
-      "Status", "Traits", "state", "input", "parameter", "sin", "cos", "tan", "asin", "acos",
-      "atan", "atan2", "sinh", "cosh", "tanh", "exp", "log", "sqrt", "abs", "pow", "pi"};
+      "while", "xor", "and_eq", "bitand", "bitor", "char8_t", "char16_t", "char32_t", "co_await",
+      "co_return", "co_yield", "compl", "concept", "const_cast", "consteval", "constinit",
+      "decltype", "dynamic_cast", "not_eq", "or_eq", "reinterpret_cast", "requires",
+      "static_assert", "static_cast", "thread_local", "typeid", "wchar_t", "xor_eq", "std",
+      "Scalar", "Input", "Settings", "Solution", "Info", "Workspace", "Status", "Traits", "state",
+      "input", "parameter", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh",
+      "tanh", "exp", "log", "sqrt", "abs", "pow", "pi"};
   return words;
+}
+
+// Macros of the headers the emitted code includes (<cmath>, <cstdint>, <cstddef>, as in C and
+// POSIX/glibc): a state or constant of that name would be macro-expanded in the emitted code.
+bool is_standard_macro(const std::string& s) {
+  static const std::set<std::string> macros = {
+      "NULL", "NAN", "INFINITY", "HUGE_VAL", "HUGE_VALF", "HUGE_VALL", "MATH_ERRNO",
+      "MATH_ERREXCEPT", "math_errhandling", "MAXFLOAT", "offsetof", "errno", "assert", "EOF",
+      "EXIT_SUCCESS", "EXIT_FAILURE", "RAND_MAX", "MB_CUR_MAX", "SIZE_MAX", "SIZE_WIDTH",
+      "PTRDIFF_MAX", "PTRDIFF_MIN", "PTRDIFF_WIDTH", "WCHAR_MAX", "WCHAR_MIN", "WCHAR_WIDTH",
+      "WINT_MAX", "WINT_MIN", "WINT_WIDTH", "SIG_ATOMIC_MAX", "SIG_ATOMIC_MIN",
+      "SIG_ATOMIC_WIDTH", "BIG_ENDIAN", "LITTLE_ENDIAN", "PDP_ENDIAN", "BYTE_ORDER", "alloca"};
+  static const std::regex patterns(
+      "M_(E|LOG2E|LOG10E|LN2|LN10|PI|PI_2|PI_4|1_PI|2_PI|2_SQRTPI|SQRT2|SQRT1_2)"
+      "(f|l|f16|f32|f64|f128|f32x|f64x|f128x)?"
+      "|FP_[A-Z0-9_]+|SNAN[A-Z0-9]*|HUGE_VAL_[A-Z0-9]+|U?INT[A-Z0-9_]*_(MAX|MIN|C|WIDTH)");
+  return macros.count(s) != 0 || std::regex_match(s, patterns);
+}
+
+std::string short_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
+// yaml-cpp's messages are terse ("end of map not found"); say what usually causes them.
+std::string yaml_hint(const std::string& text, int line, const std::string& message) {
+  std::istringstream lines(text);
+  std::string current;
+  for (int i = 0; i <= line && std::getline(lines, current); ++i) {
+  }
+  const std::string indent = current.substr(0, current.find_first_not_of(" \t"));
+  if (indent.find('\t') != std::string::npos) return " (this line is indented with a tab; YAML allows only spaces)";
+  if (message == "end of map not found") return " (is this line indented differently from the keys above it?)";
+  if (message == "end of sequence flow not found") return " (a '[' above is not closed by ']')";
+  if (message == "end of map flow not found") return " (a '{' above is not closed by '}')";
+  return "";
 }
 
 bool is_identifier(const std::string& s) {
@@ -45,7 +88,12 @@ void check_identifier(const std::string& name, const SourceLocation& where, cons
                                       name + "'");
   }
   if (reserved_words().count(name)) {
-    throw DescriptionError(where, what + " '" + name + "' is a reserved word; choose another name");
+    throw DescriptionError(where, "'" + name + "' is a reserved word and cannot be used as " + what +
+                                      "; choose another name");
+  }
+  if (is_standard_macro(name)) {
+    throw DescriptionError(where, "'" + name + "' is a macro of the C/C++ standard headers the emitted "
+                                  "code includes and cannot be used as " + what + "; choose another name");
   }
 }
 
@@ -58,7 +106,7 @@ class Reader {
     d.file = file_;
     d.file_name = file_.substr(file_.find_last_of('/') == std::string::npos ? 0 : file_.find_last_of('/') + 1);
     if (!root || root.IsNull()) throw DescriptionError({file_, 1, 1}, "the description is empty; expected a mapping with 'name', 'model', 'horizon', 'cost'");
-    const Mapping top(file_, root, "description",
+    const Mapping top(file_, root, "",
                       {"name", "description", "model", "horizon", "cost", "constraints", "solver"});
     const YAML::Node name = top.require("name");
     d.name = scalar(file_, name, "name");
@@ -121,13 +169,14 @@ class Reader {
       }
     }
     const YAML::Node ts = model.require("Ts");
-    m.sampling_time = quantity(file_, ts, "model.Ts");
+    m.sampling_time = quantity(file_, ts, "model.Ts", "s",
+                               "to be a time (a plain number of seconds, or with the unit s or ms)");
     if (!(m.sampling_time > 0)) throw DescriptionError(text_location_of(file_, ts), "expected 'model.Ts' to be a positive sampling time, got '" + ts.Scalar() + "'");
 
     if (m.type == ModelType::kLinear) {
       for (const char* key : {"dynamics", "discretization"}) {
         if (model.has(key)) {
-          throw DescriptionError(location_of(file_, model.get(key)),
+          throw DescriptionError(model.key_location(key),
                                  std::string("'model.") + key + "' does not apply to a linear model: its A_i, B_i, c_i are given at solve time");
         }
       }
@@ -154,7 +203,7 @@ class Reader {
     }
     for (std::size_t i = 0; i < equations.size(); ++i) {
       if (equations[i].state < 0) {
-        throw DescriptionError(location_of(file_, dynamics),
+        throw DescriptionError(model.key_location("dynamics"),
                                "state '" + m.states[i] + "' has no dynamics; add '" + m.states[i] +
                                    ": <expression for d(" + m.states[i] + ")/dt>' to 'model.dynamics'");
       }
@@ -200,7 +249,8 @@ class Reader {
     if (static_cast<int>(rows.size()) != size) {
       throw DescriptionError(location_of(file_, node),
                              "expected '" + what + "' to have " + std::to_string(size) +
-                                 " entries (one per " + (what == "cost.R" ? "input" : "state") +
+                                 (size == 1 ? " entry" : " entries") + " (one per " +
+                                 (what == "cost.R" ? "input" : "state") +
                                  "), got " + std::to_string(rows.size()));
     }
     w.diagonal = !rows.empty() && rows[0].IsScalar();
@@ -234,7 +284,7 @@ class Reader {
       if (smallest < -scale || (definite && smallest <= scale)) {
         throw DescriptionError(location_of(file_, node), "expected '" + what + "' to be positive " +
                                                              (definite ? "definite" : "semidefinite") +
-                                                             "; its smallest eigenvalue is " + std::to_string(smallest));
+                                                             "; its smallest eigenvalue is " + short_number(smallest));
       }
     }
     return w;
@@ -378,7 +428,8 @@ Description read_description_text(const std::string& text, const std::string& fi
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw DescriptionError({file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
+    throw DescriptionError({file, e.mark.line + 1, e.mark.column + 1},
+                           "YAML syntax error: " + e.msg + yaml_hint(text, e.mark.line, e.msg));
   }
   return Reader(file).read(root);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include "symbolic/units.h"
 
@@ -31,18 +32,26 @@ static const char* kind_name(const YAML::Node& node) {
   }
 }
 
+// How messages name a mapping: its dotted path, or the top level for "".
+static std::string subject(const std::string& what) {
+  return what.empty() ? "the description" : "'" + what + "'";
+}
+static std::string inside(const std::string& what) {
+  return what.empty() ? "at the top level of the description" : "in '" + what + "'";
+}
+
 Mapping::Mapping(const std::string& file, const YAML::Node& node, const std::string& what,
                  std::vector<std::string> allowed)
     : file_(file), node_(node), what_(what) {
   if (!node.IsMap()) {
     throw DescriptionError(location_of(file, node),
-                           "expected '" + what + "' to be a mapping of keys, got " + kind_name(node));
+                           "expected " + subject(what) + " to be a mapping of keys, got " + kind_name(node));
   }
   std::set<std::string> seen;
   for (const auto& item : node) {
     const std::string key = item.first.IsScalar() ? item.first.Scalar() : std::string();
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-      std::string message = "unknown key '" + key + "' in '" + what + "'";
+      std::string message = "unknown key '" + key + "' " + inside(what);
       const std::string hint = closest_match(key, allowed);
       message += hint.empty() ? "" : " (did you mean '" + hint + "'?)";
       message += "; expected one of: " + join(allowed);
@@ -50,9 +59,22 @@ Mapping::Mapping(const std::string& file, const YAML::Node& node, const std::str
     }
     if (!seen.insert(key).second) {
       throw DescriptionError(location_of(file, item.first),
-                             "duplicate key '" + key + "' in '" + what + "'");
+                             "duplicate key '" + key + "' " + inside(what));
+    }
+    // No key takes an empty value; report it at the key (a null value's own mark is the
+    // next token, often on the next line).
+    if (item.second.IsNull()) {
+      throw DescriptionError(location_of(file, item.first),
+                             "expected a value for '" + (what.empty() ? key : what + "." + key) + "'");
     }
   }
+}
+
+SourceLocation Mapping::key_location(const std::string& key) const {
+  for (const auto& item : node_) {
+    if (item.first.IsScalar() && item.first.Scalar() == key) return location_of(file_, item.first);
+  }
+  return where();
 }
 
 bool Mapping::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
@@ -65,7 +87,7 @@ YAML::Node Mapping::get(const std::string& key) const {
 YAML::Node Mapping::require(const std::string& key) const {
   const YAML::Node value = node_[key];
   if (!value) {
-    throw DescriptionError(where(), "'" + what_ + "' needs the key '" + key + "'");
+    throw DescriptionError(where(), subject(what_) + " needs the key '" + key + "'");
   }
   return value;
 }
@@ -86,6 +108,9 @@ std::vector<KeyValue> entries(const std::string& file, const YAML::Node& node,
     if (!seen.insert(key).second) {
       throw DescriptionError(location_of(file, item.first),
                              "duplicate name '" + key + "' in '" + what + "'");
+    }
+    if (item.second.IsNull()) {
+      throw DescriptionError(location_of(file, item.first), "expected a value for '" + what + "." + key + "'");
     }
     out.push_back({key, location_of(file, item.first), item.second});
   }
@@ -120,10 +145,34 @@ double quantity(const std::string& file, const YAML::Node& node, const std::stri
   return parsed.value;
 }
 
+double quantity(const std::string& file, const YAML::Node& node, const std::string& what,
+                const std::string& si_unit, const std::string& expected) {
+  const double value = quantity(file, node, what);
+  const symbolic::UnitResult parsed = symbolic::parse_quantity(node.Scalar());
+  if (!parsed.si_unit.empty() && parsed.si_unit != si_unit) {
+    throw DescriptionError(text_location_of(file, node),
+                           "expected '" + what + "' " + expected + ", got '" + node.Scalar() + "'");
+  }
+  return value;
+}
+
 long integer(const std::string& file, const YAML::Node& node, const std::string& what) {
   const std::string text = scalar(file, node, what);
+  // Decimal digits only: yaml-cpp would read "010" as octal 8 and "0x10" as 16.
+  const std::size_t sign = !text.empty() && (text[0] == '-' || text[0] == '+') ? 1 : 0;
+  const bool decimal = text.size() > sign &&
+                       std::all_of(text.begin() + static_cast<long>(sign), text.end(),
+                                   [](char c) { return c >= '0' && c <= '9'; });
   long value = 0;
-  if (!YAML::convert<long>::decode(node, value)) {
+  bool ok = decimal;
+  if (ok) {
+    try {
+      value = std::stol(text, nullptr, 10);
+    } catch (const std::exception&) {
+      ok = false;  // out of range
+    }
+  }
+  if (!ok) {
     throw DescriptionError(text_location_of(file, node),
                            "expected '" + what + "' to be a whole number, got '" + text + "'");
   }

@@ -2,7 +2,6 @@
 
 #include <cstdint>
 #include <cstdio>
-#include <sstream>
 
 #include "version.h"
 
@@ -10,12 +9,6 @@ namespace mpcgen {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-std::string to_text(const GiNaC::ex& e) {
-  std::ostringstream out;
-  out << e;
-  return out.str();
-}
 
 const char* kind_name(EntryKind kind) {
   switch (kind) {
@@ -35,10 +28,9 @@ Json structure(const JacobianStructure& J) {
       const JacobianEntry& e = J.at(r, c);
       Json entry = {{"kind", kind_name(e.kind)}};
       if (e.kind == EntryKind::kConstant) entry["value"] = e.constant;
-      if (e.kind == EntryKind::kVariable) {
-        entry["slot"] = e.value_index;
-        if (!e.expression.is_zero()) entry["expression"] = to_text(e.expression);
-      }
+      // Expressions are not printed here: GiNaC's own printing order varies between runs
+      // (its hashes are seeded from addresses); the emitted .cpp has them, deterministically.
+      if (e.kind == EntryKind::kVariable) entry["slot"] = e.value_index;
       row.push_back(entry);
     }
     rows.push_back(row);

@@ -21,35 +21,63 @@ const std::string& OutputSink::file(const std::string& file_name) const {
 }
 
 void OutputSink::write_to(const std::string& directory) const {
-  const fs::path target(directory);
+  const fs::path target = fs::path(directory).lexically_normal();
+  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code ec;
-  fs::create_directories(target, ec);
-  if (ec) throw std::runtime_error("cannot create output folder " + directory + ": " + ec.message());
-  // Temporary files live in the target folder so that rename() never crosses file systems.
-  std::vector<std::pair<fs::path, fs::path>> staged;
-  auto discard = [&staged] {
+  fs::create_directories(parent, ec);
+  if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
+  // Stage everything in a sibling folder (same file system, so renames are atomic).
+  const fs::path stage = parent / ("." + target.filename().string() + ".mpcgen-staging");
+  fs::remove_all(stage, ec);
+  fs::create_directory(stage, ec);
+  if (ec) throw std::runtime_error("cannot create " + stage.string() + ": " + ec.message());
+  auto fail = [&stage](const std::string& message) {
     std::error_code ignored;
-    for (const auto& [temporary, final_path] : staged) fs::remove(temporary, ignored);
+    fs::remove_all(stage, ignored);
+    throw std::runtime_error(message);
   };
   for (const auto& [name, content] : files_) {
-    const fs::path final_path = target / name;
-    const fs::path temporary = target / ("." + name + ".tmp");
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    std::ofstream out(stage / name, std::ios::binary | std::ios::trunc);
     out << content;
     out.close();
-    staged.emplace_back(temporary, final_path);
-    if (!out) {
-      discard();
-      throw std::runtime_error("cannot write " + temporary.string());
+    if (!out) fail("cannot write " + (stage / name).string());
+  }
+  if (!fs::exists(target)) {
+    fs::rename(stage, target, ec);  // a new folder appears whole or not at all
+    if (ec) fail("cannot rename " + stage.string() + " to " + target.string() + ": " + ec.message());
+    return;
+  }
+  // An existing folder: refuse to replace anything that is not a regular file, then keep each
+  // old file as a backup until every new one is in place.
+  for (const auto& [name, content] : files_) {
+    const fs::path existing = target / name;
+    if (fs::exists(existing) && !fs::is_regular_file(existing)) {
+      fail("cannot write " + existing.string() + ": something other than a file is in the way");
     }
   }
-  for (const auto& [temporary, final_path] : staged) {
-    fs::rename(temporary, final_path, ec);
+  std::vector<std::string> replaced, installed;
+  auto roll_back = [&] {
+    std::error_code ignored;
+    for (const auto& name : installed) fs::remove(target / name, ignored);
+    for (const auto& name : replaced) fs::rename(stage / (name + ".old"), target / name, ignored);
+  };
+  for (const auto& [name, content] : files_) {
+    if (fs::exists(target / name)) {
+      fs::rename(target / name, stage / (name + ".old"), ec);
+      if (ec) {
+        roll_back();
+        fail("cannot replace " + (target / name).string() + ": " + ec.message());
+      }
+      replaced.push_back(name);
+    }
+    fs::rename(stage / name, target / name, ec);
     if (ec) {
-      discard();
-      throw std::runtime_error("cannot rename " + temporary.string() + " to " + final_path.string() + ": " + ec.message());
+      roll_back();
+      fail("cannot write " + (target / name).string() + ": " + ec.message());
     }
+    installed.push_back(name);
   }
+  fs::remove_all(stage, ec);
 }
 
 std::vector<std::string> OutputSink::differences_with(const std::string& directory) const {

@@ -1,0 +1,729 @@
+// ============================================================================================
+// Dense strictly convex QP: Goldfarb–Idnani dual active-set method (fixed sizes, no heap)
+// ============================================================================================
+//
+// This file is pasted verbatim into every emitted solver, inside the solver's namespace, after
+// `#include <cmath>` and `using Scalar = double;` (or float). It uses only <cmath>.
+//
+// PROBLEM
+//
+//     min  ½ xᵀH x + fᵀx     s.t.   lbA ≤ A x ≤ ubA,   lb ≤ x ≤ ub,      H = Hᵀ ≻ 0,
+//
+// with |bound| ≥ kQpInfinity meaning "no bound". Every finite side is one inequality in the
+// "≥" form  nₖᵀx ≥ bₖ  used below:
+//
+//     lower side of row r:    aᵣᵀx ≥ lbAᵣ        (nₖ = +aᵣ,  bₖ = +lbAᵣ)
+//     upper side of row r:   −aᵣᵀx ≥ −ubAᵣ       (nₖ = −aᵣ,  bₖ = −ubAᵣ)
+//     bounds: the same with aᵣ replaced by the unit vector eᵢ (so nₖᵀv = ±vᵢ costs nothing).
+//
+// Constraint ids: k = 2·j + side, j < M a general row, j ≥ M the bound on x[j − M],
+// side 0 = lower, 1 = upper. sₖ(x) = nₖᵀx − bₖ is the slack; sₖ < 0 means violated.
+//
+// OPTIMALITY (KKT) for an active set 𝒜 with normals N = [nₖ]ₖ∈𝒜:
+//
+//     H x + f = N u,   u ≥ 0,   Nᵀx = b_𝒜,   sₖ(x) ≥ 0 for all k.
+//
+// Reported multipliers follow the OSQP convention  H x + f + Aᵀy_rows + y_bounds = 0  with
+// y > 0 where the upper side is active and y < 0 where the lower side is active:
+// y_j = u(upper side of j) − u(lower side of j).
+//
+// THE METHOD (Goldfarb & Idnani 1983, "A numerically stable dual method for solving strictly
+// convex quadratic programs"; the QuadProg/QuadProg++ family).
+//
+//   Factorisation. Cholesky H = L Lᵀ once, J = L⁻ᵀ, so that Jᵀ H J = I. Throughout, J is kept
+//   as J = L⁻ᵀ Q with Q orthogonal, and
+//                 Jᵀ N = [ R ]      R (q×q) upper triangular, q = |𝒜|.
+//                        [ 0 ]
+//   Write J = [J₁ J₂] (q and n − q columns). Then J₂ spans the H-orthogonal complement of the
+//   active normals: J₂J₂ᵀ is the reduced inverse Hessian, and N⁺ = R⁻¹J₁ᵀ a generalised inverse.
+//   The code stores Jt = Jᵀ (row i of Jt is column i of J) so every operation is a contiguous
+//   dot product or axpy over rows.
+//
+//   Start. x = −H⁻¹ f (the unconstrained minimiser), 𝒜 = ∅. This is dual feasible (u = ∅ ≥ 0).
+//
+//   Step 1 (choose). If no constraint has sₖ(x) < −tol, x is optimal: stop. Otherwise pick a
+//   violated p (any violated one keeps the method correct). Warm start: first the constraints of
+//   the previous solve's final active set, in their previous order; otherwise the most violated
+//   one, measured as sₖ / ‖nₖ‖.  u⁺ = 0 is the multiplier of p.
+//
+//   Step 2 (directions).  d = Jᵀ n_p,  d = [d₁; d₂],
+//        primal direction   z = J₂ d₂            (moves x in the null space of the active normals)
+//        dual direction     r = R⁻¹ d₁           (how active multipliers change per unit of u⁺)
+//   Along x + t z, u − t r, u⁺ + t the equation H x + f = N u + u⁺ n_p stays exact, because
+//   H z = n_p − N r.  The slack of p grows at the rate zᵀn_p = ‖d₂‖² ≥ 0.
+//
+//   Step 3 (step length).
+//        t₁ = min { uⱼ / rⱼ : rⱼ > 0 }  (dual step: first active multiplier that reaches zero)
+//        t₂ = −s_p / (zᵀn_p)           (full step: p becomes satisfied with equality)
+//   t₂ = ∞ when ‖d₂‖ ≤ κ‖d‖, i.e. n_p lies (numerically) in the span of the active normals.
+//   t = min(t₁, t₂).
+//     • t = ∞: no primal step and no multiplier blocks ⇒ the QP is infeasible.
+//     • t₂ = ∞ (dependent p): u ← u − t r, u⁺ ← u⁺ + t, drop the blocking constraint, go to 2.
+//     • t = t₂: x ← x + t z, u ← u − t r, u⁺ ← u⁺ + t, add p to 𝒜, go to 1.
+//     • t = t₁ < t₂ (partial step): the same update, drop the blocking constraint, go to 2
+//       (p stays the constraint being added).
+//   The dual objective increases strictly at every non-degenerate step and no active set repeats,
+//   so the method terminates in finitely many steps (in exact arithmetic).
+//
+//   Adding p (q → q + 1). Givens rotations Gᵢ in planes (i−1, i), i = n−1 … q+1, zero d below
+//   position q: d ← Gᵀ d, J ← J G (only columns q … n−1 change, so R is untouched). Then
+//   column q of R is d[0 … q].
+//
+//   Dropping the constraint at position l. Remove column l of R; R becomes upper Hessenberg in
+//   columns l … q−2. Givens rotations on rows (j, j+1), j = l … q−2, restore the triangle; the
+//   same rotations are applied to columns (j, j+1) of J, preserving Jᵀ N = [R; 0].
+//
+//   Cost per step: O(n²) for d, z and a rotation sweep, O(q²) for r. A general row costs only
+//   its structural span [row_begin, row_end); a bound costs O(n) (d is a column of Jt).
+//
+//   Final refinement. With 𝒜 fixed the KKT system is linear and (J, R) factorises it:
+//        δx = −J₂J₂ᵀ ρ_d − J₁R⁻ᵀ ρ_p,   δu = R⁻¹(−R⁻ᵀ ρ_p + J₁ᵀ ρ_d),
+//   for residuals ρ_d = H x + f − N u and ρ_p = Nᵀx − b_𝒜. One or two such steps remove the
+//   rounding accumulated by x ← x + t z; a step is kept only if it reduces the residual and keeps
+//   u ≥ 0.
+//
+// WHY THIS METHOD FOR SMALL DENSE MPC QPs
+//
+//   • Cheap start: the unconstrained minimiser needs no phase 1 and is usually close to the
+//     constrained one; every iterate is dual feasible and the dual objective is monotone, so the
+//     method never cycles on typical MPC problems and stops after ≈ |active set| steps.
+//   • One factorisation of H per solve (n³/3 flops); each active-set change is an O(n²) update
+//     of (J, R) by orthogonal rotations — numerically stable, no refactorisation.
+//   • All memory has compile-time size: n×n for J and R plus a few vectors. No heap.
+//   • Natural warm start: consecutive MPC problems have nearly the same active set; letting the
+//     previous active set decide which violated constraint enters first keeps the method a
+//     correct GI iteration while removing most of the partial steps and drops.
+//   • Bounds (the most frequent constraints in MPC: input limits) cost O(n) per evaluation, and
+//     condensed rows only their nonzero span (rate rows are two-element differences).
+//
+// STATUS
+//   kOptimal          all violations ≤ tol at x, u ≥ 0.
+//   kMaxIterations    add + drop steps reached max_iterations; the result is the last iterate.
+//   kInfeasible       a violated constraint can be neither reached (t₂ = ∞) nor traded (t₁ = ∞),
+//                     or some lower bound exceeds its upper bound.
+//   kNumericalFailure H not positive definite (Cholesky pivot ≤ ε_piv·Hᵢᵢ) or NaN/Inf in data.
+//   In every case result.x is finite (last iterate, or the origin clipped to the bounds).
+// ============================================================================================
+
+constexpr Scalar kQpInfinity = Scalar(1e20);  // |bound| >= this means "no bound"
+
+enum class QpStatus : int { kOptimal = 0, kMaxIterations = 1, kInfeasible = 2, kNumericalFailure = 3 };
+
+struct QpSettings {
+  Scalar tolerance;     // accepted constraint violation (absolute); <= 0 selects a default
+  int max_iterations;   // maximum number of add + drop steps
+  bool warm_start;      // prefer the previous active set when choosing violated constraints
+};
+
+// min ½xᵀHx + fᵀx  s.t.  lbA ≤ A x ≤ ubA,  lb ≤ x ≤ ub.
+// Columns outside [row_begin[r], row_end[r]) of row r must be zero (use 0, N if unknown).
+template <int N, int M>
+struct DenseQp {
+  static_assert(N > 0, "a QP needs at least one variable");
+  static_assert(M >= 0, "negative number of rows");
+  static constexpr int kRowSlots = M > 0 ? M : 1;
+  Scalar H[N][N];
+  Scalar f[N];
+  Scalar A[kRowSlots][N];
+  Scalar lbA[kRowSlots];
+  Scalar ubA[kRowSlots];
+  Scalar lb[N];
+  Scalar ub[N];
+  int row_begin[kRowSlots];
+  int row_end[kRowSlots];
+};
+
+// All solver memory. Keep it between calls: it carries the warm-start active set.
+template <int N, int M>
+struct QpWorkspace {
+  static constexpr int kRowSlots = M > 0 ? M : 1;
+  static constexpr int kGroups = M + N;  // rows, then bounds
+  Scalar Jt[N][N];        // Jᵀ: row i is column i of J = L⁻ᵀQ
+  Scalar R[N][N];         // R[i][j], upper triangular in the first active_count columns
+  Scalar x[N];            // current primal iterate
+  Scalar u[N];            // multipliers (≥ 0) of the active constraints, in R order
+  Scalar d[N];            // Jᵀ n_p
+  Scalar z[N];            // primal direction
+  Scalar r[N];            // dual direction
+  Scalar work[N];         // scratch (residuals)
+  Scalar x_trial[N];      // refinement candidate
+  Scalar u_trial[N];      // refinement candidate
+  Scalar row_scale[kRowSlots];  // 1 / ‖a_r‖ (1 for zero rows)
+  int active[N];          // constraint ids of the active set, in R order
+  int active_count;
+  int group_side[kGroups];  // 0 inactive, 1 lower side active, 2 upper side active
+  int previous_active[N];   // final active set of the last solve (warm start)
+  int previous_count;       // -1 or 0: no warm start available
+};
+
+template <int N, int M>
+struct QpResult {
+  static constexpr int kRowSlots = M > 0 ? M : 1;
+  Scalar x[N];
+  Scalar y_rows[kRowSlots];
+  Scalar y_bounds[N];
+  int iterations;          // add + drop steps
+  int active_count;
+  Scalar objective;        // ½xᵀHx + fᵀx
+  Scalar primal_residual;  // max bound / row violation
+  Scalar dual_residual;    // ‖Hx + f + Aᵀy_rows + y_bounds‖∞
+};
+
+// Implementation details, gathered in a class template so that nothing but the API above is
+// visible at namespace scope.
+template <int N, int M>
+struct QpDualActiveSet {
+  using Qp = DenseQp<N, M>;
+  using Workspace = QpWorkspace<N, M>;
+  using Result = QpResult<N, M>;
+
+  static constexpr Scalar kEpsilon =
+      sizeof(Scalar) <= 4 ? Scalar(1.1920929e-07) : Scalar(2.220446049250313e-16);
+  // Relative Cholesky pivot threshold: pivot ≤ kPivot · Hᵢᵢ ⇒ not positive definite.
+  static constexpr Scalar kPivot = Scalar(100) * kEpsilon;
+  // Linear dependence of a new normal on the active ones: ‖d₂‖ ≤ kDependence · ‖d‖.
+  static constexpr Scalar kDependence = Scalar(0);
+  static constexpr Scalar kDefaultTolerance = sizeof(Scalar) <= 4 ? Scalar(1e-5) : Scalar(1e-9);
+
+  static Scalar abs(Scalar v) { return std::fabs(v); }
+  static Scalar max(Scalar a, Scalar b) { return a > b ? a : b; }
+  static bool finite_bound(Scalar v) { return v > -kQpInfinity && v < kQpInfinity; }
+  static bool is_nan(Scalar v) { return std::isnan(v); }
+  // `M > 0 &&` makes the row branch a compile-time dead branch when the QP has no rows.
+  static constexpr bool is_row(int group) { return M > 0 && group < M; }
+
+  // The active-set size, provably within [0, N] (for the compiler's bounds analysis).
+  static int active_size(const Workspace& ws) {
+    return ws.active_count < 0 ? 0 : (ws.active_count > N ? N : ws.active_count);
+  }
+  static int clamp_index(int v) { return v < 0 ? 0 : (v > N ? N : v); }
+  static int span_begin(const Qp& qp, int row) { return clamp_index(qp.row_begin[row]); }
+  static int span_end(const Qp& qp, int row) { return clamp_index(qp.row_end[row]); }
+
+  // --- constraint primitives ---------------------------------------------------------------
+
+  static Scalar row_dot(const Qp& qp, int row, const Scalar* v) {
+    const int e = span_end(qp, row);
+    Scalar s = Scalar(0);
+    for (int k = span_begin(qp, row); k < e; ++k) s += qp.A[row][k] * v[k];
+    return s;
+  }
+
+  // nₖᵀv
+  static Scalar normal_dot(const Qp& qp, int id, const Scalar* v) {
+    const int group = id >> 1;
+    const Scalar value = is_row(group) ? row_dot(qp, group, v) : v[group - M];
+    return (id & 1) ? -value : value;
+  }
+
+  // bₖ (only meaningful for finite sides)
+  static Scalar rhs(const Qp& qp, int id) {
+    const int group = id >> 1;
+    if (is_row(group)) return (id & 1) ? -qp.ubA[group] : qp.lbA[group];
+    return (id & 1) ? -qp.ub[group - M] : qp.lb[group - M];
+  }
+
+  static bool side_exists(const Qp& qp, int id) {
+    const int group = id >> 1;
+    if (is_row(group)) return finite_bound((id & 1) ? qp.ubA[group] : qp.lbA[group]);
+    return finite_bound((id & 1) ? qp.ub[group - M] : qp.lb[group - M]);
+  }
+
+  static Scalar slack(const Qp& qp, int id, const Scalar* x) { return normal_dot(qp, id, x) - rhs(qp, id); }
+
+  static Scalar scale(const Qp& qp, const Workspace& ws, int id) {
+    const int group = id >> 1;
+    (void)qp;
+    return is_row(group) ? ws.row_scale[group] : Scalar(1);
+  }
+
+  // --- setup -------------------------------------------------------------------------------
+
+  static bool data_is_valid(const Qp& qp) {
+    for (int i = 0; i < N; ++i) {
+      if (!std::isfinite(qp.f[i]) || is_nan(qp.lb[i]) || is_nan(qp.ub[i])) return false;
+      for (int k = 0; k < N; ++k)
+        if (!std::isfinite(qp.H[i][k])) return false;
+    }
+    for (int j = 0; j < M; ++j) {
+      if (is_nan(qp.lbA[j]) || is_nan(qp.ubA[j])) return false;
+      const int e = span_end(qp, j);
+      for (int k = span_begin(qp, j); k < e; ++k)
+        if (!std::isfinite(qp.A[j][k])) return false;
+    }
+    return true;
+  }
+
+  static bool bounds_are_consistent(const Qp& qp) {
+    for (int i = 0; i < N; ++i)
+      if (finite_bound(qp.lb[i]) && finite_bound(qp.ub[i]) && qp.lb[i] > qp.ub[i]) return false;
+    for (int j = 0; j < M; ++j)
+      if (finite_bound(qp.lbA[j]) && finite_bound(qp.ubA[j]) && qp.lbA[j] > qp.ubA[j]) return false;
+    return true;
+  }
+
+  // H = L Lᵀ (L stored in ws.R as scratch), then Jt = L⁻¹, i.e. J = L⁻ᵀ.
+  static bool factorize(const Qp& qp, Workspace& ws) {
+    Scalar (&L)[N][N] = ws.R;
+    for (int i = 0; i < N; ++i) {
+      for (int k = 0; k <= i; ++k) {
+        Scalar s = qp.H[i][k];
+        for (int m = 0; m < k; ++m) s -= L[i][m] * L[k][m];
+        if (k == i) {
+          if (!(s > kPivot * abs(qp.H[i][i])) || !(qp.H[i][i] > Scalar(0))) return false;
+          L[i][i] = std::sqrt(s);
+        } else {
+          L[i][k] = s / L[k][k];
+        }
+      }
+    }
+    // Forward substitution for L⁻¹ (lower triangular), row by row.
+    for (int i = 0; i < N; ++i) {
+      for (int k = 0; k < N; ++k) ws.Jt[i][k] = Scalar(0);
+      ws.Jt[i][i] = Scalar(1) / L[i][i];
+      for (int k = 0; k < i; ++k) {
+        Scalar s = Scalar(0);
+        for (int m = k; m < i; ++m) s -= L[i][m] * ws.Jt[m][k];
+        ws.Jt[i][k] = s / L[i][i];
+      }
+    }
+    return true;
+  }
+
+  // x = −H⁻¹f = −J Jᵀ f = −Σᵢ (Jtᵢ·f) Jtᵢ
+  static void unconstrained_minimizer(const Qp& qp, Workspace& ws) {
+    for (int k = 0; k < N; ++k) ws.x[k] = Scalar(0);
+    for (int i = 0; i < N; ++i) {
+      Scalar w = Scalar(0);
+      for (int k = 0; k <= i; ++k) w += ws.Jt[i][k] * qp.f[k];  // Jt = L⁻¹ is lower triangular
+      for (int k = 0; k <= i; ++k) ws.x[k] -= w * ws.Jt[i][k];
+    }
+  }
+
+  static void compute_row_scales(const Qp& qp, Workspace& ws) {
+    for (int j = 0; j < M; ++j) {
+      Scalar s = Scalar(0);
+      const int e = span_end(qp, j);
+      for (int k = span_begin(qp, j); k < e; ++k) s += qp.A[j][k] * qp.A[j][k];
+      ws.row_scale[j] = s > Scalar(0) ? Scalar(1) / std::sqrt(s) : Scalar(1);
+    }
+    if (M == 0) ws.row_scale[0] = Scalar(1);
+  }
+
+  // --- step 1: choose a violated constraint --------------------------------------------------
+
+  static int choose(const Qp& qp, const QpSettings& settings, const Workspace& ws, Scalar tol) {
+    if (settings.warm_start && ws.previous_count > 0) {
+      for (int a = 0; a < ws.previous_count; ++a) {
+        const int id = ws.previous_active[a];
+        if (id < 0 || id >= 2 * (M + N)) continue;  // defensive: stale or uninitialised memory
+        if (ws.group_side[id >> 1] != 0 || !side_exists(qp, id)) continue;
+        if (slack(qp, id, ws.x) < -tol) return id;
+      }
+    }
+    int best = -1;
+    Scalar best_violation = Scalar(0);
+    for (int group = 0; group < M + N; ++group) {
+      if (ws.group_side[group] != 0) continue;  // an active group's other side cannot be violated
+      for (int side = 0; side < 2; ++side) {
+        const int id = 2 * group + side;
+        if (!side_exists(qp, id)) continue;
+        const Scalar s = slack(qp, id, ws.x);
+        if (s < -tol) {
+          const Scalar v = -s * scale(qp, ws, id);
+          if (v > best_violation) {
+            best_violation = v;
+            best = id;
+          }
+        }
+      }
+    }
+    return best;
+  }
+
+  // --- step 2: d = Jᵀn_p, z = J₂d₂, r = R⁻¹d₁ ----------------------------------------------
+
+  static void compute_d(const Qp& qp, Workspace& ws, int id) {
+    const int group = id >> 1;
+    const Scalar sign = (id & 1) ? Scalar(-1) : Scalar(1);
+    if (is_row(group)) {
+      const int b = span_begin(qp, group), e = span_end(qp, group);
+      for (int i = 0; i < N; ++i) {
+        Scalar s = Scalar(0);
+        for (int k = b; k < e; ++k) s += ws.Jt[i][k] * qp.A[group][k];
+        ws.d[i] = sign * s;
+      }
+    } else {
+      const int var = group - M;
+      for (int i = 0; i < N; ++i) ws.d[i] = sign * ws.Jt[i][var];
+    }
+  }
+
+  static void compute_z(Workspace& ws) {
+    const int q = ws.active_count;
+    for (int k = 0; k < N; ++k) ws.z[k] = Scalar(0);
+    for (int i = q; i < N; ++i) {
+      const Scalar di = ws.d[i];
+      if (!(abs(di) > Scalar(0))) continue;
+      for (int k = 0; k < N; ++k) ws.z[k] += di * ws.Jt[i][k];
+    }
+  }
+
+  // Solve R v = rhs (back substitution) for the leading q×q block; rhs and v may alias.
+  static void solve_r(const Workspace& ws, const Scalar* rhs_in, Scalar* v) {
+    const int q = active_size(ws);
+    for (int i = q - 1; i >= 0; --i) {
+      Scalar s = rhs_in[i];
+      for (int k = i + 1; k < q; ++k) s -= ws.R[i][k] * v[k];
+      v[i] = s / ws.R[i][i];
+    }
+  }
+
+  // Solve Rᵀ v = rhs (forward substitution); rhs and v may alias.
+  static void solve_rt(const Workspace& ws, const Scalar* rhs_in, Scalar* v) {
+    const int q = active_size(ws);
+    for (int i = 0; i < q; ++i) {
+      Scalar s = rhs_in[i];
+      for (int k = 0; k < i; ++k) s -= ws.R[k][i] * v[k];
+      v[i] = s / ws.R[i][i];
+    }
+  }
+
+  // --- Givens rotations ------------------------------------------------------------------------
+
+  // (c, s, h) with h = √(a² + b²), c = a/h, s = b/h; returns false when a = b = 0.
+  static bool givens(Scalar a, Scalar b, Scalar& c, Scalar& s, Scalar& h) {
+    const Scalar aa = abs(a), bb = abs(b);
+    if (aa > bb) {
+      const Scalar t = bb / aa;
+      h = aa * std::sqrt(Scalar(1) + t * t);
+    } else if (bb > Scalar(0)) {
+      const Scalar t = aa / bb;
+      h = bb * std::sqrt(Scalar(1) + t * t);
+    } else {
+      c = Scalar(1);
+      s = Scalar(0);
+      h = Scalar(0);
+      return false;
+    }
+    c = a / h;
+    s = b / h;
+    return true;
+  }
+
+  // rows (i, k) of Jt ← [c s; −s c] · rows (i, k)
+  static void rotate_jt(Workspace& ws, int i, int k, Scalar c, Scalar s) {
+    for (int m = 0; m < N; ++m) {
+      const Scalar a = ws.Jt[i][m], b = ws.Jt[k][m];
+      ws.Jt[i][m] = c * a + s * b;
+      ws.Jt[k][m] = c * b - s * a;
+    }
+  }
+
+  // Append constraint id with multiplier up; d = Jᵀn_id must be current. Returns false if the
+  // new diagonal of R vanishes (should not happen after the dependence test).
+  static bool add_constraint(Workspace& ws, int id, Scalar up) {
+    const int q = ws.active_count;
+    if (q < 0 || q >= N) return false;  // cannot happen (q < N when z ≠ 0); keeps indices provable
+    for (int i = N - 1; i > q; --i) {
+      Scalar c, s, h;
+      if (!(abs(ws.d[i]) > Scalar(0))) continue;
+      givens(ws.d[i - 1], ws.d[i], c, s, h);
+      ws.d[i - 1] = h;
+      ws.d[i] = Scalar(0);
+      rotate_jt(ws, i - 1, i, c, s);
+    }
+    if (!(abs(ws.d[q]) > Scalar(0))) return false;
+    for (int i = 0; i <= q; ++i) ws.R[i][q] = ws.d[i];
+    ws.active[q] = id;
+    ws.u[q] = up;
+    ws.group_side[id >> 1] = (id & 1) ? 2 : 1;
+    ws.active_count = q + 1;
+    return true;
+  }
+
+  // Remove the active constraint at position l and retriangularise R.
+  static void drop_constraint(Workspace& ws, int l) {
+    const int q = ws.active_count;
+    if (q <= 0 || q > N || l < 0 || l >= q) return;  // cannot happen; keeps indices provable
+    ws.group_side[ws.active[l] >> 1] = 0;
+    for (int j = l; j < q - 1; ++j) {
+      ws.active[j] = ws.active[j + 1];
+      ws.u[j] = ws.u[j + 1];
+      for (int i = 0; i <= j + 1; ++i) ws.R[i][j] = ws.R[i][j + 1];
+    }
+    for (int j = l; j < q - 1; ++j) {
+      Scalar c, s, h;
+      if (!givens(ws.R[j][j], ws.R[j + 1][j], c, s, h)) continue;
+      ws.R[j][j] = h;
+      ws.R[j + 1][j] = Scalar(0);
+      for (int k = j + 1; k < q - 1; ++k) {
+        const Scalar a = ws.R[j][k], b = ws.R[j + 1][k];
+        ws.R[j][k] = c * a + s * b;
+        ws.R[j + 1][k] = c * b - s * a;
+      }
+      rotate_jt(ws, j, j + 1, c, s);
+    }
+    for (int i = 0; i < q; ++i) ws.R[i][q - 1] = Scalar(0);
+    ws.active_count = q - 1;
+  }
+
+  // --- the GI iteration ------------------------------------------------------------------------
+
+  static QpStatus iterate(const Qp& qp, const QpSettings& settings, Workspace& ws, Scalar tol,
+                          int& iterations) {
+    for (;;) {
+      const int p = choose(qp, settings, ws, tol);
+      if (p < 0) return QpStatus::kOptimal;
+      Scalar up = Scalar(0);  // multiplier of p
+      Scalar sp = slack(qp, p, ws.x);
+      for (;;) {
+        if (iterations >= settings.max_iterations) return QpStatus::kMaxIterations;
+        const int q = ws.active_count;
+        compute_d(qp, ws, p);
+        Scalar dd = Scalar(0), d2 = Scalar(0);
+        for (int i = 0; i < N; ++i) dd += ws.d[i] * ws.d[i];
+        for (int i = q; i < N; ++i) d2 += ws.d[i] * ws.d[i];
+        if (!std::isfinite(dd)) return QpStatus::kNumericalFailure;
+        for (int i = 0; i < q; ++i) ws.r[i] = ws.d[i];
+        solve_r(ws, ws.r, ws.r);
+
+        // Full step length t₂.
+        bool full_possible = false;
+        Scalar t2 = Scalar(0), ztn = Scalar(0);
+        if (q < N && d2 > kDependence * kDependence * dd) {
+          compute_z(ws);
+          ztn = normal_dot(qp, p, ws.z);
+          if (ztn > Scalar(0)) {
+            full_possible = true;
+            t2 = -sp / ztn;
+            if (t2 < Scalar(0)) t2 = Scalar(0);
+          }
+        }
+        // Partial (dual) step length t₁ and the blocking constraint.
+        int l = -1;
+        Scalar t1 = Scalar(0);
+        for (int j = 0; j < q; ++j) {
+          if (ws.r[j] > Scalar(0)) {
+            const Scalar ratio = ws.u[j] / ws.r[j];
+            if (l < 0 || ratio < t1) {
+              t1 = ratio;
+              l = j;
+            }
+          }
+        }
+        if (!full_possible && l < 0) return QpStatus::kInfeasible;
+
+        const bool take_full = full_possible && (l < 0 || t2 <= t1);
+        const Scalar t = take_full ? t2 : t1;
+        if (!std::isfinite(t)) return QpStatus::kNumericalFailure;
+
+        if (full_possible) {
+          for (int k = 0; k < N; ++k) ws.x[k] += t * ws.z[k];
+        }
+        for (int j = 0; j < q; ++j) {
+          ws.u[j] -= t * ws.r[j];
+          if (ws.u[j] < Scalar(0)) ws.u[j] = Scalar(0);  // rounding only: t ≤ t₁
+        }
+        up += t;
+        ++iterations;
+
+        if (take_full) {
+          if (!add_constraint(ws, p, up)) return QpStatus::kNumericalFailure;
+          break;  // back to step 1
+        }
+        ws.u[l] = Scalar(0);
+        drop_constraint(ws, l);
+        sp = slack(qp, p, ws.x);
+      }
+    }
+  }
+
+  // --- refinement and reporting ---------------------------------------------------------------
+
+  // ρ_d = Hx + f − N u into `rd`; ρ_p (active) into `rp`; returns max(‖ρ_d‖∞, ‖ρ_p‖∞).
+  static Scalar active_residual(const Qp& qp, const Workspace& ws, const Scalar* x, const Scalar* u,
+                                Scalar* rd, Scalar* rp) {
+    for (int i = 0; i < N; ++i) {
+      Scalar s = qp.f[i];
+      for (int k = 0; k < N; ++k) s += qp.H[i][k] * x[k];
+      rd[i] = s;
+    }
+    for (int a = 0; a < ws.active_count; ++a) {
+      const int id = ws.active[a];
+      const int group = id >> 1;
+      const Scalar w = (id & 1) ? u[a] : -u[a];  // −u·nₖ
+      if (is_row(group)) {
+        const int e = span_end(qp, group);
+        for (int k = span_begin(qp, group); k < e; ++k) rd[k] += w * qp.A[group][k];
+      } else {
+        rd[group - M] += w;
+      }
+    }
+    Scalar worst = Scalar(0);
+    for (int i = 0; i < N; ++i) worst = max(worst, abs(rd[i]));
+    for (int a = 0; a < ws.active_count; ++a) {
+      rp[a] = slack(qp, ws.active[a], x);
+      worst = max(worst, abs(rp[a]));
+    }
+    return worst;
+  }
+
+  static void refine(const Qp& qp, Workspace& ws) {
+    const int q = ws.active_count;
+    Scalar* rd = ws.work;
+    Scalar* rp = ws.r;
+    Scalar current = active_residual(qp, ws, ws.x, ws.u, rd, rp);
+    for (int pass = 0; pass < 2 && current > Scalar(0); ++pass) {
+      // w₁ = R⁻ᵀ(−ρ_p) into d[0..q); w₂ = −J₂ᵀρ_d into d[q..n)
+      for (int a = 0; a < q; ++a) ws.d[a] = -rp[a];
+      solve_rt(ws, ws.d, ws.d);
+      for (int i = q; i < N; ++i) {
+        Scalar s = Scalar(0);
+        for (int k = 0; k < N; ++k) s += ws.Jt[i][k] * rd[k];
+        ws.d[i] = -s;
+      }
+      // δx = J w
+      for (int k = 0; k < N; ++k) ws.x_trial[k] = ws.x[k];
+      for (int i = 0; i < N; ++i) {
+        const Scalar wi = ws.d[i];
+        for (int k = 0; k < N; ++k) ws.x_trial[k] += wi * ws.Jt[i][k];
+      }
+      // δu = R⁻¹(w₁ + J₁ᵀρ_d)
+      for (int a = 0; a < q; ++a) {
+        Scalar s = ws.d[a];
+        for (int k = 0; k < N; ++k) s += ws.Jt[a][k] * rd[k];
+        ws.z[a] = s;
+      }
+      solve_r(ws, ws.z, ws.z);
+      bool signs_ok = true;
+      for (int a = 0; a < q; ++a) {
+        ws.u_trial[a] = ws.u[a] + ws.z[a];
+        if (!(ws.u_trial[a] >= Scalar(0))) signs_ok = false;
+      }
+      if (!signs_ok) break;
+      const Scalar trial = active_residual(qp, ws, ws.x_trial, ws.u_trial, rd, rp);
+      if (!(trial < current)) break;
+      current = trial;
+      for (int k = 0; k < N; ++k) ws.x[k] = ws.x_trial[k];
+      for (int a = 0; a < q; ++a) ws.u[a] = ws.u_trial[a];
+    }
+  }
+
+  static Scalar violation(Scalar v, Scalar lo, Scalar hi) {
+    Scalar worst = Scalar(0);
+    if (finite_bound(lo)) worst = max(worst, lo - v);
+    if (finite_bound(hi)) worst = max(worst, v - hi);
+    return worst;
+  }
+
+  static Scalar finite_or_infinity(Scalar v) { return std::isfinite(v) ? v : kQpInfinity; }
+
+  // x ← a finite fallback point: 0 clipped to the finite bounds.
+  static void fallback_point(const Qp& qp, Workspace& ws) {
+    for (int i = 0; i < N; ++i) {
+      Scalar v = Scalar(0);
+      if (finite_bound(qp.lb[i]) && v < qp.lb[i]) v = qp.lb[i];
+      if (finite_bound(qp.ub[i]) && v > qp.ub[i]) v = qp.ub[i];
+      ws.x[i] = std::isfinite(v) ? v : Scalar(0);
+    }
+  }
+
+  static void report(const Qp& qp, const Workspace& ws, int iterations, bool with_multipliers,
+                     Result& result) {
+    for (int i = 0; i < N; ++i) {
+      result.x[i] = ws.x[i];
+      result.y_bounds[i] = Scalar(0);
+    }
+    for (int j = 0; j < Result::kRowSlots; ++j) result.y_rows[j] = Scalar(0);
+    if (with_multipliers) {
+      for (int a = 0; a < ws.active_count; ++a) {
+        const int id = ws.active[a];
+        const int group = id >> 1;
+        const Scalar y = (id & 1) ? ws.u[a] : -ws.u[a];
+        if (is_row(group)) result.y_rows[group] += y;
+        else result.y_bounds[group - M] += y;
+      }
+    }
+    result.iterations = iterations;
+    result.active_count = with_multipliers ? ws.active_count : 0;
+
+    // objective, stationarity and feasibility at the reported point
+    Scalar objective = Scalar(0), dual = Scalar(0), primal = Scalar(0);
+    Scalar grad[N];
+    for (int i = 0; i < N; ++i) {
+      Scalar hx = Scalar(0);
+      for (int k = 0; k < N; ++k) hx += qp.H[i][k] * result.x[k];
+      objective += result.x[i] * (Scalar(0.5) * hx + qp.f[i]);
+      grad[i] = hx + qp.f[i] + result.y_bounds[i];
+      primal = max(primal, violation(result.x[i], qp.lb[i], qp.ub[i]));
+    }
+    for (int j = 0; j < M; ++j) {
+      const int e = span_end(qp, j);
+      for (int k = span_begin(qp, j); k < e; ++k) grad[k] += qp.A[j][k] * result.y_rows[j];
+      primal = max(primal, violation(row_dot(qp, j, result.x), qp.lbA[j], qp.ubA[j]));
+    }
+    for (int i = 0; i < N; ++i) dual = max(dual, abs(grad[i]));
+    result.objective = finite_or_infinity(objective);
+    result.primal_residual = finite_or_infinity(primal);
+    result.dual_residual = finite_or_infinity(dual);
+  }
+
+  static bool x_is_finite(const Workspace& ws) {
+    for (int i = 0; i < N; ++i)
+      if (!std::isfinite(ws.x[i])) return false;
+    return true;
+  }
+
+  static void remember_active_set(Workspace& ws) {
+    for (int a = 0; a < ws.active_count; ++a) ws.previous_active[a] = ws.active[a];
+    ws.previous_count = ws.active_count;
+  }
+
+  static QpStatus solve(const Qp& qp, const QpSettings& settings, Workspace& ws, Result& result) {
+    const Scalar tol = settings.tolerance > Scalar(0) ? settings.tolerance : kDefaultTolerance;
+    int iterations = 0;
+    ws.active_count = 0;
+    for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
+    if (ws.previous_count < 0 || ws.previous_count > N) ws.previous_count = 0;
+
+    if (!data_is_valid(qp) || !factorize(qp, ws)) {
+      fallback_point(qp, ws);
+      report(qp, ws, 0, false, result);
+      return QpStatus::kNumericalFailure;
+    }
+    unconstrained_minimizer(qp, ws);
+    if (!bounds_are_consistent(qp)) {
+      fallback_point(qp, ws);
+      report(qp, ws, 0, false, result);
+      return QpStatus::kInfeasible;
+    }
+    compute_row_scales(qp, ws);
+
+    QpStatus status = iterate(qp, settings, ws, tol, iterations);
+    if (status == QpStatus::kOptimal) refine(qp, ws);
+    if (!x_is_finite(ws)) {
+      fallback_point(qp, ws);
+      report(qp, ws, iterations, false, result);
+      return QpStatus::kNumericalFailure;
+    }
+    if (status == QpStatus::kOptimal || status == QpStatus::kMaxIterations) remember_active_set(ws);
+    report(qp, ws, iterations, status != QpStatus::kNumericalFailure, result);
+    return status;
+  }
+};
+
+// Forget the warm-start active set (and clear the workspace).
+template <int N, int M>
+void qp_reset(QpWorkspace<N, M>& ws) {
+  ws.active_count = 0;
+  ws.previous_count = 0;
+  for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
+}
+
+// Solve the QP. `ws` must have been qp_reset() once before its first use.
+template <int N, int M>
+QpStatus qp_solve(const DenseQp<N, M>& qp, const QpSettings& settings, QpWorkspace<N, M>& ws,
+                  QpResult<N, M>& result) {
+  return QpDualActiveSet<N, M>::solve(qp, settings, ws, result);
+}

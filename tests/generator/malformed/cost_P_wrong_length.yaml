@@ -1,0 +1,16 @@
+# expect: 16:6: expected 'cost.P' to have 2 entries (one per state), got 1
+# defect: one P entry for two states
+name: malformed_case
+model:
+  states: [x, v]
+  inputs: [a]
+  dynamics:
+    x: v
+    v: a
+  Ts: 0.1 s
+horizon:
+  prediction: 10
+cost:
+  Q: [1, 1]
+  R: [1]
+  P: [10]

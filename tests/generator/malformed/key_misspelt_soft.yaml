@@ -1,0 +1,21 @@
+# expect: 21:7: unknown key 'wieght' in 'constraints.tube.soft' (did you mean 'weight'?)
+# defect: 'wieght' for 'weight'
+name: malformed_case
+model:
+  states: [x, v]
+  inputs: [a]
+  dynamics:
+    x: v
+    v: a
+  Ts: 0.1 s
+horizon:
+  prediction: 10
+cost:
+  Q: [1, 1]
+  R: [1]
+constraints:
+  tube:
+    limits:
+      x: 0.5 m
+    soft:
+      wieght: 1000

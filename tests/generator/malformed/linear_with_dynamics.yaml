@@ -1,0 +1,16 @@
+# expect: 9:3: 'model.dynamics' does not apply to a linear model: its A_i, B_i, c_i are given at solve time
+# defect: a linear model takes A_i, B_i, c_i at solve time, not dynamics
+name: malformed_case
+model:
+  type: linear
+  states: [x, v]
+  inputs: [a]
+  Ts: 0.1 s
+  dynamics:
+    x: v
+    v: a
+horizon:
+  prediction: 10
+cost:
+  Q: [1, 1]
+  R: [1]

@@ -1,0 +1,25 @@
+# Tests and benchmark of the emitted dual active-set QP solver (templates/qp/dual_active_set.inc).
+# Needs GTest (find_package(GTest) + include(GoogleTest)) and the mpcgen_ipopt_reference target
+# (tests/reference) from the parent scope.
+
+# The .inc compiled on its own with the warnings the emitted code must survive (double and float).
+add_library(mpcgen_qp_strict_check OBJECT strict_compile_check.cpp)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(mpcgen_qp_strict_check PRIVATE
+    -Wall -Wextra -Wpedantic -Werror -Wdouble-promotion -Wconversion -Wshadow -Wold-style-cast
+    -Wfloat-equal -Wcast-qual -fno-exceptions -fno-rtti)
+endif()
+
+add_executable(qp_test dual_active_set_test.cpp $<TARGET_OBJECTS:mpcgen_qp_strict_check>)
+target_link_libraries(qp_test PRIVATE mpcgen_ipopt_reference GTest::gtest_main)
+target_include_directories(qp_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(qp_test DISCOVERY_TIMEOUT 60)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(qp_bench dual_active_set_bench.cpp)
+  target_link_libraries(qp_bench PRIVATE mpcgen_ipopt_reference benchmark::benchmark)
+  target_include_directories(qp_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+else()
+  message(STATUS "Google Benchmark not found: qp_bench is not built")
+endif()

@@ -1,0 +1,29 @@
+# Tests of the checked-in thesis solvers (generated/): condensing against a dense Eigen
+# construction, Jacobians against finite differences and hand-written thesis models, QP
+# solutions against Ipopt, status handling, no heap use, and a strict stand-alone compile.
+set(thesis_solvers "")
+foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
+  list(APPEND thesis_solvers mpcgen_solver_${name})
+endforeach()
+
+add_executable(solver_test condensing_test.cpp jacobian_test.cpp behaviour_test.cpp)
+target_link_libraries(solver_test PRIVATE ${thesis_solvers} Eigen3::Eigen nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(solver_test PRIVATE MPCGEN_GENERATED_DIR="${MPCGEN_GENERATED_DIR}")
+gtest_discover_tests(solver_test DISCOVERY_TIMEOUT 60)
+
+add_executable(solver_ipopt_test qp_ipopt_test.cpp)
+target_link_libraries(solver_ipopt_test PRIVATE ${thesis_solvers} mpcgen_ipopt_reference nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(solver_ipopt_test PRIVATE MPCGEN_GENERATED_DIR="${MPCGEN_GENERATED_DIR}")
+gtest_discover_tests(solver_ipopt_test DISCOVERY_TIMEOUT 60)
+
+# Its own executable: it replaces the global operator new and malloc.
+add_executable(no_allocation_test no_allocation_test.cpp)
+target_link_libraries(no_allocation_test PRIVATE ${thesis_solvers} GTest::gtest_main)
+gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)
+
+# Each emitted folder compiles on its own with the emitted code's contract and no include path.
+foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
+  add_test(NAME strict_compile.${name}
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
+                   -c ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_${name}.o)
+endforeach()

@@ -1,0 +1,64 @@
+// solve() allocates nothing: every global operator new and malloc is counted while it runs.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <new>
+#include <random>
+
+#include "scenario.h"
+#include "variants.h"
+
+namespace {
+bool counting = false;
+long allocations = 0;
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (counting) ++allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+// malloc itself, forwarded to glibc's implementation.
+extern "C" void* __libc_malloc(std::size_t size);
+extern "C" void* malloc(std::size_t size) {
+  if (counting) ++allocations;
+  return __libc_malloc(size);
+}
+
+namespace {
+
+template <class T>
+class NoAllocationTest : public ::testing::Test {};
+TYPED_TEST_SUITE(NoAllocationTest, AllVariants, VariantName);
+
+TYPED_TEST(NoAllocationTest, SolveAllocatesNothing) {
+  using T = TypeParam;
+  static typename T::Workspace ws{};
+  static typename T::Solution sol{};
+  typename T::Info info{};
+  std::mt19937 rng(5);
+  std::vector<scenario::Builder<T>> inputs(20);
+  for (auto& b : inputs) b.build(rng);
+  const auto settings = T::default_settings();
+  // The counter itself must work, or the test proves nothing.
+  counting = true;
+  allocations = 0;
+  void* volatile probe = std::malloc(16);
+  counting = false;
+  std::free(probe);
+  ASSERT_EQ(allocations, 1);
+
+  counting = true;
+  allocations = 0;
+  for (const auto& b : inputs) T::solve(b.input, settings, ws, sol, info);
+  counting = false;
+  EXPECT_EQ(allocations, 0);
+}
+
+}  // namespace

@@ -1,0 +1,30 @@
+// The checked-in solvers, as GoogleTest type lists: every typed test runs on each.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include "double_integrator.h"
+#include "dyn_coupled_hp25.h"
+#include "dyn_lat_hp25.h"
+#include "kin_coupled_hp25.h"
+#include "kin_lat_hp10.h"
+#include "kin_lat_hp25.h"
+#include "kin_lat_hp30.h"
+#include "unicycle.h"
+
+// The thesis's vehicle models (their dynamics are checked against hand-written references).
+using ThesisVariants = ::testing::Types<kin_lat_hp10::Traits, kin_lat_hp25::Traits, kin_lat_hp30::Traits,
+                                        kin_coupled_hp25::Traits, dyn_lat_hp25::Traits, dyn_coupled_hp25::Traits>;
+// Every model given by its dynamics: the thesis variants and the RK4 example with Hc < Hp.
+using NonlinearVariants = ::testing::Types<kin_lat_hp10::Traits, kin_lat_hp25::Traits, kin_lat_hp30::Traits,
+                                           kin_coupled_hp25::Traits, dyn_lat_hp25::Traits, dyn_coupled_hp25::Traits,
+                                           unicycle::Traits>;
+// Every checked-in solver, including the linear model whose A_i, B_i, c_i come at solve time.
+using AllVariants = ::testing::Types<kin_lat_hp10::Traits, kin_lat_hp25::Traits, kin_lat_hp30::Traits,
+                                     kin_coupled_hp25::Traits, dyn_lat_hp25::Traits, dyn_coupled_hp25::Traits,
+                                     unicycle::Traits, double_integrator::Traits>;
+
+struct VariantName {
+  template <class T>
+  static std::string GetName(int) { return T::kName; }
+};
