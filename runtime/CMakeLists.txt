@@ -1,0 +1,64 @@
+# Closed-loop simulator harness (issue 3): plants, roads, speed profiles, waypoint search,
+# references, PI, the generated-solver adapter, the closed loop with its indicators, and mpcsim.
+
+add_library(mpcgen_sim STATIC
+  src/centre_line_csv.cpp
+  src/closed_loop.cpp
+  src/curvature.cpp
+  src/indicators.cpp
+  src/line_plot.cpp
+  src/name_binding.cpp
+  src/path.cpp
+  src/pi_speed_controller.cpp
+  src/plant.cpp
+  src/png_writer.cpp
+  src/raster_canvas.cpp
+  src/reference_builder.cpp
+  src/run_log_csv.cpp
+  src/run_plots.cpp
+  src/speed_profile.cpp
+  src/thesis_corner.cpp
+  src/thesis_report.cpp
+  src/thesis_runs.cpp
+  src/tyre_model.cpp
+  src/variant_registry.cpp
+  src/waypoint_finder.cpp
+)
+target_include_directories(mpcgen_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(mpcgen_sim PUBLIC cxx_std_17)
+target_compile_options(mpcgen_sim PRIVATE -Wall -Wextra)
+
+# Generated solvers the harness drives, one name per line: adding a variant is adding its name.
+# A name whose CMake target mpcgen_solver_<name> is not defined in this build is skipped (its
+# header is not on the include path, so __has_include leaves it out of the registry).
+set(MPCGEN_SIM_VARIANTS
+  kin_lat_hp10
+  kin_lat_hp25
+  kin_lat_hp30
+  kin_coupled_hp25
+  dyn_lat_hp25
+  dyn_coupled_hp25
+)
+
+set(MPCGEN_SIM_VARIANT_INCLUDES "")
+set(MPCGEN_SIM_VARIANT_REGISTRATIONS "")
+foreach(variant IN LISTS MPCGEN_SIM_VARIANTS)
+  string(APPEND MPCGEN_SIM_VARIANT_INCLUDES
+    "#if __has_include(\"${variant}.h\")\n#include \"${variant}.h\"\n#define MPCGEN_SIM_HAS_${variant} 1\n#endif\n")
+  string(APPEND MPCGEN_SIM_VARIANT_REGISTRATIONS
+    "#ifdef MPCGEN_SIM_HAS_${variant}\n  registry.add_generated<${variant}::Traits>(\"${variant}\");\n#endif\n")
+endforeach()
+configure_file(variants/registered_variants.cpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/registered_variants.cpp @ONLY)
+
+add_library(mpcgen_sim_variants STATIC ${CMAKE_CURRENT_BINARY_DIR}/registered_variants.cpp)
+target_link_libraries(mpcgen_sim_variants PUBLIC mpcgen_sim)
+foreach(variant IN LISTS MPCGEN_SIM_VARIANTS)
+  # Evaluated at generate time, so solver targets defined after this directory still count.
+  target_link_libraries(mpcgen_sim_variants PRIVATE $<TARGET_NAME_IF_EXISTS:mpcgen_solver_${variant}>)
+endforeach()
+
+add_executable(mpcsim cli/mpcsim.cpp)
+target_link_libraries(mpcsim PRIVATE mpcgen_sim_variants CLI11::CLI11)
+target_compile_options(mpcsim PRIVATE -Wall -Wextra)
+add_subdirectory(bench)

@@ -1,0 +1,539 @@
+// The bench tool's per-variant machinery, as templates over a generated solver's Traits
+// (docs/emitted-api.md): a recording controller for the closed loop, conversion of ws.qp to and
+// from the QP file format, the uncondensed dump, and the analysis that re-solves every recorded QP
+// with the generated solver (cold and warm) and with Ipopt.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ipopt_qp.h"
+#include "mpcbench/qp_file.h"
+#include "mpcbench/report.h"
+#include "mpcgen/sim/closed_loop.h"
+#include "mpcgen/sim/controller.h"
+#include "mpcgen/sim/generated_mpc.h"
+#include "mpcgen/sim/name_binding.h"
+#include "mpcgen/sim/path.h"
+#include "mpcgen/sim/plant.h"
+#include "mpcgen/sim/thesis_runs.h"
+
+namespace mpcbench {
+
+using Clock = std::chrono::steady_clock;
+inline double micros(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::micro>(b - a).count();
+}
+
+// The weights and constraint layout of <name>.json (generated/<name>/), as the labelled lines of
+// the uncondensed dump (docs/qp-format.md); "# manifest not found" if it cannot be read.
+std::string manifest_block(const std::string& variant);
+std::string generated_dir();  // where the manifests are read from (compile-time default)
+
+// ---- the closed loop ---------------------------------------------------------------------------
+
+// GeneratedMpc<Traits> with the same input filling and fallback, plus a copy of every Input.
+template <class Traits>
+class RecordingMpc : public mpcgen::sim::Controller {
+ public:
+  using Scalar = typename Traits::Scalar;
+  using Input = typename Traits::Input;
+
+  explicit RecordingMpc(std::string name) : name_(std::move(name)), storage_(std::make_unique<Storage>()) {
+    namespace sim = mpcgen::sim;
+    for (int i = 0; i < Traits::kNumStates; ++i) {
+      const std::string s = Traits::kStateNames[i];
+      state_ref_[i] = sim::bind_state_reference(s, name_);
+      state_meas_[i] = sim::bind_measured_state(s, name_);
+      if (s == "vy") dynamic_ = true;
+    }
+    for (int i = 0; i < Traits::kNumInputs; ++i) {
+      const std::string s = Traits::kInputNames[i];
+      input_ref_[i] = sim::bind_input_reference(s, name_);
+      input_cmd_[i] = sim::bind_command(s, name_);
+      if (s == "a") commands_a_ = true;
+    }
+    for (int i = 0; i < Traits::kNumParameters; ++i) param_[i] = sim::bind_parameter(Traits::kParameterNames[i], name_);
+    storage_->settings = Traits::default_settings();
+    reset();
+  }
+
+  std::string name() const override { return name_; }
+  int horizon() const override { return Traits::kHorizon; }
+  double sampling_time() const override { return static_cast<double>(Traits::kSamplingTime); }
+  bool commands_acceleration() const override { return commands_a_; }
+  mpcgen::sim::ReferenceModel reference_model() const override {
+    return dynamic_ ? mpcgen::sim::ReferenceModel::kSteadyState : mpcgen::sim::ReferenceModel::kKinematic;
+  }
+  void reset() override {
+    Traits::reset(storage_->workspace);
+    storage_->input = {};
+  }
+
+  mpcgen::sim::ControllerOutput compute(const mpcgen::sim::ControllerInput& in) override {
+    if (static_cast<int>(in.stages.size()) < Traits::kHorizon + 1)
+      throw std::invalid_argument(name_ + ": needs " + std::to_string(Traits::kHorizon + 1) + " stages");
+    auto& q = storage_->input;
+    for (int j = 0; j < Traits::kNumStates; ++j) q.x0[j] = static_cast<Scalar>(in.state.*state_meas_[j]);
+    for (int i = 0; i <= Traits::kHorizon; ++i)
+      for (int j = 0; j < Traits::kNumStates; ++j) q.zref[i][j] = static_cast<Scalar>(in.stages[i].*state_ref_[j]);
+    for (int i = 0; i < Traits::kHorizon; ++i) {
+      for (int j = 0; j < Traits::kNumInputs; ++j) q.uref[i][j] = static_cast<Scalar>(in.stages[i].*input_ref_[j]);
+      for (int j = 0; j < Traits::kNumParameters; ++j) q.param[i][j] = static_cast<Scalar>(in.stages[i].*param_[j]);
+    }
+    for (int j = 0; j < Traits::kNumInputs; ++j) q.u_prev[j] = static_cast<Scalar>(in.u_prev.*input_cmd_[j]);
+    inputs_.push_back(q);
+
+    const auto status = Traits::solve(q, storage_->settings, storage_->workspace, storage_->solution, storage_->info);
+    mpcgen::sim::ControllerOutput out;
+    out.u = in.u_prev;
+    bool usable = static_cast<int>(status) <= 1;
+    for (int j = 0; j < Traits::kNumInputs; ++j) {
+      const double u = static_cast<double>(storage_->solution.u[0][j]);
+      usable = usable && std::isfinite(u);
+      out.u.*input_cmd_[j] = u;
+    }
+    if (!usable)
+      for (int j = 0; j < Traits::kNumInputs; ++j) out.u.*input_cmd_[j] = in.stages[0].*input_ref_[j];
+    out.iterations = storage_->info.iterations;
+    out.status = static_cast<int>(status);
+    out.status_text = Traits::to_string(status);
+    return out;
+  }
+
+  const std::vector<Input>& inputs() const { return inputs_; }
+  std::vector<Input> take_inputs() { return std::move(inputs_); }
+
+ private:
+  struct Storage {
+    typename Traits::Input input{};
+    typename Traits::Settings settings{};
+    typename Traits::Workspace workspace{};
+    typename Traits::Solution solution{};
+    typename Traits::Info info{};
+  };
+  std::string name_;
+  std::unique_ptr<Storage> storage_;
+  std::vector<Input> inputs_;
+  mpcgen::sim::StateField state_ref_[Traits::kNumStates]{};
+  mpcgen::sim::MeasuredField state_meas_[Traits::kNumStates]{};
+  mpcgen::sim::StateField input_ref_[Traits::kNumInputs]{};
+  mpcgen::sim::CommandField input_cmd_[Traits::kNumInputs]{};
+  mpcgen::sim::StateField param_[Traits::kParameterSlots]{};
+  bool dynamic_ = false;
+  bool commands_a_ = false;
+};
+
+// Runs `run`'s closed loop (its plant, strategy and profile; scenario_for) on `path` and returns
+// every Input the controller solved, in order. max_time > 0 shortens the run.
+template <class Traits>
+std::vector<typename Traits::Input> record_closed_loop(const std::string& name, const mpcgen::sim::ThesisRun& run,
+                                                       const mpcgen::sim::Path& path,
+                                                       const mpcgen::sim::VehicleParams& params, double max_time,
+                                                       mpcgen::sim::RunResult* result = nullptr) {
+  RecordingMpc<Traits> controller(name);
+  auto plant = mpcgen::sim::make_plant(run.plant, params);
+  mpcgen::sim::Scenario scenario = mpcgen::sim::scenario_for(run, params);
+  if (max_time > 0) scenario.max_time = max_time;
+  auto r = mpcgen::sim::run_closed_loop(path, *plant, controller, scenario, params);
+  if (result) *result = std::move(r);
+  return controller.take_inputs();
+}
+
+// ---- ws.qp <-> QpData --------------------------------------------------------------------------
+
+template <class Traits>
+QpData qp_data(const typename Traits::Workspace& ws) {
+  constexpr int n = Traits::kNumVariables, m = Traits::kNumConstraints;
+  QpData d;
+  d.n = n;
+  d.m = m;
+  d.H.resize(static_cast<std::size_t>(n) * n);
+  d.A.assign(static_cast<std::size_t>(m) * n, 0.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) d.H[static_cast<std::size_t>(i) * n + j] = static_cast<double>(ws.qp.H[i][j]);
+  d.f.assign(ws.qp.f, ws.qp.f + n);
+  for (int r = 0; r < m; ++r) {
+    // Columns outside the row's structural span are zero by contract; write them as 0.
+    const int b = std::max(0, ws.qp.row_begin[r]), e = std::min(n, ws.qp.row_end[r]);
+    for (int j = b; j < e; ++j) d.A[static_cast<std::size_t>(r) * n + j] = static_cast<double>(ws.qp.A[r][j]);
+  }
+  d.lbA.assign(ws.qp.lbA, ws.qp.lbA + m);
+  d.ubA.assign(ws.qp.ubA, ws.qp.ubA + m);
+  d.lb.assign(ws.qp.lb, ws.qp.lb + n);
+  d.ub.assign(ws.qp.ub, ws.qp.ub + n);
+  return d;
+}
+
+// Fills ws.qp from a file's QP; the row spans are [first nonzero, last nonzero + 1).
+template <class Traits>
+void load_qp(const QpData& d, typename Traits::Workspace& ws) {
+  using Scalar = typename Traits::Scalar;
+  constexpr int n = Traits::kNumVariables, m = Traits::kNumConstraints;
+  if (d.n != n || d.m != m)
+    throw std::invalid_argument(std::string(Traits::kName) + " solves QPs of size n = " + std::to_string(n) +
+                                ", m = " + std::to_string(m) + ", not n = " + std::to_string(d.n) +
+                                ", m = " + std::to_string(d.m));
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) ws.qp.H[i][j] = static_cast<Scalar>(d.h(i, j));
+    ws.qp.f[i] = static_cast<Scalar>(d.f[i]);
+    ws.qp.lb[i] = static_cast<Scalar>(d.lb[i]);
+    ws.qp.ub[i] = static_cast<Scalar>(d.ub[i]);
+  }
+  for (int r = 0; r < m; ++r) {
+    int b = n, e = 0;
+    for (int j = 0; j < n; ++j) {
+      ws.qp.A[r][j] = static_cast<Scalar>(d.a(r, j));
+      if (d.a(r, j) != 0.0) {
+        b = std::min(b, j);
+        e = j + 1;
+      }
+    }
+    if (e == 0) b = 0;
+    ws.qp.row_begin[r] = b;
+    ws.qp.row_end[r] = e;
+    ws.qp.lbA[r] = static_cast<Scalar>(d.lbA[r]);
+    ws.qp.ubA[r] = static_cast<Scalar>(d.ubA[r]);
+  }
+}
+
+inline mpcgen::reference::DenseQp to_reference(const QpData& d) {
+  mpcgen::reference::DenseQp q;
+  q.H.resize(d.n, d.n);
+  q.A.resize(d.m, d.n);
+  for (int i = 0; i < d.n; ++i)
+    for (int j = 0; j < d.n; ++j) q.H(i, j) = d.h(i, j);
+  for (int r = 0; r < d.m; ++r)
+    for (int j = 0; j < d.n; ++j) q.A(r, j) = d.a(r, j);
+  q.f = Eigen::Map<const Eigen::VectorXd>(d.f.data(), d.n);
+  q.lb = Eigen::Map<const Eigen::VectorXd>(d.lb.data(), d.n);
+  q.ub = Eigen::Map<const Eigen::VectorXd>(d.ub.data(), d.n);
+  q.lbA = Eigen::Map<const Eigen::VectorXd>(d.lbA.data(), d.m);
+  q.ubA = Eigen::Map<const Eigen::VectorXd>(d.ubA.data(), d.m);
+  return q;
+}
+
+// ---- the uncondensed dump ----------------------------------------------------------------------
+
+template <class Traits>
+void write_uncondensed(std::ostream& out, std::size_t step, const typename Traits::Input& in,
+                       const typename Traits::Workspace& ws, const std::string& manifest) {
+  using Scalar = typename Traits::Scalar;
+  constexpr int nx = Traits::kNumStates, nu = Traits::kNumInputs, np = Traits::kNumParameters;
+  auto row = [&out](const char* label, const Scalar* v, int count) {
+    out << label;
+    for (int k = 0; k < count; ++k) out << ' ' << format_number(static_cast<double>(v[k]));
+    out << '\n';
+  };
+  out << "mpcgen-uncondensed 1\n";
+  out << "variant " << Traits::kName << "\n";
+  out << "step " << step << "\n";
+  out << "dims " << nx << ' ' << nu << ' ' << np << ' ' << Traits::kHorizon << ' ' << Traits::kControlHorizon << "\n";
+  out << "Ts " << format_number(static_cast<double>(Traits::kSamplingTime)) << "\n";
+  out << "states";
+  for (int s = 0; s < nx; ++s) out << ' ' << Traits::kStateNames[s];
+  out << "\ninputs";
+  for (int u = 0; u < nu; ++u) out << ' ' << Traits::kInputNames[u];
+  out << "\nparameters";
+  for (int p = 0; p < np; ++p) out << ' ' << Traits::kParameterNames[p];
+  out << "\n";
+  row("x0", in.x0, nx);
+  row("u_prev", in.u_prev, nu);
+  out << manifest;
+  for (int i = 0; i < Traits::kHorizon; ++i) {
+    Scalar A[nx][nx], B[nx][nu], c[nx];
+    Traits::stage_matrices(ws, i, A, B, c);
+    out << "stage " << i << "\n";
+    row("zref", in.zref[i], nx);
+    row("uref", in.uref[i], nu);
+    row("p", in.param[i], np);
+    for (int s = 0; s < nx; ++s) row("A", A[s], nx);
+    for (int s = 0; s < nx; ++s) row("B", B[s], nu);
+    row("c", c, nx);
+  }
+  out << "stage " << Traits::kHorizon << "\n";
+  row("zref", in.zref[Traits::kHorizon], nx);
+}
+
+// ---- analysis ----------------------------------------------------------------------------------
+
+struct AnalyseOptions {
+  int repeats = 5;          // timing repetitions per QP; the minimum is kept
+  int ipopt_every = 0;      // Ipopt on every k-th QP; 0: chosen so about ipopt_target QPs are solved; < 0: none
+  int ipopt_target = 100;
+  double ipopt_tolerance = 1e-12;
+  std::string dump_dir;     // non-empty: write qp_NNNNNN.txt, .stages.txt and .sol.txt here
+  int dump_every = 1;
+};
+
+template <class Traits>
+VariantReport analyse_inputs(const std::vector<typename Traits::Input>& inputs, const AnalyseOptions& opt) {
+  using Workspace = typename Traits::Workspace;
+  constexpr int n = Traits::kNumVariables;
+  constexpr int num_slack = Traits::kNumVariables - Traits::kControlHorizon * Traits::kNumInputs;
+  VariantReport rep;
+  rep.variant = Traits::kName;
+  rep.n = n;
+  rep.m = Traits::kNumConstraints;
+  rep.steps = static_cast<int>(inputs.size());
+  rep.repeats = std::max(1, opt.repeats);
+  const std::size_t N = inputs.size();
+  const bool use_ipopt = opt.ipopt_every >= 0;
+  int every = opt.ipopt_every;
+  if (every == 0) every = std::max<int>(1, static_cast<int>((N + opt.ipopt_target - 1) / std::max(1, opt.ipopt_target)));
+  if (every <= 0) every = 1;
+  rep.ipopt_every = use_ipopt ? every : 0;
+
+  auto ws = std::make_unique<Workspace>();
+  auto snapshot = std::make_unique<Workspace>();
+  auto cws = std::make_unique<Workspace>();
+  Traits::reset(*ws);
+  Traits::reset(*cws);
+  const auto settings = Traits::default_settings();
+  typename Traits::Solution sol{}, csol{};
+  typename Traits::Info info{}, cinfo{};
+  const std::string manifest = opt.dump_dir.empty() ? std::string() : manifest_block(Traits::kName);
+
+  std::vector<double> t_check, t_lin, t_cond, t_qpw, t_qpc, t_rec, t_stepw, t_stepc, it_w, it_c;
+  std::vector<double> s_ipopt, s_qpw, s_qpc, s_stepw, ratios;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < N; ++i) {
+    const auto& in = inputs[i];
+    *snapshot = *ws;
+    double best[6] = {inf, inf, inf, inf, inf, inf};
+    typename Traits::Status st{};
+    bool valid = true;
+    for (int r = 0; r < rep.repeats; ++r) {
+      *ws = *snapshot;
+      const auto t0 = Clock::now();
+      auto s0 = Traits::check_input(in);
+      const auto t1 = Clock::now();
+      auto s1 = Traits::linearize(in, *ws);
+      const auto t2 = Clock::now();
+      Traits::condense(in, *ws);
+      const auto t3 = Clock::now();
+      st = Traits::solve_qp(settings, *ws, info);
+      const auto t4 = Clock::now();
+      Traits::recover(in, *ws, sol, info);
+      const auto t5 = Clock::now();
+      valid = static_cast<int>(s0) == 0 && static_cast<int>(s1) == 0;
+      const double d[6] = {micros(t0, t1), micros(t1, t2), micros(t2, t3), micros(t3, t4), micros(t4, t5),
+                           micros(t0, t5)};
+      for (int k = 0; k < 6; ++k) best[k] = std::min(best[k], d[k]);
+    }
+    if (!valid) {
+      ++rep.nonoptimal_warm;
+      ++rep.nonoptimal_cold;
+      continue;
+    }
+    if (static_cast<int>(st) != 0) ++rep.nonoptimal_warm;
+    t_check.push_back(best[0]);
+    t_lin.push_back(best[1]);
+    t_cond.push_back(best[2]);
+    t_qpw.push_back(best[3]);
+    t_rec.push_back(best[4]);
+    t_stepw.push_back(best[5]);
+    it_w.push_back(info.iterations);
+
+    double cbest_qp = inf, cbest_step = inf;
+    typename Traits::Status cst{};
+    for (int r = 0; r < rep.repeats; ++r) {
+      Traits::reset(*cws);
+      const auto t0 = Clock::now();
+      Traits::check_input(in);
+      Traits::linearize(in, *cws);
+      Traits::condense(in, *cws);
+      const auto t3 = Clock::now();
+      cst = Traits::solve_qp(settings, *cws, cinfo);
+      const auto t4 = Clock::now();
+      Traits::recover(in, *cws, csol, cinfo);
+      const auto t5 = Clock::now();
+      cbest_qp = std::min(cbest_qp, micros(t3, t4));
+      cbest_step = std::min(cbest_step, micros(t0, t5));
+    }
+    if (static_cast<int>(cst) != 0) ++rep.nonoptimal_cold;
+    t_qpc.push_back(cbest_qp);
+    t_stepc.push_back(cbest_step);
+    it_c.push_back(cinfo.iterations);
+    for (int j = 0; j < n; ++j)
+      rep.max_cold_warm_dx =
+          std::max(rep.max_cold_warm_dx, std::fabs(static_cast<double>(ws->qp_result.x[j] - cws->qp_result.x[j])));
+
+    const QpData q = qp_data<Traits>(*ws);
+    double x[n];
+    for (int j = 0; j < n; ++j) x[j] = static_cast<double>(ws->qp_result.x[j]);
+    rep.max_violation = std::max(rep.max_violation, max_constraint_violation(q, x));
+
+    if (use_ipopt && i % static_cast<std::size_t>(every) == 0) {
+      const auto dq = to_reference(q);
+      const auto t0 = Clock::now();
+      const auto ref = mpcgen::reference::solve_with_ipopt(dq, opt.ipopt_tolerance);
+      const auto t1 = Clock::now();
+      const double ti = micros(t0, t1);
+      ++rep.ipopt_count;
+      if (!ref.ok) ++rep.ipopt_failures;
+      s_ipopt.push_back(ti);
+      s_qpw.push_back(best[3]);
+      s_qpc.push_back(cbest_qp);
+      s_stepw.push_back(best[5]);
+      ratios.push_back(ti / best[3]);
+      for (int j = num_slack; j < n; ++j) rep.max_du = std::max(rep.max_du, std::fabs(x[j] - ref.x[j]));
+      const double jo = qp_objective(q, x);
+      rep.max_rel_objective =
+          std::max(rep.max_rel_objective, std::fabs(jo - ref.objective) / std::max(1.0, std::fabs(ref.objective)));
+      rep.max_violation_ipopt = std::max(rep.max_violation_ipopt, max_constraint_violation(q, ref.x.data()));
+    }
+
+    if (!opt.dump_dir.empty() && i % static_cast<std::size_t>(std::max(1, opt.dump_every)) == 0) {
+      char stem[64];
+      std::snprintf(stem, sizeof stem, "/qp_%06zu", i);
+      const std::string base = opt.dump_dir + stem;
+      write_qp_file(base + ".txt", q);
+      std::ofstream unc(base + ".stages.txt");
+      write_uncondensed<Traits>(unc, i, in, *ws, manifest);
+      std::ofstream solf(base + ".sol.txt");
+      solf << "# solution of " << Traits::kName << " in the closed loop (warm-started), step " << i << "\n";
+      solf << "status " << Traits::to_string(st) << "\niterations " << info.iterations << "\nobjective "
+           << format_number(static_cast<double>(ws->qp_result.objective)) << "\nx";
+      for (int j = 0; j < n; ++j) solf << ' ' << format_number(x[j]);
+      solf << "\n";
+      if (!unc || !solf) throw std::runtime_error("error writing " + base + ".*");
+    }
+  }
+  rep.check = compute_stats(t_check);
+  rep.linearize = compute_stats(t_lin);
+  rep.condense = compute_stats(t_cond);
+  rep.qp_warm = compute_stats(t_qpw);
+  rep.qp_cold = compute_stats(t_qpc);
+  rep.recover = compute_stats(t_rec);
+  rep.step_warm = compute_stats(t_stepw);
+  rep.step_cold = compute_stats(t_stepc);
+  rep.iterations_warm = compute_stats(it_w);
+  rep.iterations_cold = compute_stats(it_c);
+  rep.ipopt = compute_stats(s_ipopt);
+  rep.qp_warm_subset = compute_stats(s_qpw);
+  rep.qp_cold_subset = compute_stats(s_qpc);
+  rep.step_warm_subset = compute_stats(s_stepw);
+  if (rep.ipopt_count > 0) {
+    rep.ratio_qp_warm = rep.ipopt.median / rep.qp_warm_subset.median;
+    rep.ratio_qp_cold = rep.ipopt.median / rep.qp_cold_subset.median;
+    rep.ratio_step_warm = rep.ipopt.median / rep.step_warm_subset.median;
+    rep.min_ratio_qp_warm = *std::min_element(ratios.begin(), ratios.end());
+  }
+  return rep;
+}
+
+// ---- one QP from a file ------------------------------------------------------------------------
+
+struct SolveQpReport {
+  std::string variant, status;
+  int status_code = 0, iterations = 0, active = 0;
+  double objective = 0, primal_residual = 0, dual_residual = 0, violation = 0;
+  std::vector<double> x;
+  Stats time_us;  // solve_qp, cold (reset before each repetition)
+};
+
+template <class Traits>
+SolveQpReport solve_qp_data(const QpData& d, int repeats) {
+  auto ws = std::make_unique<typename Traits::Workspace>();
+  load_qp<Traits>(d, *ws);
+  const auto settings = Traits::default_settings();
+  typename Traits::Info info{};
+  typename Traits::Status st{};
+  std::vector<double> times;
+  for (int r = 0; r < std::max(1, repeats); ++r) {
+    Traits::reset(*ws);
+    const auto t0 = Clock::now();
+    st = Traits::solve_qp(settings, *ws, info);
+    const auto t1 = Clock::now();
+    times.push_back(micros(t0, t1));
+  }
+  SolveQpReport rep;
+  rep.variant = Traits::kName;
+  rep.status = Traits::to_string(st);
+  rep.status_code = static_cast<int>(st);
+  rep.iterations = info.iterations;
+  rep.active = info.active_constraints;
+  rep.objective = static_cast<double>(ws->qp_result.objective);
+  rep.primal_residual = static_cast<double>(info.primal_residual);
+  rep.dual_residual = static_cast<double>(info.dual_residual);
+  rep.x.assign(ws->qp_result.x, ws->qp_result.x + Traits::kNumVariables);
+  rep.violation = max_constraint_violation(d, rep.x.data());
+  rep.time_us = compute_stats(times);
+  return rep;
+}
+
+// ---- the variant list ----------------------------------------------------------------------------
+
+struct RunOptions {
+  double max_time = 0;  // > 0: shorten every closed loop to this many seconds
+  AnalyseOptions analyse;
+};
+
+class VariantBench {
+ public:
+  virtual ~VariantBench() = default;
+  virtual std::string name() const = 0;
+  virtual int num_variables() const = 0;
+  virtual int num_constraints() const = 0;
+  virtual bool closed_loop() const = 0;  // a thesis vehicle variant the simulator can drive
+  virtual std::size_t workspace_bytes() const = 0;
+  // Records `run`'s closed loop and analyses its QPs. `run_result`, if given, receives the loop's indicators.
+  virtual VariantReport run(const mpcgen::sim::ThesisRun& run, const mpcgen::sim::Path& path,
+                            const mpcgen::sim::VehicleParams& params, const RunOptions& options,
+                            mpcgen::sim::RunResult* run_result) = 0;
+  virtual SolveQpReport solve(const QpData& qp, int repeats) = 0;
+};
+
+template <class Traits>
+class VariantBenchImpl : public VariantBench {
+ public:
+  explicit VariantBenchImpl(bool closed_loop) : closed_loop_(closed_loop) {}
+  std::string name() const override { return Traits::kName; }
+  int num_variables() const override { return Traits::kNumVariables; }
+  int num_constraints() const override { return Traits::kNumConstraints; }
+  bool closed_loop() const override { return closed_loop_; }
+  std::size_t workspace_bytes() const override { return sizeof(typename Traits::Workspace); }
+  VariantReport run(const mpcgen::sim::ThesisRun& run, const mpcgen::sim::Path& path,
+                    const mpcgen::sim::VehicleParams& params, const RunOptions& options,
+                    mpcgen::sim::RunResult* run_result) override {
+    mpcgen::sim::RunResult result;
+    const auto inputs = record_closed_loop<Traits>(Traits::kName, run, path, params, options.max_time, &result);
+    VariantReport rep = analyse_inputs<Traits>(inputs, options.analyse);
+    rep.table = run.table;
+    rep.label = run.label;
+    rep.plant = result.plant;
+    rep.strategy = result.strategy;
+    rep.completed = !result.indicators.failure();
+    if (run_result) *run_result = std::move(result);
+    return rep;
+  }
+  SolveQpReport solve(const QpData& qp, int repeats) override { return solve_qp_data<Traits>(qp, repeats); }
+
+ private:
+  bool closed_loop_;
+};
+
+struct VariantFootprintPaths {
+  std::string library;   // libmpcgen_solver_<name>.a
+  std::string su_file;   // the -fstack-usage output of the solver's .cpp
+  std::string source;    // generated/<name>/<name>.cpp
+  std::string include_dir;
+};
+
+// Every generated solver this build has (registered_bench_variants.cpp, generated by CMake).
+std::vector<std::unique_ptr<VariantBench>> make_variant_benches();
+VariantFootprintPaths footprint_paths(const std::string& variant);
+// .text, stack and (if measure_compile) compile time; workspace bytes from the bench.
+Footprint measure_footprint(const VariantBench& bench, bool measure_compile);
+
+}  // namespace mpcbench

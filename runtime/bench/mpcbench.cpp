@@ -1,0 +1,231 @@
+// mpcbench: the benchmark of issue 4 (docs/benchmarks.md) and the QP export/import of
+// docs/qp-format.md.
+//
+//   mpcbench                          every thesis variant on its thesis-corner closed loop
+//   mpcbench --json FILE              ... and the report as JSON
+//   mpcbench --dump-qp DIR            ... and every QP as DIR/<variant>/qp_NNNNNN{.txt,.stages.txt,.sol.txt}
+//   mpcbench --solve-qp FILE [--variant NAME]   one QP file through the generated solver of its size
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "mpcbench/bench_driver.h"
+#include "mpcgen/sim/thesis_corner.h"
+
+namespace fs = std::filesystem;
+using namespace mpcbench;
+
+namespace {
+
+// The thesis-corner run of a variant: its own row in tables 7.1.2 / 7.1.3 / 7.1.5 / 7.2.2 / 7.2.4
+// (the first one; not the cruise run 6.5.1, the stability runs 7.3.1 or the profile runs 7.4.1).
+const mpcgen::sim::ThesisRun* corner_run(const std::string& variant) {
+  for (const auto& run : mpcgen::sim::thesis_runs())
+    if (run.variant == variant && run.table != "6.5.1" && run.table != "7.3.1" && run.table != "7.4.1") return &run;
+  return nullptr;
+}
+
+int solve_file(const std::string& file, const std::string& variant_name, int repeats,
+               const std::vector<std::unique_ptr<VariantBench>>& benches) {
+  QpData qp;
+  try {
+    qp = read_qp_file(file);
+  } catch (const QpFileError& e) {
+    std::cerr << "mpcbench: " << e.what() << "\n";
+    return 2;
+  }
+  std::vector<VariantBench*> fits;
+  for (const auto& b : benches)
+    if (b->num_variables() == qp.n && b->num_constraints() == qp.m) fits.push_back(b.get());
+  VariantBench* chosen = nullptr;
+  if (!variant_name.empty()) {
+    for (const auto& b : benches)
+      if (b->name() == variant_name) chosen = b.get();
+    if (!chosen) {
+      std::cerr << "mpcbench: unknown variant '" << variant_name << "'\n";
+      return 2;
+    }
+    if (chosen->num_variables() != qp.n || chosen->num_constraints() != qp.m) {
+      std::cerr << "mpcbench: " << file << ": n = " << qp.n << ", m = " << qp.m << " does not fit " << variant_name
+                << " (n = " << chosen->num_variables() << ", m = " << chosen->num_constraints() << ")\n";
+      return 2;
+    }
+  } else {
+    // The folder name --dump-qp used, if it names a solver of this size; else the only fit.
+    const std::string folder = fs::absolute(fs::path(file)).parent_path().filename().string();
+    for (auto* b : fits)
+      if (b->name() == folder) chosen = b;
+    if (!chosen && fits.size() == 1) chosen = fits.front();
+    if (!chosen) {
+      std::cerr << "mpcbench: " << file << ": n = " << qp.n << ", m = " << qp.m;
+      if (fits.empty()) {
+        std::cerr << " fits no generated solver; sizes:";
+        for (const auto& b : benches) std::cerr << " " << b->name() << " (" << b->num_variables() << ", " << b->num_constraints() << ")";
+      } else {
+        std::cerr << " fits several solvers, choose one with --variant:";
+        for (auto* b : fits) std::cerr << " " << b->name();
+      }
+      std::cerr << "\n";
+      return 2;
+    }
+  }
+  const SolveQpReport r = chosen->solve(qp, repeats);
+  std::printf("file %s\nvariant %s\nn %d\nm %d\nstatus %s\niterations %d\nactive %d\n", file.c_str(),
+              r.variant.c_str(), qp.n, qp.m, r.status.c_str(), r.iterations, r.active);
+  std::printf("objective %s\nprimal_residual %s\ndual_residual %s\nmax_violation %s\n", format_number(r.objective).c_str(),
+              format_number(r.primal_residual).c_str(), format_number(r.dual_residual).c_str(),
+              format_number(r.violation).c_str());
+  std::printf("time_us min %.3f median %.3f max %.3f (solve_qp, cold, %d repetitions)\n", r.time_us.min,
+              r.time_us.median, r.time_us.max, r.time_us.count);
+  std::printf("x");
+  for (double v : r.x) std::printf(" %s", format_number(v).c_str());
+  std::printf("\n");
+  return r.status_code == 0 ? 0 : 1;
+}
+
+std::string command_line(int argc, char** argv) {
+  std::string s = "mpcbench";
+  for (int i = 1; i < argc; ++i) s += std::string(" ") + argv[i];
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Benchmark of the generated solvers against Ipopt on their closed-loop QPs (docs/benchmarks.md)."};
+  std::vector<std::string> variants;
+  std::string dump_dir, solve_qp, json_file, markdown_file;
+  int repeats = 5, ipopt_every = 0, ipopt_qps = 100, dump_every = 1;
+  double max_time = 0;
+  bool no_ipopt = false, stability = false, no_footprint = false, no_compile_time = false, list = false;
+  app.add_option("--variant", variants, "only these variants (repeatable); with --solve-qp: the solver to use");
+  app.add_option("--dump-qp", dump_dir, "write every QP to DIR/<variant>/qp_NNNNNN.txt (+ .stages.txt, .sol.txt)");
+  app.add_option("--dump-every", dump_every, "with --dump-qp: only every k-th QP")->check(CLI::PositiveNumber);
+  app.add_option("--solve-qp", solve_qp, "solve one QP file (docs/qp-format.md) with the generated solver of its size");
+  app.add_option("--json", json_file, "also write the report as JSON");
+  app.add_option("--markdown", markdown_file, "also write the Markdown report to a file");
+  app.add_option("--repeats", repeats, "timing repetitions per QP; the minimum is reported")->check(CLI::PositiveNumber);
+  app.add_option("--ipopt-every", ipopt_every, "Ipopt on every k-th QP (0: about --ipopt-qps QPs per run)");
+  app.add_option("--ipopt-qps", ipopt_qps, "QPs per run for Ipopt when --ipopt-every is 0")->check(CLI::PositiveNumber);
+  app.add_flag("--no-ipopt", no_ipopt, "skip Ipopt (timings of the generated solver only)");
+  app.add_option("--max-time", max_time, "shorten every closed loop to this many simulated seconds");
+  app.add_flag("--stability", stability, "also the stability runs of table 7.3.1 (constant 10..16 m/s)");
+  app.add_flag("--no-footprint", no_footprint, "skip the footprint table");
+  app.add_flag("--no-compile-time", no_compile_time, "footprint without timing the compiler");
+  app.add_flag("--list", list, "list the solvers this build has and exit");
+  CLI11_PARSE(app, argc, argv);
+
+  auto benches = make_variant_benches();
+  if (list) {
+    for (const auto& b : benches) {
+      const auto* run = corner_run(b->name());
+      std::printf("%-20s n = %3d  m = %3d  %s\n", b->name().c_str(), b->num_variables(), b->num_constraints(),
+                  b->closed_loop() && run ? ("table " + run->table + " " + run->label).c_str() : "(no closed loop)");
+    }
+    return 0;
+  }
+  if (!solve_qp.empty()) {
+    if (variants.size() > 1) {
+      std::cerr << "mpcbench: --solve-qp takes at most one --variant\n";
+      return 2;
+    }
+    return solve_file(solve_qp, variants.empty() ? "" : variants.front(), repeats, benches);
+  }
+
+  try {
+    const std::set<std::string> wanted(variants.begin(), variants.end());
+    for (const auto& w : wanted) {
+      bool known = false;
+      for (const auto& b : benches) known = known || (b->name() == w && b->closed_loop());
+      if (!known) {
+        std::cerr << "mpcbench: '" << w << "' is not a closed-loop variant of this build (see --list)\n";
+        return 2;
+      }
+    }
+    const mpcgen::sim::Path path = mpcgen::sim::make_thesis_corner();
+    const mpcgen::sim::VehicleParams params;
+    RunOptions options;
+    options.max_time = max_time;
+    options.analyse.repeats = repeats;
+    options.analyse.ipopt_every = no_ipopt ? -1 : ipopt_every;
+    options.analyse.ipopt_target = ipopt_qps;
+    options.analyse.dump_every = dump_every;
+
+    std::vector<VariantReport> reports;
+    std::vector<VariantReport> stability_reports;
+    for (const auto& b : benches) {
+      if (!b->closed_loop() || (!wanted.empty() && !wanted.count(b->name()))) continue;
+      const auto* run = corner_run(b->name());
+      if (!run) continue;
+      if (!dump_dir.empty()) {
+        options.analyse.dump_dir = dump_dir + "/" + b->name();
+        fs::create_directories(options.analyse.dump_dir);
+      }
+      std::cerr << "mpcbench: " << b->name() << " on table " << run->table << " " << run->label << " ..." << std::flush;
+      const auto t0 = Clock::now();
+      VariantReport rep = b->run(*run, path, params, options, nullptr);
+      if (!no_footprint) {
+        rep.footprint = measure_footprint(*b, !no_compile_time);
+        rep.has_footprint = true;
+      }
+      std::cerr << " " << rep.steps << " QPs, " << std::chrono::duration<double>(Clock::now() - t0).count() << " s\n";
+      reports.push_back(std::move(rep));
+    }
+    if (stability) {
+      RunOptions sopt = options;
+      sopt.analyse.dump_dir.clear();
+      sopt.analyse.ipopt_every = -1;  // timings only
+      for (const auto& run : mpcgen::sim::thesis_runs()) {
+        if (run.table != "7.3.1") continue;
+        for (const auto& b : benches)
+          if (b->name() == run.variant && (wanted.empty() || wanted.count(b->name()))) {
+            std::cerr << "mpcbench: " << b->name() << " on table 7.3.1 " << run.label << " ...\n";
+            stability_reports.push_back(b->run(run, path, params, sopt, nullptr));
+          }
+      }
+    }
+
+    ReportOptions ro;
+    ro.command = command_line(argc, argv);
+    std::ostringstream notes;
+    notes << "- each QP timed " << repeats << " times (minimum kept); Ipopt: "
+          << (no_ipopt ? std::string("skipped") : "solve_with_ipopt (Ipopt, exact Hessian, MUMPS, tol 1e-12, + "
+                                                    "active-set KKT polish) on every k-th QP of the run, timed once")
+          << "\n";
+    if (max_time > 0) notes << "- closed loops shortened to " << max_time << " s\n";
+    notes << "- step = check_input + linearize + condense + solve_qp + recover; warm = in the recorded order, "
+             "workspace carried over (as in the closed loop); cold = reset before every QP\n";
+    ro.notes = notes.str();
+    const MachineInfo mi = machine_info();
+    std::string md = markdown_report(mi, reports, ro);
+    if (!stability_reports.empty()) {
+      ReportOptions so;
+      md += "\n### Stability runs (table 7.3.1), timings only\n\n";
+      std::string s = markdown_report(mi, stability_reports, so);
+      const auto a = s.find("| variant");
+      const auto e = s.find("\n### Against");
+      md += s.substr(a, e - a);
+    }
+    std::cout << md;
+    if (!markdown_file.empty()) std::ofstream(markdown_file) << md;
+    if (!json_file.empty()) {
+      std::vector<VariantReport> all = reports;
+      all.insert(all.end(), stability_reports.begin(), stability_reports.end());
+      std::ofstream out(json_file);
+      out << json_report(mi, all, ro);
+      if (!out) {
+        std::cerr << "mpcbench: cannot write " << json_file << "\n";
+        return 1;
+      }
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "mpcbench: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

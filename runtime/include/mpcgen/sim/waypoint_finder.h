@@ -1,0 +1,69 @@
+// find_waypoints() of thesis fig. 6.1.1 (Algorithm 1): the waypoint nearest to the vehicle, then
+// one waypoint per horizon stage, about v Ts further along each.
+//
+// Incremental: the nearest-waypoint search looks only at a window around the previous match and
+// slides it while the best candidate sits on the window's edge, so a step costs a few dozen
+// distance evaluations instead of the whole path (the thesis's search was slower than its QP).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "mpcgen/sim/path.h"
+
+namespace mpcgen::sim {
+
+enum class StageSpacing {
+  // Default. Stage 0 is the foot of the perpendicular from the vehicle on the centre line, stage
+  // i lies exactly i v Ts further along it, and references are interpolated between waypoints:
+  // no quantisation at all, so the reference does not jitter along the road by up to half a
+  // waypoint spacing from one period to the next (which a tracking MPC answers with steering).
+  kInterpolated,
+  // Stage i is the waypoint whose arc length is nearest s_0 + i v Ts, s_0 that of the nearest
+  // waypoint: quantisation error does not accumulate over the horizon.
+  kArcLength,
+  // Algorithm 1 as printed: stage i minimises | ||w - w_{i-1}|| - v Ts | over waypoints ahead of
+  // stage i-1. With a waypoint spacing that does not divide v Ts, every stage falls short by the
+  // same rounding (0.084 m instead of 0.1 m for 0.042 m spacing at 10 m/s).
+  kThesisChord,
+};
+
+struct WaypointSearchSettings {
+  double window_behind = 1.0;  // [m] searched behind the previous match
+  double window_ahead = 3.0;   // [m] searched ahead of it (a 10 ms step at 30 m/s is 0.3 m)
+  StageSpacing spacing = StageSpacing::kInterpolated;
+};
+
+struct WaypointSelection {
+  std::vector<std::size_t> index;  // stage 0 .. count - 1: the waypoint at (or nearest) each stage
+  std::vector<double> s;           // arc length of each stage (a waypoint's own unless interpolated)
+  bool interpolated = false;       // references are to be interpolated at `s`
+  bool reached_end = false;        // some stage ran past the last waypoint
+};
+
+class WaypointFinder {
+ public:
+  explicit WaypointFinder(const Path& path, WaypointSearchSettings settings = {});
+
+  // Restarts the incremental search at a known waypoint (e.g. after a brute-force relocation).
+  void reset(std::size_t hint = 0);
+
+  std::size_t nearest(double x, double y);
+  // Fills `out` (resized to `count`, no reallocation once big enough) with the stage waypoints.
+  void find(double x, double y, double step_distance, std::size_t count, WaypointSelection& out);
+
+  std::size_t last_match() const { return last_; }
+
+ private:
+  const Path& path_;
+  WaypointSearchSettings settings_;
+  std::size_t behind_ = 0, ahead_ = 0;  // window sizes in waypoints
+  std::size_t last_ = 0;
+};
+
+// Reference implementations over the whole path, for tests.
+std::size_t brute_force_nearest(const Path& path, double x, double y);
+void brute_force_waypoints(const Path& path, double x, double y, double step_distance,
+                           std::size_t count, StageSpacing spacing, WaypointSelection& out);
+
+}  // namespace mpcgen::sim

@@ -1,0 +1,22 @@
+# Tests of the simulator harness (runtime/). The closed loop runs on hand-written fake solvers;
+# test_generated_variants.cpp additionally drives whichever generated solvers this build has.
+add_executable(mpcgen_sim_tests
+  test_closed_loop.cpp
+  test_generated_mpc.cpp
+  test_generated_variants.cpp
+  test_lq_tracking.cpp
+  test_paths.cpp
+  test_pi_speed_controller.cpp
+  test_plants.cpp
+  test_plots.cpp
+  test_references.cpp
+  test_speed_profile.cpp
+  test_thesis_runs.cpp
+  test_waypoint_finder.cpp
+)
+if(NOT TARGET Eigen3::Eigen)
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+endif()
+target_link_libraries(mpcgen_sim_tests PRIVATE mpcgen_sim_variants Eigen3::Eigen GTest::gtest_main)
+target_compile_options(mpcgen_sim_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(mpcgen_sim_tests)

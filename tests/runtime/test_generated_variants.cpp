@@ -1,0 +1,56 @@
+// Closed-loop acceptance tests of issue 3 on the generated solvers; each test skips when the
+// variant is not part of this build (its mpcgen_solver_<name> target does not exist).
+#include <gtest/gtest.h>
+
+#include "mpcgen/sim/closed_loop.h"
+#include "mpcgen/sim/run_log_csv.h"
+#include "mpcgen/sim/thesis_corner.h"
+#include "mpcgen/sim/variant_registry.h"
+
+namespace mpcgen::sim {
+namespace {
+
+RunResult drive(const std::string& variant, PlantKind plant_kind, Strategy strategy, double cruise = 10.0,
+               KinematicHeading heading = KinematicHeading::kYaw) {
+  const Path path = make_thesis_corner();
+  auto controller = generated_variants().create(variant);
+  auto plant = make_plant(plant_kind, VehicleParams{});
+  Scenario scenario;
+  scenario.strategy = strategy;
+  scenario.profile_settings.constant_speed = cruise;
+  scenario.record_log = false;
+  scenario.kinematic_heading = heading;
+  return run_closed_loop(path, *plant, *controller, scenario);
+}
+
+#define REQUIRE_VARIANT(name) \
+  if (!generated_variants().contains(name)) GTEST_SKIP() << name " is not built"
+
+TEST(GeneratedVariants, KinematicMpcOnKinematicPlantAt10MetresPerSecond) {
+  REQUIRE_VARIANT("kin_lat_hp25");
+  const RunResult run = drive("kin_lat_hp25", PlantKind::kKinematic, Strategy::kCruise);
+  EXPECT_FALSE(run.indicators.failure()) << indicator_table_row(run);
+  EXPECT_LT(run.indicators.zmax_cm, 2.0) << indicator_table_row(run);  // the thesis reports ~0
+}
+
+// Kinematic variants get the course angle and speed (KinematicHeading::kCourse): fed the yaw angle
+// and vx instead, kin_lat_hp25 leaves the road at 10 m/s on this corner (docs/simulator.md).
+TEST(GeneratedVariants, EveryStrategyCompletesTheCornerOnTheLinearTyrePlant) {
+  const struct { const char* variant; Strategy strategy; } cases[] = {
+      {"kin_lat_hp25", Strategy::kDecoupled}, {"kin_coupled_hp25", Strategy::kCoupled},
+      {"dyn_lat_hp25", Strategy::kDecoupled}, {"dyn_coupled_hp25", Strategy::kCoupled},
+      {"kin_lat_hp25", Strategy::kCruise},    {"dyn_lat_hp25", Strategy::kCruise},
+  };
+  int ran = 0;
+  for (const auto& c : cases) {
+    if (!generated_variants().contains(c.variant)) continue;
+    ++ran;
+    const RunResult run =
+        drive(c.variant, PlantKind::kDynamicLinear, c.strategy, 10.0, KinematicHeading::kCourse);
+    EXPECT_FALSE(run.indicators.failure()) << indicator_table_row(run);
+  }
+  if (ran == 0) GTEST_SKIP() << "no generated variant is built";
+}
+
+}  // namespace
+}  // namespace mpcgen::sim
