@@ -1,8 +1,8 @@
 # Symbolic front end: expression and unit parsing, C++ printing with CSE.
 add_library(mpcgen_symbolic STATIC
+  canonical_form.cpp
   cpp_literal.cpp
   cse_printer.cpp
-  deterministic_order.cpp
   exact_to_double.cpp
   expression_parser.cpp
   function_table.cpp

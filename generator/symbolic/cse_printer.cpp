@@ -1,7 +1,7 @@
 #include "cse_printer.h"
 
+#include "canonical_form.h"
 #include "cpp_literal.h"
-#include "deterministic_order.h"
 #include "exact_to_double.h"
 
 #include <array>
@@ -51,107 +51,127 @@ std::string describe(const GiNaC::ex& e) {
   return out.str();
 }
 
-// Symbols, numbers and `c*symbol` are cheaper to repeat than to name.
-bool is_trivial(const GiNaC::ex& e) {
-  if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::numeric>(e) ||
-      GiNaC::is_a<GiNaC::constant>(e)) {
-    return true;
-  }
-  if (GiNaC::is_a<GiNaC::mul>(e) && e.nops() == 2) {
-    return (GiNaC::is_a<GiNaC::symbol>(e.op(0)) && GiNaC::is_a<GiNaC::numeric>(e.op(1))) ||
-           (GiNaC::is_a<GiNaC::numeric>(e.op(0)) && GiNaC::is_a<GiNaC::symbol>(e.op(1)));
-  }
-  return false;
-}
-
 // The exponent if it prints as a product (|n| <= kMaxProductPower), else 0.
 long small_integer(const GiNaC::numeric& exponent) {
   if (!exponent.is_integer() || GiNaC::abs(exponent) > kMaxProductPower) return 0;
   return exponent.to_long();
 }
 
-// An integer power printed as a product or a quotient of products repeats its base.
-bool repeats_base(const GiNaC::ex& e) {
-  if (!GiNaC::is_a<GiNaC::power>(e) || !GiNaC::is_a<GiNaC::numeric>(e.op(1))) return false;
-  const long n = small_integer(GiNaC::ex_to<GiNaC::numeric>(e.op(1)));
-  return n >= 2 || n <= -2;
-}
-
-// The numeric coefficient of a product (1 if none).
-GiNaC::numeric coefficient_of(const GiNaC::ex& product) {
-  for (std::size_t i = 0; i < product.nops(); ++i) {
-    if (GiNaC::is_a<GiNaC::numeric>(product.op(i))) return GiNaC::ex_to<GiNaC::numeric>(product.op(i));
-  }
-  return 1;
-}
+const GiNaC::numeric& numeric_of(const Node& node) { return GiNaC::ex_to<GiNaC::numeric>(node.value); }
 
 class CsePrinter {
  public:
-  CsePrinter(const SymbolAccess& access, const CseOptions& options)
-      : order_(access), options_(options) {}
+  CsePrinter(const SymbolAccess& access, const CseOptions& options) : form_(access), options_(options) {}
 
   CseCode print(const std::vector<Assignment>& assignments) {
-    for (const Assignment& assignment : assignments) count(assignment.value);
+    std::vector<NodeId> values;
+    for (const Assignment& assignment : assignments) values.push_back(form_.convert(assignment.value));
+    for (const NodeId value : values) count(value);
 
     CseCode code;
-    for (const GiNaC::ex& e : post_order_) {
-      if (!is_hoisted(e)) continue;
-      const std::string definition = print_node(e).text;  // before naming: defines e itself
+    for (const NodeId id : post_order_) {
+      if (!is_hoisted(id)) continue;
+      const std::string definition = print_node(id).text;  // before naming: defines the node itself
       const std::string name = options_.temporary_prefix + std::to_string(code.temporary_count++);
       code.lines.push_back("const " + options_.scalar_type + " " + name + " = " + definition + ";");
-      names_.emplace(e, name);
+      names_.emplace(id, name);
     }
-    for (const Assignment& assignment : assignments) {
-      code.lines.push_back(assignment.lvalue + " = " + print_expression(assignment.value).text + ";");
+    for (std::size_t i = 0; i < assignments.size(); ++i) {
+      code.lines.push_back(assignments[i].lvalue + " = " + print_expression(values[i]).text + ";");
     }
     return code;
   }
 
  private:
+  // Symbols and numbers are cheaper to repeat than to name.
+  bool is_trivial(NodeId id) const {
+    const NodeKind kind = form_.node(id).kind;
+    return kind == NodeKind::kSymbol || kind == NodeKind::kNumber || kind == NodeKind::kConstant;
+  }
+
+  // An integer power printed as a product or a quotient of products repeats its base.
+  bool repeats_base(const Node& n) const {
+    if (n.kind != NodeKind::kPower || form_.node(n.operands[1]).kind != NodeKind::kNumber) return false;
+    const long power = small_integer(numeric_of(form_.node(n.operands[1])));
+    return power >= 2 || power <= -2;
+  }
+
   // Counts occurrences; a repeated subtree is not walked again, so its own
   // parts are not counted as repeated merely because their parent is.
-  void count(const GiNaC::ex& e) {
-    if (is_trivial(e)) {
-      order_.key(e);  // validates symbols and types early
-      return;
-    }
-    const auto [entry, first_use] = uses_.emplace(e, 0);
+  // Numeric factors are not part of what is shared: 2*x*y and -x*y both use x*y,
+  // a - b and b - a (stored as -1*(a - b)) both use a - b.
+  void count(NodeId id) {
+    const auto [coefficient, unit] = form_.split(id);
+    if (unit != id) return count(unit);
+    if (is_trivial(id)) return;
+    const Node& n = form_.node(id);
+    if (n.kind == NodeKind::kFunction) check_function(n);
+    const auto [entry, first_use] = uses_.emplace(id, 0);
     ++entry->second;
     if (!first_use) return;
-    if (repeats_base(e) && !is_trivial(e.op(0))) repeated_bases_.insert(e.op(0));
-    for (const GiNaC::ex& child : order_.children(e)) count(child);
-    post_order_.push_back(e);
+    if (repeats_base(n)) {
+      const NodeId base = form_.split(n.operands[0]).second;
+      if (!is_trivial(base)) repeated_bases_.insert(base);
+    }
+    if (n.kind == NodeKind::kSum) {
+      for (const Term& term : n.terms) count(term.node);
+    } else {
+      for (const NodeId operand : n.operands) count(operand);
+    }
+    post_order_.push_back(id);
   }
 
-  bool is_hoisted(const GiNaC::ex& e) const {
-    const auto found = uses_.find(e);
+  bool is_hoisted(NodeId id) const {
+    const auto found = uses_.find(id);
     if (found == uses_.end()) return false;
-    return found->second >= 2 || GiNaC::is_a<GiNaC::function>(e) || repeated_bases_.count(e) != 0;
+    return found->second >= 2 || form_.node(id).kind == NodeKind::kFunction || repeated_bases_.count(id) != 0;
   }
+
+  bool is_named(NodeId id) const { return names_.count(id) != 0; }
 
   // A temporary's name once it is defined, the expression itself otherwise.
-  Printed print_expression(const GiNaC::ex& e) {
-    const auto named = names_.find(e);
+  Printed print_expression(NodeId id) {
+    const auto [coefficient, unit] = form_.split(id);
+    if (unit != id) return print_scaled(coefficient, unit);
+    const auto named = names_.find(id);
     if (named != names_.end()) return {named->second, kAtom};
-    return print_node(e);
+    return print_node(id);
   }
 
-  Printed print_node(const GiNaC::ex& e) {
-    if (GiNaC::is_a<GiNaC::symbol>(e)) return {order_.access(e), kAtom};
-    if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e)) return print_constant(e);
-    if (GiNaC::is_a<GiNaC::add>(e)) return print_sum(e);
-    if (GiNaC::is_a<GiNaC::mul>(e)) return print_product(e, false);
-    if (GiNaC::is_a<GiNaC::power>(e)) {
-      const GiNaC::ex exponent = e.op(1);
-      if (GiNaC::is_a<GiNaC::numeric>(exponent)) {
-        return print_power(e.op(0), GiNaC::ex_to<GiNaC::numeric>(exponent));
-      }
-      return {"std::pow(" + print_expression(e.op(0)).text + ", " + print_expression(exponent).text + ")",
-              kAtom};
+  // coefficient*unit: -t0, 2.0*t0, 2.0*x*y, -a + b (for -1*(a - b)).
+  Printed print_scaled(const GiNaC::numeric& coefficient, NodeId unit) {
+    const Node& n = form_.node(unit);
+    if (coefficient.is_equal(GiNaC::numeric(-1)) && n.kind == NodeKind::kSum && !is_named(unit)) {
+      return print_sum(n, true);
     }
-    if (GiNaC::is_a<GiNaC::function>(e)) return print_function(e);
-    order_.key(e);  // throws the descriptive "cannot generate code" error
-    throw std::invalid_argument("cannot generate code for " + describe(e));
+    return print_product(coefficient, factors_of(unit));
+  }
+
+  // The factors a term or scaled unit multiplies its coefficient with.
+  std::vector<NodeId> factors_of(NodeId unit) const {
+    const Node& n = form_.node(unit);
+    if (is_named(unit) || n.kind != NodeKind::kProduct) return {unit};
+    return n.operands;
+  }
+
+  Printed print_node(NodeId id) {
+    const Node& n = form_.node(id);
+    switch (n.kind) {
+      case NodeKind::kSymbol: return {n.name, kAtom};
+      case NodeKind::kNumber:
+      case NodeKind::kConstant: return print_constant(n.value);
+      case NodeKind::kSum: return print_sum(n, false);
+      case NodeKind::kProduct: return print_product(n.coefficient, n.operands);
+      case NodeKind::kPower: {
+        const Node& exponent = form_.node(n.operands[1]);
+        if (exponent.kind == NodeKind::kNumber) return print_power(n.operands[0], numeric_of(exponent));
+        return {"std::pow(" + print_expression(n.operands[0]).text + ", " + print_expression(n.operands[1]).text +
+                    ")",
+                kAtom};
+      }
+      case NodeKind::kFunction: return print_function(n);
+    }
+    throw std::logic_error("unknown node kind");
   }
 
   Printed print_constant(const GiNaC::ex& e) {
@@ -165,55 +185,56 @@ class CsePrinter {
     return {text, text[0] == '-' ? kNegated : kAtom};
   }
 
-  // Terms with a negative coefficient print as subtraction: a - 2.0*b.
-  Printed print_sum(const GiNaC::ex& e) {
+  // Terms with a negative coefficient print as subtraction: a - 2.0*b; the
+  // constant term comes last. `negate` prints -e instead.
+  Printed print_sum(const Node& n, bool negate) {
     std::string text;
     bool first = true;
-    for (const GiNaC::ex& term : order_.children(e)) {
-      bool negative = false;
-      Printed printed;
-      if (names_.count(term) != 0) {
-        printed = print_expression(term);
-      } else if (GiNaC::is_a<GiNaC::numeric>(term) && GiNaC::ex_to<GiNaC::numeric>(term).is_negative()) {
-        negative = true;
-        printed = print_constant(-term);
-      } else if (GiNaC::is_a<GiNaC::mul>(term) && coefficient_of(term).is_negative()) {
-        negative = true;
-        printed = print_product(term, true);
-      } else {
-        printed = print_expression(term);
-      }
+    auto append = [&](bool negative, const Printed& printed) {
       if (first) {
         text = negative ? "-" + parenthesized(printed, kProduct) : printed.text;
       } else {
         text += negative ? " - " + parenthesized(printed, kProduct) : " + " + parenthesized(printed, kNegated);
       }
       first = false;
+    };
+    for (const Term& term : n.terms) {
+      const GiNaC::numeric coefficient = negate ? -term.coefficient : term.coefficient;
+      const bool negative = coefficient.is_negative();
+      append(negative, print_product(negative ? -coefficient : coefficient, factors_of(term.node)));
+    }
+    const GiNaC::numeric constant = negate ? -n.coefficient : n.coefficient;
+    if (!constant.is_zero()) {
+      const bool negative = constant.is_negative();
+      append(negative, print_constant(negative ? -constant : constant));
     }
     return {text, kSum};
   }
 
-  // Factors with negative exponents go to the denominator: 2.0*a/(b*b).
-  // `negate` prints -e instead (used by print_sum for subtraction).
-  Printed print_product(const GiNaC::ex& e, bool negate) {
-    GiNaC::numeric coefficient = 1;
-    GiNaC::ex constants = 1;  // pi etc., folded into the coefficient so it is rounded once
+  // coefficient*factors. Factors with negative exponents go to the
+  // denominator: 2.0*a/(b*b); constants (pi) are folded into the coefficient
+  // so that it is rounded once.
+  Printed print_product(GiNaC::numeric coefficient, const std::vector<NodeId>& factors) {
+    if (!coefficient.is_real()) {
+      throw std::invalid_argument("constant " + describe(coefficient) + " is not a finite real double");
+    }
+    GiNaC::ex constants = 1;
     std::vector<Printed> numerator;
     std::vector<Printed> denominator;
-    for (const GiNaC::ex& factor : order_.children(e)) {
-      if (GiNaC::is_a<GiNaC::numeric>(factor)) {
-        coefficient = GiNaC::ex_to<GiNaC::numeric>(factor);
-      } else if (GiNaC::is_a<GiNaC::constant>(factor)) {
-        constants *= factor;
-      } else if (names_.count(factor) == 0 && GiNaC::is_a<GiNaC::power>(factor) &&
-                 GiNaC::is_a<GiNaC::numeric>(factor.op(1)) &&
-                 GiNaC::ex_to<GiNaC::numeric>(factor.op(1)).is_negative()) {
-        denominator.push_back(print_power(factor.op(0), -GiNaC::ex_to<GiNaC::numeric>(factor.op(1))));
+    for (const NodeId factor : factors) {
+      const Node& n = form_.node(factor);
+      if (n.kind == NodeKind::kNumber) {
+        coefficient = coefficient * numeric_of(n);
+      } else if (n.kind == NodeKind::kConstant) {
+        constants *= n.value;
+      } else if (!is_named(factor) && n.kind == NodeKind::kPower &&
+                 form_.node(n.operands[1]).kind == NodeKind::kNumber &&
+                 numeric_of(form_.node(n.operands[1])).is_negative()) {
+        denominator.push_back(print_power(n.operands[0], -numeric_of(form_.node(n.operands[1]))));
       } else {
         numerator.push_back(print_expression(factor));
       }
     }
-    if (negate) coefficient = -coefficient;
     const bool negative = coefficient.is_negative();  // GiNaC's constants are all positive
     const GiNaC::ex magnitude = GiNaC::abs(coefficient) * constants;
     if (!magnitude.is_equal(1)) numerator.insert(numerator.begin(), print_constant(magnitude));
@@ -238,7 +259,7 @@ class CsePrinter {
     return result;
   }
 
-  Printed print_power(const GiNaC::ex& base, const GiNaC::numeric& exponent) {
+  Printed print_power(NodeId base, const GiNaC::numeric& exponent) {
     const Printed printed_base = print_expression(base);
     const long n = small_integer(exponent);
     if (n == 1) return printed_base;
@@ -257,26 +278,28 @@ class CsePrinter {
     return {"std::pow(" + printed_base.text + ", " + print_constant(exponent).text + ")", kAtom};
   }
 
-  Printed print_function(const GiNaC::ex& e) {
-    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
-    bool known = name == "abs";
-    for (const char* cmath_name : kCmathFunctions) known = known || name == cmath_name;
+  static void check_function(const Node& n) {
+    bool known = n.name == "abs";
+    for (const char* cmath_name : kCmathFunctions) known = known || n.name == cmath_name;
     if (!known) {
-      throw std::invalid_argument("function '" + name + "' in " + describe(e) +
+      throw std::invalid_argument("function '" + n.name + "' in " + describe(n.value) +
                                   " has no C++ counterpart (conjugate/csgn come from complex "
                                   "symbols: use GiNaC::realsymbol)");
     }
-    std::vector<std::string> arguments;
-    for (const GiNaC::ex& argument : order_.children(e)) arguments.push_back(print_expression(argument).text);
-    return {"std::" + name + "(" + join(arguments, ", ") + ")", kAtom};
   }
 
-  DeterministicOrder order_;
+  Printed print_function(const Node& n) {
+    std::vector<std::string> arguments;
+    for (const NodeId argument : n.operands) arguments.push_back(print_expression(argument).text);
+    return {"std::" + n.name + "(" + join(arguments, ", ") + ")", kAtom};
+  }
+
+  CanonicalForm form_;
   const CseOptions& options_;
-  std::map<GiNaC::ex, int, GiNaC::ex_is_less> uses_;
-  std::set<GiNaC::ex, GiNaC::ex_is_less> repeated_bases_;
-  std::vector<GiNaC::ex> post_order_;
-  std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> names_;
+  std::map<NodeId, int> uses_;
+  std::set<NodeId> repeated_bases_;
+  std::vector<NodeId> post_order_;
+  std::map<NodeId, std::string> names_;
 };
 
 }  // namespace

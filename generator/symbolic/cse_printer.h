@@ -1,13 +1,16 @@
 // Prints a list of assignments as C++ statements with common-subexpression
 // elimination.
 //
-// Every subexpression that occurs more than once (compared by value with
-// GiNaC::ex_is_less, across all assignments), every function call, and every
-// base that a small integer power prints twice (x^2 -> t*t) is hoisted into
-// `const Scalar tN = ...;`. Temporaries are numbered in the post-order of a
-// walk over the assignments in the given order, operands visited in
-// DeterministicOrder, so the output is byte-identical across runs, machines
-// and symbol creation orders.
+// Expressions are first converted into a CanonicalForm (canonical_form.h),
+// which depends neither on GiNaC's operand order nor on the signs GiNaC picks
+// for sums, so that mathematically identical input prints identically.
+// Every subexpression that occurs more than once (across all assignments,
+// numeric factors aside: 2*x*y and -x*y share x*y, a - b and b - a share
+// a - b), every function call, and every base that a small integer power
+// prints twice (x^2 -> t*t) is hoisted into `const Scalar tN = ...;`.
+// Temporaries are numbered in the post-order of a walk over the assignments
+// in the given order, operands visited in the canonical order, so the output
+// is byte-identical across runs, machines and symbol creation orders.
 //
 // Printing: x^2 -> x*x (|n| <= 4 as products), x^-1 -> 1.0/x, x^(1/2) ->
 // std::sqrt(x), other powers std::pow(x, 2.5); functions as std::sin etc.;

@@ -193,8 +193,8 @@ class Parser {
           ++pos_;
           break;
         }
-        fail(pos_, "expected ',' or ')' in the arguments of '" + name + "' opened at offset " +
-                       std::to_string(open_offset) + found_suffix());
+        fail(pos_, "expected ',' or ')' in the arguments of '" + name + "' opened " +
+                       distance_back(open_offset) + found_suffix());
       }
     }
     if (arguments.size() != spec->arity) {
@@ -211,7 +211,14 @@ class Parser {
       ++pos_;
       return;
     }
-    fail(pos_, "expected ')' to close '(' at offset " + std::to_string(open_offset) + found_suffix());
+    fail(pos_, "expected ')' to close the '(' " + distance_back(open_offset) + found_suffix());
+  }
+
+  // Where an earlier position is, relative to the error's own one: the
+  // caller reports file:line:column for the error, and nobody counts offsets.
+  std::string distance_back(std::size_t earlier) const {
+    const std::size_t distance = pos_ - earlier;
+    return std::to_string(distance) + (distance == 1 ? " character" : " characters") + " earlier";
   }
 
   // GiNaC evaluates eagerly and throws on e.g. 1/0, log(0), tan(pi/2); report

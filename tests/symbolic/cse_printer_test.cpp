@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -198,6 +201,123 @@ TEST(CsePrinterDeterminismTest, OutputDoesNotDependOnSymbolCreationOrder) {
   ASSERT_NE(forward.ginac_text, reversed.ginac_text);
   EXPECT_EQ(forward.code.lines, reversed.code.lines);
   EXPECT_EQ(forward.code.temporary_count, reversed.code.temporary_count);
+}
+
+// GiNaC stores c*(a - b) either as (a - b)*c or as -(b - a)*c, depending on
+// hash values that change between runs; hold() builds both trees here.
+GiNaC::ex held_product(const GiNaC::exvector& factors) { return GiNaC::mul(factors).hold(); }
+
+std::string ginac_text(const GiNaC::ex& e) {
+  std::ostringstream out;
+  out << e;
+  return out.str();
+}
+
+TEST_F(CsePrinterTest, NegatedSumsInProductsPrintIdentically) {
+  const GiNaC::ex plain = held_product({x - y, psi});
+  const GiNaC::ex negated = held_product({GiNaC::ex(-1), y - x, psi});
+  ASSERT_NE(ginac_text(plain), ginac_text(negated));
+  EXPECT_EQ(print_one(plain), "out = z[2]*(z[0] - z[1]);");
+  EXPECT_EQ(print_one(negated), "out = z[2]*(z[0] - z[1]);");
+  // Two sums, each sign flipped: the signs cancel.
+  EXPECT_EQ(print_one(held_product({x - y, a - psi})), print_one(held_product({y - x, psi - a})));
+  EXPECT_EQ(print_one(held_product({GiNaC::ex(2), x - y, a - psi})),
+            print_one(held_product({GiNaC::ex(-2), y - x, a - psi})));
+  // Odd powers keep the sign outside, even ones drop it, roots keep the sum as is.
+  EXPECT_EQ(print_one(held_product({GiNaC::pow(x - y, -1), psi})),
+            print_one(held_product({GiNaC::ex(-1), GiNaC::pow(y - x, -1), psi})));
+  EXPECT_EQ(print({{"out", held_product({GiNaC::pow(x - y, 2), psi})}}).lines,
+            print({{"out", held_product({GiNaC::pow(y - x, 2), psi})}}).lines);
+  EXPECT_EQ(print_one(GiNaC::sqrt(y - x)), "out = std::sqrt(-z[0] + z[1]);");
+}
+
+TEST_F(CsePrinterTest, ASumAndItsNegationShareOneTemporary) {
+  const CseCode code = print({{"out[0]", a * (x - y) + GiNaC::sin(x - y)}, {"out[1]", psi * (y - x)}});
+  EXPECT_EQ(code.lines, (Lines{"const Scalar t0 = z[0] - z[1];", "const Scalar t1 = std::sin(t0);",
+                               "out[0] = p[0]*t0 + t1;", "out[1] = -z[2]*t0;"}));
+}
+
+TEST_F(CsePrinterTest, NumericFactorsAreNotPartOfSharedSubexpressions) {
+  const CseCode code = print({{"out[0]", 2 * x * y * a}, {"out[1]", psi - x * y * a}});
+  EXPECT_EQ(code.lines, (Lines{"const Scalar t0 = p[0]*z[0]*z[1];", "out[0] = 2.0*t0;", "out[1] = z[2] - t0;"}));
+}
+
+// The dynamic bicycle's slip angles alpha_f = atan((vy + lf*r)/vx) - delta and
+// alpha_r = atan((vy - lr*r)/vx), the tyre-force terms of dvy/dt and dr/dt and
+// their Jacobian, built from symbols created in the given order. `negated`
+// writes every sum the other way round (delta - ..., lr*r - vy) and negates it
+// by hand, the way GiNaC stores the same expression in another run.
+struct Bicycle {
+  std::string ginac_text;
+  CseCode code;
+};
+
+Bicycle build_bicycle(const std::vector<std::string>& creation_order, bool negated) {
+  std::map<std::string, GiNaC::realsymbol> symbols;
+  for (const std::string& name : creation_order) symbols.emplace(name, GiNaC::realsymbol(name));
+  const GiNaC::realsymbol vx = symbols.at("vx"), vy = symbols.at("vy"), r = symbols.at("r"),
+                          delta = symbols.at("delta"), lf = symbols.at("lf"), lr = symbols.at("lr"),
+                          Cf = symbols.at("Cf"), Cr = symbols.at("Cr"), m = symbols.at("m"), Iz = symbols.at("Iz");
+  const SymbolAccess access{{vx, "z[3]"},         {vy, "z[4]"},         {r, "z[5]"},
+                            {delta, "u[0]"},      {lf, "constant::lf"}, {lr, "constant::lr"},
+                            {Cf, "constant::Cf"}, {Cr, "constant::Cr"}, {m, "constant::m"},
+                            {Iz, "constant::Iz"}};
+  const GiNaC::ex minus_one = -1;
+  GiNaC::ex alpha_f, alpha_r;
+  if (negated) {
+    alpha_f = held_product({minus_one, delta - GiNaC::atan(held_product({vy + lf * r, GiNaC::pow(vx, -1)}))});
+    alpha_r = GiNaC::atan(held_product({minus_one, lr * r - vy, GiNaC::pow(vx, -1)}));
+  } else {
+    alpha_f = GiNaC::atan((vy + lf * r) / vx) - delta;
+    alpha_r = GiNaC::atan((vy - lr * r) / vx);
+  }
+  const GiNaC::ex f_vy = -r * vx - (Cr * alpha_r + Cf * alpha_f * GiNaC::cos(delta)) / m;
+  const GiNaC::ex f_r = (lr * Cr * alpha_r - lf * Cf * alpha_f * GiNaC::cos(delta)) / Iz;
+
+  std::vector<Assignment> assignments = {{"alpha_f", alpha_f}, {"alpha_r", alpha_r}, {"f[0]", f_vy}, {"f[1]", f_r}};
+  const GiNaC::realsymbol variables[] = {vx, vy, r, delta};
+  for (int i = 0; i < 4; ++i) {
+    const std::string column = std::to_string(i) + "]";
+    assignments.push_back({"d_alpha_f[" + column, alpha_f.diff(variables[i])});
+    assignments.push_back({"d_alpha_r[" + column, alpha_r.diff(variables[i])});
+    assignments.push_back({"J[0][" + column, f_vy.diff(variables[i])});
+    assignments.push_back({"J[1][" + column, f_r.diff(variables[i])});
+  }
+  Bicycle bicycle;
+  for (const Assignment& assignment : assignments) bicycle.ginac_text += ginac_text(assignment.value) + ";";
+  bicycle.code = print_with_cse(assignments, access);
+  return bicycle;
+}
+
+TEST(CsePrinterDeterminismTest, SlipAnglesAndTheirJacobianDoNotDependOnGinacOrderOrSigns) {
+  std::vector<std::string> order = {"vx", "vy", "r", "delta", "lf", "lr", "Cf", "Cr", "m", "Iz"};
+  const Bicycle reference = build_bicycle(order, false);
+  std::set<std::string> ginac_texts = {reference.ginac_text};
+  for (int variant = 0; variant < 12; ++variant) {
+    if (variant % 2 == 0) {
+      std::reverse(order.begin(), order.end());
+    } else {
+      std::rotate(order.begin(), order.begin() + 3, order.end());
+    }
+    for (const bool negated : {false, true}) {
+      const Bicycle bicycle = build_bicycle(order, negated);
+      ginac_texts.insert(bicycle.ginac_text);
+      EXPECT_EQ(bicycle.code.lines, reference.code.lines) << "variant " << variant << (negated ? " negated" : "");
+      EXPECT_EQ(bicycle.code.temporary_count, reference.code.temporary_count);
+    }
+  }
+  // The test only means something if GiNaC itself stored the expressions differently.
+  EXPECT_GE(ginac_texts.size(), 3u);
+  // The slip angles read as written, up to the order of the terms.
+  // The slip angles read as written, up to the sign and order of the terms.
+  const Lines& lines = reference.code.lines;
+  ASSERT_GE(lines.size(), 16u);
+  EXPECT_EQ(Lines(lines.begin(), lines.begin() + 6),
+            (Lines{"const Scalar t0 = 1.0/z[3];", "const Scalar t1 = z[4] + constant::lf*z[5];",
+                   "const Scalar t2 = std::atan(t0*t1);", "const Scalar t3 = u[0] - t2;",
+                   "const Scalar t4 = z[4] - constant::lr*z[5];", "const Scalar t5 = std::atan(t0*t4);"}));
+  EXPECT_NE(std::find(lines.begin(), lines.end(), "alpha_f = -t3;"), lines.end());
+  EXPECT_NE(std::find(lines.begin(), lines.end(), "alpha_r = t5;"), lines.end());
 }
 
 TEST_F(CsePrinterTest, MissingSymbolAccessIsAnError) {

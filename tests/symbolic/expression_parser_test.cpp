@@ -152,18 +152,35 @@ TEST_F(ExpressionParserTest, WrongArgumentCount) {
 TEST_F(ExpressionParserTest, UnclosedParenthesis) {
   SourceError error = parse_error("2*(x + y");
   EXPECT_EQ(error.offset, 8u);
-  EXPECT_EQ(error.message, "expected ')' to close '(' at offset 2, found end of input");
+  EXPECT_EQ(error.message, "expected ')' to close the '(' 6 characters earlier, found end of input");
   error = parse_error("(x y)");
   EXPECT_EQ(error.offset, 3u);
-  EXPECT_EQ(error.message, "expected ')' to close '(' at offset 0, found 'y'");
+  EXPECT_EQ(error.message, "expected ')' to close the '(' 3 characters earlier, found 'y'");
+  error = parse_error("(sin(x) + 1");  // the outer one
+  EXPECT_EQ(error.offset, 11u);
+  EXPECT_EQ(error.message, "expected ')' to close the '(' 11 characters earlier, found end of input");
 }
 
 TEST_F(ExpressionParserTest, UnclosedArgumentList) {
   SourceError error = parse_error("sin(x");
   EXPECT_EQ(error.offset, 5u);
-  EXPECT_EQ(error.message, "expected ',' or ')' in the arguments of 'sin' opened at offset 3, found end of input");
+  EXPECT_EQ(error.message,
+            "expected ',' or ')' in the arguments of 'sin' opened 2 characters earlier, found end of input");
   error = parse_error("atan2(y x)");
   EXPECT_EQ(error.offset, 8u);
+  EXPECT_EQ(error.message, "expected ',' or ')' in the arguments of 'atan2' opened 3 characters earlier, found 'x'");
+}
+
+// The caller turns the error's offset into file:line:column; a message that
+// names another position says how far back it is, never "at offset N".
+TEST_F(ExpressionParserTest, MessagesDoNotMentionOffsets) {
+  for (const char* text : {"", "  \t ", "2 x", "2*(x + y", "(x y)", "(sin(x) + 1", "sin(x", "atan2(y x)",
+                           "x)", "x $", "x * / y", "x + $y", "x + 1e+", "x + sin", "x + vz", "x +", "x**2",
+                           "x/0", "2*sinn(x)", "1 + min(x, y)", "cos()", "v(2)", "1 + log(0)", "(-1)^0.5",
+                           "1e-400", "x + \xC3\xA9"}) {
+    const SourceError error = parse_error(text);
+    EXPECT_EQ(error.message.find("offset"), std::string::npos) << "'" << text << "': " << error.message;
+  }
 }
 
 TEST_F(ExpressionParserTest, UnexpectedCharacter) {

@@ -89,5 +89,12 @@ TEST(UnitsTest, MalformedQuantities) {
   EXPECT_EQ(error.message, "number '1e400' is out of the range of double");
 }
 
+TEST(UnitsTest, MessagesDoNotMentionOffsets) {
+  for (const char* text : {"", "  deg", "- 5 m", "1e m", "1e400 m", "5 m / s", "50 degs", "5 (m)", "x"}) {
+    const SourceError error = parse_error(text);
+    EXPECT_EQ(error.message.find("offset"), std::string::npos) << "'" << text << "': " << error.message;
+  }
+}
+
 }  // namespace
 }  // namespace mpcgen::symbolic

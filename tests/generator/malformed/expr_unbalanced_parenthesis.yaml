@@ -1,4 +1,4 @@
-# expect: 9:14: in the dynamics of 'v': expected ')' to close '(' at offset 0, found end of input
+# expect: 9:14: in the dynamics of 'v': expected ')' to close the '(' 6 characters earlier, found end of input
 # defect: '(' is never closed
 name: malformed_case
 model:
