@@ -17,6 +17,7 @@ add_library(mpcgen_sim STATIC
   src/run_log_csv.cpp
   src/run_plots.cpp
   src/speed_profile.cpp
+  src/thesis_conclusions.cpp
   src/thesis_corner.cpp
   src/thesis_report.cpp
   src/thesis_runs.cpp

@@ -207,8 +207,9 @@ namespace qp {
 // WHY THIS METHOD FOR SMALL DENSE MPC QPs
 //
 //   • Cheap start: the unconstrained minimiser needs no phase 1 and is usually close to the
-//     constrained one; every iterate is dual feasible and the dual objective is monotone, so the
-//     method never cycles on typical MPC problems and stops after ≈ |active set| steps.
+//     constrained one; every iterate is dual feasible and the dual objective is monotone, so
+//     active sets do not repeat (exact arithmetic) and the method typically stops after a small
+//     multiple of |active set| steps (max_iterations guards against rounding-induced cycling).
 //   • One factorisation of H per solve (n³/3 flops); each active-set change is an O(n²) update
 //     of (J, R) by orthogonal rotations — numerically stable, no refactorisation.
 //   • All memory has compile-time size: n×n for J and R plus a few vectors. No heap.

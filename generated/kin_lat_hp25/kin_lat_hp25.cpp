@@ -37,18 +37,19 @@ void evaluate_stage(const Input& in, int i, Scalar* g, Scalar* a, Scalar* b) {
   const Scalar t0 = std::cos(z[2]);
   const Scalar t1 = kSamplingTime*z[3]*t0;
   const Scalar t2 = std::sin(z[2]);
-  const Scalar t3 = 1.0/constant::L;
-  const Scalar t4 = std::tan(u[0]);
+  const Scalar t3 = kSamplingTime*z[3]*t2;
+  const Scalar t4 = 1.0/constant::L;
+  const Scalar t5 = std::tan(u[0]);
   g[0] = z[0] + t1;
-  g[1] = z[1] + kSamplingTime*z[3]*t2;
-  g[2] = z[2] + kSamplingTime*z[3]*t3*t4;
+  g[1] = z[1] + t3;
+  g[2] = z[2] + kSamplingTime*z[3]*t4*t5;
   g[3] = z[3] + kSamplingTime*p[0];
-  a[0] = -kSamplingTime*z[3]*t2;
+  a[0] = -t3;
   a[1] = kSamplingTime*t0;
   a[2] = t1;
   a[3] = kSamplingTime*t2;
-  a[4] = kSamplingTime*t3*t4;
-  b[0] = kSamplingTime*z[3]*t3*(t4*t4 + 1.0);
+  a[4] = kSamplingTime*t4*t5;
+  b[0] = kSamplingTime*z[3]*t4*(t5*t5 + 1.0);
 }
 
 // y = A x over the structural nonzeros of A

@@ -19,21 +19,22 @@ namespace constant {
 // g(z, u, p): the discretised model
 void evaluate_model(const Scalar* z, const Scalar* u, const Scalar* p, Scalar* z_next) {
   (void)z; (void)u; (void)p;
-  const Scalar t0 = kSamplingTime*u[0];
-  const Scalar t1 = 2.0*z[3] + t0;
-  const Scalar t2 = z[2] + 0.5*kSamplingTime*u[1];
-  const Scalar t3 = std::cos(t2);
-  const Scalar t4 = std::cos(z[2]);
-  const Scalar t5 = z[3] + t0;
-  const Scalar t6 = z[2] + kSamplingTime*u[1];
+  const Scalar t0 = kSamplingTime*u[1];
+  const Scalar t1 = z[2] + 0.5*t0;
+  const Scalar t2 = std::cos(t1);
+  const Scalar t3 = kSamplingTime*u[0];
+  const Scalar t4 = 2.0*z[3] + t3;
+  const Scalar t5 = std::cos(z[2]);
+  const Scalar t6 = z[2] + t0;
   const Scalar t7 = std::cos(t6);
-  const Scalar t8 = std::sin(t6);
-  const Scalar t9 = std::sin(z[2]);
-  const Scalar t10 = std::sin(t2);
-  z_next[0] = z[0] + 0.16666666666666666*kSamplingTime*(2.0*t1*t3 + z[3]*t4 + t5*t7);
-  z_next[1] = z[1] + 0.16666666666666666*kSamplingTime*(t5*t8 + z[3]*t9 + 2.0*t1*t10);
+  const Scalar t8 = z[3] + t3;
+  const Scalar t9 = std::sin(t1);
+  const Scalar t10 = std::sin(z[2]);
+  const Scalar t11 = std::sin(t6);
+  z_next[0] = z[0] + 0.16666666666666666*kSamplingTime*(2.0*t2*t4 + z[3]*t5 + t7*t8);
+  z_next[1] = z[1] + 0.16666666666666666*kSamplingTime*(2.0*t9*t4 + z[3]*t10 + t11*t8);
   z_next[2] = t6;
-  z_next[3] = t5;
+  z_next[3] = t8;
 }
 
 // g and its non-structural Jacobian entries at (zref_i, uref_i, p_i), sharing subexpressions
@@ -42,31 +43,32 @@ void evaluate_stage(const Input& in, int i, Scalar* g, Scalar* a, Scalar* b) {
   const Scalar* u = in.uref[i];
   const Scalar* p = in.param[i];
   (void)z; (void)u; (void)p; (void)a; (void)b;
-  const Scalar t0 = kSamplingTime*u[0];
-  const Scalar t1 = 2.0*z[3] + t0;
-  const Scalar t2 = z[2] + 0.5*kSamplingTime*u[1];
-  const Scalar t3 = std::cos(t2);
-  const Scalar t4 = std::cos(z[2]);
-  const Scalar t5 = z[3] + t0;
-  const Scalar t6 = z[2] + kSamplingTime*u[1];
+  const Scalar t0 = kSamplingTime*u[1];
+  const Scalar t1 = z[2] + 0.5*t0;
+  const Scalar t2 = std::cos(t1);
+  const Scalar t3 = kSamplingTime*u[0];
+  const Scalar t4 = 2.0*z[3] + t3;
+  const Scalar t5 = std::cos(z[2]);
+  const Scalar t6 = z[2] + t0;
   const Scalar t7 = std::cos(t6);
-  const Scalar t8 = 0.16666666666666666*kSamplingTime*(2.0*t1*t3 + z[3]*t4 + t5*t7);
-  const Scalar t9 = std::sin(t6);
-  const Scalar t10 = std::sin(z[2]);
-  const Scalar t11 = std::sin(t2);
-  const Scalar t12 = t5*t9 + z[3]*t10 + 2.0*t1*t11;
-  g[0] = z[0] + t8;
-  g[1] = z[1] + 0.16666666666666666*kSamplingTime*t12;
+  const Scalar t8 = z[3] + t3;
+  const Scalar t9 = kSamplingTime*(2.0*t2*t4 + z[3]*t5 + t7*t8);
+  const Scalar t10 = std::sin(t1);
+  const Scalar t11 = std::sin(z[2]);
+  const Scalar t12 = std::sin(t6);
+  const Scalar t13 = kSamplingTime*(2.0*t10*t4 + z[3]*t11 + t12*t8);
+  g[0] = z[0] + 0.16666666666666666*t9;
+  g[1] = z[1] + 0.16666666666666666*t13;
   g[2] = t6;
-  g[3] = t5;
-  a[0] = -0.16666666666666666*kSamplingTime*t12;
-  a[1] = 0.16666666666666666*kSamplingTime*(4.0*t3 + t7 + t4);
-  a[2] = t8;
-  a[3] = 0.16666666666666666*kSamplingTime*(4.0*t11 + t10 + t9);
-  b[0] = 0.16666666666666666*kSamplingTime*(kSamplingTime*t7 + 2.0*kSamplingTime*t3);
-  b[1] = -0.16666666666666666*kSamplingTime*(kSamplingTime*t1*t11 + kSamplingTime*t5*t9);
-  b[2] = 0.16666666666666666*kSamplingTime*(2.0*kSamplingTime*t11 + kSamplingTime*t9);
-  b[3] = 0.16666666666666666*kSamplingTime*(kSamplingTime*t1*t3 + kSamplingTime*t5*t7);
+  g[3] = t8;
+  a[0] = -0.16666666666666666*t13;
+  a[1] = 0.16666666666666666*kSamplingTime*(t5 + 4.0*t2 + t7);
+  a[2] = 0.16666666666666666*t9;
+  a[3] = 0.16666666666666666*kSamplingTime*(4.0*t10 + t12 + t11);
+  b[0] = 0.16666666666666666*kSamplingTime*(2.0*kSamplingTime*t2 + kSamplingTime*t7);
+  b[1] = -0.16666666666666666*kSamplingTime*(kSamplingTime*t10*t4 + kSamplingTime*t12*t8);
+  b[2] = 0.16666666666666666*kSamplingTime*(2.0*kSamplingTime*t10 + kSamplingTime*t12);
+  b[3] = 0.16666666666666666*kSamplingTime*(kSamplingTime*t7*t8 + kSamplingTime*t2*t4);
 }
 
 // y = A x over the structural nonzeros of A

@@ -120,6 +120,7 @@ Footprint measure_footprint(const VariantBench& bench, bool measure_compile) {
       const std::string qualifier = tab2 == std::string::npos ? "" : line.substr(tab2 + 1);
       const std::string signature = line.substr(0, tab);
       fp.stack_max_bytes = std::max(fp.stack_max_bytes, bytes);
+      fp.stack_total_bytes = std::max(0L, fp.stack_total_bytes) + bytes;
       if (signature.find("::solve(") != std::string::npos && signature.find("::qp::") == std::string::npos) {
         fp.stack_solve_bytes = bytes;
         fp.stack_qualifier = qualifier;

@@ -124,8 +124,8 @@ std::string markdown_report(const MachineInfo& mi, const std::vector<VariantRepo
   for (const auto& r : reports) any_fp = any_fp || r.has_footprint;
   if (any_fp) {
     md << "\n### Footprint\n\n";
-    md << "| variant | sizeof(Workspace) | .text bytes | stack of solve() | largest frame | compile time |\n";
-    md << "| --- | ---: | ---: | ---: | ---: | ---: |\n";
+    md << "| variant | sizeof(Workspace) | .text bytes | stack of solve() | largest frame | all frames (bound) | compile time |\n";
+    md << "| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     auto num = [](long v) { return v < 0 ? std::string("?") : std::to_string(v); };
     for (const auto& r : reports) {
       if (!r.has_footprint) continue;
@@ -133,7 +133,7 @@ std::string markdown_report(const MachineInfo& mi, const std::vector<VariantRepo
       md << "| " << r.variant << " | " << f.workspace_bytes << " (" << fmt("%.1f", f.workspace_bytes / 1024.0)
          << " KiB) | " << num(f.text_bytes) << " | " << num(f.stack_solve_bytes)
          << (f.stack_qualifier.empty() ? "" : " (" + f.stack_qualifier + ")") << " | " << num(f.stack_max_bytes)
-         << " | " << (f.compile_seconds < 0 ? std::string("not measured") : fmt("%.2f s", f.compile_seconds))
+         << " | " << num(f.stack_total_bytes) << " | " << (f.compile_seconds < 0 ? std::string("not measured") : fmt("%.2f s", f.compile_seconds))
          << " |\n";
     }
   }
@@ -187,6 +187,7 @@ std::string json_report(const MachineInfo& mi, const std::vector<VariantReport>&
                         {"stack_solve_bytes", r.footprint.stack_solve_bytes},
                         {"stack_solve_qualifier", r.footprint.stack_qualifier},
                         {"stack_max_frame_bytes", r.footprint.stack_max_bytes},
+                        {"stack_all_frames_bytes", r.footprint.stack_total_bytes},
                         {"compile_seconds", r.footprint.compile_seconds}};
     arr.push_back(v);
   }

@@ -51,18 +51,18 @@ class RecordingMpc : public mpcgen::sim::Controller {
   explicit RecordingMpc(std::string name) : name_(std::move(name)), storage_(std::make_unique<Storage>()) {
     namespace sim = mpcgen::sim;
     for (int i = 0; i < Traits::kNumStates; ++i) {
-      const std::string s = Traits::kStateNames[i];
+      const std::string s = Traits::state_name(i);
       state_ref_[i] = sim::bind_state_reference(s, name_);
       state_meas_[i] = sim::bind_measured_state(s, name_);
       if (s == "vy") dynamic_ = true;
     }
     for (int i = 0; i < Traits::kNumInputs; ++i) {
-      const std::string s = Traits::kInputNames[i];
+      const std::string s = Traits::input_name(i);
       input_ref_[i] = sim::bind_input_reference(s, name_);
       input_cmd_[i] = sim::bind_command(s, name_);
       if (s == "a") commands_a_ = true;
     }
-    for (int i = 0; i < Traits::kNumParameters; ++i) param_[i] = sim::bind_parameter(Traits::kParameterNames[i], name_);
+    for (int i = 0; i < Traits::kNumParameters; ++i) param_[i] = sim::bind_parameter(Traits::parameter_name(i), name_);
     storage_->settings = Traits::default_settings();
     reset();
   }
@@ -240,11 +240,11 @@ void write_uncondensed(std::ostream& out, std::size_t step, const typename Trait
   out << "dims " << nx << ' ' << nu << ' ' << np << ' ' << Traits::kHorizon << ' ' << Traits::kControlHorizon << "\n";
   out << "Ts " << format_number(static_cast<double>(Traits::kSamplingTime)) << "\n";
   out << "states";
-  for (int s = 0; s < nx; ++s) out << ' ' << Traits::kStateNames[s];
+  for (int s = 0; s < nx; ++s) out << ' ' << Traits::state_name(s);
   out << "\ninputs";
-  for (int u = 0; u < nu; ++u) out << ' ' << Traits::kInputNames[u];
+  for (int u = 0; u < nu; ++u) out << ' ' << Traits::input_name(u);
   out << "\nparameters";
-  for (int p = 0; p < np; ++p) out << ' ' << Traits::kParameterNames[p];
+  for (int p = 0; p < np; ++p) out << ' ' << Traits::parameter_name(p);
   out << "\n";
   row("x0", in.x0, nx);
   row("u_prev", in.u_prev, nu);

@@ -18,6 +18,7 @@ struct Footprint {
   long text_bytes = -1;             // .text* of the compiled solver (libmpcgen_solver_<name>.a), -1 unknown
   long stack_solve_bytes = -1;      // -fstack-usage of solve() alone (static frame), -1 unknown
   long stack_max_bytes = -1;        // largest frame of any function in the solver
+  long stack_total_bytes = -1;      // sum of all frames: an upper bound of solve()'s stack (no recursion)
   std::string stack_qualifier;      // "static", "dynamic", ... as reported by GCC
   double compile_seconds = -1;      // wall time of the compiler on <name>.cpp, -1 not measured
 };

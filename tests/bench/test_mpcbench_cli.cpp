@@ -1,0 +1,138 @@
+// mpcbench end to end: --dump-qp writes QP files that --solve-qp loads back into the generated
+// solver and solves to the closed loop's solution; malformed files fail with file:line.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  Result r;
+  const std::string command = std::string(MPCBENCH_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(command.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::vector<double> numbers_after(const std::string& text, const std::string& key) {
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line))
+    if (line.rfind(key + " ", 0) == 0) {
+      std::istringstream in(line.substr(key.size()));
+      std::vector<double> v;
+      double d;
+      while (in >> d) v.push_back(d);
+      return v;
+    }
+  return {};
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("mpcbench_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+}  // namespace
+
+TEST(MpcbenchCli, DumpThenSolveGivesTheSameSolution) {
+  const fs::path dir = temp_dir("dump");
+  const Result dump = run("--variant kin_lat_hp10 --no-ipopt --no-footprint --repeats 1 --dump-every 40 --dump-qp " +
+                          dir.string());
+  ASSERT_EQ(dump.code, 0) << dump.out;
+  EXPECT_NE(dump.out.find("| kin_lat_hp10 |"), std::string::npos) << dump.out;
+  int files = 0, active = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "kin_lat_hp10")) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() < 8 || name.compare(name.size() - 4, 4, ".txt") != 0 || name.find(".sol.") != std::string::npos ||
+        name.find(".stages.") != std::string::npos)
+      continue;
+    const fs::path sol = entry.path().parent_path() / (entry.path().stem().string() + ".sol.txt");
+    ASSERT_TRUE(fs::exists(sol)) << sol;
+    ASSERT_TRUE(fs::exists(entry.path().parent_path() / (entry.path().stem().string() + ".stages.txt")));
+    const std::vector<double> expected = numbers_after(read(sol), "x");
+    // The folder name selects the solver (kin_lat_hp10 is the only one with n = 11, m = 50 anyway).
+    const Result solved = run("--solve-qp " + entry.path().string());
+    ASSERT_EQ(solved.code, 0) << solved.out;
+    EXPECT_NE(solved.out.find("variant kin_lat_hp10\n"), std::string::npos) << solved.out;
+    EXPECT_NE(solved.out.find("status optimal\n"), std::string::npos) << solved.out;
+    const std::vector<double> x = numbers_after(solved.out, "x");
+    ASSERT_EQ(x.size(), 11u) << solved.out;
+    ASSERT_EQ(expected.size(), x.size());
+    // The closed loop solved warm, --solve-qp solves cold: the same active set, so the same x to rounding.
+    for (std::size_t j = 0; j < x.size(); ++j) EXPECT_NEAR(x[j], expected[j], 1e-12) << name << " x[" << j << "]";
+    active += numbers_after(solved.out, "active").at(0) > 0;
+    ++files;
+  }
+  EXPECT_GT(files, 10);
+  EXPECT_GT(active, 0);
+  fs::remove_all(dir);
+}
+
+TEST(MpcbenchCli, MalformedFileFailsWithFileAndLine) {
+  const fs::path dir = temp_dir("bad");
+  const fs::path bad = dir / "bad.txt";
+  std::ofstream(bad) << "2 0\n1 0\n0 1\n1 two\n";
+  const Result r = run("--solve-qp " + bad.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find(bad.string() + ":4: f: number 2 is not a number: 'two'"), std::string::npos) << r.out;
+  fs::remove_all(dir);
+}
+
+TEST(MpcbenchCli, SizeWithoutSolverIsExplained) {
+  const fs::path dir = temp_dir("size");
+  const fs::path qp = dir / "tiny.txt";
+  std::ofstream(qp) << "1 0\n1\n0\n-1\n1\n";
+  const Result r = run("--solve-qp " + qp.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("n = 1, m = 0 fits no generated solver"), std::string::npos) << r.out;
+  const Result wrong = run("--solve-qp " + qp.string() + " --variant kin_lat_hp10");
+  EXPECT_EQ(wrong.code, 2);
+  EXPECT_NE(wrong.out.find("does not fit kin_lat_hp10"), std::string::npos) << wrong.out;
+}
+
+TEST(MpcbenchCli, AmbiguousSizeAsksForVariant) {
+  // kin_lat_hp25 and dyn_lat_hp25 both have n = 26, m = 125: outside a dump folder, ask.
+  const fs::path dir = temp_dir("ambiguous");
+  const Result dump = run("--variant kin_lat_hp25 --no-ipopt --no-footprint --repeats 1 --max-time 0.05 --dump-qp " +
+                          dir.string());
+  ASSERT_EQ(dump.code, 0) << dump.out;
+  const fs::path moved = dir / "qp.txt";
+  fs::copy_file(dir / "kin_lat_hp25" / "qp_000000.txt", moved);
+  const Result r = run("--solve-qp " + moved.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("fits several solvers, choose one with --variant"), std::string::npos) << r.out;
+  const Result ok = run("--solve-qp " + moved.string() + " --variant kin_lat_hp25");
+  EXPECT_EQ(ok.code, 0) << ok.out;
+  fs::remove_all(dir);
+}

@@ -1,0 +1,150 @@
+# Embedded targets (issue 5): the single-precision solvers against the double ones on the host,
+# the bare-metal program of examples/embed/ on Cortex-M7 (double) and Cortex-M4F (float) under
+# qemu-system-arm, the same check cross-built for aarch64 under qemu-aarch64, and the footprint
+# report. Registered from tests/CMakeLists.txt; needs GTest and the runtime (mpcgen_sim).
+
+add_executable(embed_float_test float_agreement_test.cpp)
+target_link_libraries(embed_float_test PRIVATE mpcgen_solver_dyn_coupled_hp25 mpcgen_solver_dyn_coupled_hp25_float
+                      mpcgen_solver_kin_lat_hp25 mpcgen_solver_kin_lat_hp25_float mpcgen_sim GTest::gtest_main)
+target_compile_options(embed_float_test PRIVATE -Wall -Wextra)
+gtest_discover_tests(embed_float_test TEST_PREFIX "embed." DISCOVERY_TIMEOUT 60)
+
+# The recorded cases of the cross-built checks, as headers with hex-float literals.
+add_executable(embed_make_cases make_cases.cpp)
+target_link_libraries(embed_make_cases PRIVATE mpcgen_solver_dyn_coupled_hp25 mpcgen_solver_dyn_coupled_hp25_float
+                      mpcgen_solver_kin_lat_hp25 mpcgen_solver_kin_lat_hp25_float mpcgen_sim)
+target_compile_options(embed_make_cases PRIVATE -Wall -Wextra)
+
+# Host strict compile of the float solvers: no silent double promotion in the emitted code.
+foreach(name dyn_coupled_hp25_float kin_lat_hp25_float)
+  add_test(NAME embed.strict_float_compile.${name}
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -Wdouble-promotion
+                   -fno-exceptions -fno-rtti -c ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp
+                   -o ${CMAKE_CURRENT_BINARY_DIR}/strict_${name}.o)
+endforeach()
+
+# --- cross builds --------------------------------------------------------------------------
+# The cross tools come from .ci/install-deps (gcc-arm-none-eabi, libstdc++-arm-none-eabi-newlib,
+# qemu-system-arm, g++-aarch64-linux-gnu, qemu-user). A missing tool does not break the host
+# build: its tests are registered as failing with the package to install.
+set(embed_dir ${PROJECT_SOURCE_DIR}/examples/embed)
+set(embed_cases 10)  # recorded inputs per solver
+set(embed_out ${CMAKE_CURRENT_BINARY_DIR})
+find_program(MPCGEN_ARM_CXX arm-none-eabi-g++)
+find_program(MPCGEN_ARM_SIZE arm-none-eabi-size)
+find_program(MPCGEN_ARM_NM arm-none-eabi-nm)
+find_program(MPCGEN_QEMU_ARM qemu-system-arm)
+find_program(MPCGEN_AARCH64_CXX aarch64-linux-gnu-g++)
+find_program(MPCGEN_QEMU_AARCH64 qemu-aarch64)
+
+function(embed_missing_tool test tool package)
+  add_test(NAME ${test} COMMAND ${CMAKE_COMMAND} -E echo "${tool} not found: install ${package} (.ci/install-deps)")
+  set_tests_properties(${test} PROPERTIES WILL_FAIL TRUE)
+endfunction()
+
+set(embed_solvers dyn_coupled_hp25 kin_lat_hp25 dyn_coupled_hp25_float kin_lat_hp25_float)
+set(embed_case_headers "")
+foreach(name IN LISTS embed_solvers)
+  add_custom_command(OUTPUT ${embed_out}/cases/embed_cases_${name}.h
+                     COMMAND embed_make_cases ${name} ${embed_cases} ${embed_out}/cases/embed_cases_${name}.h
+                     DEPENDS embed_make_cases
+                     COMMENT "Recording ${embed_cases} corner inputs for ${name}" VERBATIM)
+  list(APPEND embed_case_headers ${embed_out}/cases/embed_cases_${name}.h)
+endforeach()
+file(MAKE_DIRECTORY ${embed_out}/cases)
+
+set(embed_flags -std=c++17 -O2 -Wall -Wextra -Werror -Wdouble-promotion -fno-exceptions -fno-rtti
+    -fno-threadsafe-statics -ffunction-sections -fdata-sections)
+
+# embed_cross(<elf> <compiler> <flags...> SOLVERS <names...> SOURCES <files...> LINK <flags...>)
+function(embed_cross elf compiler)
+  cmake_parse_arguments(ARG "" "" "FLAGS;SOLVERS;SOURCES;LINK" ${ARGN})
+  set(sources ${ARG_SOURCES})
+  set(includes -I${embed_out}/cases -I${embed_dir})
+  set(depends ${ARG_SOURCES} ${embed_case_headers} ${embed_dir}/semihosting.h ${embed_dir}/mps2.ld)
+  foreach(name IN LISTS ARG_SOLVERS)
+    list(APPEND sources ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp)
+    list(APPEND includes -I${MPCGEN_GENERATED_DIR}/${name})
+    list(APPEND depends ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp ${MPCGEN_GENERATED_DIR}/${name}/${name}.h)
+  endforeach()
+  get_filename_component(elf_name ${elf} NAME)
+  add_custom_command(OUTPUT ${elf}
+                     COMMAND ${compiler} ${ARG_FLAGS} ${includes} ${sources} ${ARG_LINK} -o ${elf}
+                     DEPENDS ${depends} WORKING_DIRECTORY ${embed_out}
+                     COMMENT "Cross-building ${elf_name}" VERBATIM)
+endfunction()
+
+# Cortex-M: one image per CPU with both variants, one small image per variant for the footprint.
+set(arm_link -nostartfiles -T ${embed_dir}/mps2.ld -Wl,--gc-sections --specs=nano.specs -lm)
+set(cm7_flags -mcpu=cortex-m7 -mthumb -mfpu=fpv5-d16 -mfloat-abi=hard)
+set(cm4_flags -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard)
+set(embed_images "")
+if(MPCGEN_ARM_CXX AND MPCGEN_QEMU_ARM)
+  embed_cross(${embed_out}/embed_check_cm7.elf ${MPCGEN_ARM_CXX} FLAGS ${cm7_flags} ${embed_flags} -DEMBED_DOUBLE
+              SOLVERS dyn_coupled_hp25 kin_lat_hp25 SOURCES ${embed_dir}/embed_check.cpp ${embed_dir}/startup.cpp
+              LINK ${arm_link})
+  embed_cross(${embed_out}/embed_check_cm4f.elf ${MPCGEN_ARM_CXX} FLAGS ${cm4_flags} ${embed_flags} -DEMBED_FLOAT
+              SOLVERS dyn_coupled_hp25_float kin_lat_hp25_float SOURCES ${embed_dir}/embed_check.cpp ${embed_dir}/startup.cpp
+              LINK ${arm_link})
+  list(APPEND embed_images ${embed_out}/embed_check_cm7.elf ${embed_out}/embed_check_cm4f.elf)
+  set(qemu_cm7 ${MPCGEN_QEMU_ARM} -M mps2-an500 -cpu cortex-m7 -semihosting -nographic -monitor none -serial none)
+  set(qemu_cm4 ${MPCGEN_QEMU_ARM} -M mps2-an386 -cpu cortex-m4 -semihosting -nographic -monitor none -serial none)
+  add_test(NAME embed.qemu_cortex_m7_double COMMAND ${qemu_cm7} -kernel ${embed_out}/embed_check_cm7.elf)
+  add_test(NAME embed.qemu_cortex_m4f_float COMMAND ${qemu_cm4} -kernel ${embed_out}/embed_check_cm4f.elf)
+  set_tests_properties(embed.qemu_cortex_m7_double embed.qemu_cortex_m4f_float PROPERTIES
+                       TIMEOUT 120 PASS_REGULAR_EXPRESSION "\n20 passed, 0 failed" FAIL_REGULAR_EXPRESSION "FAIL")
+  # No heap: the image must not contain malloc or the _sbrk it would need.
+  add_test(NAME embed.cortex_m_no_heap
+           COMMAND ${CMAKE_COMMAND} -DNM=${MPCGEN_ARM_NM} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_heap.cmake
+                   ${embed_out}/embed_check_cm7.elf ${embed_out}/embed_check_cm4f.elf)
+
+  # Footprint images: the solver called on static objects, nothing else (examples/embed/footprint_main.cpp).
+  foreach(variant dyn_coupled_hp25 kin_lat_hp25)
+    foreach(precision double float)
+      if(precision STREQUAL "float")
+        set(name ${variant}_float)
+        set(flags ${cm4_flags})
+        set(cpu cm4f)
+      else()
+        set(name ${variant})
+        set(flags ${cm7_flags})
+        set(cpu cm7)
+      endif()
+      set(fp_dir ${embed_out}/footprint_${name})
+      file(MAKE_DIRECTORY ${fp_dir})
+      embed_cross(${fp_dir}/${name}_${cpu}.elf ${MPCGEN_ARM_CXX} FLAGS ${flags} ${embed_flags} -fstack-usage
+                  -DEMBED_SOLVER=${name} SOLVERS ${name} SOURCES ${embed_dir}/footprint_main.cpp ${embed_dir}/startup.cpp
+                  LINK ${arm_link} -Wl,-Map=${fp_dir}/${name}.map)
+      list(APPEND embed_images ${fp_dir}/${name}_${cpu}.elf)
+    endforeach()
+  endforeach()
+else()
+  embed_missing_tool(embed.qemu_cortex_m7_double "arm-none-eabi-g++ / qemu-system-arm"
+                     "gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm")
+  embed_missing_tool(embed.qemu_cortex_m4f_float "arm-none-eabi-g++ / qemu-system-arm"
+                     "gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm")
+endif()
+
+# aarch64 Linux: the same check, hosted, double and float solvers in one program.
+if(MPCGEN_AARCH64_CXX AND MPCGEN_QEMU_AARCH64)
+  embed_cross(${embed_out}/embed_check_aarch64 ${MPCGEN_AARCH64_CXX} FLAGS ${embed_flags} -DEMBED_HOSTED -DEMBED_DOUBLE
+              -DEMBED_FLOAT SOLVERS ${embed_solvers} SOURCES ${embed_dir}/embed_check.cpp LINK -lm)
+  list(APPEND embed_images ${embed_out}/embed_check_aarch64)
+  add_test(NAME embed.qemu_aarch64
+           COMMAND ${MPCGEN_QEMU_AARCH64} -L /usr/aarch64-linux-gnu ${embed_out}/embed_check_aarch64)
+  set_tests_properties(embed.qemu_aarch64 PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "\n40 passed, 0 failed"
+                       FAIL_REGULAR_EXPRESSION "FAIL")
+else()
+  embed_missing_tool(embed.qemu_aarch64 "aarch64-linux-gnu-g++ / qemu-aarch64" "g++-aarch64-linux-gnu qemu-user")
+endif()
+
+add_custom_target(embed_images ALL DEPENDS ${embed_images})
+
+# The footprint table (docs/embedding.md): `cmake --build build --target embed_footprint`.
+if(MPCGEN_ARM_CXX AND MPCGEN_QEMU_ARM)
+  set(footprint_command ${CMAKE_COMMAND} -DSIZE=${MPCGEN_ARM_SIZE} -DNM=${MPCGEN_ARM_NM} -DQEMU=${MPCGEN_QEMU_ARM}
+      -DDIR=${embed_out} -P ${CMAKE_CURRENT_SOURCE_DIR}/footprint.cmake)
+  add_custom_target(embed_footprint COMMAND ${footprint_command} DEPENDS ${embed_images} VERBATIM)
+  add_test(NAME embed.footprint COMMAND ${footprint_command})
+  set_tests_properties(embed.footprint PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "dyn_coupled_hp25_float")
+endif()
