@@ -1,11 +1,15 @@
 // mpcsim: drive one generated controller variant around a road and print its indicator row.
 #include <CLI/CLI.hpp>
 
+#include <chrono>
+#include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "mpcgen/sim/centre_line_csv.h"
 #include "mpcgen/sim/closed_loop.h"
@@ -17,12 +21,84 @@
 
 using namespace mpcgen::sim;
 
+namespace {
+
+// The command as typed, with the program's path reduced to its name (so the report does not
+// depend on where the build directory is).
+std::string command_line(int argc, char** argv) {
+  std::string cmd = std::filesystem::path(argv[0]).filename().string();
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    const bool quote = arg.empty() || arg.find_first_of(" \t'\"$`\\") != std::string::npos;
+    cmd += " " + (quote ? "'" + arg + "'" : arg);
+  }
+  return cmd;
+}
+
+// "AMD EPYC, 2 logical CPUs" from /proc/cpuinfo where there is one.
+std::string machine_description() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line, model;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos) {
+      model = line.substr(line.find(':') + 1);
+      model.erase(0, model.find_first_not_of(" \t"));
+      break;
+    }
+  const unsigned cpus = std::thread::hardware_concurrency();
+  std::string out = model;
+  if (cpus > 0) out += (out.empty() ? "" : ", ") + std::to_string(cpus) + " logical CPUs";
+  return out;
+}
+
+// `file` relative to the directory of `markdown` (both as given on the command line).
+std::string link_from(const std::string& markdown, const std::string& file) {
+  namespace fs = std::filesystem;
+  if (markdown.empty()) return file;
+  const fs::path base = fs::absolute(markdown).lexically_normal().parent_path();
+  return fs::absolute(file).lexically_normal().lexically_relative(base).generic_string();
+}
+
+int run_thesis(const VariantRegistry& registry, const ReproductionSetup& setup, const std::string& markdown_file,
+               const std::string& plots_prefix, const std::string& command) {
+  const auto start = std::chrono::steady_clock::now();
+  const ThesisReproduction rep = run_thesis_reproduction(registry, setup);
+  const std::vector<ConclusionResult> conclusions = evaluate_thesis_conclusions(rep);
+  ReportContext context;
+  context.command = command;
+  context.machine = machine_description();
+  if (!plots_prefix.empty()) {
+    const std::filesystem::path dir = std::filesystem::path(plots_prefix + "x").parent_path();
+    if (!dir.empty()) std::filesystem::create_directories(dir);
+    const Path path = make_thesis_corner(setup.corner);
+    for (const ThesisComparison& c : rep.runs) {
+      if (!c.built || !c.run->figure) continue;
+      std::vector<std::string>& links = context.plots[c.run];
+      for (const std::string& file : write_run_plots(plots_prefix + thesis_run_slug(*c.run), path, c.result))
+        links.push_back(link_from(markdown_file, file));
+    }
+  }
+  std::cout << thesis_reproduction_text(rep, conclusions);
+  if (!markdown_file.empty()) {
+    std::ofstream out(markdown_file);
+    out << thesis_reproduction_markdown(rep, conclusions, context);
+    if (!out) throw std::runtime_error(markdown_file + ": cannot write");
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  char elapsed[32];
+  std::snprintf(elapsed, sizeof elapsed, "%.1f s", seconds);
+  std::cout << "\nmpcsim --thesis: " << thesis_summary_line(rep, conclusions) << " (" << elapsed << ")\n";
+  return 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"Closed-loop simulation of a generated MPC variant (thesis chapter 6)."};
   std::string variant = "kin_lat_hp25", plant_name = "linear", path_name = "corner";
-  std::string strategy_name = "auto", profile_name = "vmax", heading_name = "yaw", log_file, markdown_file, plots_prefix;
+  std::string strategy_name = "auto", profile_name = "vmax", heading_name = "course", log_file, markdown_file, plots_prefix;
   double cruise_speed = 0.0, v_cap = 10.0, profile_mu = 0.0, transition = CornerGeometry{}.transition_length, offset = 0.0, max_time = 60.0;
-  bool list = false, no_header = false, thesis = false;
+  bool list = false, no_header = false, thesis = false, accelerated_stages = false;
   app.add_option("-c,--variant", variant, "controller variant (see --list)");
   app.add_option("-p,--plant", plant_name, "plant: kinematic, linear (dynamic, linear tyres), pacejka");
   app.add_option("-r,--path", path_name, "'corner' (thesis test corner) or a CSV centre line x,y[,width]");
@@ -31,19 +107,29 @@ int main(int argc, char** argv) {
                  "--cruise-speed is given, else decoupled");
   app.add_option("--profile", profile_name, "speed profile: vmax (thesis 5.7.1) or braking (5.7.3)");
   app.add_option("--kinematic-heading", heading_name,
-                 "what kinematic variants get as psi and v on a slipping plant: yaw (psi, vx) or course "
-                 "(psi + atan(vy/vx), |v|)");
+                 "what kinematic variants get as psi and v on a slipping plant: course (default: the direction "
+                 "of travel psi + atan(vy/vx) and the total speed, what the slip-free kinematic model describes) "
+                 "or yaw (psi and vx)");
   app.add_option("--cruise-speed", cruise_speed, "constant speed for the cruise strategy [m/s]");
   app.add_option("--v-cap", v_cap, "straight-road speed limit of the profile [m/s]");
   app.add_option("--profile-mu", profile_mu, "friction the speed profile assumes (default: the road's mu)");
   app.add_option("--transition", transition,
                  "clothoid length at each end of the test corner's arc [m] (0: the curvature steps)");
+  app.add_flag("--accelerated-stages", accelerated_stages,
+               "space the horizon's stages by the planned acceleration (v t + a t^2/2) instead of v Ts apart "
+               "(Algorithm 1); not in the thesis");
   app.add_option("--offset", offset, "initial lateral offset, left positive [m]");
   app.add_option("--max-time", max_time, "give up after this simulated time [s]");
   app.add_option("--log", log_file, "write the per-step CSV log here");
-  app.add_option("--plots", plots_prefix, "write PREFIX_path.png, PREFIX_speed.png, PREFIX_steering.png (with --thesis: PREFIX<run>_...)");
-  app.add_flag("--thesis", thesis, "run every thesis table configuration this build has a variant for");
-  app.add_option("--markdown", markdown_file, "with --thesis: write the comparison tables (markdown) here");
+  app.add_option("--plots", plots_prefix,
+                 "write PREFIX_path.png, PREFIX_speed.png, PREFIX_steering.png (with --thesis: PREFIX<run>_*.png "
+                 "for a few representative runs; PREFIX may be a directory ending in /)");
+  app.add_flag("--thesis", thesis,
+               "run every configuration of the thesis's Tables 6.5.1-7.4.1, print them beside the thesis's "
+               "figures with a verdict on each of its conclusions");
+  app.add_option("--markdown", markdown_file,
+                 "with --thesis: write the report (tables, plots, verdicts, assumptions) here, e.g. "
+                 "docs/thesis-reproduction.md");
   app.add_flag("--list", list, "list the controller variants in this build and exit");
   app.add_flag("--no-header", no_header, "print the indicator row only");
   CLI11_PARSE(app, argc, argv);
@@ -58,19 +144,14 @@ int main(int argc, char** argv) {
     CornerGeometry corner;
     corner.transition_length = transition;
     if (thesis) {
-      const Path path = make_thesis_corner(corner);
-      const KinematicHeading heading = parse_kinematic_heading(heading_name);
-      const auto comparisons =
-          run_thesis_reproduction(registry, path, params, &std::cout, !plots_prefix.empty(), heading);
-      if (!plots_prefix.empty())
-        for (const ThesisComparison& c : comparisons)
-          if (c.built) write_run_plots(plots_prefix + thesis_run_slug(*c.run), path, c.result);
-      if (!markdown_file.empty()) {
-        std::ofstream out(markdown_file);
-        out << thesis_comparison_markdown(comparisons, params, corner, heading);
-        if (!out) throw std::runtime_error(markdown_file + ": cannot write");
-      }
-      return 0;
+      if (accelerated_stages)
+        throw std::invalid_argument("--accelerated-stages does not apply to --thesis: the thesis's tables use "
+                                    "Algorithm 1's spacing (supplementary runs S4 show the other)");
+      ReproductionSetup setup;
+      setup.params = params;
+      setup.corner = corner;
+      setup.heading = parse_kinematic_heading(heading_name);
+      return run_thesis(registry, setup, markdown_file, plots_prefix, command_line(argc, argv));
     }
     std::unique_ptr<Controller> controller = registry.create(variant);
     const Path path = path_name == "corner" ? make_thesis_corner(corner) : load_centre_line_csv(path_name);
@@ -92,6 +173,7 @@ int main(int argc, char** argv) {
     scenario.profile_settings.mu = profile_mu > 0.0 ? profile_mu : params.mu;
     scenario.profile_settings.gravity = params.gravity;
     scenario.initial_offset = offset;
+    scenario.accelerated_stages = accelerated_stages;
     scenario.max_time = max_time;
     scenario.record_log = !log_file.empty() || !plots_prefix.empty();
 

@@ -119,10 +119,14 @@ RunResult run_closed_loop(const Path& path, Plant& plant, Controller& controller
     }
     builder.build(selection, x.psi, refs);
     Command u;
-    if (scenario.strategy != Strategy::kCoupled) {
-      u.a = pi.update(refs[0].v, x.vx, ts);
-      for (StageReference& r : refs) r.a_param = u.a;  // the MPC predicts with the PI's output
+    if (scenario.strategy != Strategy::kCoupled) u.a = pi.update(refs[0].v, x.vx, ts);
+    if (scenario.accelerated_stages) {
+      const double planned = scenario.strategy == Strategy::kCoupled ? u_prev.a : u.a;
+      space_stages_for_acceleration(path, step_distance / ts, planned, ts, selection);
+      builder.build(selection, x.psi, refs);
     }
+    if (scenario.strategy != Strategy::kCoupled)
+      for (StageReference& r : refs) r.a_param = u.a;  // the MPC predicts with the PI's output
     VehicleState measured = x;
     if (course_heading) {
       measured.psi = x.psi + std::atan2(x.vy, x.vx);

@@ -1,5 +1,7 @@
 #include "mpcgen/sim/thesis_runs.h"
 
+#include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace mpcgen::sim {
@@ -14,7 +16,7 @@ std::vector<ThesisRun> make_runs() {
   using S = Strategy;
   using F = ProfileKind;
   std::vector<ThesisRun> runs = {
-      {"6.5.1", "kinematic MPC, cruise 10 m/s (CVXGEN MPC row)", "kin_lat_hp25", P::kKinematic, S::kCruise,
+      {"6.5.1", "CVXGEN MPC row, cruise 10 m/s", "kin_lat_hp25", P::kKinematic, S::kCruise,
        F::kConstant, 10.0, fig(0, 0, 8.8, 0)},
       {"7.1.2", "Hp = 10", "kin_lat_hp10", P::kKinematic, S::kDecoupled, F::kVmax, 0, fig(0.7, 10.3, 2.4, 0.2)},
       {"7.1.2", "Hp = 25", "kin_lat_hp25", P::kKinematic, S::kDecoupled, F::kVmax, 0, fig(0.3, 1.1, 9.4, 0.2)},
@@ -87,6 +89,14 @@ std::string thesis_table_caption(const std::string& table) {
   for (const auto& c : captions)
     if (table == c.table) return c.caption;
   return "";
+}
+
+std::string thesis_figure_text(double value) {
+  char buf[32];
+  if (value == 0.0) return "0";
+  const double tenths = value * 10.0;
+  std::snprintf(buf, sizeof buf, std::fabs(tenths - std::round(tenths)) < 1e-9 ? "%.1f" : "%.2f", value);
+  return buf;
 }
 
 const ThesisRun* find_thesis_run(const std::string& table, const std::string& label) {

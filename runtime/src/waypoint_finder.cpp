@@ -110,6 +110,29 @@ void WaypointFinder::find(double x, double y, double step_distance, std::size_t 
   fill_stages(path_, nearest(x, y), x, y, step_distance, settings_.spacing, out);
 }
 
+void space_stages_for_acceleration(const Path& path, double v, double a, double ts, WaypointSelection& out) {
+  const std::size_t count = out.index.size();
+  if (count < 2 || out.s.size() != count) return;
+  const std::size_t last = path.size() - 1;
+  const double s0 = out.s[0];
+  double previous = s0;
+  for (std::size_t i = 1; i < count; ++i) {
+    const double t = static_cast<double>(i) * ts;
+    const double target = std::clamp(s0 + v * t + 0.5 * a * t * t, previous, path.length());
+    previous = target;
+    std::size_t j = out.index[i - 1];
+    while (j < last && path[j + 1].s <= target) ++j;
+    if (out.interpolated) {
+      out.index[i] = j;  // the waypoint starting the segment that holds the stage
+      out.s[i] = target;
+    } else {
+      if (j < last && std::fabs(path[j + 1].s - target) < std::fabs(path[j].s - target)) ++j;
+      out.index[i] = j;
+      out.s[i] = path[j].s;
+    }
+  }
+}
+
 std::size_t brute_force_nearest(const Path& path, double x, double y) {
   std::size_t best = 0;
   double best_d2 = std::numeric_limits<double>::infinity();

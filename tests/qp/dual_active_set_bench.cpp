@@ -5,7 +5,7 @@
 //
 // BM_DualActiveSetCold: qp_reset before every solve (no warm start).
 // BM_DualActiveSetWarm: a drifting sequence of QPs (consecutive MPC problems), warm started.
-// BM_Ipopt:             the Ipopt reference without polish cost separated (includes the polish).
+// BM_Ipopt:             solve_with_ipopt as the tests use it (application setup + Ipopt + polish).
 // Counters: iterations / active = mean add+drop steps and active-set size per solve.
 #include <benchmark/benchmark.h>
 

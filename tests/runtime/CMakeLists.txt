@@ -20,3 +20,16 @@ endif()
 target_link_libraries(mpcgen_sim_tests PRIVATE mpcgen_sim_variants Eigen3::Eigen GTest::gtest_main)
 target_compile_options(mpcgen_sim_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(mpcgen_sim_tests)
+
+# The README's commands: one closed loop on the thesis corner, and the whole thesis reproduction
+# (into the build directory; docs/thesis-reproduction.md is produced by the same command).
+add_test(NAME mpcsim.SingleThesisCornerRun
+         COMMAND mpcsim -c kin_lat_hp25 -p kinematic --cruise-speed 10)
+set_tests_properties(mpcsim.SingleThesisCornerRun PROPERTIES
+                     PASS_REGULAR_EXPRESSION "controller.*result\nkin_lat_hp25 +kinematic +cruise .* ok")
+add_test(NAME mpcsim.ThesisReproduction
+         COMMAND mpcsim --thesis --markdown ${CMAKE_CURRENT_BINARY_DIR}/thesis-reproduction.md
+                 --plots ${CMAKE_CURRENT_BINARY_DIR}/figures/)
+set_tests_properties(mpcsim.ThesisReproduction PROPERTIES
+                     PASS_REGULAR_EXPRESSION "mpcsim --thesis: [0-9]+ of [0-9]+ thesis configurations completed"
+                     TIMEOUT 180)

@@ -11,7 +11,7 @@ namespace mpcgen::sim {
 namespace {
 
 RunResult drive(const std::string& variant, PlantKind plant_kind, Strategy strategy, double cruise = 10.0,
-               KinematicHeading heading = KinematicHeading::kYaw) {
+               KinematicHeading heading = KinematicHeading::kCourse) {
   const Path path = make_thesis_corner();
   auto controller = generated_variants().create(variant);
   auto plant = make_plant(plant_kind, VehicleParams{});

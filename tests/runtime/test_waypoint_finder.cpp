@@ -108,3 +108,33 @@ TEST(WaypointFinder, StagesAreVTsApartFromTheVehiclesProjection) {
 
 }  // namespace
 }  // namespace mpcgen::sim
+
+namespace mpcgen::sim {
+namespace {
+
+TEST(WaypointFinder, AcceleratedStagesFollowConstantAcceleration) {
+  const Path path = make_thesis_corner();
+  WaypointFinder finder(path);
+  const double v = 8.0, ts = 0.01;
+  WaypointSelection sel;
+  finder.find(path[700].x, path[700].y, v * ts, 26, sel);
+  WaypointSelection unchanged = sel;
+  space_stages_for_acceleration(path, v, 0.0, ts, unchanged);  // a = 0: Algorithm 1's spacing
+  for (std::size_t i = 0; i < sel.s.size(); ++i) EXPECT_NEAR(unchanged.s[i], sel.s[i], 1e-12) << i;
+
+  WaypointSelection braking = sel;
+  space_stages_for_acceleration(path, v, -4.0, ts, braking);
+  for (std::size_t i = 1; i < braking.s.size(); ++i) {
+    const double t = static_cast<double>(i) * ts;
+    EXPECT_NEAR(braking.s[i], sel.s[0] + v * t - 2.0 * t * t, 1e-12) << i;
+    EXPECT_LE(path[braking.index[i]].s, braking.s[i]) << i;  // the segment holding the stage
+    EXPECT_GT(path[braking.index[i] + 1].s, braking.s[i]) << i;
+  }
+  // Braking to a stop: the stages never run backwards.
+  WaypointSelection stop = sel;
+  space_stages_for_acceleration(path, 0.5, -50.0, ts, stop);
+  for (std::size_t i = 1; i < stop.s.size(); ++i) EXPECT_GE(stop.s[i], stop.s[i - 1]);
+}
+
+}  // namespace
+}  // namespace mpcgen::sim

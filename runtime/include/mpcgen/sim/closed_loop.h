@@ -46,6 +46,10 @@ struct Scenario {
   AccelerationLimits acceleration_limits;
   WaypointSearchSettings search;
   KinematicHeading kinematic_heading = KinematicHeading::kCourse;
+  // Space the horizon's stages by the planned acceleration (space_stages_for_acceleration: the
+  // PI's output, or under the coupled strategy the previous period's acceleration) instead of
+  // v Ts apart as Algorithm 1 does. Off by default, as in the thesis.
+  bool accelerated_stages = false;
   double initial_offset = 0.0;       // start this far left of the centre line [m]
   double max_time = 60.0;            // [s]; not finishing by then counts as failure
   double abort_offset = 5.0;         // stop simulating once this far from the centre line [m]

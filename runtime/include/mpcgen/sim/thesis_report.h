@@ -1,7 +1,10 @@
-// Runs every thesis configuration this build has a variant for and formats ours beside the
-// thesis's figures (the tables of docs/thesis-reproduction.md).
+// The thesis reproduction (`mpcsim --thesis`): runs every configuration of the thesis's result
+// tables this build has a variant for, plus a few supplementary runs the explanations of the
+// verdicts rest on, and formats ours beside the thesis's figures: text tables for the terminal
+// and docs/thesis-reproduction.md.
 #pragma once
 
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -13,25 +16,111 @@
 
 namespace mpcgen::sim {
 
+// What every run of the reproduction shares beyond its ThesisRun.
+struct ReproductionSetup {
+  VehicleParams params;
+  CornerGeometry corner;
+  KinematicHeading heading = KinematicHeading::kCourse;
+};
+
 struct ThesisComparison {
   const ThesisRun* run = nullptr;
   bool built = false;  // false: the variant is not in this build, `result` is empty
+  RunResult result;    // with its per-step log
+};
+
+// A run outside the thesis's tables that an explanation of a verdict rests on (the horizons with
+// the braking profile or with accelerated stages, the sharp corner, the other kinematic heading).
+struct SupplementaryRun {
+  std::string group;  // "S1" .. "S4"
+  std::string label;
+  std::string variant;
+  PlantKind plant = PlantKind::kDynamicLinear;
+  Strategy strategy = Strategy::kDecoupled;
+  ProfileKind profile = ProfileKind::kVmax;
+  double cruise_speed = 0.0;
+  double transition_length = -1.0;  // >= 0: corner clothoid length; < 0: the setup's corner
+  bool other_heading = false;       // kinematic variants get the heading the table runs do not use
+  bool accelerated_stages = false;  // Scenario::accelerated_stages
+};
+const std::vector<SupplementaryRun>& supplementary_runs();
+std::string supplementary_group_title(const std::string& group);
+
+struct SupplementaryComparison {
+  const SupplementaryRun* run = nullptr;
+  bool built = false;
+  double transition_length = 0.0;  // of the corner it drove
+  KinematicHeading heading = KinematicHeading::kCourse;
   RunResult result;
 };
 
-// `progress`, if given, receives one indicator row per finished run. `record_logs` keeps each
-// run's per-step log (for plots).
-std::vector<ThesisComparison> run_thesis_reproduction(const VariantRegistry& variants, const Path& path,
-                                                      const VehicleParams& params, std::ostream* progress,
-                                                      bool record_logs = false,
-                                                      KinematicHeading heading = KinematicHeading::kYaw);
+struct ThesisReproduction {
+  ReproductionSetup setup;
+  std::vector<ThesisComparison> runs;                   // thesis_runs() order
+  std::vector<SupplementaryComparison> supplementary;  // supplementary_runs() order
+};
+
+// `progress`, if given, receives one line per finished run.
+ThesisReproduction run_thesis_reproduction(const VariantRegistry& variants, const ReproductionSetup& setup,
+                                           std::ostream* progress = nullptr, bool with_supplementary = true);
+
+const ThesisComparison* find_comparison(const ThesisReproduction& rep, const std::string& table,
+                                        const std::string& label);
 
 // A file-name-safe identifier of a run, e.g. "table_7_3_1_kinematic_10_m_s".
 std::string thesis_run_slug(const ThesisRun& run);
 
-// One markdown table per thesis table, "ours (thesis)" in each cell, and the assumptions.
-std::string thesis_comparison_markdown(const std::vector<ThesisComparison>& comparisons,
-                                       const VehicleParams& params, const CornerGeometry& corner,
-                                       KinematicHeading heading = KinematicHeading::kYaw);
+// Configurations that completed the corner (on the road, finished, re-entered), ours and the
+// thesis's, over the runs this build has the variant for.
+struct CompletionCount {
+  int built = 0, total = 0, ours = 0, thesis = 0;
+};
+CompletionCount count_completed(const ThesisReproduction& rep);
+
+// The thesis's conclusions (chapter 8, and those drawn from Tables 7.1.2 and 7.3.1) checked
+// against the measured numbers (thesis_conclusions.cpp). Each conclusion is broken into criteria
+// with stated thresholds; every criterion is evaluated on our runs and, as a check that it
+// encodes the thesis fairly, on the thesis's own figures.
+enum class Verdict { kConfirmed, kPartlyConfirmed, kNotConfirmed, kNotEvaluated };
+const char* to_string(Verdict v);  // "confirmed", "partly confirmed", "not confirmed", "not evaluated"
+
+struct CriterionResult {
+  std::string text;
+  bool evaluated = false, holds = false;                // on our runs (not evaluated: a variant is missing)
+  bool thesis_evaluated = false, thesis_holds = false;  // on the thesis's figures
+  std::string evidence, thesis_evidence;
+  std::string why_not;  // when it does not hold on our runs: where and why, from the measurements
+};
+
+struct ConclusionResult {
+  std::string id;     // "7.1.2", "8.1", ...
+  std::string title;  // "Prediction horizon"
+  std::string claim;  // the thesis's conclusion, in brief
+  std::vector<CriterionResult> criteria;
+  Verdict verdict = Verdict::kNotEvaluated;  // all evaluated criteria hold / some / none / none evaluated
+  int met = 0, evaluated = 0;
+};
+
+std::vector<ConclusionResult> evaluate_thesis_conclusions(const ThesisReproduction& rep);
+
+struct ReportContext {
+  std::string command;  // shown at the top of the markdown as the command that produced it
+  std::string machine;  // CPU description for the timing caveat; empty: unknown
+  // Image links per plotted run, relative to the markdown file.
+  std::map<const ThesisRun*, std::vector<std::string>> plots;
+};
+
+// docs/thesis-reproduction.md: the tables with the thesis's figures beside ours, the plots, the
+// verdict on each thesis conclusion, the supplementary runs and the assumptions. No timestamps:
+// rerunning on the same machine changes only the timing figures.
+std::string thesis_reproduction_markdown(const ThesisReproduction& rep,
+                                         const std::vector<ConclusionResult>& conclusions,
+                                         const ReportContext& context);
+
+// The same tables and verdicts as fixed-width text (the terminal output of `mpcsim --thesis`).
+std::string thesis_reproduction_text(const ThesisReproduction& rep, const std::vector<ConclusionResult>& conclusions);
+
+// "20 of 30 thesis configurations completed the corner (thesis: 27 of 30); conclusions: ...".
+std::string thesis_summary_line(const ThesisReproduction& rep, const std::vector<ConclusionResult>& conclusions);
 
 }  // namespace mpcgen::sim

@@ -33,6 +33,10 @@ const std::vector<ThesisRun>& thesis_runs();
 // The thesis's caption of a table ("7.1.2" -> "Performance comparison for different horizons").
 std::string thesis_table_caption(const std::string& table);
 
+// A figure of the thesis's tables as printed there: one decimal ("9.0"), or as many as it has
+// ("2.52"), and "0" for its zeros.
+std::string thesis_figure_text(double value);
+
 // The run of `table` labelled `label`; nullptr if there is none.
 const ThesisRun* find_thesis_run(const std::string& table, const std::string& label);
 

@@ -61,6 +61,15 @@ class WaypointFinder {
   std::size_t last_ = 0;
 };
 
+// Moves stages 1.. of a selection to where a car leaving stage 0 at speed v with the constant
+// acceleration a will be at t = i ts: s_0 + v t + a t^2 / 2 (never backwards, clamped to the
+// path's end), then re-picks the waypoints (interpolated selections keep the exact arc length).
+// Algorithm 1 spaces the stages v Ts apart; a controller that predicts with a planned
+// acceleration (the PI's output, held over the horizon) otherwise sees its references ahead of
+// its own prediction while braking, behind it while accelerating, by a t^2 / 2 at stage i.
+// Not part of the thesis: Scenario::accelerated_stages, `mpcsim --accelerated-stages`.
+void space_stages_for_acceleration(const Path& path, double v, double a, double ts, WaypointSelection& out);
+
 // Reference implementations over the whole path, for tests.
 std::size_t brute_force_nearest(const Path& path, double x, double y);
 void brute_force_waypoints(const Path& path, double x, double y, double step_distance,
