@@ -878,7 +878,7 @@ struct Workspace {
   qp::QpWorkspace<kNumVariables, kNumConstraints> qp_workspace;
   qp::QpResult<kNumVariables, kNumConstraints> qp_result;
 };
-void reset(Workspace& workspace);  // forget the warm-start active set
+void reset(Workspace& workspace);  // forget the warm start; makes a workspace that was not zero-initialised usable
 
 Status solve(const Input& input, const Settings& settings, Workspace& workspace,
              Solution& solution, Info& info);

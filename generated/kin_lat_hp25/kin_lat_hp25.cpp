@@ -224,7 +224,12 @@ const char* to_string(Status status) {
 
 Settings default_settings() { return { 1e-09, 1000, true }; }
 
-void reset(Workspace& ws) { qp::qp_reset(ws.qp_workspace); }
+void reset(Workspace& ws) {
+  qp::qp_reset(ws.qp_workspace);
+  for (int r = 0; r < kNumConstraints; ++r) {
+    for (int c = 0; c < kNumVariables; ++c) ws.qp.A[r][c] = Scalar(0);
+  }
+}
 
 Status check_input(const Input& in) {
   for (int s = 0; s < kNumStates; ++s) {
@@ -270,14 +275,14 @@ Status linearize(const Input& in, Workspace& ws) {
 
 void condense(const Input& in, Workspace& ws) {
   qp::DenseQp<kNumVariables, kNumConstraints>& q = ws.qp;
+  // Only the lower triangle of H is accumulated (the upper one is mirrored below), and the
+  // constraint matrix is not cleared at all: its structural zeros stay zero from the
+  // zero-initialised workspace (or reset()), and every structural nonzero is rewritten here.
   for (int r = 0; r < kNumVariables; ++r) {
     q.f[r] = Scalar(0);
     q.lb[r] = -kNoBound;
     q.ub[r] = kNoBound;
-    for (int c = 0; c < kNumVariables; ++c) q.H[r][c] = Scalar(0);
-  }
-  for (int r = 0; r < kNumConstraints; ++r) {
-    for (int c = 0; c < kNumVariables; ++c) q.A[r][c] = Scalar(0);
+    for (int c = 0; c <= r; ++c) q.H[r][c] = Scalar(0);
   }
 
   // Inputs after the control horizon hold u_{Hc-1}: their deviation from uref_i is w_{Hc-1} + offset_i.
@@ -355,7 +360,7 @@ void condense(const Input& in, Workspace& ws) {
       for (int v = 0; v < kNumInputs; ++v) q.H[variable_of(k, v)][col] += Scalar(2) * held_stages * weight[v];
     }
   }
-  for (int r = kNumSlacks; r < kNumVariables; ++r) {
+  for (int r = 0; r < kNumVariables; ++r) {
     for (int c = r + 1; c < kNumVariables; ++c) q.H[r][c] = q.H[c][r];
   }
 
