@@ -41,96 +41,21 @@ std::string generated_dir();  // where the manifests are read from (compile-time
 
 // ---- the closed loop ---------------------------------------------------------------------------
 
-// GeneratedMpc<Traits> with the same input filling and fallback, plus a copy of every Input.
+// GeneratedMpc<Traits>, keeping a copy of every Input it solves.
 template <class Traits>
-class RecordingMpc : public mpcgen::sim::Controller {
+class RecordingMpc : public mpcgen::sim::GeneratedMpc<Traits> {
  public:
-  using Scalar = typename Traits::Scalar;
   using Input = typename Traits::Input;
-
-  explicit RecordingMpc(std::string name) : name_(std::move(name)), storage_(std::make_unique<Storage>()) {
-    namespace sim = mpcgen::sim;
-    for (int i = 0; i < Traits::kNumStates; ++i) {
-      const std::string s = Traits::state_name(i);
-      state_ref_[i] = sim::bind_state_reference(s, name_);
-      state_meas_[i] = sim::bind_measured_state(s, name_);
-      if (s == "vy") dynamic_ = true;
-    }
-    for (int i = 0; i < Traits::kNumInputs; ++i) {
-      const std::string s = Traits::input_name(i);
-      input_ref_[i] = sim::bind_input_reference(s, name_);
-      input_cmd_[i] = sim::bind_command(s, name_);
-      if (s == "a") commands_a_ = true;
-    }
-    for (int i = 0; i < Traits::kNumParameters; ++i) param_[i] = sim::bind_parameter(Traits::parameter_name(i), name_);
-    storage_->settings = Traits::default_settings();
-    reset();
-  }
-
-  std::string name() const override { return name_; }
-  int horizon() const override { return Traits::kHorizon; }
-  double sampling_time() const override { return static_cast<double>(Traits::kSamplingTime); }
-  bool commands_acceleration() const override { return commands_a_; }
-  mpcgen::sim::ReferenceModel reference_model() const override {
-    return dynamic_ ? mpcgen::sim::ReferenceModel::kSteadyState : mpcgen::sim::ReferenceModel::kKinematic;
-  }
-  void reset() override {
-    Traits::reset(storage_->workspace);
-    storage_->input = {};
-  }
-
-  mpcgen::sim::ControllerOutput compute(const mpcgen::sim::ControllerInput& in) override {
-    if (static_cast<int>(in.stages.size()) < Traits::kHorizon + 1)
-      throw std::invalid_argument(name_ + ": needs " + std::to_string(Traits::kHorizon + 1) + " stages");
-    auto& q = storage_->input;
-    for (int j = 0; j < Traits::kNumStates; ++j) q.x0[j] = static_cast<Scalar>(in.state.*state_meas_[j]);
-    for (int i = 0; i <= Traits::kHorizon; ++i)
-      for (int j = 0; j < Traits::kNumStates; ++j) q.zref[i][j] = static_cast<Scalar>(in.stages[i].*state_ref_[j]);
-    for (int i = 0; i < Traits::kHorizon; ++i) {
-      for (int j = 0; j < Traits::kNumInputs; ++j) q.uref[i][j] = static_cast<Scalar>(in.stages[i].*input_ref_[j]);
-      for (int j = 0; j < Traits::kNumParameters; ++j) q.param[i][j] = static_cast<Scalar>(in.stages[i].*param_[j]);
-    }
-    for (int j = 0; j < Traits::kNumInputs; ++j) q.u_prev[j] = static_cast<Scalar>(in.u_prev.*input_cmd_[j]);
-    inputs_.push_back(q);
-
-    const auto status = Traits::solve(q, storage_->settings, storage_->workspace, storage_->solution, storage_->info);
-    mpcgen::sim::ControllerOutput out;
-    out.u = in.u_prev;
-    bool usable = static_cast<int>(status) <= 1;
-    for (int j = 0; j < Traits::kNumInputs; ++j) {
-      const double u = static_cast<double>(storage_->solution.u[0][j]);
-      usable = usable && std::isfinite(u);
-      out.u.*input_cmd_[j] = u;
-    }
-    if (!usable)
-      for (int j = 0; j < Traits::kNumInputs; ++j) out.u.*input_cmd_[j] = in.stages[0].*input_ref_[j];
-    out.iterations = storage_->info.iterations;
-    out.status = static_cast<int>(status);
-    out.status_text = Traits::to_string(status);
-    return out;
-  }
+  using mpcgen::sim::GeneratedMpc<Traits>::GeneratedMpc;
 
   const std::vector<Input>& inputs() const { return inputs_; }
   std::vector<Input> take_inputs() { return std::move(inputs_); }
 
+ protected:
+  void observe_input(const Input& input) override { inputs_.push_back(input); }
+
  private:
-  struct Storage {
-    typename Traits::Input input{};
-    typename Traits::Settings settings{};
-    typename Traits::Workspace workspace{};
-    typename Traits::Solution solution{};
-    typename Traits::Info info{};
-  };
-  std::string name_;
-  std::unique_ptr<Storage> storage_;
   std::vector<Input> inputs_;
-  mpcgen::sim::StateField state_ref_[Traits::kNumStates]{};
-  mpcgen::sim::MeasuredField state_meas_[Traits::kNumStates]{};
-  mpcgen::sim::StateField input_ref_[Traits::kNumInputs]{};
-  mpcgen::sim::CommandField input_cmd_[Traits::kNumInputs]{};
-  mpcgen::sim::StateField param_[Traits::kParameterSlots]{};
-  bool dynamic_ = false;
-  bool commands_a_ = false;
 };
 
 // Runs `run`'s closed loop (its plant, strategy and profile; scenario_for) on `path` and returns

@@ -129,6 +129,7 @@ class GeneratedMpc : public Controller {
     }
     for (int j = 0; j < Traits::kNumInputs; ++j) q.u_prev[j] = static_cast<Scalar>(in.u_prev.*input_cmd_[j]);
 
+    observe_input(q);
     const auto status = Traits::solve(q, storage_->settings, storage_->workspace, storage_->solution,
                                       storage_->info);
     ControllerOutput out;
@@ -148,6 +149,12 @@ class GeneratedMpc : public Controller {
     out.status_text = generated_mpc_detail::status_text<Traits>(status);
     return out;
   }
+
+
+ protected:
+  // Sees every filled solver input just before its solve: tools that record the closed loop's
+  // QPs (the benchmarks) override it instead of copying this adapter.
+  virtual void observe_input(const typename Traits::Input& input) { (void)input; }
 
  private:
   // Heap-allocated once: workspaces of long horizons are too big for the stack.
