@@ -1,7 +1,8 @@
 # Embedded targets (issue 5): the single-precision solvers against the double ones on the host,
 # the bare-metal program of examples/embed/ on Cortex-M7 (double) and Cortex-M4F (float) under
-# qemu-system-arm, the same check cross-built for aarch64 under qemu-aarch64, and the footprint
-# report. Registered from tests/CMakeLists.txt; needs GTest and the runtime (mpcgen_sim).
+# qemu-system-arm, the same check and the host solver suite cross-built for aarch64 under
+# qemu-aarch64, and the footprint report. Registered from tests/CMakeLists.txt; needs GTest and the
+# runtime (mpcgen_sim).
 
 add_executable(embed_float_test float_agreement_test.cpp)
 target_link_libraries(embed_float_test PRIVATE mpcgen_solver_dyn_coupled_hp25 mpcgen_solver_dyn_coupled_hp25_float
@@ -136,6 +137,79 @@ if(MPCGEN_AARCH64_CXX AND MPCGEN_QEMU_AARCH64)
                        FAIL_REGULAR_EXPRESSION "FAIL")
 else()
   embed_missing_tool(embed.qemu_aarch64 "aarch64-linux-gnu-g++ / qemu-aarch64" "g++-aarch64-linux-gnu qemu-user")
+endif()
+
+# aarch64 Linux: the host solver suite (tests/solver/ solver_test: condensing, Jacobians, behaviour)
+# cross-built with GoogleTest from Debian's source package (googletest, pulled in by libgtest-dev),
+# one object per translation unit. Eigen and nlohmann-json are header-only: a folder of symlinks
+# to them keeps the host's /usr/include (glibc, x86_64) off the cross compiler's include path.
+# The JSON manifests are read from the source tree, which qemu-user sees.
+set(MPCGEN_GTEST_SOURCE_DIR /usr/src/googletest/googletest CACHE PATH "GoogleTest sources for the aarch64 solver tests")
+set(solver_src ${PROJECT_SOURCE_DIR}/tests/solver)
+set(solver_tests condensing_test jacobian_test behaviour_test)
+# The solvers the suite includes: the generated headers named in variants.h.
+file(STRINGS ${solver_src}/variants.h variant_includes REGEX "^#include \"[a-z0-9_]+\\.h\"")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${solver_src}/variants.h)
+set(solver_variants "")
+foreach(line IN LISTS variant_includes)
+  string(REGEX REPLACE "^#include \"([a-z0-9_]+)\\.h\".*" "\\1" name "${line}")
+  if(EXISTS ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp)
+    list(APPEND solver_variants ${name})
+  endif()
+endforeach()
+if(MPCGEN_AARCH64_CXX AND MPCGEN_QEMU_AARCH64 AND EXISTS ${MPCGEN_GTEST_SOURCE_DIR}/src/gtest-all.cc)
+  set(st_dir ${embed_out}/solver_tests_aarch64)
+  set(st_bin ${st_dir}/solver_test_aarch64)
+  get_target_property(eigen_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+  get_target_property(json_dirs nlohmann_json::nlohmann_json INTERFACE_INCLUDE_DIRECTORIES)
+  list(GET eigen_dirs 0 eigen_dir)
+  list(GET json_dirs 0 json_dir)
+  file(MAKE_DIRECTORY ${st_dir}/include)
+  file(CREATE_LINK ${eigen_dir}/Eigen ${st_dir}/include/Eigen SYMBOLIC)
+  file(CREATE_LINK ${json_dir}/nlohmann ${st_dir}/include/nlohmann SYMBOLIC)
+
+  set(st_flags -std=c++17 -O2 -DNDEBUG -pthread)
+  set(st_gtest_includes -I${MPCGEN_GTEST_SOURCE_DIR}/include -I${MPCGEN_GTEST_SOURCE_DIR})
+  set(st_variant_includes "")
+  foreach(name IN LISTS solver_variants)
+    list(APPEND st_variant_includes -I${MPCGEN_GENERATED_DIR}/${name})
+  endforeach()
+  # st_object(<object> <source> <flags...>): one translation unit, header dependencies from -MD.
+  function(st_object object source)
+    get_filename_component(object_name ${object} NAME)
+    add_custom_command(OUTPUT ${object}
+                       COMMAND ${MPCGEN_AARCH64_CXX} ${ARGN} -MD -MF ${object}.d -c ${source} -o ${object}
+                       DEPENDS ${source} DEPFILE ${object}.d
+                       COMMENT "Cross-compiling ${object_name} (aarch64)" VERBATIM)
+  endfunction()
+  set(st_objects "")
+  foreach(unit gtest-all gtest_main)
+    st_object(${st_dir}/${unit}.o ${MPCGEN_GTEST_SOURCE_DIR}/src/${unit}.cc ${st_flags} ${st_gtest_includes})
+    list(APPEND st_objects ${st_dir}/${unit}.o)
+  endforeach()
+  foreach(name IN LISTS solver_variants)
+    # The emitted code's contract, as on the host (cmake/generated_solvers.cmake).
+    st_object(${st_dir}/${name}.o ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp ${st_flags}
+              -Wall -Wextra -Werror -fno-exceptions -fno-rtti -I${MPCGEN_GENERATED_DIR}/${name})
+    list(APPEND st_objects ${st_dir}/${name}.o)
+  endforeach()
+  foreach(unit IN LISTS solver_tests)
+    st_object(${st_dir}/${unit}.o ${solver_src}/${unit}.cpp ${st_flags} -DGTEST_HAS_PTHREAD=1
+              "-DMPCGEN_GENERATED_DIR=\"${MPCGEN_GENERATED_DIR}\"" ${st_variant_includes} -I${st_dir}/include
+              ${st_gtest_includes})
+    list(APPEND st_objects ${st_dir}/${unit}.o)
+  endforeach()
+  add_custom_command(OUTPUT ${st_bin}
+                     COMMAND ${MPCGEN_AARCH64_CXX} -pthread ${st_objects} -lm -o ${st_bin}
+                     DEPENDS ${st_objects} COMMENT "Linking solver_test_aarch64" VERBATIM)
+  add_custom_target(embed_solver_tests_aarch64 ALL DEPENDS ${st_bin})
+  add_test(NAME embed.qemu_aarch64_solver_tests COMMAND ${MPCGEN_QEMU_AARCH64} -L /usr/aarch64-linux-gnu ${st_bin})
+  set_tests_properties(embed.qemu_aarch64_solver_tests PROPERTIES TIMEOUT 600
+                       PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] [0-9]+ tests?\\." FAIL_REGULAR_EXPRESSION "FAILED")
+elseif(NOT (MPCGEN_AARCH64_CXX AND MPCGEN_QEMU_AARCH64))
+  embed_missing_tool(embed.qemu_aarch64_solver_tests "aarch64-linux-gnu-g++ / qemu-aarch64" "g++-aarch64-linux-gnu qemu-user")
+else()
+  embed_missing_tool(embed.qemu_aarch64_solver_tests "${MPCGEN_GTEST_SOURCE_DIR}/src/gtest-all.cc" "googletest")
 endif()
 
 add_custom_target(embed_images ALL DEPENDS ${embed_images})
