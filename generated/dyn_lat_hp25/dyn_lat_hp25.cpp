@@ -297,12 +297,7 @@ const char* to_string(Status status) {
 
 Settings default_settings() { return { 1e-09, 1000, true }; }
 
-void reset(Workspace& ws) {
-  qp::qp_reset(ws.qp_workspace);
-  for (int r = 0; r < kNumConstraints; ++r) {
-    for (int c = 0; c < kNumVariables; ++c) ws.qp.A[r][c] = Scalar(0);
-  }
-}
+void reset(Workspace& ws) { qp::qp_reset(ws.qp_workspace); }
 
 Status check_input(const Input& in) {
   for (int s = 0; s < kNumStates; ++s) {
@@ -348,14 +343,15 @@ Status linearize(const Input& in, Workspace& ws) {
 
 void condense(const Input& in, Workspace& ws) {
   qp::DenseQp<kNumVariables, kNumConstraints>& q = ws.qp;
-  // Only the lower triangle of H is accumulated (the upper one is mirrored below), and the
-  // constraint matrix is not cleared at all: its structural zeros stay zero from the
-  // zero-initialised workspace (or reset()), and every structural nonzero is rewritten here.
+  // Only the lower triangle of H is accumulated (the upper one is mirrored below).
   for (int r = 0; r < kNumVariables; ++r) {
     q.f[r] = Scalar(0);
     q.lb[r] = -kNoBound;
     q.ub[r] = kNoBound;
     for (int c = 0; c <= r; ++c) q.H[r][c] = Scalar(0);
+  }
+  for (int r = 0; r < kNumConstraints; ++r) {
+    for (int c = 0; c < kNumVariables; ++c) q.A[r][c] = Scalar(0);
   }
 
   // Inputs after the control horizon hold u_{Hc-1}: their deviation from uref_i is w_{Hc-1} + offset_i.

@@ -398,15 +398,18 @@ struct QpDualActiveSet {
         }
       }
     }
-    // Forward substitution for L⁻¹ (lower triangular), row by row.
+    // Forward substitution for X = L⁻¹ (lower triangular), row by row:
+    // X[i][:] = (eᵢ − Σ_{m<i} L[i][m] X[m][:]) / L[i][i], as axpys over contiguous rows
+    // (a column-wise dot product would stride through X and not vectorise).
     for (int i = 0; i < N; ++i) {
       for (int k = 0; k < N; ++k) ws.Jt[i][k] = Scalar(0);
-      ws.Jt[i][i] = Scalar(1) / L[i][i];
-      for (int k = 0; k < i; ++k) {
-        Scalar s = Scalar(0);
-        for (int m = k; m < i; ++m) s -= L[i][m] * ws.Jt[m][k];
-        ws.Jt[i][k] = s / L[i][i];
+      for (int m = 0; m < i; ++m) {
+        const Scalar l = L[i][m];
+        for (int k = 0; k <= m; ++k) ws.Jt[i][k] -= l * ws.Jt[m][k];
       }
+      const Scalar inverse_pivot = Scalar(1) / L[i][i];
+      for (int k = 0; k < i; ++k) ws.Jt[i][k] *= inverse_pivot;
+      ws.Jt[i][i] = inverse_pivot;
     }
     return true;
   }
@@ -867,7 +870,7 @@ struct Workspace {
   qp::QpWorkspace<kNumVariables, kNumConstraints> qp_workspace;
   qp::QpResult<kNumVariables, kNumConstraints> qp_result;
 };
-void reset(Workspace& workspace);  // forget the warm start; makes a workspace that was not zero-initialised usable
+void reset(Workspace& workspace);  // forget the warm-start active set
 
 Status solve(const Input& input, const Settings& settings, Workspace& workspace,
              Solution& solution, Info& info);
