@@ -77,11 +77,13 @@ add_library(mpcgen_bench STATIC
   src/qp_file.cpp
   src/report.cpp
   src/bench_support.cpp
+  src/nmpc_solver.cpp
   ${MPCBENCH_VARIANT_SOURCES}
   ${CMAKE_CURRENT_BINARY_DIR}/bench_registry.cpp
 )
 target_include_directories(mpcgen_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mpcgen_bench PUBLIC mpcgen_sim ${MPCBENCH_IPOPT_REFERENCE} PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(mpcgen_bench PUBLIC mpcgen_sim ${MPCBENCH_IPOPT_REFERENCE}
+                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::IPOPT)
 foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
   if(TARGET mpcgen_solver_${name})
     target_link_libraries(mpcgen_bench PUBLIC mpcgen_solver_${name})
@@ -100,6 +102,13 @@ target_compile_options(mpcgen_bench PRIVATE -Wall -Wextra)
 add_executable(mpcbench mpcbench.cpp)
 target_link_libraries(mpcbench PRIVATE mpcgen_bench CLI11::CLI11)
 target_compile_options(mpcbench PRIVATE -Wall -Wextra)
+
+# The NMPC reference (docs/benchmarks.md, "NMPC reference"): LTV solver vs. Ipopt NMPC in closed loop.
+if(TARGET mpcgen_solver_kin_lat_hp25 AND TARGET mpcgen_solver_dyn_lat_hp25)
+  add_executable(mpcnmpc nmpc_main.cpp)
+  target_link_libraries(mpcnmpc PRIVATE mpcgen_bench CLI11::CLI11)
+  target_compile_options(mpcnmpc PRIVATE -Wall -Wextra)
+endif()
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

@@ -1,10 +1,11 @@
 # Tests of the bench tool (runtime/bench): the QP file format (docs/qp-format.md), dump -> reload
 # round trips through the generated solvers, and mpcbench's --dump-qp / --solve-qp end to end.
+# test_nmpc: the NMPC reference (Ipopt, runtime/bench/nmpc_solver.h) against the LTV solver.
 # Needs the mpcgen_bench library and the mpcbench executable (runtime/bench); never asserts timing.
 if(NOT TARGET mpcgen_bench)
   return()
 endif()
-add_executable(mpcbench_tests test_qp_file.cpp test_qp_roundtrip.cpp test_mpcbench_cli.cpp)
+add_executable(mpcbench_tests test_qp_file.cpp test_qp_roundtrip.cpp test_mpcbench_cli.cpp test_nmpc.cpp)
 target_link_libraries(mpcbench_tests PRIVATE mpcgen_bench GTest::gtest_main)
 target_compile_definitions(mpcbench_tests PRIVATE MPCBENCH_EXE="$<TARGET_FILE:mpcbench>")
 target_compile_options(mpcbench_tests PRIVATE -Wall -Wextra)

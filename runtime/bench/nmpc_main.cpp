@@ -1,0 +1,134 @@
+// mpcnmpc: the NMPC reference (issue 4, item 2; docs/benchmarks.md "NMPC reference"). Runs the
+// thesis-corner closed loops of kin_lat_hp25 (tables 7.1.2 Hp = 25 and 7.1.3) and dyn_lat_hp25
+// (table 7.1.5) twice on the same scenario: with the generated LTV solver and with the full
+// nonlinear MPC solved by Ipopt (nmpc_solver.h), and prints dz, zmax, udev and the controller
+// step time (median / max) of both as a Markdown table.
+//
+//   mpcnmpc [--max-time S] [--runs 7.1.2,7.1.3,7.1.5] [--tol 1e-8] [--gauss-newton] [--no-warm-start]
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "dyn_lat_hp25.h"
+#include "kin_lat_hp25.h"
+#include "mpcbench/nmpc_controller.h"
+#include "mpcgen/sim/closed_loop.h"
+#include "mpcgen/sim/plant.h"
+#include "mpcgen/sim/thesis_corner.h"
+#include "mpcgen/sim/thesis_runs.h"
+
+namespace {
+
+using namespace mpcgen::sim;
+
+struct Row {
+  std::string table, label, controller, outcome;
+  Indicators ind;
+  double wall_s = 0.0;
+  int failures = 0;
+};
+
+Row run_one(const ThesisRun& run, Controller& controller, const Path& path, const VehicleParams& params,
+            double max_time) {
+  auto plant = make_plant(run.plant, params);
+  Scenario scenario = scenario_for(run, params);
+  if (max_time > 0) scenario.max_time = max_time;
+  scenario.record_log = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  const RunResult r = run_closed_loop(path, *plant, controller, scenario, params);
+  Row row;
+  row.table = run.table;
+  row.label = run.label;
+  row.controller = controller.name();
+  row.ind = r.indicators;
+  row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  row.outcome = r.indicators.left_road ? "left road"
+                : !r.indicators.completed ? "not completed"
+                : !r.indicators.reentered ? "no re-entry"
+                                          : "completed";
+  return row;
+}
+
+template <class Traits>
+void run_pair(const ThesisRun& run, const Path& path, const VehicleParams& params, double max_time,
+              const mpcbench::NmpcSettings& settings, std::vector<Row>& rows) {
+  auto ltv = std::make_unique<GeneratedMpc<Traits>>(Traits::kName);
+  rows.push_back(run_one(run, *ltv, path, params, max_time));
+  std::cerr << "mpcnmpc: " << run.table << " LTV done (" << rows.back().wall_s << " s)\n";
+  auto nmpc = std::make_unique<mpcbench::NmpcController<Traits>>(Traits::kName, settings);
+  rows.push_back(run_one(run, *nmpc, path, params, max_time));
+  rows.back().failures = nmpc->failures();
+  std::cerr << "mpcnmpc: " << run.table << " NMPC done (" << rows.back().wall_s << " s)\n";
+}
+
+std::string fmt(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"mpcnmpc: LTV solver vs. the nonlinear MPC (Ipopt) on the thesis corner"};
+  double max_time = 0.0;
+  std::string runs = "7.1.2,7.1.3,7.1.5";
+  mpcbench::NmpcSettings settings;
+  bool no_warm = false;
+  app.add_option("--max-time", max_time, "shorten every run to this simulated time [s] (0: the scenario's)");
+  app.add_option("--runs", runs, "comma-separated tables: 7.1.2 (kin_lat_hp25, Hp = 25), 7.1.3, 7.1.5");
+  app.add_option("--tol", settings.tol, "Ipopt tol");
+  app.add_option("--max-iter", settings.max_iter, "Ipopt max_iter per step");
+  app.add_option("--print-level", settings.print_level, "Ipopt print_level (0: silent)");
+  app.add_flag("--gauss-newton", settings.gauss_newton,
+               "exact cost Hessian without the constraints' curvature instead of Ipopt's L-BFGS");
+  app.add_flag("--no-warm-start", no_warm, "start every NMPC solve from the reference rollout");
+  CLI11_PARSE(app, argc, argv);
+  settings.warm_start = !no_warm;
+
+  const Path path = make_thesis_corner();
+  const VehicleParams params;
+  std::vector<Row> rows;
+  std::stringstream list(runs);
+  for (std::string table; std::getline(list, table, ',');) {
+    try {
+      if (table == "7.1.2") {
+        run_pair<kin_lat_hp25::Traits>(*find_thesis_run("7.1.2", "Hp = 25"), path, params, max_time, settings, rows);
+      } else if (table == "7.1.3") {
+        run_pair<kin_lat_hp25::Traits>(*find_thesis_run("7.1.3", "kinematic decoupled on dynamic plant"), path, params,
+                                       max_time, settings, rows);
+      } else if (table == "7.1.5") {
+        run_pair<dyn_lat_hp25::Traits>(*find_thesis_run("7.1.5", "dynamic decoupled"), path, params, max_time,
+                                       settings, rows);
+      } else {
+        std::cerr << "mpcnmpc: unknown run '" << table << "' (7.1.2, 7.1.3, 7.1.5)\n";
+        return 2;
+      }
+    } catch (const std::exception& e) {
+      std::cerr << "mpcnmpc: " << table << ": " << e.what() << "\n";
+      return 1;
+    }
+  }
+
+  std::cout << "| table | controller | outcome | sim. time [s] | dz [cm] | zmax [cm] | udev [deg] "
+               "| step median [µs] | step max [µs] | iterations mean / max | Ipopt failures |\n"
+               "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const Row& r : rows) {
+    const auto& i = r.ind;
+    std::cout << "| " << r.table << " | " << r.controller << " | " << r.outcome << " | " << fmt(i.time, 2) << " | "
+              << fmt(i.dz_cm, 2) << " | " << fmt(i.zmax_cm, 2) << " | " << fmt(i.udev_deg, 3) << " | "
+              << fmt(i.tsol.median_us, 1) << " | " << fmt(i.tsol.max_us, 1) << " | " << fmt(i.iterations_mean, 1)
+              << " / " << i.iterations_max << " | " << r.failures << " |\n";
+  }
+  std::cout << "\nIpopt tol " << settings.tol << ", Hessian "
+            << (settings.gauss_newton ? "Gauss-Newton (cost Hessian)" : "limited-memory (L-BFGS)") << ", max_iter " << settings.max_iter << ", warm start "
+            << (settings.warm_start ? "shifted previous solution" : "off")
+            << (max_time > 0 ? ", runs shortened to max_time = " + fmt(max_time, 1) + " s" : std::string()) << "\n";
+  return 0;
+}
