@@ -666,13 +666,23 @@ struct QpDualActiveSet {
   // --- refinement and reporting ---------------------------------------------------------------
 
   // ρ_d = Hx + f − N u into `rd`; ρ_p (active) into `rp`; returns max(‖ρ_d‖∞, ‖ρ_p‖∞).
+  // `magnitude` (optional) receives max_i (|f_i| + Σ_k |H_ik x_k|), the size of the terms that
+  // cancel in ρ_d: a residual below a few ε times it is rounding, not an error to refine away.
   static Scalar active_residual(const Qp& qp, const Workspace& ws, const Scalar* x, const Scalar* u,
-                                Scalar* rd, Scalar* rp) {
+                                Scalar* rd, Scalar* rp, Scalar* magnitude = nullptr) {
+    Scalar largest = Scalar(0);
     for (int i = 0; i < N; ++i) {
       Scalar s = qp.f[i];
-      for (int k = 0; k < N; ++k) s += qp.H[i][k] * x[k];
+      Scalar size = abs(qp.f[i]);
+      for (int k = 0; k < N; ++k) {
+        const Scalar term = qp.H[i][k] * x[k];
+        s += term;
+        size += abs(term);
+      }
       rd[i] = s;
+      largest = max(largest, size);
     }
+    if (magnitude) *magnitude = largest;
     for (int a = 0; a < ws.active_count; ++a) {
       const int id = ws.active[a];
       const int group = id >> 1;
@@ -697,8 +707,10 @@ struct QpDualActiveSet {
     const int q = ws.active_count;
     Scalar* rd = ws.work;
     Scalar* rp = ws.r;
-    Scalar current = active_residual(qp, ws, ws.x, ws.u, rd, rp);
-    for (int pass = 0; pass < 2 && current > Scalar(0); ++pass) {
+    Scalar magnitude = Scalar(0);
+    Scalar current = active_residual(qp, ws, ws.x, ws.u, rd, rp, &magnitude);
+    const Scalar rounding = Scalar(16) * kEpsilon * (Scalar(1) + magnitude);
+    for (int pass = 0; pass < 2 && current > rounding; ++pass) {
       // w₁ = R⁻ᵀ(−ρ_p) into d[0..q); w₂ = −J₂ᵀρ_d into d[q..n)
       for (int a = 0; a < q; ++a) ws.d[a] = -rp[a];
       solve_rt(ws, ws.d, ws.d);
