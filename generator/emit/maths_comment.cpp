@@ -32,10 +32,6 @@ std::string weight_text(const WeightMatrix& W) {
   return out + "]";
 }
 
-std::string soft_text(int slack) {
-  return slack < 0 ? "" : "  (soft: slack s_" + std::to_string(slack) + ")";
-}
-
 }  // namespace
 
 std::vector<std::string> maths_comment(const ProblemIR& ir) {
@@ -72,7 +68,7 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
   const Constraints& c = d.constraints;
   for (const auto& b : c.input_bounds.limits) {
     add("    " + round_trip(b.lower) + " <= " + m.inputs[static_cast<std::size_t>(b.input)] + "_i <= " + round_trip(b.upper) +
-        soft_text(c.input_bounds.soft ? 0 : -1));
+        (c.input_bounds.soft ? "  (soft)" : ""));
   }
   for (const auto& r : c.input_rates.limits) {
     add("    |" + m.inputs[static_cast<std::size_t>(r.input)] + "_j - " + m.inputs[static_cast<std::size_t>(r.input)] +

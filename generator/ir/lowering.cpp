@@ -103,9 +103,7 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
   const int rate_slack = add_slack(ir, c.input_rates.soft, "input_rates");
   const int tube_slack = add_slack(ir, c.tube.soft, "tube");
   const int state_bound_slack = add_slack(ir, c.state_bounds.soft, "state_bounds");
-  const int num_slacks = static_cast<int>(ir.slacks.size());
-  auto variable = [num_slacks](int slack) { return slack < 0 ? -1 : slack; };
-  ir.num_variables = num_slacks + ir.control_horizon * ir.nu;
+  ir.num_variables = static_cast<int>(ir.slacks.size()) + ir.control_horizon * ir.nu;
 
   ir.input_lower.assign(static_cast<std::size_t>(ir.nu), -kInfinity);
   ir.input_upper.assign(static_cast<std::size_t>(ir.nu), kInfinity);
@@ -116,12 +114,12 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
       ir.input_lower[static_cast<std::size_t>(b.input)] = b.lower;
       ir.input_upper[static_cast<std::size_t>(b.input)] = b.upper;
     } else {
-      ir.input_rows.push_back({false, b.input, b.lower, b.upper, variable(input_bound_slack), row});
+      ir.input_rows.push_back({false, b.input, b.lower, b.upper, input_bound_slack, row});
       row += rows_of(input_bound_slack);
     }
   }
   for (const auto& r : c.input_rates.limits) {
-    ir.input_rows.push_back({true, r.input, -r.per_step, r.per_step, variable(rate_slack), row});
+    ir.input_rows.push_back({true, r.input, -r.per_step, r.per_step, rate_slack, row});
     row += rows_of(rate_slack);
   }
   ir.input_rows_per_stage = row;
@@ -129,11 +127,11 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
 
   row = 0;
   for (const auto& t : c.tube.limits) {
-    ir.state_rows.push_back({t.state, true, -t.epsilon, t.epsilon, variable(tube_slack), row});
+    ir.state_rows.push_back({t.state, true, -t.epsilon, t.epsilon, tube_slack, row});
     row += rows_of(tube_slack);
   }
   for (const auto& b : c.state_bounds.limits) {
-    ir.state_rows.push_back({b.state, false, b.lower, b.upper, variable(state_bound_slack), row});
+    ir.state_rows.push_back({b.state, false, b.lower, b.upper, state_bound_slack, row});
     row += rows_of(state_bound_slack);
   }
   ir.state_rows_per_stage = row;

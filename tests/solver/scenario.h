@@ -11,9 +11,18 @@
 
 namespace scenario {
 
-inline int index_of(const char* const* names, int count, const char* name) {
-  for (int i = 0; i < count; ++i) {
-    if (std::strcmp(names[i], name) == 0) return i;
+template <class T>
+int state_index(const char* name) {
+  for (int i = 0; i < T::kNumStates; ++i) {
+    if (std::strcmp(T::state_name(i), name) == 0) return i;
+  }
+  return -1;
+}
+
+template <class T>
+int input_index(const char* name) {
+  for (int i = 0; i < T::kNumInputs; ++i) {
+    if (std::strcmp(T::input_name(i), name) == 0) return i;
   }
   return -1;
 }
@@ -93,26 +102,16 @@ struct Builder {
   }
 
   void set_state(typename T::Scalar* z, const char* name, double value) {
-    const int i = index_of(state_names(), T::kNumStates, name);
+    const int i = state_index<T>(name);
     if (i >= 0) z[i] = static_cast<typename T::Scalar>(value);
   }
   void add_state(typename T::Scalar* z, const char* name, double value) {
-    const int i = index_of(state_names(), T::kNumStates, name);
+    const int i = state_index<T>(name);
     if (i >= 0) z[i] += static_cast<typename T::Scalar>(value);
   }
   void set_input(typename T::Scalar* u, const char* name, double value) {
-    const int i = index_of(input_names(), T::kNumInputs, name);
+    const int i = input_index<T>(name);
     if (i >= 0) u[i] = static_cast<typename T::Scalar>(value);
-  }
-  static const char* const* state_names() {
-    static const char* names[T::kNumStates];
-    for (int i = 0; i < T::kNumStates; ++i) names[i] = T::state_name(i);
-    return names;
-  }
-  static const char* const* input_names() {
-    static const char* names[T::kNumInputs];
-    for (int i = 0; i < T::kNumInputs; ++i) names[i] = T::input_name(i);
-    return names;
   }
 };
 
