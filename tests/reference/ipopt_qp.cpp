@@ -332,7 +332,10 @@ IpoptQpResult ipopt_attempt(const DenseQp& qp, double tol, bool retry) {
   if (nlp->have_solution_ && result.x.allFinite()) {
     Eigen::VectorXd x = result.x, yr = result.y_rows, yb = result.y_bounds;
     int active_count = 0;
-    if (polish(qp, x, yr, yb, active_count)) {
+    // The polish guesses the active set from Ipopt's point; on a degenerate QP the guess can be
+    // wrong, so its point is kept only when it is the better KKT point.
+    if (polish(qp, x, yr, yb, active_count) &&
+        kkt_residuals(qp, x, yr, yb).max() <= kkt_residuals(qp, result.x, result.y_rows, result.y_bounds).max()) {
       result.x = x;
       result.y_rows = yr;
       result.y_bounds = yb;
