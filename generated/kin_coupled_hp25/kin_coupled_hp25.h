@@ -73,6 +73,57 @@ namespace parameter {
 
 }  // namespace parameter
 
+// Where each QP row's nonzeros can be (the same at every step): row r of A is zero outside
+// its span [begin, end). condense() lays the rows out from it, and kNumRowValues, the storage
+// the rows need, is counted from it at compile time, so the two cannot disagree.
+namespace layout {
+// The QP variable of input q at control step k (slacks come first).
+constexpr int variable_of(int k, int q) { return kNumSlacks + k * kNumInputs + q; }
+// The control step whose variables drive stage i (inputs are held after Hc).
+constexpr int control_step_of(int i) { return i < kControlHorizon ? i : kControlHorizon - 1; }
+
+struct Span {
+  int begin;
+  int end;
+};
+// A row on u_j, or on the change u_j - u_{j-1} (which also covers step j - 1); a slack column
+// (slack >= 0) comes first.
+constexpr Span input_row_span(int j, bool is_rate, int slack) {
+  const int begin = is_rate && j > 0 ? variable_of(j - 1, 0) : variable_of(j, 0);
+  return {slack >= 0 ? slack : begin, variable_of(j, 0) + kNumInputs};
+}
+// A row on the predicted state z_i (i >= 1): every input up to stage i - 1 moves it.
+constexpr Span state_row_span(int i, int slack) {
+  return {slack >= 0 ? slack : kNumSlacks, variable_of(control_step_of(i - 1), 0) + kNumInputs};
+}
+
+// visit(row, span, soft) for every constraint set's row, in row order; a soft row also fills
+// row + 1 with the same span (the two sides need opposite slack signs).
+template <class Visit>
+constexpr void for_each_row(Visit&& visit) {
+  (void)visit;  // a problem without rows never calls it
+  for (int j = 0; j < kControlHorizon; ++j) {
+    const int base = 0 + j * 1;
+    (void)base;
+    visit(base + 0, input_row_span(j, true, -1), -1 >= 0);
+  }
+  for (int i = 1; i <= kHorizon; ++i) {
+    const int base = 25 + (i - 1) * 4;
+    (void)base;
+    visit(base + 0, state_row_span(i, 0), 0 >= 0);
+    visit(base + 2, state_row_span(i, 0), 0 >= 0);
+  }
+}
+
+constexpr int count_row_values() {
+  int values = 0;
+  for_each_row([&values](int, Span span, bool soft) { values += (soft ? 2 : 1) * (span.end - span.begin); });
+  return values > 0 ? values : 1;
+}
+}  // namespace layout
+
+constexpr int kNumRowValues = layout::count_row_values();  // stored coefficients of A
+
 inline constexpr const char* kName = "kin_coupled_hp25";
 inline constexpr const char* kStateNames[kNumStates] = { "X", "Y", "psi", "v" };
 inline constexpr const char* kInputNames[kNumInputs] = { "delta", "a" };
@@ -212,7 +263,8 @@ namespace qp {
 //     multiple of |active set| steps (max_iterations guards against rounding-induced cycling).
 //   • One factorisation of H per solve (n³/3 flops); each active-set change is an O(n²) update
 //     of (J, R) by orthogonal rotations — numerically stable, no refactorisation.
-//   • All memory has compile-time size: n×n for J and R plus a few vectors. No heap.
+//   • All memory has compile-time size: n×n for J, a packed triangle each for R and H, the rows
+//     of A over their structural spans only, and a few vectors. No heap.
 //   • Natural warm start: consecutive MPC problems have nearly the same active set; letting the
 //     previous active set decide which violated constraint enters first keeps the method a
 //     correct GI iteration while removing most of the partial steps and drops.
@@ -224,7 +276,8 @@ namespace qp {
 //   kMaxIterations    add + drop steps reached max_iterations; the result is the last iterate.
 //   kInfeasible       a violated constraint can be neither reached (t₂ = ∞) nor traded (t₁ = ∞),
 //                     or some lower bound exceeds its upper bound.
-//   kNumericalFailure H not positive definite (Cholesky pivot ≤ ε_piv·Hᵢᵢ) or NaN/Inf in data.
+//   kNumericalFailure H not positive definite (Cholesky pivot ≤ ε_piv·Hᵢᵢ), NaN/Inf in data,
+//                     or a row layout that does not fit (see qp_pack_rows).
 //   In every case result.x is finite (last iterate, or the origin clipped to the bounds).
 // ============================================================================================
 
@@ -239,30 +292,67 @@ struct QpSettings {
 };
 
 // min ½xᵀHx + fᵀx  s.t.  lbA ≤ A x ≤ ubA,  lb ≤ x ≤ ub.
-// Columns outside [row_begin[r], row_end[r]) of row r must be zero (use 0, N if unknown).
-template <int N, int M>
+//
+// Storage is packed, because in condensed MPC most of a dense A is structural zeros and H is
+// symmetric: H keeps its upper triangle row by row, and row r of A keeps only the columns
+// [row_begin[r], row_end[r]) — everything outside that span is zero — as row_end − row_begin
+// values from a[row_start[r]]. K is the capacity for those values (default: every row dense).
+// Set the spans, call qp_pack_rows() to place the rows one after another (it zeroes them), then
+// write coefficients through coefficient(r, c).
+template <int N, int M, int K = (M > 0 ? M : 1) * N>
 struct DenseQp {
   static_assert(N > 0, "a QP needs at least one variable");
   static_assert(M >= 0, "negative number of rows");
+  static_assert(K > 0, "the row storage needs at least one value");
   static constexpr int kRowSlots = M > 0 ? M : 1;
-  Scalar H[N][N];
+  static constexpr int kTriangle = N * (N + 1) / 2;
+  static constexpr int kRowCapacity = K;
+  Scalar H[kTriangle];  // Hᵢₖ for k ≥ i at upper_index(i, k)
   Scalar f[N];
-  Scalar A[kRowSlots][N];
+  Scalar a[K];          // the rows' coefficients over their spans, one row after another
   Scalar lbA[kRowSlots];
   Scalar ubA[kRowSlots];
   Scalar lb[N];
   Scalar ub[N];
   int row_begin[kRowSlots];
   int row_end[kRowSlots];
+  int row_start[kRowSlots];
+
+  // Row i of the upper triangle starts after rows 0 … i−1 (N, N−1, … values).
+  static constexpr int upper_index(int i, int k) { return i * (2 * N - i - 1) / 2 + k; }
+  Scalar& h(int i, int k) { return i <= k ? H[upper_index(i, k)] : H[upper_index(k, i)]; }
+  Scalar h(int i, int k) const { return i <= k ? H[upper_index(i, k)] : H[upper_index(k, i)]; }
+  // A[r][c] for a column c inside the span of row r (after qp_pack_rows).
+  Scalar& coefficient(int r, int c) { return a[row_start[r] + c - row_begin[r]]; }
+  Scalar coefficient(int r, int c) const { return a[row_start[r] + c - row_begin[r]]; }
+  // A[r][c] for any column c (zero outside the span).
+  Scalar a_at(int r, int c) const { return c >= row_begin[r] && c < row_end[r] ? coefficient(r, c) : Scalar(0); }
 };
+
+// Places the rows one after another from their spans and zeroes their coefficients. Returns
+// false if a span is not within [0, N) or the rows need more than K values.
+template <int N, int M, int K>
+bool qp_pack_rows(DenseQp<N, M, K>& qp) {
+  int next = 0;
+  for (int r = 0; r < M; ++r) {
+    const int b = qp.row_begin[r], e = qp.row_end[r];
+    if (b < 0 || e < b || e > N || next + (e - b) > K) return false;
+    qp.row_start[r] = next;
+    next += e - b;
+  }
+  for (int k = 0; k < next; ++k) qp.a[k] = Scalar(0);
+  return true;
+}
 
 // All solver memory. Keep it between calls: it carries the warm-start active set.
 template <int N, int M>
 struct QpWorkspace {
-  static constexpr int kRowSlots = M > 0 ? M : 1;
   static constexpr int kGroups = M + N;  // rows, then bounds
+  static constexpr int kTriangle = N * (N + 1) / 2;
   Scalar Jt[N][N];        // Jᵀ: row i is column i of J = L⁻ᵀQ
-  Scalar R[N][N];         // R[i][j], upper triangular in the first active_count columns
+  // R (upper triangular, active_count columns) column by column: Rᵢⱼ (i ≤ j) at j(j+1)/2 + i.
+  // While factorising it holds U = Lᵀ row by row instead (DenseQp::upper_index).
+  Scalar R[kTriangle];
   Scalar x[N];            // current primal iterate
   Scalar u[N];            // multipliers (≥ 0) of the active constraints, in R order
   Scalar d[N];            // Jᵀ n_p
@@ -271,7 +361,6 @@ struct QpWorkspace {
   Scalar work[N];         // scratch (residuals)
   Scalar x_trial[N];      // refinement candidate
   Scalar u_trial[N];      // refinement candidate
-  Scalar row_scale[kRowSlots];  // 1 / ‖a_r‖ (1 for zero rows)
   int active[N];          // constraint ids of the active set, in R order
   int active_count;
   int group_side[kGroups];  // 0 inactive, 1 lower side active, 2 upper side active
@@ -294,9 +383,9 @@ struct QpResult {
 
 // Implementation details, gathered in a class template so that nothing but the API above is
 // visible at namespace scope.
-template <int N, int M>
+template <int N, int M, int K = (M > 0 ? M : 1) * N>
 struct QpDualActiveSet {
-  using Qp = DenseQp<N, M>;
+  using Qp = DenseQp<N, M, K>;
   using Workspace = QpWorkspace<N, M>;
   using Result = QpResult<N, M>;
 
@@ -319,17 +408,111 @@ struct QpDualActiveSet {
   static int active_size(const Workspace& ws) {
     return ws.active_count < 0 ? 0 : (ws.active_count > N ? N : ws.active_count);
   }
-  static int clamp_index(int v) { return v < 0 ? 0 : (v > N ? N : v); }
-  static int span_begin(const Qp& qp, int row) { return clamp_index(qp.row_begin[row]); }
-  static int span_end(const Qp& qp, int row) { return clamp_index(qp.row_end[row]); }
+  static int clamp(int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+  // Row r's stored coefficients: columns [begin, begin + length) are values[0 … length). Clamped
+  // so that even an inconsistent layout (rejected by layout_is_valid) is never read out of bounds.
+  struct Row {
+    int begin;
+    int length;
+    const Scalar* values;
+  };
+  static Row row_of(const Qp& qp, int r) {
+    const int b = clamp(qp.row_begin[r], 0, N);
+    const int e = clamp(qp.row_end[r], b, N);
+    const int start = clamp(qp.row_start[r], 0, K);
+    return {b, clamp(e - b, 0, K - start), qp.a + start};
+  }
+
+  // Row i of a row-packed upper triangle (H, or U while factorising), indexable by column k ≥ i.
+  static const Scalar* upper_row(const Scalar* packed, int i) { return packed + Qp::upper_index(i, i) - i; }
+  static Scalar* upper_row(Scalar* packed, int i) { return packed + Qp::upper_index(i, i) - i; }
+  // Column j of R (rows 0 … j).
+  static const Scalar* r_column(const Workspace& ws, int j) { return ws.R + j * (j + 1) / 2; }
+  static Scalar* r_column(Workspace& ws, int j) { return ws.R + j * (j + 1) / 2; }
 
   // --- constraint primitives ---------------------------------------------------------------
 
-  static Scalar row_dot(const Qp& qp, int row, const Scalar* v) {
-    const int e = span_end(qp, row);
+  static Scalar row_dot(const Qp& qp, int r, const Scalar* v) {
+    const Row row = row_of(qp, r);
     Scalar s = Scalar(0);
-    for (int k = span_begin(qp, row); k < e; ++k) s += qp.A[row][k] * v[k];
+    for (int t = 0; t < row.length; ++t) s += row.values[t] * v[row.begin + t];
     return s;
+  }
+
+  // y = Hx from the packed upper triangle, or with kAbsolute y = |H||x| (Σₖ |Hᵢₖxₖ| per row, the
+  // size of the terms that cancel in a residual). Row i of the triangle is used twice: as column
+  // i of the lower triangle, yₖ += Hᵢₖxᵢ for k ≥ i (an axpy), and as the strict upper part of row
+  // i, yᵢ += Σₖ>ᵢ Hᵢₖxₖ (a dot product, four rows at a time for four independent sums).
+  template <bool kAbsolute>
+  static void multiply_h(const Qp& qp, const Scalar* x, Scalar* y) {
+    auto entry = [](Scalar v) { return kAbsolute ? abs(v) : v; };
+    for (int k = 0; k < N; ++k) y[k] = Scalar(0);
+    for (int i = 0; i < N; ++i) {
+      const Scalar* h = upper_row(qp.H, i);
+      const Scalar xi = entry(x[i]);
+      for (int k = i; k < N; ++k) y[k] += entry(h[k]) * xi;
+    }
+    int i = 0;
+    if constexpr (N >= 4) {  // (for N < 4 the compiler cannot see that the block never runs)
+      for (; i + 4 <= N; i += 4) {
+        const Scalar *h0 = upper_row(qp.H, i), *h1 = upper_row(qp.H, i + 1);
+        const Scalar *h2 = upper_row(qp.H, i + 2), *h3 = upper_row(qp.H, i + 3);
+        Scalar s0 = Scalar(0), s1 = Scalar(0), s2 = Scalar(0), s3 = Scalar(0);
+        for (int k = i + 1; k < i + 4; ++k) {  // the corner: row r has entries for k > r only
+          const Scalar xk = entry(x[k]);
+          s0 += entry(h0[k]) * xk;
+          if (k >= i + 2) s1 += entry(h1[k]) * xk;
+          if (k >= i + 3) s2 += entry(h2[k]) * xk;
+        }
+        for (int k = i + 4; k < N; ++k) {
+          const Scalar xk = entry(x[k]);
+          s0 += entry(h0[k]) * xk;
+          s1 += entry(h1[k]) * xk;
+          s2 += entry(h2[k]) * xk;
+          s3 += entry(h3[k]) * xk;
+        }
+        y[i] += s0;
+        y[i + 1] += s1;
+        y[i + 2] += s2;
+        y[i + 3] += s3;
+      }
+    }
+    for (; i < N; ++i) {
+      const Scalar* h = upper_row(qp.H, i);
+      Scalar s = Scalar(0);
+      for (int k = i + 1; k < N; ++k) s += entry(h[k]) * entry(x[k]);
+      y[i] += s;
+    }
+  }
+
+  // out[i] = Σ_{t < length} rows[i][b + t]·v[t] for i ∈ [first, last). Four rows at a time: four
+  // independent sums keep the FPU busy where one sum would wait on each addition in turn.
+  static void multiply_rows(const Scalar (*rows)[N], int first, int last, int b, int length, const Scalar* v,
+                            Scalar* out) {
+    const int e = b + length;
+    int i = first;
+    if constexpr (N >= 4) {  // (for N < 4 the compiler cannot see that the block never runs)
+      for (; i + 4 <= last; i += 4) {
+        Scalar s0 = Scalar(0), s1 = Scalar(0), s2 = Scalar(0), s3 = Scalar(0);
+        for (int k = b; k < e; ++k) {
+          const Scalar vk = v[k - b];
+          s0 += rows[i][k] * vk;
+          s1 += rows[i + 1][k] * vk;
+          s2 += rows[i + 2][k] * vk;
+          s3 += rows[i + 3][k] * vk;
+        }
+        out[i] = s0;
+        out[i + 1] = s1;
+        out[i + 2] = s2;
+        out[i + 3] = s3;
+      }
+    }
+    for (; i < last; ++i) {
+      Scalar s = Scalar(0);
+      for (int k = b; k < e; ++k) s += rows[i][k] * v[k - b];
+      out[i] = s;
+    }
   }
 
   // nₖᵀv
@@ -354,25 +537,40 @@ struct QpDualActiveSet {
 
   static Scalar slack(const Qp& qp, int id, const Scalar* x) { return normal_dot(qp, id, x) - rhs(qp, id); }
 
-  static Scalar scale(const Qp& qp, const Workspace& ws, int id) {
-    const int group = id >> 1;
-    (void)qp;
-    return is_row(group) ? ws.row_scale[group] : Scalar(1);
+  // 1 / ‖a_r‖ (1 for a zero row): violations are compared per unit of distance.
+  static Scalar row_scale(const Qp& qp, int r) {
+    const Row row = row_of(qp, r);
+    Scalar s = Scalar(0);
+    for (int t = 0; t < row.length; ++t) s += row.values[t] * row.values[t];
+    return s > Scalar(0) ? Scalar(1) / std::sqrt(s) : Scalar(1);
   }
 
   // --- setup -------------------------------------------------------------------------------
 
-  static bool data_is_valid(const Qp& qp) {
-    for (int i = 0; i < N; ++i) {
-      if (!std::isfinite(qp.f[i]) || is_nan(qp.lb[i]) || is_nan(qp.ub[i])) return false;
-      for (int k = 0; k < N; ++k)
-        if (!std::isfinite(qp.H[i][k])) return false;
+  // The rows lie inside [0, N) and inside the K stored values (qp_pack_rows guarantees it).
+  static bool layout_is_valid(const Qp& qp) {
+    for (int r = 0; r < M; ++r) {
+      const int b = qp.row_begin[r], e = qp.row_end[r], start = qp.row_start[r];
+      if (b < 0 || e < b || e > N || start < 0 || start > K - (e - b)) return false;
     }
+    return true;
+  }
+
+  // No early exit: the checks vectorise, and valid data (the usual case) reads everything anyway.
+  static bool all_finite(const Scalar* v, int n) {
+    bool finite = true;
+    for (int k = 0; k < n; ++k) finite &= std::isfinite(v[k]);
+    return finite;
+  }
+
+  static bool data_is_valid(const Qp& qp) {
+    if (!layout_is_valid(qp) || !all_finite(qp.f, N) || !all_finite(qp.H, Qp::kTriangle)) return false;
+    for (int i = 0; i < N; ++i)
+      if (is_nan(qp.lb[i]) || is_nan(qp.ub[i])) return false;
     for (int j = 0; j < M; ++j) {
       if (is_nan(qp.lbA[j]) || is_nan(qp.ubA[j])) return false;
-      const int e = span_end(qp, j);
-      for (int k = span_begin(qp, j); k < e; ++k)
-        if (!std::isfinite(qp.A[j][k])) return false;
+      const Row row = row_of(qp, j);
+      if (!all_finite(row.values, row.length)) return false;
     }
     return true;
   }
@@ -385,33 +583,66 @@ struct QpDualActiveSet {
     return true;
   }
 
-  // H = L Lᵀ (L stored in ws.R as scratch), then Jt = L⁻¹, i.e. J = L⁻ᵀ.
+  // H = L Lᵀ, then Jt = L⁻¹, i.e. J = L⁻ᵀ. ws.R holds U = Lᵀ as scratch (row-packed upper
+  // triangle, the layout of H), so both loops are "right-looking": once a row is final it
+  // updates every later row with a contiguous axpy, and pivots are taken in pairs so each later
+  // row is read and written once per pair (a rank-2 update). The textbook dot-product forms are
+  // several times slower here: their inner loops are reductions (a serial chain of additions the
+  // compiler may not reorder) or update one row over and over (each pass waits for the last).
+  static bool finish_factor_row(const Qp& qp, Scalar* U, int k) {
+    Scalar* u = upper_row(U, k);
+    const Scalar h = upper_row(qp.H, k)[k];
+    const Scalar pivot = u[k];
+    if (!(pivot > kPivot * abs(h)) || !(h > Scalar(0))) return false;
+    const Scalar diagonal = std::sqrt(pivot);
+    const Scalar inverse = Scalar(1) / diagonal;
+    u[k] = diagonal;
+    for (int j = k + 1; j < N; ++j) u[j] *= inverse;
+    return true;
+  }
+
+  // Row m of X = L⁻¹ from its accumulated updates: divide by L[m][m].
+  static void finish_inverse_row(Workspace& ws, Scalar diagonal, int m) {
+    if (m < 0 || m >= N) return;  // cannot happen; keeps indices provable
+    const Scalar inverse_pivot = Scalar(1) / diagonal;
+    for (int k = 0; k < m; ++k) ws.Jt[m][k] *= inverse_pivot;
+    ws.Jt[m][m] = inverse_pivot;
+  }
+
   static bool factorize(const Qp& qp, Workspace& ws) {
-    Scalar (&L)[N][N] = ws.R;
-    for (int i = 0; i < N; ++i) {
-      for (int k = 0; k <= i; ++k) {
-        Scalar s = qp.H[i][k];
-        for (int m = 0; m < k; ++m) s -= L[i][m] * L[k][m];
-        if (k == i) {
-          if (!(s > kPivot * abs(qp.H[i][i])) || !(qp.H[i][i] > Scalar(0))) return false;
-          L[i][i] = std::sqrt(s);
-        } else {
-          L[i][k] = s / L[k][k];
-        }
+    Scalar* U = ws.R;
+    for (int t = 0; t < Qp::kTriangle; ++t) U[t] = qp.H[t];
+    for (int k = 0; k < N; k += 2) {
+      if (!finish_factor_row(qp, U, k)) return false;
+      if (k + 1 == N) break;
+      const Scalar* u0 = upper_row(U, k);
+      Scalar* u1 = upper_row(U, k + 1);
+      const Scalar l = u0[k + 1];
+      for (int j = k + 1; j < N; ++j) u1[j] -= l * u0[j];
+      if (!finish_factor_row(qp, U, k + 1)) return false;
+      for (int i = k + 2; i < N; ++i) {
+        Scalar* ui = upper_row(U, i);
+        const Scalar l0 = u0[i], l1 = u1[i];
+        for (int j = i; j < N; ++j) ui[j] -= l0 * u0[j] + l1 * u1[j];
       }
     }
-    // Forward substitution for X = L⁻¹ (lower triangular), row by row:
-    // X[i][:] = (eᵢ − Σ_{m<i} L[i][m] X[m][:]) / L[i][i], as axpys over contiguous rows
-    // (a column-wise dot product would stride through X and not vectorise).
-    for (int i = 0; i < N; ++i) {
+    // X = L⁻¹ (lower triangular): X[i][:] −= L[i][m] X[m][:] for every i > m once row m is
+    // final, with L[i][m] = U[m][i]; again two rows m at a time.
+    for (int i = 0; i < N; ++i)
       for (int k = 0; k < N; ++k) ws.Jt[i][k] = Scalar(0);
-      for (int m = 0; m < i; ++m) {
-        const Scalar l = L[i][m];
-        for (int k = 0; k <= m; ++k) ws.Jt[i][k] -= l * ws.Jt[m][k];
+    for (int m = 0; m < N; m += 2) {
+      const Scalar* u0 = upper_row(U, m);
+      finish_inverse_row(ws, u0[m], m);
+      if (m + 1 == N) break;
+      const Scalar* u1 = upper_row(U, m + 1);
+      const Scalar l = u0[m + 1];
+      for (int k = 0; k <= m; ++k) ws.Jt[m + 1][k] -= l * ws.Jt[m][k];
+      finish_inverse_row(ws, u1[m + 1], m + 1);
+      for (int i = m + 2; i < N; ++i) {
+        const Scalar l0 = u0[i], l1 = u1[i];
+        for (int k = 0; k <= m; ++k) ws.Jt[i][k] -= l0 * ws.Jt[m][k] + l1 * ws.Jt[m + 1][k];
+        ws.Jt[i][m + 1] -= l1 * ws.Jt[m + 1][m + 1];
       }
-      const Scalar inverse_pivot = Scalar(1) / L[i][i];
-      for (int k = 0; k < i; ++k) ws.Jt[i][k] *= inverse_pivot;
-      ws.Jt[i][i] = inverse_pivot;
     }
     return true;
   }
@@ -424,16 +655,6 @@ struct QpDualActiveSet {
       for (int k = 0; k <= i; ++k) w += ws.Jt[i][k] * qp.f[k];  // Jt = L⁻¹ is lower triangular
       for (int k = 0; k <= i; ++k) ws.x[k] -= w * ws.Jt[i][k];
     }
-  }
-
-  static void compute_row_scales(const Qp& qp, Workspace& ws) {
-    for (int j = 0; j < M; ++j) {
-      Scalar s = Scalar(0);
-      const int e = span_end(qp, j);
-      for (int k = span_begin(qp, j); k < e; ++k) s += qp.A[j][k] * qp.A[j][k];
-      ws.row_scale[j] = s > Scalar(0) ? Scalar(1) / std::sqrt(s) : Scalar(1);
-    }
-    if (M == 0) ws.row_scale[0] = Scalar(1);
   }
 
   // --- step 1: choose a violated constraint --------------------------------------------------
@@ -451,17 +672,24 @@ struct QpDualActiveSet {
     Scalar best_violation = Scalar(0);
     for (int group = 0; group < M + N; ++group) {
       if (ws.group_side[group] != 0) continue;  // an active group's other side cannot be violated
-      for (int side = 0; side < 2; ++side) {
-        const int id = 2 * group + side;
-        if (!side_exists(qp, id)) continue;
-        const Scalar s = slack(qp, id, ws.x);
-        if (s < -tol) {
-          const Scalar v = -s * scale(qp, ws, id);
-          if (v > best_violation) {
-            best_violation = v;
-            best = id;
-          }
-        }
+      const bool row = is_row(group);
+      const Scalar lower = row ? qp.lbA[group] : qp.lb[group - M];
+      const Scalar upper = row ? qp.ubA[group] : qp.ub[group - M];
+      const bool has_lower = finite_bound(lower), has_upper = finite_bound(upper);
+      if (!has_lower && !has_upper) continue;
+      // One row product serves both sides: s(lower) = aᵀx − lbA, s(upper) = ubA − aᵀx.
+      const Scalar value = row ? row_dot(qp, group, ws.x) : ws.x[group - M];
+      const bool below = has_lower && lower - value > tol;
+      const bool above = has_upper && value - upper > tol;
+      if (!below && !above) continue;
+      const Scalar distance_scale = row ? row_scale(qp, group) : Scalar(1);  // only for violated rows
+      if (below && (lower - value) * distance_scale > best_violation) {
+        best_violation = (lower - value) * distance_scale;
+        best = 2 * group;
+      }
+      if (above && (value - upper) * distance_scale > best_violation) {
+        best_violation = (value - upper) * distance_scale;
+        best = 2 * group + 1;
       }
     }
     return best;
@@ -473,12 +701,10 @@ struct QpDualActiveSet {
     const int group = id >> 1;
     const Scalar sign = (id & 1) ? Scalar(-1) : Scalar(1);
     if (is_row(group)) {
-      const int b = span_begin(qp, group), e = span_end(qp, group);
-      for (int i = 0; i < N; ++i) {
-        Scalar s = Scalar(0);
-        for (int k = b; k < e; ++k) s += ws.Jt[i][k] * qp.A[group][k];
-        ws.d[i] = sign * s;
-      }
+      const Row row = row_of(qp, group);
+      multiply_rows(ws.Jt, 0, N, row.begin, row.length, row.values, ws.d);
+      if (id & 1)
+        for (int i = 0; i < N; ++i) ws.d[i] = -ws.d[i];
     } else {
       const int var = group - M;
       for (int i = 0; i < N; ++i) ws.d[i] = sign * ws.Jt[i][var];
@@ -495,13 +721,17 @@ struct QpDualActiveSet {
     }
   }
 
-  // Solve R v = rhs (back substitution) for the leading q×q block; rhs and v may alias.
+  // Solve R v = rhs (back substitution, a column of R at a time) for the leading q×q block;
+  // rhs and v may alias.
   static void solve_r(const Workspace& ws, const Scalar* rhs_in, Scalar* v) {
     const int q = active_size(ws);
+    if (v != rhs_in)
+      for (int i = 0; i < q; ++i) v[i] = rhs_in[i];
     for (int i = q - 1; i >= 0; --i) {
-      Scalar s = rhs_in[i];
-      for (int k = i + 1; k < q; ++k) s -= ws.R[i][k] * v[k];
-      v[i] = s / ws.R[i][i];
+      const Scalar* column = r_column(ws, i);
+      v[i] /= column[i];
+      const Scalar vi = v[i];
+      for (int k = 0; k < i; ++k) v[k] -= column[k] * vi;
     }
   }
 
@@ -509,9 +739,10 @@ struct QpDualActiveSet {
   static void solve_rt(const Workspace& ws, const Scalar* rhs_in, Scalar* v) {
     const int q = active_size(ws);
     for (int i = 0; i < q; ++i) {
+      const Scalar* column = r_column(ws, i);
       Scalar s = rhs_in[i];
-      for (int k = 0; k < i; ++k) s -= ws.R[k][i] * v[k];
-      v[i] = s / ws.R[i][i];
+      for (int k = 0; k < i; ++k) s -= column[k] * v[k];
+      v[i] = s / column[i];
     }
   }
 
@@ -560,7 +791,8 @@ struct QpDualActiveSet {
       rotate_jt(ws, i - 1, i, c, s);
     }
     if (!(abs(ws.d[q]) > Scalar(0))) return false;
-    for (int i = 0; i <= q; ++i) ws.R[i][q] = ws.d[i];
+    Scalar* column = r_column(ws, q);
+    for (int i = 0; i <= q; ++i) column[i] = ws.d[i];
     ws.active[q] = id;
     ws.u[q] = up;
     ws.group_side[id >> 1] = (id & 1) ? 2 : 1;
@@ -568,7 +800,11 @@ struct QpDualActiveSet {
     return true;
   }
 
-  // Remove the active constraint at position l and retriangularise R.
+  // Remove the active constraint at position l and retriangularise R. Columns l+1 … q−1 move one
+  // place left, each with one entry below the diagonal (upper Hessenberg). Taken one column at a
+  // time (R is stored by columns): apply the rotations already chosen for the columns before it,
+  // then choose its own rotation in rows (j, j+1) to zero that entry, and apply it to J too.
+  // The rotations are kept in ws.z / ws.work, free at this point of the iteration.
   static void drop_constraint(Workspace& ws, int l) {
     const int q = ws.active_count;
     if (q <= 0 || q > N || l < 0 || l >= q) return;  // cannot happen; keeps indices provable
@@ -576,21 +812,27 @@ struct QpDualActiveSet {
     for (int j = l; j < q - 1; ++j) {
       ws.active[j] = ws.active[j + 1];
       ws.u[j] = ws.u[j + 1];
-      for (int i = 0; i <= j + 1; ++i) ws.R[i][j] = ws.R[i][j + 1];
     }
+    Scalar* cosines = ws.z;
+    Scalar* sines = ws.work;
     for (int j = l; j < q - 1; ++j) {
-      Scalar c, s, h;
-      if (!givens(ws.R[j][j], ws.R[j + 1][j], c, s, h)) continue;
-      ws.R[j][j] = h;
-      ws.R[j + 1][j] = Scalar(0);
-      for (int k = j + 1; k < q - 1; ++k) {
-        const Scalar a = ws.R[j][k], b = ws.R[j + 1][k];
-        ws.R[j][k] = c * a + s * b;
-        ws.R[j + 1][k] = c * b - s * a;
+      Scalar* target = r_column(ws, j);             // rows 0 … j
+      const Scalar* source = r_column(ws, j + 1);   // rows 0 … j+1, stored right after target
+      const Scalar below = source[j + 1];
+      for (int i = 0; i <= j; ++i) target[i] = source[i];
+      for (int t = l; t < j; ++t) {
+        const Scalar a = target[t], b = target[t + 1];
+        target[t] = cosines[t] * a + sines[t] * b;
+        target[t + 1] = cosines[t] * b - sines[t] * a;
       }
-      rotate_jt(ws, j, j + 1, c, s);
+      Scalar c, s, h;
+      if (givens(target[j], below, c, s, h)) {
+        target[j] = h;
+        rotate_jt(ws, j, j + 1, c, s);
+      }
+      cosines[j] = c;
+      sines[j] = s;
     }
-    for (int i = 0; i < q; ++i) ws.R[i][q - 1] = Scalar(0);
     ws.active_count = q - 1;
   }
 
@@ -668,30 +910,27 @@ struct QpDualActiveSet {
   // --- refinement and reporting ---------------------------------------------------------------
 
   // ρ_d = Hx + f − N u into `rd`; ρ_p (active) into `rp`; returns max(‖ρ_d‖∞, ‖ρ_p‖∞).
-  // `magnitude` (optional) receives max_i (|f_i| + Σ_k |H_ik x_k|), the size of the terms that
-  // cancel in ρ_d: a residual below a few ε times it is rounding, not an error to refine away.
+  // `magnitude` (optional, with N scratch values `sizes`) receives max_i (|f_i| + Σ_k |H_ik x_k|),
+  // the size of the terms that cancel in ρ_d: a residual below a few ε times it is rounding, not
+  // an error to refine away.
   static Scalar active_residual(const Qp& qp, const Workspace& ws, const Scalar* x, const Scalar* u,
-                                Scalar* rd, Scalar* rp, Scalar* magnitude = nullptr) {
-    Scalar largest = Scalar(0);
-    for (int i = 0; i < N; ++i) {
-      Scalar s = qp.f[i];
-      Scalar size = abs(qp.f[i]);
-      for (int k = 0; k < N; ++k) {
-        const Scalar term = qp.H[i][k] * x[k];
-        s += term;
-        size += abs(term);
-      }
-      rd[i] = s;
-      largest = max(largest, size);
+                                Scalar* rd, Scalar* rp, Scalar* magnitude = nullptr,
+                                Scalar* sizes = nullptr) {
+    multiply_h<false>(qp, x, rd);
+    for (int i = 0; i < N; ++i) rd[i] += qp.f[i];
+    if (magnitude && sizes) {
+      multiply_h<true>(qp, x, sizes);
+      Scalar largest = Scalar(0);
+      for (int i = 0; i < N; ++i) largest = max(largest, abs(qp.f[i]) + sizes[i]);
+      *magnitude = largest;
     }
-    if (magnitude) *magnitude = largest;
     for (int a = 0; a < ws.active_count; ++a) {
       const int id = ws.active[a];
       const int group = id >> 1;
       const Scalar w = (id & 1) ? u[a] : -u[a];  // −u·nₖ
       if (is_row(group)) {
-        const int e = span_end(qp, group);
-        for (int k = span_begin(qp, group); k < e; ++k) rd[k] += w * qp.A[group][k];
+        const Row row = row_of(qp, group);
+        for (int t = 0; t < row.length; ++t) rd[row.begin + t] += w * row.values[t];
       } else {
         rd[group - M] += w;
       }
@@ -710,17 +949,14 @@ struct QpDualActiveSet {
     Scalar* rd = ws.work;
     Scalar* rp = ws.r;
     Scalar magnitude = Scalar(0);
-    Scalar current = active_residual(qp, ws, ws.x, ws.u, rd, rp, &magnitude);
+    Scalar current = active_residual(qp, ws, ws.x, ws.u, rd, rp, &magnitude, ws.x_trial);
     const Scalar rounding = Scalar(16) * kEpsilon * (Scalar(1) + magnitude);
     for (int pass = 0; pass < 2 && current > rounding; ++pass) {
       // w₁ = R⁻ᵀ(−ρ_p) into d[0..q); w₂ = −J₂ᵀρ_d into d[q..n)
       for (int a = 0; a < q; ++a) ws.d[a] = -rp[a];
       solve_rt(ws, ws.d, ws.d);
-      for (int i = q; i < N; ++i) {
-        Scalar s = Scalar(0);
-        for (int k = 0; k < N; ++k) s += ws.Jt[i][k] * rd[k];
-        ws.d[i] = -s;
-      }
+      multiply_rows(ws.Jt, q, N, 0, N, rd, ws.d);
+      for (int i = q; i < N; ++i) ws.d[i] = -ws.d[i];
       // δx = J w
       for (int k = 0; k < N; ++k) ws.x_trial[k] = ws.x[k];
       for (int i = 0; i < N; ++i) {
@@ -728,11 +964,8 @@ struct QpDualActiveSet {
         for (int k = 0; k < N; ++k) ws.x_trial[k] += wi * ws.Jt[i][k];
       }
       // δu = R⁻¹(w₁ + J₁ᵀρ_d)
-      for (int a = 0; a < q; ++a) {
-        Scalar s = ws.d[a];
-        for (int k = 0; k < N; ++k) s += ws.Jt[a][k] * rd[k];
-        ws.z[a] = s;
-      }
+      multiply_rows(ws.Jt, 0, q, 0, N, rd, ws.z);
+      for (int a = 0; a < q; ++a) ws.z[a] += ws.d[a];
       solve_r(ws, ws.z, ws.z);
       bool signs_ok = true;
       for (int a = 0; a < q; ++a) {
@@ -789,16 +1022,18 @@ struct QpDualActiveSet {
     // objective, stationarity and feasibility at the reported point
     Scalar objective = Scalar(0), dual = Scalar(0), primal = Scalar(0);
     Scalar grad[N];
+    multiply_h<false>(qp, result.x, grad);
     for (int i = 0; i < N; ++i) {
-      Scalar hx = Scalar(0);
-      for (int k = 0; k < N; ++k) hx += qp.H[i][k] * result.x[k];
-      objective += result.x[i] * (Scalar(0.5) * hx + qp.f[i]);
-      grad[i] = hx + qp.f[i] + result.y_bounds[i];
+      objective += result.x[i] * (Scalar(0.5) * grad[i] + qp.f[i]);
+      grad[i] += qp.f[i] + result.y_bounds[i];
       primal = max(primal, violation(result.x[i], qp.lb[i], qp.ub[i]));
     }
     for (int j = 0; j < M; ++j) {
-      const int e = span_end(qp, j);
-      for (int k = span_begin(qp, j); k < e; ++k) grad[k] += qp.A[j][k] * result.y_rows[j];
+      const Scalar y = result.y_rows[j];
+      if (abs(y) > Scalar(0)) {  // only active rows carry a multiplier
+        const Row row = row_of(qp, j);
+        for (int t = 0; t < row.length; ++t) grad[row.begin + t] += row.values[t] * y;
+      }
       primal = max(primal, violation(row_dot(qp, j, result.x), qp.lbA[j], qp.ubA[j]));
     }
     for (int i = 0; i < N; ++i) dual = max(dual, abs(grad[i]));
@@ -836,7 +1071,6 @@ struct QpDualActiveSet {
       report(qp, ws, 0, false, result);
       return QpStatus::kInfeasible;
     }
-    compute_row_scales(qp, ws);
 
     QpStatus status = iterate(qp, settings, ws, tol, iterations);
     if (status == QpStatus::kOptimal) refine(qp, ws);
@@ -860,10 +1094,10 @@ void qp_reset(QpWorkspace<N, M>& ws) {
 }
 
 // Solve the QP. `ws` must have been qp_reset() once before its first use.
-template <int N, int M>
-QpStatus qp_solve(const DenseQp<N, M>& qp, const QpSettings& settings, QpWorkspace<N, M>& ws,
+template <int N, int M, int K>
+QpStatus qp_solve(const DenseQp<N, M, K>& qp, const QpSettings& settings, QpWorkspace<N, M>& ws,
                   QpResult<N, M>& result) {
-  return QpDualActiveSet<N, M>::solve(qp, settings, ws, result);
+  return QpDualActiveSet<N, M, K>::solve(qp, settings, ws, result);
 }
 
 }  // namespace qp
@@ -876,11 +1110,11 @@ struct Workspace {
   Scalar c[kHorizon][kNumStates];                         // g(zref_i, uref_i, p_i) - zref_{i+1}
   Scalar input_offset[kHorizon][kNumInputs];              // u held after Hc, relative to uref_i
   Scalar free_response[kHorizon + 1][kNumStates];         // predicted deviation with w = 0
-  Scalar free_adjoint[kHorizon + 1][kNumStates];
   Scalar column[kHorizon + 1][kNumStates];                // one column of the prediction matrix
-  Scalar adjoint[kHorizon + 1][kNumStates];
+  Scalar adjoint[kHorizon + 1][kNumStates];               // of the free response, then of a held column
+  Scalar cost_gain[kHorizon][kNumInputs][kNumStates];     // B_j' W_{j+1}, W the state cost-to-go
   Scalar objective_constant;
-  qp::DenseQp<kNumVariables, kNumConstraints> qp;
+  qp::DenseQp<kNumVariables, kNumConstraints, kNumRowValues> qp;
   qp::QpWorkspace<kNumVariables, kNumConstraints> qp_workspace;
   qp::QpResult<kNumVariables, kNumConstraints> qp_result;
 };
@@ -918,6 +1152,7 @@ struct Traits {
   static constexpr int kControlHorizon = kin_coupled_hp25::kControlHorizon;
   static constexpr int kNumVariables = kin_coupled_hp25::kNumVariables;
   static constexpr int kNumConstraints = kin_coupled_hp25::kNumConstraints;
+  static constexpr int kNumRowValues = kin_coupled_hp25::kNumRowValues;
   static constexpr Scalar kSamplingTime = kin_coupled_hp25::kSamplingTime;
   static constexpr bool kLinearModel = kin_coupled_hp25::kLinearModel;
   static const char* state_name(int i) { return kStateNames[i]; }

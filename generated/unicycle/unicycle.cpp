@@ -72,7 +72,7 @@ void evaluate_stage(const Input& in, int i, Scalar* g, Scalar* a, Scalar* b) {
 }
 
 // y = A x over the structural nonzeros of A
-void apply_A(const Scalar* a, const Scalar* x, Scalar* y) {
+inline void apply_A(const Scalar* a, const Scalar* x, Scalar* y) {
   (void)a; (void)x;
   y[0] = x[0] + a[0] * x[2] + a[1] * x[3];
   y[1] = x[1] + a[2] * x[2] + a[3] * x[3];
@@ -81,7 +81,7 @@ void apply_A(const Scalar* a, const Scalar* x, Scalar* y) {
 }
 
 // y = A' x
-void apply_At(const Scalar* a, const Scalar* x, Scalar* y) {
+inline void apply_At(const Scalar* a, const Scalar* x, Scalar* y) {
   (void)a; (void)x;
   y[0] = x[0];
   y[1] = x[1];
@@ -90,7 +90,7 @@ void apply_At(const Scalar* a, const Scalar* x, Scalar* y) {
 }
 
 // y = B x over the structural nonzeros of B
-void apply_B(const Scalar* b, const Scalar* x, Scalar* y) {
+inline void apply_B(const Scalar* b, const Scalar* x, Scalar* y) {
   (void)b; (void)x;
   y[0] = b[0] * x[0] + b[1] * x[1];
   y[1] = b[2] * x[0] + b[3] * x[1];
@@ -99,14 +99,14 @@ void apply_B(const Scalar* b, const Scalar* x, Scalar* y) {
 }
 
 // y = B' x
-void apply_Bt(const Scalar* b, const Scalar* x, Scalar* y) {
+inline void apply_Bt(const Scalar* b, const Scalar* x, Scalar* y) {
   (void)b; (void)x;
   y[0] = b[0] * x[0] + b[2] * x[1] + 0.05 * x[3];
   y[1] = b[1] * x[0] + b[3] * x[1] + 0.05 * x[2];
 }
 
 // y = Q x (stage state weight)
-void apply_Q(const Scalar* x, Scalar* y) {
+inline void apply_Q(const Scalar* x, Scalar* y) {
   (void)x;
   y[0] = 10.0 * x[0] + 2.0 * x[1];
   y[1] = 2.0 * x[0] + 10.0 * x[1];
@@ -115,7 +115,7 @@ void apply_Q(const Scalar* x, Scalar* y) {
 }
 
 // y = P x (terminal state weight)
-void apply_P(const Scalar* x, Scalar* y) {
+inline void apply_P(const Scalar* x, Scalar* y) {
   (void)x;
   y[0] = 50.0 * x[0];
   y[1] = 50.0 * x[1];
@@ -124,19 +124,19 @@ void apply_P(const Scalar* x, Scalar* y) {
 }
 
 // y = R x (input weight)
-void apply_R(const Scalar* x, Scalar* y) {
+inline void apply_R(const Scalar* x, Scalar* y) {
   (void)x;
   y[0] = x[0];
   y[1] = 0.5 * x[1];
 }
 
 // x' y
-Scalar dot_states(const Scalar* x, const Scalar* y) {
+inline Scalar dot_states(const Scalar* x, const Scalar* y) {
   return x[0] * y[0] + x[1] * y[1] + x[2] * y[2] + x[3] * y[3];
 }
 
 // x' y
-Scalar dot_inputs(const Scalar* x, const Scalar* y) {
+inline Scalar dot_inputs(const Scalar* x, const Scalar* y) {
   return x[0] * y[0] + x[1] * y[1];
 }
 
@@ -171,66 +171,102 @@ void expand_jacobians(const Scalar* a, const Scalar* b, Scalar A[kNumStates][kNu
 
 // ---- Condensing: eliminate the states, O(Hp^2) in the horizon ----
 
-// The QP variable of input q at control step k (slacks come first).
-constexpr int variable_of(int k, int q) { return kNumSlacks + k * kNumInputs + q; }
-// The control step whose variables drive stage i (inputs are held after Hc).
-constexpr int control_step_of(int i) { return i < kControlHorizon ? i : kControlHorizon - 1; }
-
-[[maybe_unused]] void set_row(qp::DenseQp<kNumVariables, kNumConstraints>& q, int row, int begin, int end, Scalar lower,
-             Scalar upper) {
-  q.lbA[row] = lower;
-  q.ubA[row] = upper;
-  q.row_begin[row] = begin;
-  q.row_end[row] = end;
-}
+using layout::control_step_of;
+using layout::variable_of;
+using Qp = qp::DenseQp<kNumVariables, kNumConstraints, kNumRowValues>;
 
 // A constraint lower <= a.x <= upper, or with a slack s: a.x - s <= upper and a.x + s >= lower.
-// `value` is the row's value at x = 0; the caller has written the coefficients a into `row`.
-[[maybe_unused]] void bound_row(qp::DenseQp<kNumVariables, kNumConstraints>& q, int row, int begin, int end, int slack,
-               Scalar lower, Scalar upper, Scalar value) {
+// `value` is the row's value at x = 0; the caller has written the coefficients a into `row`
+// (row + 1, the second side of a soft row, has the same span).
+[[maybe_unused]] void bound_row(Qp& q, int row, int slack, Scalar lower, Scalar upper, Scalar value) {
   if (slack < 0) {
-    set_row(q, row, begin, end, lower - value, upper - value);
+    q.lbA[row] = lower - value;
+    q.ubA[row] = upper - value;
     return;
   }
-  for (int col = begin; col < end; ++col) q.A[row + 1][col] = q.A[row][col];
-  q.A[row][slack] = Scalar(-1);
-  q.A[row + 1][slack] = Scalar(1);
-  set_row(q, row, slack, end, -kNoBound, upper - value);
-  set_row(q, row + 1, slack, end, lower - value, kNoBound);
+  const int length = q.row_end[row] - q.row_begin[row];
+  for (int t = 0; t < length; ++t) q.a[q.row_start[row + 1] + t] = q.a[q.row_start[row] + t];
+  q.coefficient(row, slack) = Scalar(-1);
+  q.coefficient(row + 1, slack) = Scalar(1);
+  q.lbA[row] = -kNoBound;
+  q.ubA[row] = upper - value;
+  q.lbA[row + 1] = lower - value;
+  q.ubA[row + 1] = kNoBound;
 }
 
 // Rows on the input change u_j - u_{j-1} (u_{-1} = u_prev) or on u_j, for every j < Hc.
-[[maybe_unused]] void input_row(const Input& in, qp::DenseQp<kNumVariables, kNumConstraints>& q, int j, int row,
-               bool is_rate, int input, Scalar lower, Scalar upper, int slack) {
-  const int end = variable_of(j, 0) + kNumInputs;
-  q.A[row][variable_of(j, input)] = Scalar(1);
+[[maybe_unused]] void input_row(const Input& in, Qp& q, int j, int row, bool is_rate, int input, Scalar lower,
+                                Scalar upper, int slack) {
+  q.coefficient(row, variable_of(j, input)) = Scalar(1);
   Scalar value = in.uref[j][input];
-  int begin = variable_of(j, 0);
   if (is_rate) {
     if (j > 0) {
-      q.A[row][variable_of(j - 1, input)] = Scalar(-1);
+      q.coefficient(row, variable_of(j - 1, input)) = Scalar(-1);
       value -= in.uref[j - 1][input];
-      begin = variable_of(j - 1, 0);
     } else {
       value -= in.u_prev[input];
     }
   }
-  bound_row(q, row, slack >= 0 ? slack : begin, end, slack, lower, upper, value);
+  bound_row(q, row, slack, lower, upper, value);
 }
 
 // Rows on the predicted state z_i (i >= 1): a tube around zref_i or absolute bounds.
-[[maybe_unused]] void state_row(const Input& in, const Workspace& ws, qp::DenseQp<kNumVariables, kNumConstraints>& q, int i,
-               int row, int state, bool relative, Scalar lower, Scalar upper, int slack) {
-  const int end = variable_of(control_step_of(i - 1), 0) + kNumInputs;
+[[maybe_unused]] void state_row(const Input& in, const Workspace& ws, Qp& q, int i, int row, int state,
+                                bool relative, Scalar lower, Scalar upper, int slack) {
   const Scalar value = ws.free_response[i][state] + (relative ? Scalar(0) : in.zref[i][state]);
-  bound_row(q, row, slack >= 0 ? slack : kNumSlacks, end, slack, lower, upper, value);
+  bound_row(q, row, slack, lower, upper, value);
 }
 
-[[maybe_unused]] void state_row_coefficients(const Workspace& ws, qp::DenseQp<kNumVariables, kNumConstraints>& q, int i,
-                            int col) {
+[[maybe_unused]] void state_row_coefficients(const Workspace& ws, Qp& q, int i, int col) {
   const int base = 32 + (i - 1) * 2;
   (void)ws; (void)q; (void)base; (void)col;
-  q.A[base + 0][col] = ws.column[i][3];
+  q.coefficient(base + 0, col) = ws.column[i][3];
+}
+
+// H[(l, v)][col] += 2 block_v for the stored (upper) triangle: entries with (l, v) >= col.
+[[maybe_unused]] void add_to_hessian(Qp& q, int l, int col, const Scalar* block) {
+  for (int v = 0; v < kNumInputs; ++v) {
+    const int row = variable_of(l, v);
+    if (row >= col) q.H[Qp::upper_index(col, row)] += Scalar(2) * block[v];
+  }
+}
+
+// The Hessian entries of column `col` at stage j of its forward pass: 2 G_j column_{j+1}.
+[[maybe_unused]] void add_hessian_entries(const Workspace& ws, Qp& q, int j, int col) {
+  Scalar block[kNumInputs];
+  for (int v = 0; v < kNumInputs; ++v) block[v] = dot_states(ws.cost_gain[j][v], ws.column[j + 1]);
+  add_to_hessian(q, control_step_of(j), col, block);
+}
+
+// The state cost-to-go W_Hp = P, W_i = Q + A_i' W_{i+1} A_i (i >= 1), as the gains
+// G_j = B_j' W_{j+1} of every stage (W is symmetric: its rows are its columns).
+[[maybe_unused]] void cost_to_go_gains(Workspace& ws) {
+  Scalar W[kNumStates][kNumStates];
+  for (int r = 0; r < kNumStates; ++r) {
+    Scalar unit[kNumStates] = {};
+    unit[r] = Scalar(1);
+    apply_P(unit, W[r]);
+  }
+  for (int j = kHorizon - 1; j >= 0; --j) {
+    for (int s = 0; s < kNumStates; ++s) {
+      Scalar gain[kNumInputs];
+      apply_Bt(ws.B[j], W[s], gain);  // column s of B_j' W
+      for (int v = 0; v < kNumInputs; ++v) ws.cost_gain[j][v][s] = gain[v];
+    }
+    if (j == 0) break;
+    // (W A_j) row by row is A_j' applied to W's rows; A_j' (W A_j) column by column then.
+    Scalar WA[kNumStates][kNumStates];
+    for (int r = 0; r < kNumStates; ++r) apply_At(ws.A[j], W[r], WA[r]);
+    for (int c = 0; c < kNumStates; ++c) {
+      Scalar wa_column[kNumStates], projected[kNumStates], weight[kNumStates];
+      Scalar unit[kNumStates] = {};
+      unit[c] = Scalar(1);
+      for (int r = 0; r < kNumStates; ++r) wa_column[r] = WA[r][c];
+      apply_At(ws.A[j], wa_column, projected);
+      apply_Q(unit, weight);
+      for (int r = 0; r < kNumStates; ++r) W[c][r] = projected[r] + weight[r];
+    }
+  }
 }
 
 }  // namespace
@@ -293,17 +329,27 @@ Status linearize(const Input& in, Workspace& ws) {
 }
 
 void condense(const Input& in, Workspace& ws) {
-  qp::DenseQp<kNumVariables, kNumConstraints>& q = ws.qp;
-  // Only the lower triangle of H is accumulated (the upper one is mirrored below).
+  Qp& q = ws.qp;
   for (int r = 0; r < kNumVariables; ++r) {
     q.f[r] = Scalar(0);
     q.lb[r] = -kNoBound;
     q.ub[r] = kNoBound;
-    for (int c = 0; c <= r; ++c) q.H[r][c] = Scalar(0);
   }
+  for (int t = 0; t < Qp::kTriangle; ++t) q.H[t] = Scalar(0);  // the stored (upper) triangle
+  // Row spans, then their storage (zeroed); rows not in the layout stay empty and unbounded.
   for (int r = 0; r < kNumConstraints; ++r) {
-    for (int c = 0; c < kNumVariables; ++c) q.A[r][c] = Scalar(0);
+    q.row_begin[r] = 0;
+    q.row_end[r] = 0;
+    q.lbA[r] = -kNoBound;
+    q.ubA[r] = kNoBound;
   }
+  layout::for_each_row([&q](int row, layout::Span span, bool soft) {
+    for (int r = row; r <= row + (soft ? 1 : 0); ++r) {
+      q.row_begin[r] = span.begin;
+      q.row_end[r] = span.end;
+    }
+  });
+  qp::qp_pack_rows(q);  // cannot fail: kNumRowValues is counted from the same layout
 
   // Inputs after the control horizon hold u_{Hc-1}: their deviation from uref_i is w_{Hc-1} + offset_i.
   for (int i = 0; i < kHorizon; ++i) {
@@ -322,19 +368,19 @@ void condense(const Input& in, Workspace& ws) {
   }
 
   // Its adjoint  l_Hp = P dz_Hp,  l_i = Q dz_i + A_i' l_{i+1}  gives the gradient in O(Hp).
-  apply_P(ws.free_response[kHorizon], ws.free_adjoint[kHorizon]);
-  Scalar constant = dot_states(ws.free_response[kHorizon], ws.free_adjoint[kHorizon]);
+  apply_P(ws.free_response[kHorizon], ws.adjoint[kHorizon]);
+  Scalar constant = dot_states(ws.free_response[kHorizon], ws.adjoint[kHorizon]);
   for (int i = kHorizon - 1; i >= 1; --i) {
     Scalar weighted[kNumStates];
     apply_Q(ws.free_response[i], weighted);
     constant += dot_states(ws.free_response[i], weighted);
-    apply_At(ws.A[i], ws.free_adjoint[i + 1], ws.free_adjoint[i]);
-    for (int s = 0; s < kNumStates; ++s) ws.free_adjoint[i][s] += weighted[s];
+    apply_At(ws.A[i], ws.adjoint[i + 1], ws.adjoint[i]);
+    for (int s = 0; s < kNumStates; ++s) ws.adjoint[i][s] += weighted[s];
   }
   for (int j = 0; j < kHorizon; ++j) {
     Scalar gradient[kNumInputs];
     Scalar weighted[kNumInputs];
-    apply_Bt(ws.B[j], ws.free_adjoint[j + 1], gradient);
+    apply_Bt(ws.B[j], ws.adjoint[j + 1], gradient);
     apply_R(ws.input_offset[j], weighted);
     constant += dot_inputs(ws.input_offset[j], weighted);
     for (int u = 0; u < kNumInputs; ++u) {
@@ -343,15 +389,21 @@ void condense(const Input& in, Workspace& ws) {
   }
   ws.objective_constant = constant;
 
-  // Hessian, one column (k, u) at a time: the column of the prediction matrix forward,
-  // its adjoint backward, then H[(l, v)][(k, u)] = 2 sum_{j: step(j) = l} (B_j' adjoint_{j+1})_v.
+  // Hessian, one column (k, u) at a time: the column of the prediction matrix forward, and
+  // H[(l, v)][(k, u)] = 2 sum_{j: step(j) = l} (B_j' adjoint_{j+1})_v with its adjoint. A column
+  // driven only at step k has adjoint_{j+1} = W_{j+1} column_{j+1}, so its entries come from the
+  // gains G_j = B_j' W_{j+1} in the same forward pass; the column of a step held beyond Hc is
+  // driven at every later stage too and takes the backward pass.
+  cost_to_go_gains(ws);
   for (int k = 0; k < kControlHorizon; ++k) {
+    const bool held = k == kControlHorizon - 1 && kControlHorizon < kHorizon;
     for (int u = 0; u < kNumInputs; ++u) {
       const int col = variable_of(k, u);
       Scalar unit[kNumInputs] = {};
       unit[u] = Scalar(1);
       apply_B(ws.B[k], unit, ws.column[k + 1]);
       state_row_coefficients(ws, q, k + 1, col);
+      if (!held) add_hessian_entries(ws, q, k, col);
       for (int i = k + 1; i < kHorizon; ++i) {
         apply_A(ws.A[i], ws.column[i], ws.column[i + 1]);
         if (control_step_of(i) == k) {
@@ -360,35 +412,37 @@ void condense(const Input& in, Workspace& ws) {
           for (int s = 0; s < kNumStates; ++s) ws.column[i + 1][s] += driven[s];
         }
         state_row_coefficients(ws, q, i + 1, col);
+        if (!held) add_hessian_entries(ws, q, i, col);
       }
-      apply_P(ws.column[kHorizon], ws.adjoint[kHorizon]);
-      for (int i = kHorizon - 1; i > k; --i) {
-        Scalar weighted[kNumStates];
-        apply_Q(ws.column[i], weighted);
-        apply_At(ws.A[i], ws.adjoint[i + 1], ws.adjoint[i]);
-        for (int s = 0; s < kNumStates; ++s) ws.adjoint[i][s] += weighted[s];
-      }
-      for (int j = k; j < kHorizon; ++j) {
-        Scalar block[kNumInputs];
-        apply_Bt(ws.B[j], ws.adjoint[j + 1], block);
-        const int l = control_step_of(j);
-        for (int v = 0; v < kNumInputs; ++v) q.H[variable_of(l, v)][col] += Scalar(2) * block[v];
+      if (held) {
+        apply_P(ws.column[kHorizon], ws.adjoint[kHorizon]);
+        for (int i = kHorizon - 1; i > k; --i) {
+          Scalar weighted[kNumStates];
+          apply_Q(ws.column[i], weighted);
+          apply_At(ws.A[i], ws.adjoint[i + 1], ws.adjoint[i]);
+          for (int s = 0; s < kNumStates; ++s) ws.adjoint[i][s] += weighted[s];
+        }
+        for (int j = k; j < kHorizon; ++j) {
+          Scalar block[kNumInputs];
+          apply_Bt(ws.B[j], ws.adjoint[j + 1], block);
+          add_to_hessian(q, control_step_of(j), col, block);
+        }
       }
       Scalar weight[kNumInputs];
       apply_R(unit, weight);
       const Scalar held_stages = Scalar(k == kControlHorizon - 1 ? kHorizon - kControlHorizon + 1 : 1);
-      for (int v = 0; v < kNumInputs; ++v) q.H[variable_of(k, v)][col] += Scalar(2) * held_stages * weight[v];
+      for (int v = 0; v < kNumInputs; ++v) {
+        const int row = variable_of(k, v);
+        if (row >= col) q.H[Qp::upper_index(col, row)] += Scalar(2) * held_stages * weight[v];
+      }
     }
-  }
-  for (int r = 0; r < kNumVariables; ++r) {
-    for (int c = r + 1; c < kNumVariables; ++c) q.H[r][c] = q.H[c][r];
   }
 
   // Soft-constraint slacks: linear (exact) plus quadratic penalty, s >= 0.
-  q.H[0][0] = Scalar(2) * Scalar(1.0);
+  q.h(0, 0) = Scalar(2) * Scalar(1.0);
   q.f[0] = Scalar(1000.0);
   q.lb[0] = Scalar(0);
-  q.H[1][1] = Scalar(2) * Scalar(100.0);
+  q.h(1, 1) = Scalar(2) * Scalar(100.0);
   q.f[1] = Scalar(10000.0);
   q.lb[1] = Scalar(0);
 

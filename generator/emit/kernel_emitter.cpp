@@ -105,9 +105,11 @@ class KernelWriter {
   }
 
   // One unrolled matrix-vector product; structural zeros vanish and ones need no multiply.
+  // Products, weights and dots are `inline`: they run inside the condensing's O(Hp²) loops, and
+  // left as calls (GCC's default for functions used in many places) they cost a third of it.
   Kernel product(const std::string& name, const std::string& comment, const JacobianStructure& J,
                  bool transposed, const std::string& values) const {
-    Kernel k{comment, "void " + name + "(const Scalar* " + values + ", const Scalar* x, Scalar* y)", {}};
+    Kernel k{comment, "inline void " + name + "(const Scalar* " + values + ", const Scalar* x, Scalar* y)", {}};
     k.lines.push_back("(void)" + values + "; (void)x;");
     const int out_size = transposed ? J.cols : J.rows;
     const int in_size = transposed ? J.rows : J.cols;
@@ -130,7 +132,7 @@ class KernelWriter {
   }
 
   Kernel weight(const std::string& name, const std::string& comment, const WeightMatrix& W) const {
-    Kernel k{comment, "void " + name + "(const Scalar* x, Scalar* y)", {"(void)x;"}};
+    Kernel k{comment, "inline void " + name + "(const Scalar* x, Scalar* y)", {"(void)x;"}};
     for (int r = 0; r < W.size; ++r) {
       std::string sum;
       for (int c = 0; c < W.size; ++c) {
@@ -144,7 +146,7 @@ class KernelWriter {
   }
 
   Kernel dot(const std::string& name, int n) const {
-    Kernel k{"x' y", "Scalar " + name + "(const Scalar* x, const Scalar* y)", {}};
+    Kernel k{"x' y", "inline Scalar " + name + "(const Scalar* x, const Scalar* y)", {}};
     std::string sum;
     for (int i = 0; i < n; ++i) sum += (i ? " + " : "") + idx("x", i) + " * " + idx("y", i);
     k.lines.push_back("return " + sum + ";");

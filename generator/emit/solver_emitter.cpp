@@ -81,6 +81,7 @@ class Emitter {
     t.set("linear_inputs", ir_.is_linear() ? data(data::type::bool_true) : data(data::type::bool_false));
     t.set("nonlinear_model", ir_.is_linear() ? data(data::type::bool_false) : data(data::type::bool_true));
     t.set("qp_solver", embedded_template("qp/dual_active_set.inc"));
+    add_rows(t);
     return t;
   }
 
@@ -125,6 +126,24 @@ class Emitter {
       box.push_back(item);
     }
     t.set("input_box", box);
+    add_rows(t);
+    t.set("tolerance", literal(d_.solver.tolerance));
+    t.set("max_iterations", std::to_string(d_.solver.max_iterations));
+    t.set("warm_start", flag(d_.solver.warm_start));
+    return t;
+  }
+
+ private:
+  const ProblemIR& ir_;
+  const Description& d_;
+  Precision precision_;
+  std::string hash_;
+
+  std::string literal(double v) const { return cpp_literal(v, precision_); }
+
+  // The QP rows (input rows per control step, state rows per stage): the header lays them out,
+  // the source fills them.
+  void add_rows(data& t) const {
     data input_rows{data::type::list};
     for (const auto& r : ir_.input_rows) {
       data item;
@@ -153,19 +172,7 @@ class Emitter {
     t.set("input_rows_per_stage", std::to_string(ir_.input_rows_per_stage));
     t.set("state_rows_offset", std::to_string(ir_.state_rows_offset));
     t.set("state_rows_per_stage", std::to_string(ir_.state_rows_per_stage));
-    t.set("tolerance", literal(d_.solver.tolerance));
-    t.set("max_iterations", std::to_string(d_.solver.max_iterations));
-    t.set("warm_start", flag(d_.solver.warm_start));
-    return t;
   }
-
- private:
-  const ProblemIR& ir_;
-  const Description& d_;
-  Precision precision_;
-  std::string hash_;
-
-  std::string literal(double v) const { return cpp_literal(v, precision_); }
 };
 
 }  // namespace

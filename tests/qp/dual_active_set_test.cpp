@@ -25,9 +25,10 @@ using qp_testing::to_fixed;
 constexpr double kInf = 1e20;
 
 // Everything one solve needs (allocated on the heap by the callers: N = 50 is ~100 kB).
-template <int N, int M>
+// K: stored row coefficients (default: every row dense).
+template <int N, int M, int K = (M > 0 ? M : 1) * N>
 struct Problem {
-  qp_host::DenseQp<N, M> qp;
+  qp_host::DenseQp<N, M, K> qp;
   qp_host::QpWorkspace<N, M> ws;
   qp_host::QpResult<N, M> result;
   Problem() { qp_host::qp_reset(ws); }
@@ -71,8 +72,8 @@ RefQp empty_qp(int n, int m) {
   return qp;
 }
 
-template <int N, int M>
-qp_host::QpStatus solve_fixed(const RefQp& ref, Problem<N, M>& p, const qp_host::QpSettings& s) {
+template <int N, int M, int K>
+qp_host::QpStatus solve_fixed(const RefQp& ref, Problem<N, M, K>& p, const qp_host::QpSettings& s) {
   to_fixed<N, M>(ref, p.qp);
   return qp_host::qp_solve(p.qp, s, p.ws, p.result);
 }
@@ -304,10 +305,10 @@ struct RandomStats {
   int reference_failures = 0;  // Ipopt + polish failed: the KKT certificate alone is checked
 };
 
-template <int N, int M>
+template <int N, int M, int K = (M > 0 ? M : 1) * N>
 void run_random(std::uint64_t seed0, int count, const RandomQpOptions& base, RandomStats& st,
                 bool allow_reference_failure = false) {
-  auto p = std::make_unique<Problem<N, M>>();
+  auto p = std::make_unique<Problem<N, M, K>>();
   for (int t = 0; t < count; ++t) {
     RandomQpOptions o = base;
     o.n = N;
@@ -382,6 +383,50 @@ TEST(DualActiveSetRandom, Size50) {
   run_random<50, 120>(3000, 110, RandomQpOptions{}, st);
   print_stats("n=50 m=120", st);
   EXPECT_GE(st.total_active / st.count, 20.0);
+}
+
+TEST(DualActiveSetRandom, PackedRowsSize50) {
+  // Rows stored over their spans only, one after another (as the emitted solvers store them):
+  // 3/4 of the dense storage, so row r does not start at r·N.
+  RandomStats st;
+  run_random<50, 120, 50 * 120 * 3 / 4>(3000, 60, RandomQpOptions{}, st);
+  print_stats("packed rows n=50 m=120", st);
+  EXPECT_GE(st.total_active / st.count, 20.0);
+}
+
+TEST(DualActiveSetLayout, PackRowsPlacesRowsAfterEachOtherAndRejectsOverflow) {
+  auto qp = std::make_unique<qp_host::DenseQp<4, 2, 5>>();
+  qp->row_begin[0] = 0;
+  qp->row_end[0] = 2;
+  qp->row_begin[1] = 1;
+  qp->row_end[1] = 4;
+  qp->a[0] = 7.0;
+  ASSERT_TRUE(qp_host::qp_pack_rows(*qp));
+  EXPECT_EQ(qp->row_start[0], 0);
+  EXPECT_EQ(qp->row_start[1], 2);
+  EXPECT_EQ(qp->a[0], 0.0);  // zeroed
+  qp->coefficient(1, 3) = 2.5;
+  EXPECT_EQ(qp->a[4], 2.5);
+  EXPECT_EQ(qp->a_at(1, 3), 2.5);
+  EXPECT_EQ(qp->a_at(1, 0), 0.0);  // outside the span
+  qp->row_end[1] = 5;  // past N
+  EXPECT_FALSE(qp_host::qp_pack_rows(*qp));
+  qp->row_end[1] = 4;
+  qp->row_begin[0] = 0;
+  qp->row_end[0] = 3;  // 3 + 3 values > 5
+  EXPECT_FALSE(qp_host::qp_pack_rows(*qp));
+}
+
+TEST(DualActiveSetLayout, RowsOutsideTheStorageAreANumericalFailureNotARead) {
+  RandomQpOptions o;
+  o.n = 10;
+  o.m = 24;
+  const RefQp ref = qp_testing::random_mpc_qp(77, o);
+  auto p = std::make_unique<Problem<10, 24>>();
+  to_fixed<10, 24>(ref, p->qp);
+  p->qp.row_start[3] = 24 * 10;  // past the storage
+  EXPECT_EQ(qp_host::qp_solve(p->qp, settings(), p->ws, p->result), qp_host::QpStatus::kNumericalFailure);
+  for (int i = 0; i < 10; ++i) EXPECT_TRUE(std::isfinite(p->result.x[i]));
 }
 
 TEST(DualActiveSetRandom, PartiallyActive) {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <type_traits>
 
@@ -140,11 +142,12 @@ void drift_step(RefQp& qp, Eigen::VectorXd& xhat, const Eigen::VectorXd& f0, Rng
   }
 }
 
-// Copy an Eigen QP into a fixed-size emitted-solver QP (Qp = NS::DenseQp<N, M> for any Scalar).
-// Rows m..M−1 are padding (zero, unbounded). row_begin/row_end are the first/last nonzero + 1.
+// Copy an Eigen QP into a fixed-size emitted-solver QP (Qp = NS::DenseQp<N, M, K> for any Scalar).
+// Rows m..M−1 are padding (zero, unbounded). row_begin/row_end are the first/last nonzero + 1;
+// the rows are packed with qp_pack_rows (which must succeed: K must hold every span).
 template <int N, int M, class Qp>
 void to_fixed(const RefQp& ref, Qp& qp) {
-  using S = std::remove_reference_t<decltype(qp.H[0][0])>;
+  using S = std::remove_reference_t<decltype(qp.H[0])>;
   const int m = static_cast<int>(ref.A.rows());
   auto bound = [](double v) {
     if (v >= kNoBound) return static_cast<S>(1e20);
@@ -155,10 +158,9 @@ void to_fixed(const RefQp& ref, Qp& qp) {
     qp.f[i] = static_cast<S>(ref.f[i]);
     qp.lb[i] = bound(ref.lb[i]);
     qp.ub[i] = bound(ref.ub[i]);
-    for (int j = 0; j < N; ++j) qp.H[i][j] = static_cast<S>(ref.H(i, j));
+    for (int j = i; j < N; ++j) qp.h(i, j) = static_cast<S>(ref.H(i, j));
   }
   for (int r = 0; r < (M > 0 ? M : 1); ++r) {
-    for (int j = 0; j < N; ++j) qp.A[r][j] = S(0);
     qp.row_begin[r] = 0;
     qp.row_end[r] = 0;
     qp.lbA[r] = static_cast<S>(-1e20);
@@ -166,7 +168,6 @@ void to_fixed(const RefQp& ref, Qp& qp) {
     if (r >= m || r >= M) continue;
     int b = N, e = 0;
     for (int j = 0; j < N; ++j) {
-      qp.A[r][j] = static_cast<S>(ref.A(r, j));
       if (ref.A(r, j) != 0.0) {
         b = std::min(b, j);
         e = j + 1;
@@ -176,6 +177,13 @@ void to_fixed(const RefQp& ref, Qp& qp) {
     qp.row_end[r] = b < e ? e : 0;
     qp.lbA[r] = bound(ref.lbA[r]);
     qp.ubA[r] = bound(ref.ubA[r]);
+  }
+  if (!qp_pack_rows(qp)) {
+    std::fprintf(stderr, "to_fixed: the rows do not fit the QP's row storage\n");
+    std::abort();
+  }
+  for (int r = 0; r < std::min(m, M); ++r) {
+    for (int j = qp.row_begin[r]; j < qp.row_end[r]; ++j) qp.coefficient(r, j) = static_cast<S>(ref.A(r, j));
   }
 }
 

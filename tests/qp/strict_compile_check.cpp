@@ -8,6 +8,8 @@ template struct qp_host::QpDualActiveSet<12, 30>;
 template struct qp_host_float::QpDualActiveSet<1, 0>;
 template struct qp_host_float::QpDualActiveSet<12, 0>;
 template struct qp_host_float::QpDualActiveSet<12, 30>;
+template struct qp_host::QpDualActiveSet<12, 30, 40>;  // packed rows (fewer values than dense)
+template bool qp_host::qp_pack_rows<12, 30, 40>(qp_host::DenseQp<12, 30, 40>&);
 template void qp_host::qp_reset<12, 30>(qp_host::QpWorkspace<12, 30>&);
 template qp_host::QpStatus qp_host::qp_solve<12, 30>(const qp_host::DenseQp<12, 30>&,
                                                      const qp_host::QpSettings&,

@@ -57,7 +57,7 @@ TYPED_TEST(CondensingTest, MatchesDenseEigenConstruction) {
     VectorXd f(T::kNumVariables);
     for (int r = 0; r < T::kNumVariables; ++r) {
       f(r) = qp.f[r];
-      for (int c = 0; c < T::kNumVariables; ++c) H(r, c) = qp.H[r][c];
+      for (int c = 0; c < T::kNumVariables; ++c) H(r, c) = qp.h(r, c);
     }
     EXPECT_LT(relative_error(H.bottomRightCorner(hc * nu, hc * nu), ref.H), 1e-12) << "trial " << trial;
     EXPECT_LT(relative_error(f.tail(hc * nu), ref.f), 1e-12) << "trial " << trial;
@@ -92,11 +92,9 @@ TYPED_TEST(CondensingTest, MatchesDenseEigenConstruction) {
         for (int c = 0; c < T::kNumVariables; ++c) {
           double expected = c >= ns ? coefficients(c - ns) : 0.0;
           if (c == slack) expected = half == 0 ? -1.0 : 1.0;
-          ASSERT_NEAR(qp.A[r][c], expected, 1e-12 * (1 + coefficients.cwiseAbs().maxCoeff())) << what << " col " << c;
-          if (qp.A[r][c] != 0) {
-            ASSERT_GE(c, qp.row_begin[r]) << what;
-            ASSERT_LT(c, qp.row_end[r]) << what;
-          }
+          // Outside its span a row stores nothing: its coefficient there is zero by definition,
+          // so an expected nonzero outside the span fails here.
+          ASSERT_NEAR(qp.a_at(r, c), expected, 1e-12 * (1 + coefficients.cwiseAbs().maxCoeff())) << what << " col " << c;
         }
         const double lo = slack < 0 || half == 1 ? lower : -1e20;
         const double hi = slack < 0 || half == 0 ? upper : 1e20;

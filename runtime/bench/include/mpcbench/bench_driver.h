@@ -85,12 +85,12 @@ QpData qp_data(const typename Traits::Workspace& ws) {
   d.H.resize(static_cast<std::size_t>(n) * n);
   d.A.assign(static_cast<std::size_t>(m) * n, 0.0);
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) d.H[static_cast<std::size_t>(i) * n + j] = static_cast<double>(ws.qp.H[i][j]);
+    for (int j = 0; j < n; ++j) d.H[static_cast<std::size_t>(i) * n + j] = static_cast<double>(ws.qp.h(i, j));
   d.f.assign(ws.qp.f, ws.qp.f + n);
   for (int r = 0; r < m; ++r) {
     // Columns outside the row's structural span are zero by contract; write them as 0.
     const int b = std::max(0, ws.qp.row_begin[r]), e = std::min(n, ws.qp.row_end[r]);
-    for (int j = b; j < e; ++j) d.A[static_cast<std::size_t>(r) * n + j] = static_cast<double>(ws.qp.A[r][j]);
+    for (int j = b; j < e; ++j) d.A[static_cast<std::size_t>(r) * n + j] = static_cast<double>(ws.qp.coefficient(r, j));
   }
   d.lbA.assign(ws.qp.lbA, ws.qp.lbA + m);
   d.ubA.assign(ws.qp.ubA, ws.qp.ubA + m);
@@ -99,7 +99,8 @@ QpData qp_data(const typename Traits::Workspace& ws) {
   return d;
 }
 
-// Fills ws.qp from a file's QP; the row spans are [first nonzero, last nonzero + 1).
+// Fills ws.qp from a file's QP; the row spans are [first nonzero, last nonzero + 1), packed into
+// the solver's row storage (which holds the solver's own structural spans: a QP it dumped fits).
 template <class Traits>
 void load_qp(const QpData& d, typename Traits::Workspace& ws) {
   using Scalar = typename Traits::Scalar;
@@ -109,7 +110,7 @@ void load_qp(const QpData& d, typename Traits::Workspace& ws) {
                                 ", m = " + std::to_string(m) + ", not n = " + std::to_string(d.n) +
                                 ", m = " + std::to_string(d.m));
   for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) ws.qp.H[i][j] = static_cast<Scalar>(d.h(i, j));
+    for (int j = i; j < n; ++j) ws.qp.h(i, j) = static_cast<Scalar>(d.h(i, j));
     ws.qp.f[i] = static_cast<Scalar>(d.f[i]);
     ws.qp.lb[i] = static_cast<Scalar>(d.lb[i]);
     ws.qp.ub[i] = static_cast<Scalar>(d.ub[i]);
@@ -117,7 +118,6 @@ void load_qp(const QpData& d, typename Traits::Workspace& ws) {
   for (int r = 0; r < m; ++r) {
     int b = n, e = 0;
     for (int j = 0; j < n; ++j) {
-      ws.qp.A[r][j] = static_cast<Scalar>(d.a(r, j));
       if (d.a(r, j) != 0.0) {
         b = std::min(b, j);
         e = j + 1;
@@ -129,6 +129,11 @@ void load_qp(const QpData& d, typename Traits::Workspace& ws) {
     ws.qp.lbA[r] = static_cast<Scalar>(d.lbA[r]);
     ws.qp.ubA[r] = static_cast<Scalar>(d.ubA[r]);
   }
+  if (!qp_pack_rows(ws.qp))
+    throw std::invalid_argument(std::string(Traits::kName) + " stores " + std::to_string(Traits::kNumRowValues) +
+                                " row coefficients (its structural row spans); this QP's rows need more");
+  for (int r = 0; r < m; ++r)
+    for (int j = ws.qp.row_begin[r]; j < ws.qp.row_end[r]; ++j) ws.qp.coefficient(r, j) = static_cast<Scalar>(d.a(r, j));
 }
 
 inline mpcgen::reference::DenseQp to_reference(const QpData& d) {
