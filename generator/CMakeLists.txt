@@ -29,6 +29,7 @@ add_library(mpcgen_core STATIC
   emit/number_format.cpp
   emit/output_sink.cpp
   emit/solver_emitter.cpp
+  emit/storage.cpp
   emit/template_renderer.cpp
   generate.cpp
   ${EMBEDDED_TEMPLATES})

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "emit/storage.h"
 #include "version.h"
 
 namespace mpcgen {
@@ -102,6 +103,16 @@ Json ir_to_json(const ProblemIR& ir) {
   j["solver"] = {{"tolerance", d.solver.tolerance}, {"max_iterations", d.solver.max_iterations},
                  {"warm_start", d.solver.warm_start},
                  {"precision", d.solver.precision == Precision::kDouble ? "double" : "float"}};
+  // The static part of the footprint follows from the description; the stack of solve(), the
+  // .text bytes and the compile time depend on the compiler and are measured by mpcbench.
+  const SolverStorage storage = solver_storage(ir);
+  j["footprint"] = {{"workspace_bytes", storage.workspace_bytes},
+                    {"scalar_bytes", storage.scalar_bytes},
+                    {"hessian_values", storage.hessian_values},
+                    {"row_values", storage.row_values},
+                    {"j_values", storage.j_values},
+                    {"r_values", storage.r_values},
+                    {"measured_by", "mpcbench (stack of solve(), .text bytes, compile time)"}};
   return j;
 }
 

@@ -1,10 +1,11 @@
 // mpcnmpc: the NMPC reference (issue 4, item 2; docs/benchmarks.md "NMPC reference"). Runs the
-// thesis-corner closed loops of kin_lat_hp25 (tables 7.1.2 Hp = 25 and 7.1.3) and dyn_lat_hp25
-// (table 7.1.5) twice on the same scenario: with the generated LTV solver and with the full
+// thesis-corner closed loops of kin_lat_hp25 (tables 7.1.2 Hp = 25 and 7.1.3), dyn_lat_hp25
+// (table 7.1.5) and the coupled kin_coupled_hp25 / dyn_coupled_hp25 (tables 7.2.2, 7.2.4) twice
+// on the same scenario: with the generated LTV solver and with the full
 // nonlinear MPC solved by Ipopt (nmpc_solver.h), and prints dz, zmax, udev and the controller
 // step time (median / max) of both as a Markdown table.
 //
-//   mpcnmpc [--max-time S] [--runs 7.1.2,7.1.3,7.1.5] [--tol 1e-8] [--gauss-newton] [--no-warm-start]
+//   mpcnmpc [--max-time S] [--runs 7.1.2,7.1.3,7.1.5,7.2.2,7.2.4] [--tol 1e-8] [--gauss-newton] [--no-warm-start]
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -15,7 +16,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "dyn_coupled_hp25.h"
 #include "dyn_lat_hp25.h"
+#include "kin_coupled_hp25.h"
 #include "kin_lat_hp25.h"
 #include "mpcbench/nmpc_controller.h"
 #include "mpcgen/sim/closed_loop.h"
@@ -78,11 +81,11 @@ std::string fmt(double v, int digits) {
 int main(int argc, char** argv) {
   CLI::App app{"mpcnmpc: LTV solver vs. the nonlinear MPC (Ipopt) on the thesis corner"};
   double max_time = 0.0;
-  std::string runs = "7.1.2,7.1.3,7.1.5";
+  std::string runs = "7.1.2,7.1.3,7.1.5,7.2.2,7.2.4";
   mpcbench::NmpcSettings settings;
   bool no_warm = false;
   app.add_option("--max-time", max_time, "shorten every run to this simulated time [s] (0: the scenario's)");
-  app.add_option("--runs", runs, "comma-separated tables: 7.1.2 (kin_lat_hp25, Hp = 25), 7.1.3, 7.1.5");
+  app.add_option("--runs", runs, "comma-separated tables: 7.1.2 (kin_lat_hp25, Hp = 25), 7.1.3, 7.1.5, 7.2.2, 7.2.4");
   app.add_option("--tol", settings.tol, "Ipopt tol");
   app.add_option("--max-iter", settings.max_iter, "Ipopt max_iter per step");
   app.add_option("--print-level", settings.print_level, "Ipopt print_level (0: silent)");
@@ -106,8 +109,14 @@ int main(int argc, char** argv) {
       } else if (table == "7.1.5") {
         run_pair<dyn_lat_hp25::Traits>(*find_thesis_run("7.1.5", "dynamic decoupled"), path, params, max_time,
                                        settings, rows);
+      } else if (table == "7.2.2") {
+        run_pair<kin_coupled_hp25::Traits>(*find_thesis_run("7.2.2", "kinematic coupled"), path, params, max_time,
+                                           settings, rows);
+      } else if (table == "7.2.4") {
+        run_pair<dyn_coupled_hp25::Traits>(*find_thesis_run("7.2.4", "dynamic coupled"), path, params, max_time,
+                                           settings, rows);
       } else {
-        std::cerr << "mpcnmpc: unknown run '" << table << "' (7.1.2, 7.1.3, 7.1.5)\n";
+        std::cerr << "mpcnmpc: unknown run '" << table << "' (7.1.2, 7.1.3, 7.1.5, 7.2.2, 7.2.4)\n";
         return 2;
       }
     } catch (const std::exception& e) {

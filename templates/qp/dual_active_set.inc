@@ -260,11 +260,20 @@ struct QpDualActiveSet {
 
   // --- constraint primitives ---------------------------------------------------------------
 
+  // Four partial sums: one would make every product wait for the previous addition.
   static Scalar row_dot(const Qp& qp, int r, const Scalar* v) {
     const Row row = row_of(qp, r);
-    Scalar s = Scalar(0);
-    for (int t = 0; t < row.length; ++t) s += row.values[t] * v[row.begin + t];
-    return s;
+    const Scalar* x = v + row.begin;
+    Scalar s0 = Scalar(0), s1 = Scalar(0), s2 = Scalar(0), s3 = Scalar(0);
+    int t = 0;
+    for (; t + 4 <= row.length; t += 4) {
+      s0 += row.values[t] * x[t];
+      s1 += row.values[t + 1] * x[t + 1];
+      s2 += row.values[t + 2] * x[t + 2];
+      s3 += row.values[t + 3] * x[t + 3];
+    }
+    for (; t < row.length; ++t) s0 += row.values[t] * x[t];
+    return (s0 + s1) + (s2 + s3);
   }
 
   // y = Hx from the packed upper triangle, or with kAbsolute y = |H||x| (Σₖ |Hᵢₖxₖ| per row, the
@@ -383,10 +392,14 @@ struct QpDualActiveSet {
     return true;
   }
 
-  // No early exit: the checks vectorise, and valid data (the usual case) reads everything anyway.
+  // |v| ≤ the largest finite value is false exactly for ±∞ and NaN. Written as a comparison
+  // without an early exit it vectorises (std::isfinite in a loop does not), and valid data, the
+  // usual case, is read to the end anyway.
+  static constexpr Scalar kLargestFinite =
+      Scalar(sizeof(Scalar) <= 4 ? 3.4028234663852886e+38 : 1.7976931348623157e+308);  // FLT_MAX, DBL_MAX
   static bool all_finite(const Scalar* v, int n) {
     bool finite = true;
-    for (int k = 0; k < n; ++k) finite &= std::isfinite(v[k]);
+    for (int k = 0; k < n; ++k) finite &= abs(v[k]) <= kLargestFinite;
     return finite;
   }
 

@@ -1,0 +1,84 @@
+#include "emit/storage.h"
+
+#include <algorithm>
+
+namespace mpcgen {
+namespace {
+
+int variable_of(const ProblemIR& ir, int k, int q) { return static_cast<int>(ir.slacks.size()) + k * ir.nu + q; }
+int control_step_of(const ProblemIR& ir, int i) { return std::min(i, ir.control_horizon - 1); }
+
+// Byte layout with natural alignment: each member aligned to its own size, the struct to its
+// largest member.
+class Layout {
+ public:
+  void add(std::size_t count, std::size_t size) {
+    if (count == 0) return;
+    offset_ = align(offset_, size) + count * size;
+    alignment_ = std::max(alignment_, size);
+  }
+  void add_struct(const Layout& inner) {
+    offset_ = align(offset_, inner.alignment_) + inner.size();
+    alignment_ = std::max(alignment_, inner.alignment_);
+  }
+  std::size_t size() const { return align(offset_, alignment_); }
+
+ private:
+  static std::size_t align(std::size_t v, std::size_t a) { return (v + a - 1) / a * a; }
+  std::size_t offset_ = 0;
+  std::size_t alignment_ = 1;
+};
+
+}  // namespace
+
+int input_row_values(const ProblemIR& ir, const InputRowSpec& spec, int j) {
+  const int begin = spec.is_rate && j > 0 ? variable_of(ir, j - 1, 0) : variable_of(ir, j, 0);
+  const int end = variable_of(ir, j, 0) + ir.nu;
+  return (spec.slack >= 0 ? 2 : 1) * (end - (spec.slack >= 0 ? spec.slack : begin));
+}
+
+int state_row_values(const ProblemIR& ir, const StateRowSpec& spec, int i) {
+  const int begin = spec.slack >= 0 ? spec.slack : static_cast<int>(ir.slacks.size());
+  const int end = variable_of(ir, control_step_of(ir, i - 1), 0) + ir.nu;
+  return (spec.slack >= 0 ? 2 : 1) * (end - begin);
+}
+
+SolverStorage solver_storage(const ProblemIR& ir) {
+  SolverStorage s;
+  const int n = ir.num_variables, m = ir.num_constraints, hp = ir.horizon;
+  const int row_slots = std::max(m, 1);
+  for (int j = 0; j < ir.control_horizon; ++j)
+    for (const auto& spec : ir.input_rows) s.row_values += input_row_values(ir, spec, j);
+  for (int i = 1; i <= hp; ++i)
+    for (const auto& spec : ir.state_rows) s.row_values += state_row_values(ir, spec, i);
+  s.row_values = std::max(s.row_values, 1);
+  s.hessian_values = n * (n + 1) / 2;
+  s.j_values = n * n;
+  s.r_values = n * (n + 1) / 2;
+  s.scalar_bytes = ir.description.solver.precision == Precision::kDouble ? 8 : 4;
+  const std::size_t f = s.scalar_bytes, i4 = 4;
+  const auto z = static_cast<std::size_t>(ir.nx), u = static_cast<std::size_t>(ir.nu);
+  const auto H = static_cast<std::size_t>(hp);
+
+  Layout qp;  // DenseQp<N, M, K>
+  qp.add(static_cast<std::size_t>(s.hessian_values + n + s.row_values + 2 * row_slots + 2 * n), f);
+  qp.add(static_cast<std::size_t>(3 * row_slots), i4);
+  Layout qp_workspace;  // QpWorkspace<N, M>
+  qp_workspace.add(static_cast<std::size_t>(s.j_values + s.r_values + 8 * n), f);
+  qp_workspace.add(static_cast<std::size_t>(n + 1 + (m + n) + n + 1), i4);
+  Layout qp_result;  // QpResult<N, M>
+  qp_result.add(static_cast<std::size_t>(n + row_slots + n), f);
+  qp_result.add(2, i4);
+  qp_result.add(3, f);
+  Layout workspace;  // Workspace
+  workspace.add(H * static_cast<std::size_t>(std::max(ir.A.num_variable, 1) + std::max(ir.B.num_variable, 1)) +
+                    H * z + H * u + 3 * (H + 1) * z + H * u * z + 1,
+                f);
+  workspace.add_struct(qp);
+  workspace.add_struct(qp_workspace);
+  workspace.add_struct(qp_result);
+  s.workspace_bytes = workspace.size();
+  return s;
+}
+
+}  // namespace mpcgen

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <cstddef>
+
+#include "ir/problem_ir.h"
+
+namespace mpcgen {
+
+// What an emitted solver's Workspace stores, counted from the IR: the manifest's static
+// footprint. It mirrors the member lists of templates/solver.h.mustache (struct Workspace) and
+// templates/qp/dual_active_set.inc (DenseQp, QpWorkspace, QpResult); a test compares
+// workspace_bytes with sizeof(Workspace) of every generated solver, so the two cannot drift.
+struct SolverStorage {
+  int hessian_values = 0;  // upper triangle of H
+  int row_values = 0;      // A's rows over their structural spans (kNumRowValues)
+  int j_values = 0;        // J = L⁻ᵀQ, dense n × n
+  int r_values = 0;        // the triangle of R
+  std::size_t scalar_bytes = 0;
+  std::size_t workspace_bytes = 0;  // sizeof(Workspace) with natural alignment
+};
+
+SolverStorage solver_storage(const ProblemIR& ir);
+
+// The span [begin, end) of QP row entries for one input-row spec at control step j and one
+// state-row spec at stage i (the same rule as layout:: in the emitted header).
+int input_row_values(const ProblemIR& ir, const InputRowSpec& spec, int j);
+int state_row_values(const ProblemIR& ir, const StateRowSpec& spec, int i);
+
+}  // namespace mpcgen
