@@ -245,9 +245,9 @@ namespace qp {
 //   The dual objective increases strictly at every non-degenerate step and no active set repeats,
 //   so the method terminates in finitely many steps (in exact arithmetic).
 //
-//   Adding p (q → q + 1). Givens rotations Gᵢ in planes (i−1, i), i = n−1 … q+1, zero d below
-//   position q: d ← Gᵀ d, J ← J G (only columns q … n−1 change, so R is untouched). Then
-//   column q of R is d[0 … q].
+//   Adding p (q → q + 1). An orthogonal transformation of columns q … n−1 of J only (so R is
+//   untouched) zeroes d below position q: one Householder reflection (see add_constraint), J ← J P,
+//   d ← P d = [d₁; ‖d₂‖; 0]. Then column q of R is d[0 … q].
 //
 //   Dropping the constraint at position l. Remove column l of R; R becomes upper Hessenberg in
 //   columns l … q−2. Givens rotations on rows (j, j+1), j = l … q−2, restore the triangle; the
@@ -797,20 +797,39 @@ struct QpDualActiveSet {
     }
   }
 
-  // Append constraint id with multiplier up; d = Jᵀn_id must be current. Returns false if the
-  // new diagonal of R vanishes (should not happen after the dependence test).
+  // Append constraint id with multiplier up; d = Jᵀn_id and z = J₂d₂ (compute_z) must be current,
+  // as they are after a full step. One Householder reflection P = I − β v vᵀ on columns q … n−1
+  // of J, with v = d₂ + sign(d_q)‖d₂‖e_q, maps d₂ to −sign(d_q)‖d₂‖e_q (R is untouched); the
+  // column q of J is then negated if needed so that R keeps a positive diagonal. J₂v = z +
+  // sign(d_q)‖d₂‖·(column q of J) reuses z, so the update is one rank-1 pass over J₂ — a third
+  // of the work of the equivalent sweep of n − q − 1 Givens rotations.
+  // Returns false if the new diagonal of R vanishes (should not happen after the dependence test).
   static bool add_constraint(Workspace& ws, int id, Scalar up) {
     const int q = ws.active_count;
     if (q < 0 || q >= N) return false;  // cannot happen (q < N when z ≠ 0); keeps indices provable
-    for (int i = N - 1; i > q; --i) {
-      Scalar c, s, h;
-      if (!(abs(ws.d[i]) > Scalar(0))) continue;
-      givens(ws.d[i - 1], ws.d[i], c, s, h);
-      ws.d[i - 1] = h;
-      ws.d[i] = Scalar(0);
-      rotate_jt(ws, i - 1, i, c, s);
+    Scalar sigma2 = Scalar(0);
+    for (int i = q; i < N; ++i) sigma2 += ws.d[i] * ws.d[i];
+    const Scalar sigma = std::sqrt(sigma2);
+    if (!(sigma > Scalar(0))) return false;
+    const Scalar dq = ws.d[q];
+    const Scalar sign = dq < Scalar(0) ? Scalar(-1) : Scalar(1);
+    if (q + 1 < N) {
+      const Scalar beta = Scalar(1) / (sigma * (sigma + abs(dq)));
+      Scalar* w = ws.z;  // becomes J₂v
+      for (int k = 0; k < N; ++k) w[k] += sign * sigma * ws.Jt[q][k];
+      ws.d[q] = dq + sign * sigma;  // d₂ becomes v
+      for (int i = q; i < N; ++i) {
+        const Scalar scale = beta * ws.d[i];
+        if (!(abs(scale) > Scalar(0))) continue;
+        for (int k = 0; k < N; ++k) ws.Jt[i][k] -= scale * w[k];
+      }
     }
-    if (!(abs(ws.d[q]) > Scalar(0))) return false;
+    // Column q of J now maps n_p to −sign·σ (to d_q itself when it is the last column): make it +σ.
+    const bool flip = q + 1 < N ? sign > Scalar(0) : dq < Scalar(0);
+    if (flip)
+      for (int k = 0; k < N; ++k) ws.Jt[q][k] = -ws.Jt[q][k];
+    ws.d[q] = sigma;
+    for (int i = q + 1; i < N; ++i) ws.d[i] = Scalar(0);
     Scalar* column = r_column(ws, q);
     for (int i = 0; i <= q; ++i) column[i] = ws.d[i];
     ws.active[q] = id;

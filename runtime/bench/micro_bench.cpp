@@ -5,7 +5,7 @@
 // timed (manual timing with steady_clock); the preparation (linearize / condense of that step) is
 // not. Warm = the recorded order with one workspace carried over, as in the closed loop.
 //
-//   mpcgen_micro_bench --benchmark_filter=dyn_coupled --benchmark_min_time=0.2s
+//   mpcgen_micro_bench --benchmark_filter=dyn_coupled --benchmark_min_time=0.2
 #include <benchmark/benchmark.h>
 
 #include <memory>

@@ -107,18 +107,22 @@ std::string markdown_report(const MachineInfo& mi, const std::vector<VariantRepo
        << " | " << mmm(r.step_cold) << " | " << fmt("%.0f", r.iterations_warm.median) << " / "
        << fmt("%.0f", r.iterations_warm.max) << " |\n";
   }
-  md << "\n### Against Ipopt on the same QPs (same run)\n\n";
-  md << "| variant | Ipopt QPs (every k-th) | Ipopt µs (median / max) | ratio QP warm | ratio QP cold | "
-        "ratio step warm | min ratio (QP warm) | max \\|u − u_ipopt\\| | max rel. objective diff | "
-        "max violation (ours / Ipopt) | max \\|x_cold − x_warm\\| | non-optimal (warm / cold) |\n";
-  md << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
-  for (const auto& r : reports) {
-    md << "| " << r.variant << " | " << r.ipopt_count << " (k = " << r.ipopt_every << ")"
-       << (r.ipopt_failures ? ", " + std::to_string(r.ipopt_failures) + " not ok" : "") << " | " << us(r.ipopt.median)
-       << " / " << us(r.ipopt.max) << " | " << ratio(r.ratio_qp_warm) << "× | " << ratio(r.ratio_qp_cold) << "× | "
-       << ratio(r.ratio_step_warm) << "× | " << ratio(r.min_ratio_qp_warm) << "× | " << sci(r.max_du) << " | "
-       << sci(r.max_rel_objective) << " | " << sci(r.max_violation) << " / " << sci(r.max_violation_ipopt) << " | "
-       << sci(r.max_cold_warm_dx) << " | " << r.nonoptimal_warm << " / " << r.nonoptimal_cold << " |\n";
+  bool any_ipopt = false;
+  for (const auto& r : reports) any_ipopt = any_ipopt || r.ipopt_count > 0;
+  if (any_ipopt) {
+    md << "\n### Against Ipopt on the same QPs (same run)\n\n";
+    md << "| variant | Ipopt QPs (every k-th) | Ipopt µs (median / max) | ratio QP warm | ratio QP cold | "
+          "ratio step warm | min ratio (QP warm) | max \\|u − u_ipopt\\| | max rel. objective diff | "
+          "max violation (ours / Ipopt) | max \\|x_cold − x_warm\\| | non-optimal (warm / cold) |\n";
+    md << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    for (const auto& r : reports) {
+      md << "| " << r.variant << " | " << r.ipopt_count << " (k = " << r.ipopt_every << ")"
+         << (r.ipopt_failures ? ", " + std::to_string(r.ipopt_failures) + " not ok" : "") << " | " << us(r.ipopt.median)
+         << " / " << us(r.ipopt.max) << " | " << ratio(r.ratio_qp_warm) << "× | " << ratio(r.ratio_qp_cold) << "× | "
+         << ratio(r.ratio_step_warm) << "× | " << ratio(r.min_ratio_qp_warm) << "× | " << sci(r.max_du) << " | "
+         << sci(r.max_rel_objective) << " | " << sci(r.max_violation) << " / " << sci(r.max_violation_ipopt) << " | "
+         << sci(r.max_cold_warm_dx) << " | " << r.nonoptimal_warm << " / " << r.nonoptimal_cold << " |\n";
+    }
   }
   bool any_fp = false;
   for (const auto& r : reports) any_fp = any_fp || r.has_footprint;
