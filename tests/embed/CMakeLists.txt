@@ -139,14 +139,15 @@ else()
   embed_missing_tool(embed.qemu_aarch64 "aarch64-linux-gnu-g++ / qemu-aarch64" "g++-aarch64-linux-gnu qemu-user")
 endif()
 
-# aarch64 Linux: the host solver suite (tests/solver/ solver_test: condensing, Jacobians, behaviour)
+# aarch64 Linux: the host solver suite (tests/solver/ solver_test: condensing, Jacobians, behaviour,
+# the manifest footprint against sizeof(Workspace))
 # cross-built with GoogleTest from Debian's source package (googletest, pulled in by libgtest-dev),
 # one object per translation unit. Eigen and nlohmann-json are header-only: a folder of symlinks
 # to them keeps the host's /usr/include (glibc, x86_64) off the cross compiler's include path.
 # The JSON manifests are read from the source tree, which qemu-user sees.
 set(MPCGEN_GTEST_SOURCE_DIR /usr/src/googletest/googletest CACHE PATH "GoogleTest sources for the aarch64 solver tests")
 set(solver_src ${PROJECT_SOURCE_DIR}/tests/solver)
-set(solver_tests condensing_test jacobian_test behaviour_test)
+set(solver_tests condensing_test jacobian_test behaviour_test footprint_test)
 # The solvers the suite includes: the generated headers named in variants.h.
 file(STRINGS ${solver_src}/variants.h variant_includes REGEX "^#include \"[a-z0-9_]+\\.h\"")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${solver_src}/variants.h)
