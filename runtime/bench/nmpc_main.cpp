@@ -22,6 +22,7 @@
 #include "kin_lat_hp25.h"
 #include "mpcbench/nmpc_controller.h"
 #include "mpcgen/sim/closed_loop.h"
+#include "mpcgen/sim/number_text.h"
 #include "mpcgen/sim/plant.h"
 #include "mpcgen/sim/thesis_corner.h"
 #include "mpcgen/sim/thesis_runs.h"
@@ -71,9 +72,8 @@ void run_pair(const ThesisRun& run, const Path& path, const VehicleParams& param
 }
 
 std::string fmt(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
+  const char* formats[] = {"%.0f", "%.1f", "%.2f", "%.3f"};
+  return number_text(formats[digits < 0 ? 0 : (digits > 3 ? 3 : digits)], v);
 }
 
 }  // namespace

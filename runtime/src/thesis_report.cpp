@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <set>
 
+#include "mpcgen/sim/number_text.h"
 #include "mpcgen/sim/run_log_csv.h"
 
 namespace mpcgen::sim {
@@ -148,11 +149,7 @@ CompletionCount count_completed(const ThesisReproduction& rep) {
 
 namespace {
 
-std::string fmt(const char* format, double value) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, value);
-  return buf;
-}
+std::string fmt(const char* format, double value) { return number_text(format, value); }
 
 // Ours: two decimals below 10, one above (our deviations are often millimetres).
 std::string num(double x) { return std::fabs(x) < 10.0 ? fmt("%.2f", x) : fmt("%.1f", x); }

@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mpcgen/sim/number_text.h"
+
 #ifndef MPCBENCH_CXX_FLAGS_RELEASE
 #define MPCBENCH_CXX_FLAGS_RELEASE "unknown"
 #endif
@@ -68,11 +70,7 @@ MachineInfo machine_info() {
 
 namespace {
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+std::string fmt(const char* f, double v) { return mpcgen::sim::number_text(f, v); }
 std::string us(double v) { return v >= 100 ? fmt("%.0f", v) : (v >= 10 ? fmt("%.1f", v) : fmt("%.2f", v)); }
 std::string mmm(const Stats& s) { return us(s.median) + " / " + us(s.p99) + " / " + us(s.max); }
 std::string sci(double v) { return fmt("%.1e", v); }
