@@ -607,8 +607,8 @@ struct QpDualActiveSet {
 
   // H = L Lᵀ, then Jt = L⁻¹, i.e. J = L⁻ᵀ. ws.R holds U = Lᵀ as scratch (row-packed upper
   // triangle, the layout of H), so both loops are "right-looking": once a row is final it
-  // updates every later row with a contiguous axpy, and pivots are taken in pairs so each later
-  // row is read and written once per pair (a rank-2 update). The textbook dot-product forms are
+  // updates every later row with a contiguous axpy, and pivots are taken four at a time so each
+  // later row is read and written once per panel (a rank-4 update). The textbook dot-product forms are
   // several times slower here: their inner loops are reductions (a serial chain of additions the
   // compiler may not reorder) or update one row over and over (each pass waits for the last).
   static bool finish_factor_row(const Qp& qp, Scalar* U, int k) {
@@ -632,38 +632,61 @@ struct QpDualActiveSet {
   }
 
   static bool factorize(const Qp& qp, Workspace& ws) {
+    constexpr int kPanel = 4;  // pivots per pass over the later rows
     Scalar* U = ws.R;
     for (int t = 0; t < Qp::kTriangle; ++t) U[t] = qp.H[t];
-    for (int k = 0; k < N; k += 2) {
-      if (!finish_factor_row(qp, U, k)) return false;
-      if (k + 1 == N) break;
-      const Scalar* u0 = upper_row(U, k);
-      Scalar* u1 = upper_row(U, k + 1);
-      const Scalar l = u0[k + 1];
-      for (int j = k + 1; j < N; ++j) u1[j] -= l * u0[j];
-      if (!finish_factor_row(qp, U, k + 1)) return false;
-      for (int i = k + 2; i < N; ++i) {
-        Scalar* ui = upper_row(U, i);
-        const Scalar l0 = u0[i], l1 = u1[i];
-        for (int j = i; j < N; ++j) ui[j] -= l0 * u0[j] + l1 * u1[j];
+    for (int k0 = 0; k0 < N; k0 += kPanel) {
+      const int k1 = k0 + kPanel < N ? k0 + kPanel : N;
+      // The panel's rows: each takes the panel rows above it, then is final.
+      for (int k = k0; k < k1; ++k) {
+        Scalar* uk = upper_row(U, k);
+        for (int p = k0; p < k; ++p) {
+          const Scalar* up = upper_row(U, p);
+          const Scalar l = up[k];
+          for (int j = k; j < N; ++j) uk[j] -= l * up[j];
+        }
+        if (!finish_factor_row(qp, U, k)) return false;
+      }
+      if constexpr (N > kPanel) {  // (later rows exist only after a full panel)
+        if (k1 < N) {
+          const Scalar *u0 = upper_row(U, k0), *u1 = upper_row(U, k0 + 1);
+          const Scalar *u2 = upper_row(U, k0 + 2), *u3 = upper_row(U, k0 + 3);
+          for (int i = k1; i < N; ++i) {
+            Scalar* ui = upper_row(U, i);
+            const Scalar l0 = u0[i], l1 = u1[i], l2 = u2[i], l3 = u3[i];
+            for (int j = i; j < N; ++j) ui[j] -= (l0 * u0[j] + l1 * u1[j]) + (l2 * u2[j] + l3 * u3[j]);
+          }
+        }
       }
     }
-    // X = L⁻¹ (lower triangular): X[i][:] −= L[i][m] X[m][:] for every i > m once row m is
-    // final, with L[i][m] = U[m][i]; again two rows m at a time.
+    // X = L⁻¹ (lower triangular, row p nonzero in columns 0 … p): X[i][:] −= L[i][p] X[p][:] for
+    // every i > p once row p is final, with L[i][p] = U[p][i]; again a panel of rows at a time.
     for (int i = 0; i < N; ++i)
       for (int k = 0; k < N; ++k) ws.Jt[i][k] = Scalar(0);
-    for (int m = 0; m < N; m += 2) {
-      const Scalar* u0 = upper_row(U, m);
-      finish_inverse_row(ws, u0[m], m);
-      if (m + 1 == N) break;
-      const Scalar* u1 = upper_row(U, m + 1);
-      const Scalar l = u0[m + 1];
-      for (int k = 0; k <= m; ++k) ws.Jt[m + 1][k] -= l * ws.Jt[m][k];
-      finish_inverse_row(ws, u1[m + 1], m + 1);
-      for (int i = m + 2; i < N; ++i) {
-        const Scalar l0 = u0[i], l1 = u1[i];
-        for (int k = 0; k <= m; ++k) ws.Jt[i][k] -= l0 * ws.Jt[m][k] + l1 * ws.Jt[m + 1][k];
-        ws.Jt[i][m + 1] -= l1 * ws.Jt[m + 1][m + 1];
+    for (int m0 = 0; m0 < N; m0 += kPanel) {
+      const int m1 = m0 + kPanel < N ? m0 + kPanel : N;
+      for (int m = m0; m < m1; ++m) {
+        for (int p = m0; p < m; ++p) {
+          const Scalar l = upper_row(U, p)[m];
+          for (int k = 0; k <= p; ++k) ws.Jt[m][k] -= l * ws.Jt[p][k];
+        }
+        finish_inverse_row(ws, upper_row(U, m)[m], m);
+      }
+      if constexpr (N > kPanel) {
+        if (m1 < N) {
+          const Scalar *x0 = ws.Jt[m0], *x1 = ws.Jt[m0 + 1], *x2 = ws.Jt[m0 + 2], *x3 = ws.Jt[m0 + 3];
+          const Scalar *u0 = upper_row(U, m0), *u1 = upper_row(U, m0 + 1);
+          const Scalar *u2 = upper_row(U, m0 + 2), *u3 = upper_row(U, m0 + 3);
+          for (int i = m1; i < N; ++i) {
+            Scalar* xi = ws.Jt[i];
+            const Scalar l0 = u0[i], l1 = u1[i], l2 = u2[i], l3 = u3[i];
+            for (int k = 0; k <= m0; ++k) xi[k] -= (l0 * x0[k] + l1 * x1[k]) + (l2 * x2[k] + l3 * x3[k]);
+            // the corner: column k is nonzero only in the panel rows p ≥ k
+            xi[m0 + 1] -= (l1 * x1[m0 + 1] + l2 * x2[m0 + 1]) + l3 * x3[m0 + 1];
+            xi[m0 + 2] -= l2 * x2[m0 + 2] + l3 * x3[m0 + 2];
+            xi[m0 + 3] -= l3 * x3[m0 + 3];
+          }
+        }
       }
     }
     return true;
