@@ -74,7 +74,13 @@ int solve_file(const std::string& file, const std::string& variant_name, int rep
       return 2;
     }
   }
-  const SolveQpReport r = chosen->solve(qp, repeats);
+  SolveQpReport r;
+  try {
+    r = chosen->solve(qp, repeats);
+  } catch (const std::invalid_argument& e) {  // rows denser than the solver's structural spans
+    std::cerr << "mpcbench: " << file << ": " << e.what() << "\n";
+    return 2;
+  }
   std::printf("file %s\nvariant %s\nn %d\nm %d\nstatus %s\niterations %d\nactive %d\n", file.c_str(),
               r.variant.c_str(), qp.n, qp.m, r.status.c_str(), r.iterations, r.active);
   std::printf("objective %s\nprimal_residual %s\ndual_residual %s\nmax_violation %s\n", format_number(r.objective).c_str(),

@@ -121,6 +121,36 @@ TEST(MpcbenchCli, SizeWithoutSolverIsExplained) {
   EXPECT_NE(wrong.out.find("does not fit kin_lat_hp10"), std::string::npos) << wrong.out;
 }
 
+TEST(MpcbenchCli, RowsDenserThanTheSolversStructureAreRejected) {
+  // kin_lat_hp10 (n = 11, m = 50) stores its rows over their structural spans only; a QP of its
+  // size whose every row is dense does not fit and is refused rather than truncated.
+  const fs::path dir = temp_dir("dense");
+  const fs::path qp = dir / "dense.txt";
+  {
+    std::ofstream out(qp);
+    const int n = 11, m = 50;
+    out << n << " " << m << "\n";
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) out << (i == j ? 1 : 0) << (j + 1 < n ? " " : "\n");
+    }
+    for (int j = 0; j < n; ++j) out << 0 << (j + 1 < n ? " " : "\n");
+    for (int r = 0; r < m; ++r) {
+      for (int j = 0; j < n; ++j) out << 1 << (j + 1 < n ? " " : "\n");
+    }
+    for (int side = 0; side < 2; ++side) {
+      for (int r = 0; r < m; ++r) out << (side ? "1e20" : "-1e20") << (r + 1 < m ? " " : "\n");
+    }
+    for (int side = 0; side < 2; ++side) {
+      for (int j = 0; j < n; ++j) out << (side ? "1e20" : "-1e20") << (j + 1 < n ? " " : "\n");
+    }
+  }
+  const Result r = run("--solve-qp " + qp.string() + " --variant kin_lat_hp10");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("row coefficients (its structural row spans); this QP's rows need more"), std::string::npos)
+      << r.out;
+  fs::remove_all(dir);
+}
+
 TEST(MpcbenchCli, AmbiguousSizeAsksForVariant) {
   // kin_lat_hp25 and dyn_lat_hp25 both have n = 26, m = 125: outside a dump folder, ask.
   const fs::path dir = temp_dir("ambiguous");
