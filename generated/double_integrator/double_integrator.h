@@ -103,16 +103,16 @@ constexpr void for_each_row(Visit&& visit) {
   for (int j = 0; j < kControlHorizon; ++j) {
     const int base = 0 + j * 2;
     (void)base;
-    visit(base + 0, input_row_span(j, true, -1), -1 >= 0);
-    visit(base + 1, input_row_span(j, true, -1), -1 >= 0);
+    visit(base + 0, input_row_span(j, true, -1), false);
+    visit(base + 1, input_row_span(j, true, -1), false);
   }
   for (int i = 1; i <= kHorizon; ++i) {
     const int base = 30 + (i - 1) * 8;
     (void)base;
-    visit(base + 0, state_row_span(i, 0), 0 >= 0);
-    visit(base + 2, state_row_span(i, 0), 0 >= 0);
-    visit(base + 4, state_row_span(i, 1), 1 >= 0);
-    visit(base + 6, state_row_span(i, 1), 1 >= 0);
+    visit(base + 0, state_row_span(i, 0), true);
+    visit(base + 2, state_row_span(i, 0), true);
+    visit(base + 4, state_row_span(i, 1), true);
+    visit(base + 6, state_row_span(i, 1), true);
   }
 }
 

@@ -105,13 +105,13 @@ constexpr void for_each_row(Visit&& visit) {
   for (int j = 0; j < kControlHorizon; ++j) {
     const int base = 0 + j * 1;
     (void)base;
-    visit(base + 0, input_row_span(j, true, -1), -1 >= 0);
+    visit(base + 0, input_row_span(j, true, -1), false);
   }
   for (int i = 1; i <= kHorizon; ++i) {
     const int base = 25 + (i - 1) * 4;
     (void)base;
-    visit(base + 0, state_row_span(i, 0), 0 >= 0);
-    visit(base + 2, state_row_span(i, 0), 0 >= 0);
+    visit(base + 0, state_row_span(i, 0), true);
+    visit(base + 2, state_row_span(i, 0), true);
   }
 }
 

@@ -153,6 +153,7 @@ class Emitter {
       item.set("lower", literal(r.lower));
       item.set("upper", literal(r.upper));
       item.set("slack", std::to_string(r.slack));
+      item.set("soft", flag(r.slack >= 0));
       input_rows.push_back(item);
     }
     t.set("input_rows", input_rows);
@@ -165,6 +166,7 @@ class Emitter {
       item.set("lower", literal(r.lower));
       item.set("upper", literal(r.upper));
       item.set("slack", std::to_string(r.slack));
+      item.set("soft", flag(r.slack >= 0));
       state_rows.push_back(item);
     }
     t.set("state_rows", state_rows);
