@@ -244,7 +244,7 @@ namespace qp {
 //   columns l … q−2. Givens rotations on rows (j, j+1), j = l … q−2, restore the triangle; the
 //   same rotations are applied to columns (j, j+1) of J, preserving Jᵀ N = [R; 0].
 //
-//   Cost per step: O(n²) for d, z and a rotation sweep, O(q²) for r. A general row costs only
+//   Cost per step: O(n²) for d, z and the update of J, O(q²) for r. A general row costs only
 //   its structural span [row_begin, row_end); a bound costs O(n) (d is a column of Jt).
 //
 //   Final refinement. With 𝒜 fixed the KKT system is linear and (J, R) factorises it:
@@ -259,8 +259,9 @@ namespace qp {
 //     constrained one; every iterate is dual feasible and the dual objective is monotone, so
 //     active sets do not repeat (exact arithmetic) and the method typically stops after a small
 //     multiple of |active set| steps (max_iterations guards against rounding-induced cycling).
-//   • One factorisation of H per solve (n³/3 flops); each active-set change is an O(n²) update
-//     of (J, R) by orthogonal rotations — numerically stable, no refactorisation.
+//   • One factorisation of H per solve (Cholesky and L⁻¹, about 2n³/3 flops); each active-set
+//     change is an O(n²) update of (J, R) by orthogonal transformations — numerically stable,
+//     no refactorisation.
 //   • All memory has compile-time size: n×n for J, a packed triangle each for R and H, the rows
 //     of A over their structural spans only, and a few vectors. No heap.
 //   • Natural warm start: consecutive MPC problems have nearly the same active set; letting the
