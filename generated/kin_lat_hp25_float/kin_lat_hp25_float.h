@@ -812,19 +812,17 @@ struct QpDualActiveSet {
     }
   }
 
-  // Append constraint id with multiplier up; d = Jᵀn_id and z = J₂d₂ (compute_z) must be current,
-  // as they are after a full step. One Householder reflection P = I − β v vᵀ on columns q … n−1
+  // Append constraint id with multiplier up; d = Jᵀn_id, z = J₂d₂ (compute_z) and d2 = ‖d₂‖² (the
+  // dependence test's) must be current, as they are after a full step. One Householder reflection P = I − β v vᵀ on columns q … n−1
   // of J, with v = d₂ + sign(d_q)‖d₂‖e_q, maps d₂ to −sign(d_q)‖d₂‖e_q (R is untouched); the
   // column q of J is then negated if needed so that R keeps a positive diagonal. J₂v = z +
   // sign(d_q)‖d₂‖·(column q of J) reuses z, so the update is one rank-1 pass over J₂ — a third
   // of the work of the equivalent sweep of n − q − 1 Givens rotations.
   // Returns false if the new diagonal of R vanishes (should not happen after the dependence test).
-  static bool add_constraint(Workspace& ws, int id, Scalar up) {
+  static bool add_constraint(Workspace& ws, int id, Scalar up, Scalar d2) {
     const int q = ws.active_count;
     if (q < 0 || q >= N) return false;  // cannot happen (q < N when z ≠ 0); keeps indices provable
-    Scalar sigma2 = Scalar(0);
-    for (int i = q; i < N; ++i) sigma2 += ws.d[i] * ws.d[i];
-    const Scalar sigma = std::sqrt(sigma2);
+    const Scalar sigma = std::sqrt(d2);
     if (!(sigma > Scalar(0))) return false;
     const Scalar dq = ws.d[q];
     const Scalar sign = dq < Scalar(0) ? Scalar(-1) : Scalar(1);
@@ -951,7 +949,7 @@ struct QpDualActiveSet {
         ++iterations;
 
         if (take_full) {
-          if (!add_constraint(ws, p, up)) return QpStatus::kNumericalFailure;
+          if (!add_constraint(ws, p, up, d2)) return QpStatus::kNumericalFailure;
           break;  // back to step 1
         }
         ws.u[l] = Scalar(0);
