@@ -113,6 +113,19 @@ constexpr void for_each_row(Visit&& visit) {
   }
 }
 
+// The rows visited, with each soft row's second side, are 0 … kNumConstraints − 1, in order.
+constexpr bool visits_every_row_once() {
+  int next = 0;
+  bool in_order = true;
+  for_each_row([&next, &in_order](int row, Span, bool soft) {
+    in_order = in_order && row == next;
+    next = row + (soft ? 2 : 1);
+  });
+  return in_order && next == kNumConstraints;
+}
+inline constexpr bool kVisitsEveryRow = visits_every_row_once();
+static_assert(kVisitsEveryRow, "the row layout must cover every QP row exactly once");
+
 constexpr int count_row_values() {
   int values = 0;
   for_each_row([&values](int, Span span, bool soft) { values += (soft ? 2 : 1) * (span.end - span.begin); });

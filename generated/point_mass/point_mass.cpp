@@ -268,13 +268,8 @@ void condense(const Input& in, Workspace& ws) {
     q.ub[r] = kNoBound;
   }
   for (int t = 0; t < Qp::kTriangle; ++t) q.H[t] = Scalar(0);  // the stored (upper) triangle
-  // Row spans, then their storage (zeroed); rows not in the layout stay empty and unbounded.
-  for (int r = 0; r < kNumConstraints; ++r) {
-    q.row_begin[r] = 0;
-    q.row_end[r] = 0;
-    q.lbA[r] = -kNoBound;
-    q.ubA[r] = kNoBound;
-  }
+  // Row spans, then their storage (zeroed). The layout visits every row (layout::kVisitsEveryRow),
+  // and input_row / state_row below set the bounds of each.
   layout::for_each_row([&q](int row, layout::Span span, bool soft) {
     for (int r = row; r <= row + (soft ? 1 : 0); ++r) {
       q.row_begin[r] = span.begin;
