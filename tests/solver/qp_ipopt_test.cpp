@@ -83,7 +83,7 @@ TYPED_TEST(QpIpoptTest, SolutionsMatchIpoptOn200Instances) {
   typename T::Solution sol{};
   typename T::Info info{};
   typename T::Settings settings = T::default_settings();
-  int with_bound = 0, with_rate = 0, with_tube = 0, most_iterations = 0, reference_failures = 0;
+  int with_bound = 0, with_rate = 0, with_tube = 0, most_iterations = 0;
   constexpr int kInstances = 200;
   for (int trial = 0; trial < kInstances; ++trial) {
     scenario::Knobs knobs;
@@ -112,26 +112,16 @@ TYPED_TEST(QpIpoptTest, SolutionsMatchIpoptOn200Instances) {
 
     const int ns = static_cast<int>(ir["qp_layout"]["slacks"].size());
     const ref::KktResiduals expected_kkt = expected.kkt;
-    const double scale = 1 + qp.H.cwiseAbs().maxCoeff();
-    const ref::KktResiduals kkt = ref::kkt_residuals(qp, x, y_rows, y_bounds);
-    // Our point must always be a KKT point of the QP (checked below): for a convex QP that
-    // certifies optimality on its own. Where Ipopt's polished point is not one (rare: a wrong
-    // active set in the polish), it is no reference; such instances are counted, not compared.
-    if (expected_kkt.max() > 1e-6 * scale) {
-      ++reference_failures;
-      std::printf("[ %s ] trial %d: Ipopt's point has KKT residual %.3g (ours %.3g): not compared\n", T::kName,
-                  trial, expected_kkt.max(), kkt.max());
-    }
-    for (int v = ns; v < T::kNumVariables && expected_kkt.max() <= 1e-6 * scale; ++v) {
+    for (int v = ns; v < T::kNumVariables; ++v) {
       ASSERT_NEAR(x(v), expected.x(v), 1e-6) << "input variable " << v << ", trial " << trial << ", iterations "
                                              << result.iterations << ", Ipopt polished " << expected.polished
                                              << ", KKT ours " << ref::kkt_residuals(qp, x, y_rows, y_bounds).max()
                                              << ", Ipopt's " << expected_kkt.max();
     }
     const double objective = ref::objective(qp, x);
-    if (expected_kkt.max() <= 1e-6 * scale) {
-      ASSERT_NEAR(objective, expected.objective, 1e-8 * std::max(1.0, std::fabs(expected.objective))) << "trial " << trial;
-    }
+    ASSERT_NEAR(objective, expected.objective, 1e-8 * std::max(1.0, std::fabs(expected.objective))) << "trial " << trial;
+    const ref::KktResiduals kkt = ref::kkt_residuals(qp, x, y_rows, y_bounds);
+    const double scale = 1 + qp.H.cwiseAbs().maxCoeff();
     EXPECT_LT(kkt.stationarity, 1e-7 * scale) << "trial " << trial;
     EXPECT_LT(kkt.primal, 1e-8) << "trial " << trial;
     EXPECT_LT(kkt.complementarity, 1e-7 * scale) << "trial " << trial;
@@ -149,7 +139,6 @@ TYPED_TEST(QpIpoptTest, SolutionsMatchIpoptOn200Instances) {
   bool has_rate = false, has_tube = false;
   for (const auto& spec : layout["input_rows"]) has_rate |= spec["kind"] == "rate";
   for (const auto& spec : layout["state_rows"]) has_tube |= spec["kind"] == "tube";
-  EXPECT_LE(reference_failures, 2) << "instances where Ipopt's point is not a KKT point";
   EXPECT_GE(with_bound, 10) << "instances with an active input bound";
   if (has_rate) EXPECT_GE(with_rate, 10) << "instances with an active input rate";
   if (has_tube) EXPECT_GE(with_tube, 10) << "instances with an active tube";
