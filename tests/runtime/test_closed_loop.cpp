@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "fake_solvers.h"
+#include "corner_drive.h"
 #include "mpcgen/sim/closed_loop.h"
 #include "mpcgen/sim/generated_mpc.h"
 #include "mpcgen/sim/run_log_csv.h"
@@ -10,18 +11,6 @@
 
 namespace mpcgen::sim {
 namespace {
-
-RunResult drive(Controller& c, PlantKind plant_kind, Strategy strategy, ProfileKind profile,
-                double cruise = 10.0, double initial_offset = 0.0) {
-  const Path path = make_thesis_corner();
-  auto plant = make_plant(plant_kind, VehicleParams{});
-  Scenario scenario;
-  scenario.strategy = strategy;
-  scenario.profile = profile;
-  scenario.profile_settings.constant_speed = cruise;
-  scenario.initial_offset = initial_offset;
-  return run_closed_loop(path, *plant, c, scenario);
-}
 
 TEST(ClosedLoop, CruiseOnKinematicPlantFollowsThePath) {
   GeneratedMpc<fake::KinLat> mpc("fake_kin_lat");

@@ -2,6 +2,7 @@
 // kinematic results should be within reach before the generated solvers are plugged in.
 #include <gtest/gtest.h>
 
+#include "corner_drive.h"
 #include "lq_tracking_mpc.h"
 #include "mpcgen/sim/closed_loop.h"
 #include "mpcgen/sim/generated_mpc.h"
@@ -10,16 +11,6 @@
 
 namespace mpcgen::sim {
 namespace {
-
-RunResult drive(Controller& c, PlantKind plant_kind, Strategy strategy, ProfileKind profile, double cruise = 10.0) {
-  const Path path = make_thesis_corner();
-  auto plant = make_plant(plant_kind, VehicleParams{});
-  Scenario scenario;
-  scenario.strategy = strategy;
-  scenario.profile = profile;
-  scenario.profile_settings.constant_speed = cruise;
-  return run_closed_loop(path, *plant, c, scenario);
-}
 
 TEST(LqTrackingMpc, KinematicModelOnKinematicPlantTracksWithinTwoCentimetres) {
   GeneratedMpc<lq::KinLat<25>> mpc("lq_kin_lat_hp25");
