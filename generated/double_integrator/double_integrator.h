@@ -55,6 +55,9 @@ constexpr int kNumConstraints = 150;
 constexpr int kNumAValues = 16;  // Jacobian entries dg/dz evaluated per stage (the rest are structural)
 constexpr int kNumBValues = 8;  // Jacobian entries dg/du evaluated per stage
 constexpr Scalar kSamplingTime = 0.1;
+// Duration of each prediction stage [s] (horizon.stage_durations; all Ts unless stated).
+constexpr Scalar kStageDuration[kHorizon] = { 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1 };
+constexpr bool kUniformStages = true;
 constexpr bool kLinearModel = true;
 
 namespace state {
@@ -1184,6 +1187,7 @@ struct Workspace {
   Scalar adjoint[kHorizon + 1][kNumStates];               // of the free response, then of a held column
   Scalar cost_gain[kHorizon][kNumInputs][kNumStates];     // B_j' W_{j+1}, W the state cost-to-go
   Scalar objective_constant;
+
   qp::DenseQp<kNumVariables, kNumConstraints, kNumRowValues> qp;
   qp::QpWorkspace<kNumVariables, kNumConstraints> qp_workspace;
   qp::QpResult<kNumVariables, kNumConstraints> qp_result;
@@ -1223,6 +1227,8 @@ struct Traits {
   static constexpr int kNumConstraints = double_integrator::kNumConstraints;
   static constexpr int kNumRowValues = double_integrator::kNumRowValues;
   static constexpr Scalar kSamplingTime = double_integrator::kSamplingTime;
+  static constexpr bool kUniformStages = double_integrator::kUniformStages;
+  static Scalar stage_duration(int i) { return kStageDuration[i]; }
   static constexpr bool kLinearModel = double_integrator::kLinearModel;
   static const char* state_name(int i) { return kStateNames[i]; }
   static const char* input_name(int i) { return kInputNames[i]; }

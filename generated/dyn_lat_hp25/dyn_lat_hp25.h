@@ -63,6 +63,9 @@ constexpr int kNumConstraints = 125;
 constexpr int kNumAValues = 15;  // Jacobian entries dg/dz evaluated per stage (the rest are structural)
 constexpr int kNumBValues = 3;  // Jacobian entries dg/du evaluated per stage
 constexpr Scalar kSamplingTime = 0.01;
+// Duration of each prediction stage [s] (horizon.stage_durations; all Ts unless stated).
+constexpr Scalar kStageDuration[kHorizon] = { 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01 };
+constexpr bool kUniformStages = true;
 constexpr bool kLinearModel = false;
 
 namespace state {
@@ -1188,6 +1191,7 @@ struct Workspace {
   Scalar adjoint[kHorizon + 1][kNumStates];               // of the free response, then of a held column
   Scalar cost_gain[kHorizon][kNumInputs][kNumStates];     // B_j' W_{j+1}, W the state cost-to-go
   Scalar objective_constant;
+
   qp::DenseQp<kNumVariables, kNumConstraints, kNumRowValues> qp;
   qp::QpWorkspace<kNumVariables, kNumConstraints> qp_workspace;
   qp::QpResult<kNumVariables, kNumConstraints> qp_result;
@@ -1228,6 +1232,8 @@ struct Traits {
   static constexpr int kNumConstraints = dyn_lat_hp25::kNumConstraints;
   static constexpr int kNumRowValues = dyn_lat_hp25::kNumRowValues;
   static constexpr Scalar kSamplingTime = dyn_lat_hp25::kSamplingTime;
+  static constexpr bool kUniformStages = dyn_lat_hp25::kUniformStages;
+  static Scalar stage_duration(int i) { return kStageDuration[i]; }
   static constexpr bool kLinearModel = dyn_lat_hp25::kLinearModel;
   static const char* state_name(int i) { return kStateNames[i]; }
   static const char* input_name(int i) { return kInputNames[i]; }

@@ -56,6 +56,9 @@ constexpr int kNumConstraints = 150;
 constexpr int kNumAValues = 5;  // Jacobian entries dg/dz evaluated per stage (the rest are structural)
 constexpr int kNumBValues = 1;  // Jacobian entries dg/du evaluated per stage
 constexpr Scalar kSamplingTime = 0.01;
+// Duration of each prediction stage [s] (horizon.stage_durations; all Ts unless stated).
+constexpr Scalar kStageDuration[kHorizon] = { 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01 };
+constexpr bool kUniformStages = true;
 constexpr bool kLinearModel = false;
 
 namespace state {
@@ -1179,6 +1182,7 @@ struct Workspace {
   Scalar adjoint[kHorizon + 1][kNumStates];               // of the free response, then of a held column
   Scalar cost_gain[kHorizon][kNumInputs][kNumStates];     // B_j' W_{j+1}, W the state cost-to-go
   Scalar objective_constant;
+
   qp::DenseQp<kNumVariables, kNumConstraints, kNumRowValues> qp;
   qp::QpWorkspace<kNumVariables, kNumConstraints> qp_workspace;
   qp::QpResult<kNumVariables, kNumConstraints> qp_result;
@@ -1219,6 +1223,8 @@ struct Traits {
   static constexpr int kNumConstraints = kin_lat_hp30::kNumConstraints;
   static constexpr int kNumRowValues = kin_lat_hp30::kNumRowValues;
   static constexpr Scalar kSamplingTime = kin_lat_hp30::kSamplingTime;
+  static constexpr bool kUniformStages = kin_lat_hp30::kUniformStages;
+  static Scalar stage_duration(int i) { return kStageDuration[i]; }
   static constexpr bool kLinearModel = kin_lat_hp30::kLinearModel;
   static const char* state_name(int i) { return kStateNames[i]; }
   static const char* input_name(int i) { return kInputNames[i]; }

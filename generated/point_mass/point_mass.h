@@ -48,6 +48,9 @@ constexpr int kNumConstraints = 0;
 constexpr int kNumAValues = 0;  // Jacobian entries dg/dz evaluated per stage (the rest are structural)
 constexpr int kNumBValues = 0;  // Jacobian entries dg/du evaluated per stage
 constexpr Scalar kSamplingTime = 0.1;
+// Duration of each prediction stage [s] (horizon.stage_durations; all Ts unless stated).
+constexpr Scalar kStageDuration[kHorizon] = { 0.1, 0.1, 0.1, 0.1, 0.1 };
+constexpr bool kUniformStages = true;
 constexpr bool kLinearModel = false;
 
 namespace state {
@@ -1168,6 +1171,7 @@ struct Workspace {
   Scalar adjoint[kHorizon + 1][kNumStates];               // of the free response, then of a held column
   Scalar cost_gain[kHorizon][kNumInputs][kNumStates];     // B_j' W_{j+1}, W the state cost-to-go
   Scalar objective_constant;
+
   qp::DenseQp<kNumVariables, kNumConstraints, kNumRowValues> qp;
   qp::QpWorkspace<kNumVariables, kNumConstraints> qp_workspace;
   qp::QpResult<kNumVariables, kNumConstraints> qp_result;
@@ -1208,6 +1212,8 @@ struct Traits {
   static constexpr int kNumConstraints = point_mass::kNumConstraints;
   static constexpr int kNumRowValues = point_mass::kNumRowValues;
   static constexpr Scalar kSamplingTime = point_mass::kSamplingTime;
+  static constexpr bool kUniformStages = point_mass::kUniformStages;
+  static Scalar stage_duration(int i) { return kStageDuration[i]; }
   static constexpr bool kLinearModel = point_mass::kLinearModel;
   static const char* state_name(int i) { return kStateNames[i]; }
   static const char* input_name(int i) { return kInputNames[i]; }

@@ -173,6 +173,12 @@ void expand_jacobians(const Scalar* a, const Scalar* b, Scalar A[kNumStates][kNu
 
 using layout::control_step_of;
 using layout::variable_of;
+
+// Every stage lasts Ts: stage costs and rate limits are used as written.
+constexpr Scalar stage_weight(int) { return Scalar(1); }
+constexpr Scalar rate_scale(int) { return Scalar(1); }
+constexpr Scalar control_step_weight(int k) { return Scalar(k == kControlHorizon - 1 ? kHorizon - kControlHorizon + 1 : 1); }
+
 using Qp = qp::DenseQp<kNumVariables, kNumConstraints, kNumRowValues>;
 
 // A constraint lower <= a.x <= upper, or with a slack s: a.x - s <= upper and a.x + s >= lower.
@@ -200,6 +206,8 @@ using Qp = qp::DenseQp<kNumVariables, kNumConstraints, kNumRowValues>;
   q.coefficient(row, variable_of(j, input)) = Scalar(1);
   Scalar value = in.uref[j][input];
   if (is_rate) {
+    lower *= rate_scale(j);
+    upper *= rate_scale(j);
     if (j > 0) {
       q.coefficient(row, variable_of(j - 1, input)) = Scalar(-1);
       value -= in.uref[j - 1][input];
@@ -238,6 +246,13 @@ using Qp = qp::DenseQp<kNumVariables, kNumConstraints, kNumRowValues>;
   add_to_hessian(q, control_step_of(j), col, block);
 }
 
+
+// y = P_Hp x, the description's terminal weight.
+inline void apply_terminal(const Workspace& ws, const Scalar* x, Scalar* y) {
+  (void)ws;
+  apply_P(x, y);
+}
+
 // The state cost-to-go W_Hp = P, W_i = Q + A_i' W_{i+1} A_i (i >= 1), as the gains
 // G_j = B_j' W_{j+1} of every stage (W is symmetric: its rows are its columns).
 [[maybe_unused]] void cost_to_go_gains(Workspace& ws) {
@@ -245,7 +260,7 @@ using Qp = qp::DenseQp<kNumVariables, kNumConstraints, kNumRowValues>;
   for (int r = 0; r < kNumStates; ++r) {
     Scalar unit[kNumStates] = {};
     unit[r] = Scalar(1);
-    apply_P(unit, W[r]);
+    apply_terminal(ws, unit, W[r]);
   }
   for (int j = kHorizon - 1; j >= 0; --j) {
     for (int s = 0; s < kNumStates; ++s) {
@@ -264,7 +279,7 @@ using Qp = qp::DenseQp<kNumVariables, kNumConstraints, kNumRowValues>;
       for (int r = 0; r < kNumStates; ++r) wa_column[r] = WA[r][c];
       apply_At(ws.A[j], wa_column, projected);
       apply_Q(unit, weight);
-      for (int r = 0; r < kNumStates; ++r) W[c][r] = projected[r] + weight[r];
+      for (int r = 0; r < kNumStates; ++r) W[c][r] = projected[r] + stage_weight(j) * weight[r];
     }
   }
 }
@@ -353,6 +368,7 @@ void condense(const Input& in, Workspace& ws) {
     }
   }
 
+
   // Free response (w = 0) of the deviation dynamics  dz_{i+1} = A_i dz_i + B_i du_i + c_i.
   for (int s = 0; s < kNumStates; ++s) ws.free_response[0][s] = in.x0[s] - in.zref[0][s];
   for (int i = 0; i < kHorizon; ++i) {
@@ -363,11 +379,12 @@ void condense(const Input& in, Workspace& ws) {
   }
 
   // Its adjoint  l_Hp = P dz_Hp,  l_i = Q dz_i + A_i' l_{i+1}  gives the gradient in O(Hp).
-  apply_P(ws.free_response[kHorizon], ws.adjoint[kHorizon]);
+  apply_terminal(ws, ws.free_response[kHorizon], ws.adjoint[kHorizon]);
   Scalar constant = dot_states(ws.free_response[kHorizon], ws.adjoint[kHorizon]);
   for (int i = kHorizon - 1; i >= 1; --i) {
     Scalar weighted[kNumStates];
     apply_Q(ws.free_response[i], weighted);
+    for (int s = 0; s < kNumStates; ++s) weighted[s] *= stage_weight(i);
     constant += dot_states(ws.free_response[i], weighted);
     apply_At(ws.A[i], ws.adjoint[i + 1], ws.adjoint[i]);
     for (int s = 0; s < kNumStates; ++s) ws.adjoint[i][s] += weighted[s];
@@ -377,6 +394,7 @@ void condense(const Input& in, Workspace& ws) {
     Scalar weighted[kNumInputs];
     apply_Bt(ws.B[j], ws.adjoint[j + 1], gradient);
     apply_R(ws.input_offset[j], weighted);
+    for (int u = 0; u < kNumInputs; ++u) weighted[u] *= stage_weight(j);
     constant += dot_inputs(ws.input_offset[j], weighted);
     for (int u = 0; u < kNumInputs; ++u) {
       q.f[variable_of(control_step_of(j), u)] += Scalar(2) * (gradient[u] + weighted[u]);
@@ -410,12 +428,12 @@ void condense(const Input& in, Workspace& ws) {
         if (!held) add_hessian_entries(ws, q, i, col);
       }
       if (held) {
-        apply_P(ws.column[kHorizon], ws.adjoint[kHorizon]);
+        apply_terminal(ws, ws.column[kHorizon], ws.adjoint[kHorizon]);
         for (int i = kHorizon - 1; i > k; --i) {
           Scalar weighted[kNumStates];
           apply_Q(ws.column[i], weighted);
           apply_At(ws.A[i], ws.adjoint[i + 1], ws.adjoint[i]);
-          for (int s = 0; s < kNumStates; ++s) ws.adjoint[i][s] += weighted[s];
+          for (int s = 0; s < kNumStates; ++s) ws.adjoint[i][s] += stage_weight(i) * weighted[s];
         }
         for (int j = k; j < kHorizon; ++j) {
           Scalar block[kNumInputs];
@@ -425,10 +443,9 @@ void condense(const Input& in, Workspace& ws) {
       }
       Scalar weight[kNumInputs];
       apply_R(unit, weight);
-      const Scalar held_stages = Scalar(k == kControlHorizon - 1 ? kHorizon - kControlHorizon + 1 : 1);
       for (int v = 0; v < kNumInputs; ++v) {
         const int row = variable_of(k, v);
-        if (row >= col) q.H[Qp::upper_index(col, row)] += Scalar(2) * held_stages * weight[v];
+        if (row >= col) q.H[Qp::upper_index(col, row)] += Scalar(2) * control_step_weight(k) * weight[v];
       }
     }
   }

@@ -57,6 +57,9 @@ constexpr int kNumConstraints = 72;
 constexpr int kNumAValues = 4;  // Jacobian entries dg/dz evaluated per stage (the rest are structural)
 constexpr int kNumBValues = 4;  // Jacobian entries dg/du evaluated per stage
 constexpr Scalar kSamplingTime = 0.05;
+// Duration of each prediction stage [s] (horizon.stage_durations; all Ts unless stated).
+constexpr Scalar kStageDuration[kHorizon] = { 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05 };
+constexpr bool kUniformStages = true;
 constexpr bool kLinearModel = false;
 
 namespace state {
@@ -1181,6 +1184,7 @@ struct Workspace {
   Scalar adjoint[kHorizon + 1][kNumStates];               // of the free response, then of a held column
   Scalar cost_gain[kHorizon][kNumInputs][kNumStates];     // B_j' W_{j+1}, W the state cost-to-go
   Scalar objective_constant;
+
   qp::DenseQp<kNumVariables, kNumConstraints, kNumRowValues> qp;
   qp::QpWorkspace<kNumVariables, kNumConstraints> qp_workspace;
   qp::QpResult<kNumVariables, kNumConstraints> qp_result;
@@ -1221,6 +1225,8 @@ struct Traits {
   static constexpr int kNumConstraints = unicycle::kNumConstraints;
   static constexpr int kNumRowValues = unicycle::kNumRowValues;
   static constexpr Scalar kSamplingTime = unicycle::kSamplingTime;
+  static constexpr bool kUniformStages = unicycle::kUniformStages;
+  static Scalar stage_duration(int i) { return kStageDuration[i]; }
   static constexpr bool kLinearModel = unicycle::kLinearModel;
   static const char* state_name(int i) { return kStateNames[i]; }
   static const char* input_name(int i) { return kInputNames[i]; }

@@ -84,7 +84,11 @@ struct Description {
   Model model;
   int horizon = 0;          // Hp
   int control_horizon = 0;  // Hc (defaults to Hp)
+  std::vector<double> stage_durations;  // [s] per stage 0..Hp-1; empty: every stage lasts Ts
   WeightMatrix Q, R, P;
+  // > 0: the terminal weight is the cost-to-go of this many further stages of the last stage's
+  // linearisation under unconstrained LQ control, ending in P (a Riccati recursion in solve()).
+  int terminal_riccati_stages = 0;
   Constraints constraints;
   SolverOptions solver;
 };

@@ -220,7 +220,7 @@ class Reader {
   }
 
   void read_horizon(const YAML::Node& node, Description& d) {
-    const Mapping horizon(file_, node, "horizon", {"prediction", "control"});
+    const Mapping horizon(file_, node, "horizon", {"prediction", "control", "stage_durations"});
     const YAML::Node hp = horizon.require("prediction");
     const long prediction = integer(file_, hp, "horizon.prediction");
     if (prediction < 1 || prediction > 500) {
@@ -239,6 +239,49 @@ class Reader {
       }
       d.control_horizon = static_cast<int>(control);
     }
+    if (horizon.has("stage_durations")) read_stage_durations(horizon.get("stage_durations"), d);
+  }
+
+  // [{stages: N, duration: T}, ...]: consecutive blocks of stages, covering the prediction
+  // horizon, so that a horizon of few stages can look far ahead (short stages first, longer later).
+  void read_stage_durations(const YAML::Node& node, Description& d) {
+    const std::string what = "horizon.stage_durations";
+    std::vector<double> durations;
+    for (const YAML::Node& item : sequence(file_, node, what)) {
+      const Mapping block(file_, item, what + " entry", {"stages", "duration"});
+      const YAML::Node count_node = block.require("stages");
+      const long count = integer(file_, count_node, what + ".stages");
+      if (count < 1 || count > d.horizon) {
+        throw DescriptionError(text_location_of(file_, count_node),
+                               "expected '" + what + ".stages' between 1 and the prediction horizon " +
+                                   std::to_string(d.horizon) + ", got " + std::to_string(count));
+      }
+      const YAML::Node duration_node = block.require("duration");
+      const double duration = quantity(file_, duration_node, what + ".duration", "s", "in seconds");
+      if (!(duration > 0) || !std::isfinite(duration) || duration > 3600) {
+        throw DescriptionError(text_location_of(file_, duration_node),
+                               "expected '" + what + ".duration' to be a positive time of at most an hour, got " +
+                                   duration_node.Scalar());
+      }
+      if (durations.empty() && std::fabs(duration - d.model.sampling_time) > 1e-12 * d.model.sampling_time) {
+        throw DescriptionError(text_location_of(file_, duration_node),
+                               "the first stage must last one sampling period (model.Ts = " +
+                                   short_number(d.model.sampling_time) + " s), got " + duration_node.Scalar() +
+                                   ": u_0 is applied for one period and the warm start shifts by one");
+      }
+      if (static_cast<long>(durations.size()) + count > d.horizon) {
+        throw DescriptionError(text_location_of(file_, count_node),
+                               "'" + what + "' covers more than the " + std::to_string(d.horizon) +
+                                   " stages of 'horizon.prediction'");
+      }
+      durations.insert(durations.end(), static_cast<std::size_t>(count), duration);
+    }
+    if (static_cast<int>(durations.size()) != d.horizon) {
+      throw DescriptionError(location_of(file_, node),
+                             "'" + what + "' covers " + std::to_string(durations.size()) + " stages; expected all " +
+                                 std::to_string(d.horizon) + " of 'horizon.prediction'");
+    }
+    d.stage_durations = durations;
   }
 
   WeightMatrix read_weight(const YAML::Node& node, const std::string& what, int size, bool definite) {
@@ -291,12 +334,22 @@ class Reader {
   }
 
   void read_cost(const YAML::Node& node, Description& d) {
-    const Mapping cost(file_, node, "cost", {"Q", "R", "P"});
+    const Mapping cost(file_, node, "cost", {"Q", "R", "P", "terminal_riccati"});
     const int nx = static_cast<int>(d.model.states.size());
     d.Q = read_weight(cost.require("Q"), "cost.Q", nx, false);
     // R > 0 keeps the condensed Hessian positive definite whatever Q and P are.
     d.R = read_weight(cost.require("R"), "cost.R", static_cast<int>(d.model.inputs.size()), true);
     d.P = cost.has("P") ? read_weight(cost.get("P"), "cost.P", nx, false) : d.Q;
+    if (cost.has("terminal_riccati")) {
+      const Mapping riccati(file_, cost.get("terminal_riccati"), "cost.terminal_riccati", {"stages"});
+      const YAML::Node stages = riccati.require("stages");
+      const long n = integer(file_, stages, "cost.terminal_riccati.stages");
+      if (n < 1 || n > 1000) {
+        throw DescriptionError(text_location_of(file_, stages),
+                               "expected 'cost.terminal_riccati.stages' between 1 and 1000, got " + std::to_string(n));
+      }
+      d.terminal_riccati_stages = static_cast<int>(n);
+    }
   }
 
   int index_of(const std::vector<std::string>& names, const KeyValue& entry, const std::string& kind,

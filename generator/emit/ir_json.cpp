@@ -69,6 +69,7 @@ Json ir_to_json(const ProblemIR& ir) {
   for (const auto& c : d.model.constants) constants.push_back({{"name", c.name}, {"value", c.value}, {"as_written", c.source_text}});
   j["constants"] = constants;
   Json model = {{"type", ir.is_linear() ? "linear" : "nonlinear"}, {"sampling_time", ir.sampling_time}};
+  if (!ir.uniform_stages) model["stage_durations"] = ir.stage_durations;
   if (!ir.is_linear()) {
     model["discretization"] = d.model.discretization == Discretization::kEuler ? "euler" : "rk4";
     Json dynamics = Json::object();
@@ -79,6 +80,7 @@ Json ir_to_json(const ProblemIR& ir) {
   j["jacobian_A"] = structure(ir.A);
   j["jacobian_B"] = structure(ir.B);
   j["cost"] = {{"Q", weight(d.Q)}, {"R", weight(d.R)}, {"P", weight(d.P)}};
+  if (d.terminal_riccati_stages > 0) j["cost"]["terminal_riccati_stages"] = d.terminal_riccati_stages;
   Json slacks = Json::array();
   for (const auto& s : ir.slacks) slacks.push_back({{"set", s.constraint_set}, {"linear_weight", s.linear_weight}, {"quadratic_weight", s.quadratic_weight}});
   Json input_rows = Json::array();

@@ -39,13 +39,15 @@ class KernelWriter {
 
   std::string literal(double v) const { return cpp_literal(v, precision_); }
 
-  symbolic::SymbolAccess access(const std::string& z, const std::string& u, const std::string& p) const {
+  // `step` is what the discretisation step Ts reads as: the sampling period, or a stage's duration.
+  symbolic::SymbolAccess access(const std::string& z, const std::string& u, const std::string& p,
+                                const std::string& step = "kSamplingTime") const {
     symbolic::SymbolAccess names;
     for (int i = 0; i < ir_.nx; ++i) names[ir_.state_symbols[static_cast<std::size_t>(i)]] = idx(z, i);
     for (int i = 0; i < ir_.nu; ++i) names[ir_.input_symbols[static_cast<std::size_t>(i)]] = idx(u, i);
     for (int i = 0; i < ir_.np; ++i) names[ir_.parameter_symbols[static_cast<std::size_t>(i)]] = idx(p, i);
     for (const auto& c : ir_.constant_symbols) names[c] = "constant::" + c.get_name();
-    names[ir_.sampling_time_symbol] = "kSamplingTime";
+    names[ir_.sampling_time_symbol] = step;
     return names;
   }
 
@@ -80,7 +82,8 @@ class KernelWriter {
     }
     k.lines = {"const Scalar* z = in.zref[i];", "const Scalar* u = in.uref[i];", "const Scalar* p = in.param[i];",
                "(void)z; (void)u; (void)p; (void)a; (void)b;"};
-    for (auto& line : print(out, access("z", "u", "p"))) k.lines.push_back(line);
+    for (auto& line : print(out, access("z", "u", "p", ir_.uniform_stages ? "kSamplingTime" : "kStageDuration[i]")))
+      k.lines.push_back(line);
     return k;
   }
 

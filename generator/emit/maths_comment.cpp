@@ -46,6 +46,17 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
   for (const auto& c : m.constants) add("Constant " + c.name + " = " + round_trip(c.value) + "  (" + c.source_text + ")");
   add("Sampling time Ts = " + round_trip(m.sampling_time) + " s, prediction horizon Hp = " + std::to_string(ir.horizon) +
       ", control horizon Hc = " + std::to_string(ir.control_horizon));
+  if (!ir.uniform_stages) {
+    std::string blocks;
+    for (std::size_t i = 0; i < ir.stage_durations.size();) {
+      std::size_t end = i;
+      while (end < ir.stage_durations.size() && ir.stage_durations[end] == ir.stage_durations[i]) ++end;
+      blocks += (blocks.empty() ? "" : ", ") + std::to_string(end - i) + " x " + round_trip(ir.stage_durations[i]) + " s";
+      i = end;
+    }
+    add("Stage durations dt_i: " + blocks + "; stage i is discretised with step dt_i, its costs are");
+    add("weighted by dt_i / Ts and the rate limit between u_{j-1} and u_j is scaled by dt_{j-1} / Ts (dt_{-1} = Ts)");
+  }
   add("");
   if (ir.is_linear()) {
     add("Model (given per stage at solve time): z_{i+1} = A_i z_i + B_i u_i + c_i");
@@ -88,6 +99,12 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
         round_trip(ir.slacks[k].linear_weight) + ", q = " + round_trip(ir.slacks[k].quadratic_weight));
   }
   add("  Q = " + weight_text(d.Q) + ", R = " + weight_text(d.R) + ", P = " + weight_text(d.P));
+  if (d.terminal_riccati_stages > 0) {
+    add("  The terminal weight is not P itself but P_Hp, the cost-to-go of " + std::to_string(d.terminal_riccati_stages) +
+        " further stages of the last stage's");
+    add("  linearisation (A, B) = (A_{Hp-1}, B_{Hp-1}) under unconstrained LQ control, computed every solve by");
+    add("  P <- w Q + A'PA - A'PB (w R + B'PB)^-1 B'PA from P, with w = dt_{Hp-1} / Ts");
+  }
   add("");
   add("Condensed into a dense QP in x = [s; w_0 .. w_{Hc-1}], w_j = u_j - uref_j (n = " + std::to_string(ir.num_variables) +
       ", m = " + std::to_string(ir.num_constraints) + " rows):");

@@ -1,5 +1,7 @@
 #include "emit/solver_emitter.h"
 
+#include <algorithm>
+
 #include "emit/ir_json.h"
 #include "emit/kernel_emitter.h"
 #include "emit/maths_comment.h"
@@ -38,6 +40,9 @@ std::string quoted_list(const std::vector<std::string>& names) {
 
 const char* flag(bool b) { return b ? "true" : "false"; }
 
+// A mustache section shown when `shown` is true.
+data section(bool shown) { return shown ? data(data::type::bool_true) : data(data::type::bool_false); }
+
 class Emitter {
  public:
   Emitter(const ProblemIR& ir, std::string hash)
@@ -72,6 +77,8 @@ class Emitter {
     t.set("b_values", std::to_string(ir_.B.num_variable));
     t.set("sampling_time", cpp_literal(ir_.sampling_time, precision_));
     t.set("linear_model", flag(ir_.is_linear()));
+    t.set("stage_durations", literal_list(ir_.stage_durations));
+    t.set("uniform_stages", flag(ir_.uniform_stages));
     t.set("states", names_list(d_.model.states));
     t.set("inputs", names_list(d_.model.inputs));
     t.set("parameters", names_list(d_.model.parameters));
@@ -81,6 +88,7 @@ class Emitter {
     t.set("linear_inputs", ir_.is_linear() ? data(data::type::bool_true) : data(data::type::bool_false));
     t.set("nonlinear_model", ir_.is_linear() ? data(data::type::bool_false) : data(data::type::bool_true));
     t.set("qp_solver", embedded_template("qp/dual_active_set.inc"));
+    t.set("terminal_riccati", section(d_.terminal_riccati_stages > 0));
     add_rows(t);
     return t;
   }
@@ -107,6 +115,9 @@ class Emitter {
       kernels.push_back(item);
     }
     t.set("kernels", kernels);
+    add_stage_scaling(t);
+    t.set("terminal_riccati", section(d_.terminal_riccati_stages > 0));
+    t.set("riccati_stages", std::to_string(d_.terminal_riccati_stages));
     data slacks{data::type::list};
     for (std::size_t k = 0; k < ir_.slacks.size(); ++k) {
       data item;
@@ -140,6 +151,30 @@ class Emitter {
   std::string hash_;
 
   std::string literal(double v) const { return cpp_literal(v, precision_); }
+
+  std::string literal_list(const std::vector<double>& values) const {
+    std::string out;
+    for (std::size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + literal(values[i]);
+    return out;
+  }
+
+  // Stages of unequal duration (ProblemIR::stage_durations): cost weight dt_i / Ts per stage, the
+  // summed weight of the stages each control step drives, and the rate scale dt_{j-1} / Ts.
+  void add_stage_scaling(data& t) const {
+    t.set("uniform_stages", section(ir_.uniform_stages));
+    std::vector<double> stage_weights, control_step_weights(static_cast<std::size_t>(ir_.control_horizon), 0.0),
+        rate_scales;
+    for (int i = 0; i < ir_.horizon; ++i) {
+      const double w = ir_.stage_durations[static_cast<std::size_t>(i)] / ir_.sampling_time;
+      stage_weights.push_back(w);
+      control_step_weights[static_cast<std::size_t>(std::min(i, ir_.control_horizon - 1))] += w;
+    }
+    for (int j = 0; j < ir_.control_horizon; ++j)
+      rate_scales.push_back(j == 0 ? 1.0 : stage_weights[static_cast<std::size_t>(j - 1)]);
+    t.set("stage_weights", literal_list(stage_weights));
+    t.set("control_step_weights", literal_list(control_step_weights));
+    t.set("rate_scales", literal_list(rate_scales));
+  }
 
   // The QP rows (input rows per control step, state rows per stage): the header lays them out,
   // the source fills them.

@@ -72,7 +72,8 @@ SolverStorage solver_storage(const ProblemIR& ir) {
   qp_result.add(3, f);
   Layout workspace;  // Workspace
   workspace.add(H * static_cast<std::size_t>(std::max(ir.A.num_variable, 1) + std::max(ir.B.num_variable, 1)) +
-                    H * z + H * u + 3 * (H + 1) * z + H * u * z + 1,
+                    H * z + H * u + 3 * (H + 1) * z + H * u * z + 1 +
+                    (ir.description.terminal_riccati_stages > 0 ? z * z : 0),  // terminal_weight
                 f);
   workspace.add_struct(qp);
   workspace.add_struct(qp_workspace);

@@ -82,8 +82,12 @@ void lower_dynamics(const Description& d, ProblemIR& ir) {
   for (std::size_t i = 0; i < ir.constant_symbols.size(); ++i) {
     constant_values[ir.constant_symbols[i]] = GiNaC::numeric(d.model.constants[i].value);
   }
-  constant_values[ir.sampling_time_symbol] = GiNaC::numeric(d.model.sampling_time);
   std::vector<GiNaC::realsymbol> variables = ir.state_symbols;
+  if (ir.uniform_stages) {
+    constant_values[ir.sampling_time_symbol] = GiNaC::numeric(d.model.sampling_time);
+  } else {
+    variables.push_back(ir.sampling_time_symbol);  // the step differs between stages
+  }
   variables.insert(variables.end(), ir.input_symbols.begin(), ir.input_symbols.end());
   variables.insert(variables.end(), ir.parameter_symbols.begin(), ir.parameter_symbols.end());
   ir.A = classify(ir.discrete_rhs, ir.state_symbols, variables, constant_values);
@@ -150,6 +154,9 @@ ProblemIR lower(const Description& d) {
   ir.horizon = d.horizon;
   ir.control_horizon = d.control_horizon;
   ir.sampling_time = d.model.sampling_time;
+  ir.stage_durations = d.stage_durations;
+  if (ir.stage_durations.empty()) ir.stage_durations.assign(static_cast<std::size_t>(d.horizon), d.model.sampling_time);
+  for (double t : ir.stage_durations) ir.uniform_stages = ir.uniform_stages && t == d.model.sampling_time;
   for (const auto& n : d.model.states) ir.state_symbols.emplace_back(n);
   for (const auto& n : d.model.inputs) ir.input_symbols.emplace_back(n);
   for (const auto& n : d.model.parameters) ir.parameter_symbols.emplace_back(n);

@@ -62,6 +62,11 @@ struct ProblemIR {
   int nx = 0, nu = 0, np = 0;
   int horizon = 0, control_horizon = 0;
   double sampling_time = 0;
+  // Duration of each stage 0..Hp-1 [s]: all Ts unless horizon.stage_durations says otherwise.
+  // With unequal stages the discretisation step is a per-stage value (Ts stays a symbol), the
+  // stage costs are weighted by duration / Ts and the rate limits scale with the duration.
+  std::vector<double> stage_durations;
+  bool uniform_stages = true;
 
   // Symbols of the expressions below, in declaration order.
   std::vector<GiNaC::realsymbol> state_symbols, input_symbols, parameter_symbols, constant_symbols;

@@ -33,6 +33,18 @@ TYPED_TEST(CondensingTest, MatchesDenseEigenConstruction) {
   const int nu = T::kNumInputs, nx = T::kNumStates, hp = T::kHorizon, hc = T::kControlHorizon;
   ASSERT_EQ(T::kNumVariables, ns + hc * nu);
 
+  // Stages of unequal duration (manifest model.stage_durations): costs weighted by dt_i / Ts,
+  // the rate limit between u_{j-1} and u_j scaled by dt_{j-1} / Ts (dt_{-1} = Ts).
+  std::vector<double> stage_weight, rate_scale(static_cast<std::size_t>(hc), 1.0);
+  if (ir["model"].contains("stage_durations")) {
+    const double ts = ir["model"]["sampling_time"];
+    for (const auto& dt : ir["model"]["stage_durations"]) stage_weight.push_back(dt.template get<double>() / ts);
+    ASSERT_EQ(static_cast<int>(stage_weight.size()), hp);
+    for (int j = 1; j < hc; ++j) rate_scale[static_cast<std::size_t>(j)] = stage_weight[static_cast<std::size_t>(j - 1)];
+  }
+
+  const int riccati_stages = ir["cost"].value("terminal_riccati_stages", 0);
+
   std::mt19937 rng(1234);
   static typename T::Workspace ws{};
   for (int trial = 0; trial < 20; ++trial) {
@@ -50,7 +62,12 @@ TYPED_TEST(CondensingTest, MatchesDenseEigenConstruction) {
     }
     VectorXd dz0(nx);
     for (int s = 0; s < nx; ++s) dz0(s) = in.x0[s] - in.zref[0][s];
-    const dense_reference::Condensed ref = dense_reference::condense(stages, dz0, Q, R, P, hc, held);
+    const MatrixXd P_terminal =
+        riccati_stages > 0 ? dense_reference::riccati_terminal_weight(stages.back(), Q, R, P, riccati_stages,
+                                                                      stage_weight.empty() ? 1.0 : stage_weight.back())
+                           : P;
+    const dense_reference::Condensed ref =
+        dense_reference::condense(stages, dz0, Q, R, P_terminal, hc, held, stage_weight);
 
     const auto& qp = ws.qp;
     MatrixXd H(T::kNumVariables, T::kNumVariables);
@@ -109,6 +126,7 @@ TYPED_TEST(CondensingTest, MatchesDenseEigenConstruction) {
         VectorXd a = VectorXd::Zero(hc * nu);
         a(j * nu + q) = 1;
         double value = in.uref[j][q];
+        const double scale = spec["kind"] == "rate" ? rate_scale[static_cast<std::size_t>(j)] : 1.0;
         if (spec["kind"] == "rate") {
           if (j > 0) {
             a((j - 1) * nu + q) = -1;
@@ -118,7 +136,7 @@ TYPED_TEST(CondensingTest, MatchesDenseEigenConstruction) {
           }
         }
         check_row(input_offset + j * input_per + spec["local_row"].template get<int>(), a, spec["slack"],
-                  spec["lower"].template get<double>() - value, spec["upper"].template get<double>() - value,
+                  scale * spec["lower"].template get<double>() - value, scale * spec["upper"].template get<double>() - value,
                   "input row at step " + std::to_string(j));
       }
     }

@@ -27,9 +27,12 @@ struct Condensed {
   double constant = 0;
 };
 
-// dz0 = x0 - zref_0; held[i] = uref_{min(i, Hc-1)} - uref_i (the hold offset of stage i).
+// dz0 = x0 - zref_0; held[i] = uref_{min(i, Hc-1)} - uref_i (the hold offset of stage i);
+// stage_weight[i] multiplies stage i's Q (i >= 1) and R (empty: all 1), the weights dt_i / Ts of
+// a horizon of unequal stages.
 inline Condensed condense(const std::vector<Stage>& stages, const VectorXd& dz0, const MatrixXd& Q,
-                          const MatrixXd& R, const MatrixXd& P, int hc, const std::vector<VectorXd>& held) {
+                          const MatrixXd& R, const MatrixXd& P, int hc, const std::vector<VectorXd>& held,
+                          const std::vector<double>& stage_weight = {}) {
   const int hp = static_cast<int>(stages.size());
   const int nx = static_cast<int>(dz0.size());
   const int nu = static_cast<int>(R.rows());
@@ -58,13 +61,28 @@ inline Condensed condense(const std::vector<Stage>& stages, const VectorXd& dz0,
   out.Gamma = Sb * out.M;
   out.free = free + Sb * out.offset;
   MatrixXd Qbar = MatrixXd::Zero(hp * nx, hp * nx);
-  for (int i = 0; i < hp; ++i) Qbar.block(i * nx, i * nx, nx, nx) = (i == hp - 1) ? P : Q;
+  auto weight = [&stage_weight](int i) { return stage_weight.empty() ? 1.0 : stage_weight[static_cast<std::size_t>(i)]; };
+  // Block i of Qbar weighs dz_{i+1}, the state at the start of stage i + 1.
+  for (int i = 0; i < hp; ++i) Qbar.block(i * nx, i * nx, nx, nx) = (i == hp - 1) ? P : MatrixXd(weight(i + 1) * Q);
   MatrixXd Rbar = MatrixXd::Zero(hp * nu, hp * nu);
-  for (int i = 0; i < hp; ++i) Rbar.block(i * nu, i * nu, nu, nu) = R;
+  for (int i = 0; i < hp; ++i) Rbar.block(i * nu, i * nu, nu, nu) = weight(i) * R;
   out.H = 2 * (out.Gamma.transpose() * Qbar * out.Gamma + out.M.transpose() * Rbar * out.M);
   out.f = 2 * (out.Gamma.transpose() * Qbar * out.free + out.M.transpose() * Rbar * out.offset);
   out.constant = out.free.dot(Qbar * out.free) + out.offset.dot(Rbar * out.offset);
   return out;
+}
+
+// The textbook Riccati recursion P <- wQ + A'PA - A'PB (wR + B'PB)^-1 B'PA, `stages` times from P
+// with the last stage's A and B (cost.terminal_riccati).
+inline MatrixXd riccati_terminal_weight(const Stage& last, const MatrixXd& Q, const MatrixXd& R, const MatrixXd& P,
+                                        int stages, double w) {
+  MatrixXd X = P;
+  for (int t = 0; t < stages; ++t) {
+    const MatrixXd BtXA = last.B.transpose() * X * last.A;
+    const MatrixXd S = w * R + last.B.transpose() * X * last.B;
+    X = w * Q + last.A.transpose() * X * last.A - BtXA.transpose() * S.inverse() * BtXA;
+  }
+  return X;
 }
 
 }  // namespace dense_reference

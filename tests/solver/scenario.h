@@ -49,8 +49,10 @@ struct Builder {
     const double heading0 = M_PI * unit(rng);
     const double x0 = 5 * unit(rng), y0 = 5 * unit(rng);
     const double delta_ref = std::atan(kWheelbase * curvature);
+    double t = 0;  // start time of stage i (stages may differ in length)
     for (int i = 0; i <= T::kHorizon; ++i) {
-      const double s = speed * ts * i;
+      if (i > 0) t += static_cast<double>(T::stage_duration(i - 1));
+      const double s = speed * (T::kUniformStages ? ts * i : t);
       double x, y, heading;
       if (std::fabs(curvature) < 1e-9) {
         x = x0 + s * std::cos(heading0);

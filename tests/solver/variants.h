@@ -5,11 +5,16 @@
 
 #include "double_integrator.h"
 #include "dyn_coupled_hp25.h"
+#include "dyn_coupled_robust.h"
 #include "dyn_lat_hp25.h"
 #include "kin_coupled_hp25.h"
 #include "kin_lat_hp10.h"
 #include "kin_lat_hp25.h"
 #include "kin_lat_hp30.h"
+#include "kin_lat_robust.h"
+#include "kin_lat_robust_riccati.h"
+#include "kin_coupled_robust.h"
+#include "dyn_lat_robust.h"
 #include "unicycle.h"
 
 // The thesis's vehicle models (their dynamics are checked against hand-written references).
@@ -19,10 +24,16 @@ using ThesisVariants = ::testing::Types<kin_lat_hp10::Traits, kin_lat_hp25::Trai
 using NonlinearVariants = ::testing::Types<kin_lat_hp10::Traits, kin_lat_hp25::Traits, kin_lat_hp30::Traits,
                                            kin_coupled_hp25::Traits, dyn_lat_hp25::Traits, dyn_coupled_hp25::Traits,
                                            unicycle::Traits>;
-// Every checked-in solver, including the linear model whose A_i, B_i, c_i come at solve time.
+// The thesis models over a horizon of unequal stages (examples/robust/).
+using RobustVariants = ::testing::Types<kin_lat_robust::Traits, kin_coupled_robust::Traits, dyn_lat_robust::Traits,
+                                        dyn_coupled_robust::Traits>;
+// Every checked-in solver, including the linear model whose A_i, B_i, c_i come at solve time
+// (of the robust variants, the two whose models differ most, and the one with a Riccati
+// terminal weight over unequal stages).
 using AllVariants = ::testing::Types<kin_lat_hp10::Traits, kin_lat_hp25::Traits, kin_lat_hp30::Traits,
                                      kin_coupled_hp25::Traits, dyn_lat_hp25::Traits, dyn_coupled_hp25::Traits,
-                                     unicycle::Traits, double_integrator::Traits>;
+                                     unicycle::Traits, double_integrator::Traits, kin_lat_robust::Traits,
+                                     dyn_coupled_robust::Traits, kin_lat_robust_riccati::Traits>;
 
 struct VariantName {
   template <class T>

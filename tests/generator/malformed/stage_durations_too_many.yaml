@@ -1,0 +1,18 @@
+# expect: 15:17: 'horizon.stage_durations' covers more than the 10 stages of 'horizon.prediction'
+# defect: the blocks cover 12 of 10 stages
+name: malformed_case
+model:
+  states: [x, v]
+  inputs: [a]
+  dynamics:
+    x: v
+    v: a
+  Ts: 0.1 s
+horizon:
+  prediction: 10
+  stage_durations:
+    - { stages: 4, duration: 0.1 s }
+    - { stages: 8, duration: 0.5 s }
+cost:
+  Q: [1, 1]
+  R: [1]
