@@ -14,6 +14,7 @@ add_library(mpcgen_sim STATIC
   src/png_writer.cpp
   src/raster_canvas.cpp
   src/reference_builder.cpp
+  src/robustness_sweep.cpp
   src/run_log_csv.cpp
   src/run_plots.cpp
   src/speed_profile.cpp
@@ -25,7 +26,9 @@ add_library(mpcgen_sim STATIC
   src/variant_registry.cpp
   src/waypoint_finder.cpp
 )
+find_package(Threads REQUIRED)
 target_include_directories(mpcgen_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mpcgen_sim PUBLIC Threads::Threads)  # the robustness sweep runs its closed loops in parallel
 target_compile_features(mpcgen_sim PUBLIC cxx_std_17)
 target_compile_options(mpcgen_sim PRIVATE -Wall -Wextra)
 
@@ -39,6 +42,12 @@ set(MPCGEN_SIM_VARIANTS
   kin_coupled_hp25
   dyn_lat_hp25
   dyn_coupled_hp25
+  kin_lat_robust
+  kin_coupled_robust
+  dyn_lat_robust
+  dyn_coupled_robust
+  kin_lat_hp25_riccati
+  kin_lat_robust_riccati
 )
 
 set(MPCGEN_SIM_VARIANT_INCLUDES "")
@@ -55,8 +64,11 @@ configure_file(variants/registered_variants.cpp.in
 add_library(mpcgen_sim_variants STATIC ${CMAKE_CURRENT_BINARY_DIR}/registered_variants.cpp)
 target_link_libraries(mpcgen_sim_variants PUBLIC mpcgen_sim)
 foreach(variant IN LISTS MPCGEN_SIM_VARIANTS)
-  # Evaluated at generate time, so solver targets defined after this directory still count.
-  target_link_libraries(mpcgen_sim_variants PRIVATE $<TARGET_NAME_IF_EXISTS:mpcgen_solver_${variant}>)
+  # The solver targets are defined before this directory (cmake/generated_solvers.cmake); linking
+  # them by name also orders their build before everything that links the registry.
+  if(TARGET mpcgen_solver_${variant})
+    target_link_libraries(mpcgen_sim_variants PRIVATE mpcgen_solver_${variant})
+  endif()
 endforeach()
 
 add_executable(mpcsim cli/mpcsim.cpp)

@@ -14,6 +14,7 @@
 #include "mpcgen/sim/centre_line_csv.h"
 #include "mpcgen/sim/closed_loop.h"
 #include "mpcgen/sim/run_log_csv.h"
+#include "mpcgen/sim/robustness_sweep.h"
 #include "mpcgen/sim/run_plots.h"
 #include "mpcgen/sim/thesis_corner.h"
 #include "mpcgen/sim/thesis_report.h"
@@ -91,6 +92,24 @@ int run_thesis(const VariantRegistry& registry, const ReproductionSetup& setup, 
   return 0;
 }
 
+int run_robustness(const VariantRegistry& registry, const std::string& markdown_file, const std::string& command) {
+  const auto start = std::chrono::steady_clock::now();
+  const RobustnessSweep sweep = run_robustness_sweep(registry, RobustnessGrid{});
+  std::cout << robustness_text(sweep);
+  if (!markdown_file.empty()) {
+    const std::string temporary = markdown_file + ".tmp";
+    {
+      std::ofstream out(temporary);
+      out << robustness_markdown(sweep, command);
+      if (!out) throw std::runtime_error(markdown_file + ": cannot write");
+    }
+    std::filesystem::rename(temporary, markdown_file);
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "\nmpcsim --robustness: " << sweep.runs.size() << " runs (" << static_cast<int>(seconds) << " s)\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -98,7 +117,7 @@ int main(int argc, char** argv) {
   std::string variant = "kin_lat_hp25", plant_name = "linear", path_name = "corner";
   std::string strategy_name = "auto", profile_name = "vmax", heading_name = "course", log_file, markdown_file, plots_prefix;
   double cruise_speed = 0.0, v_cap = 10.0, profile_mu = 0.0, transition = CornerGeometry{}.transition_length, offset = 0.0, max_time = 60.0;
-  bool list = false, no_header = false, thesis = false, accelerated_stages = false;
+  bool list = false, no_header = false, thesis = false, robustness = false, accelerated_stages = false;
   app.add_option("-c,--variant", variant, "controller variant (see --list)");
   app.add_option("-p,--plant", plant_name, "plant: kinematic, linear (dynamic, linear tyres), pacejka");
   app.add_option("-r,--path", path_name, "'corner' (thesis test corner) or a CSV centre line x,y[,width]");
@@ -127,9 +146,12 @@ int main(int argc, char** argv) {
   app.add_flag("--thesis", thesis,
                "run every configuration of the thesis's Tables 6.5.1-7.4.1, print them beside the thesis's "
                "figures with a verdict on each of its conclusions");
+  app.add_flag("--robustness", robustness,
+               "run every variant from initial offsets 0-0.9 m at 5-15 m/s through corners with 0-6 m transitions "
+               "on the three plants and print the recoveries and the fastest applied steering");
   app.add_option("--markdown", markdown_file,
                  "with --thesis: write the report (tables, plots, verdicts, assumptions) here, e.g. "
-                 "docs/thesis-reproduction.md");
+                 "docs/thesis-reproduction.md; with --robustness: the sweep's tables, e.g. docs/robustness.md");
   app.add_flag("--list", list, "list the controller variants in this build and exit");
   app.add_flag("--no-header", no_header, "print the indicator row only");
   CLI11_PARSE(app, argc, argv);
@@ -139,6 +161,10 @@ int main(int argc, char** argv) {
     if (list) {
       for (const std::string& name : registry.names()) std::cout << name << "\n";
       return 0;
+    }
+    if (robustness) {
+      if (thesis) throw std::invalid_argument("--robustness and --thesis are two different reports: choose one");
+      return run_robustness(registry, markdown_file, command_line(argc, argv));
     }
     const VehicleParams params;
     CornerGeometry corner;

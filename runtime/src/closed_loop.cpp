@@ -80,6 +80,10 @@ RunResult run_closed_loop(const Path& path, Plant& plant, Controller& controller
 
   const double ts = controller.sampling_time();
   const std::size_t stages = static_cast<std::size_t>(controller.horizon()) + 1;
+  const std::vector<double> stage_times = controller.stage_times();
+  bool uniform_stages = stage_times.size() == stages;
+  for (std::size_t i = 0; uniform_stages && i < stages; ++i)
+    uniform_stages = std::fabs(stage_times[i] - static_cast<double>(i) * ts) <= 1e-9 * ts * static_cast<double>(i + 1);
   WaypointFinder finder(path, scenario.search);
   ReferenceBuilder builder(path, profile, params, controller.reference_model(),
                            scenario.acceleration_limits);
@@ -120,9 +124,21 @@ RunResult run_closed_loop(const Path& path, Plant& plant, Controller& controller
     builder.build(selection, x.psi, refs);
     Command u;
     if (scenario.strategy != Strategy::kCoupled) u.a = pi.update(refs[0].v, x.vx, ts);
-    if (scenario.accelerated_stages) {
+    // A horizon of unequal stages looks 1 s or more ahead, where references spaced at constant
+    // speed would run up to a t^2 / 2 (2.8 m after 1.05 s at -5 m/s^2) ahead of the braking car's prediction:
+    // its stages always follow the planned acceleration, at their start times t_i.
+    if (scenario.accelerated_stages || !uniform_stages) {
       const double planned = scenario.strategy == Strategy::kCoupled ? u_prev.a : u.a;
-      space_stages_for_acceleration(path, step_distance / ts, planned, ts, selection);
+      if (uniform_stages)
+        space_stages_for_acceleration(path, step_distance / ts, planned, ts, selection);
+      else
+        space_stages_at_times(path, step_distance / ts, planned, stage_times, selection);
+      if (selection.reached_end) {  // the longer horizon runs off the path first
+        completed = true;
+        final_offset = lateral_offset(path, nearest, x.X, x.Y);
+        distance = selection.s[0];
+        break;
+      }
       builder.build(selection, x.psi, refs);
     }
     if (scenario.strategy != Strategy::kCoupled)
@@ -142,6 +158,7 @@ RunResult run_closed_loop(const Path& path, Plant& plant, Controller& controller
     distance = selection.s[0];
     const double step_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
     const bool optimal = out.status == 0;
+    indicators.add_steering_rate((u.delta - u_prev.delta) / ts);
     indicators.add_step(nearest, offset, 0.5 * path[nearest].width, step_us, u.delta - refs[0].delta,
                         u.a - refs[0].a, x.vx - refs[0].v, out.iterations, optimal);
     if (scenario.record_log)

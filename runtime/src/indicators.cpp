@@ -39,6 +39,10 @@ void IndicatorAccumulator::add_step(std::size_t waypoint, double offset, double 
   ++steps_;
 }
 
+void IndicatorAccumulator::add_steering_rate(double rad_per_s) {
+  max_steering_rate_ = std::max(max_steering_rate_, std::fabs(rad_per_s));
+}
+
 Indicators IndicatorAccumulator::finish(bool completed, double final_offset, double reentry_tolerance,
                                         double time, double distance) const {
   Indicators out;
@@ -61,6 +65,7 @@ Indicators IndicatorAccumulator::finish(bool completed, double final_offset, dou
   }
   out.iterations_max = iterations_max_;
   out.nonoptimal_steps = nonoptimal_;
+  out.max_steering_rate_deg_s = max_steering_rate_ * 180.0 / M_PI;
   out.time = time;
   out.distance = distance;
   out.completed = completed;

@@ -33,8 +33,7 @@ std::string indicator_table_header() {
   return line;
 }
 
-std::string indicator_table_row(const RunResult& run) {
-  const Indicators& k = run.indicators;
+std::string indicator_verdict(const Indicators& k) {
   std::string status = "ok";
   if (k.failure()) {
     status = "FAIL(";
@@ -44,6 +43,12 @@ std::string indicator_table_row(const RunResult& run) {
     status.back() = ')';
   }
   if (k.nonoptimal_steps > 0) status += " nonoptimal=" + std::to_string(k.nonoptimal_steps);
+  return status;
+}
+
+std::string indicator_table_row(const RunResult& run) {
+  const Indicators& k = run.indicators;
+  const std::string status = indicator_verdict(k);
   char line[512];
   std::snprintf(line, sizeof line,
                 "%-18s %-15s %-9s %-8s | %7.2f %7.2f %8.1f %8.1f %8.1f %8.1f %7.3f %6.2f %s",

@@ -87,6 +87,22 @@ ThesisReproduction run_thesis_reproduction(const VariantRegistry& variants, cons
     }
     rep.runs.push_back(std::move(c));
   }
+  for (const std::string& formulation : alternative_formulations()) {
+    for (const ThesisRun& run : thesis_runs()) {
+      AlternativeComparison c;
+      c.run = &run;
+      c.formulation = formulation;
+      c.variant = alternative_variant(run.variant, formulation);
+      c.built = !c.variant.empty() && variants.contains(c.variant);
+      if (c.built) {
+        Scenario scenario = scenario_for(run, setup.params);
+        scenario.kinematic_heading = setup.heading;
+        c.result = drive(variants, c.variant, path, run.plant, scenario, setup.params);
+        if (progress) *progress << formulation << " " << run.table << "  " << indicator_table_row(c.result) << "\n";
+      }
+      rep.alternatives.push_back(std::move(c));
+    }
+  }
   if (!with_supplementary) return rep;
   for (const SupplementaryRun& run : supplementary_runs()) {
     SupplementaryComparison c;
@@ -130,6 +146,37 @@ std::string thesis_run_slug(const ThesisRun& run) {
     if (ch != '_' || (!out.empty() && out.back() != '_')) out += ch;
   while (!out.empty() && out.back() == '_') out.pop_back();
   return out;
+}
+
+const std::vector<std::string>& alternative_formulations() {
+  static const std::vector<std::string> formulations{"robust", "free first step"};
+  return formulations;
+}
+
+std::string alternative_variant(const std::string& thesis_variant, const std::string& formulation) {
+  if (formulation == "robust") {
+    // One robust variant per model and strategy: its longer look-ahead replaces the horizons
+    // Table 7.1.2 compares.
+    if (thesis_variant.rfind("kin_lat_hp", 0) == 0) return "kin_lat_robust";
+    if (thesis_variant == "kin_coupled_hp25") return "kin_coupled_robust";
+    if (thesis_variant == "dyn_lat_hp25") return "dyn_lat_robust";
+    if (thesis_variant == "dyn_coupled_hp25") return "dyn_coupled_robust";
+    return "";
+  }
+  if (formulation == "free first step") return thesis_variant + "_free";
+  return "";
+}
+
+AlternativeCount count_completed(const ThesisReproduction& rep, const std::string& formulation) {
+  AlternativeCount n;
+  for (const AlternativeComparison& c : rep.alternatives) {
+    if (c.formulation != formulation || !c.built) continue;
+    ++n.built;
+    if (!c.result.indicators.failure()) ++n.ours;
+    if (!c.run->thesis.fails) ++n.thesis;
+    n.max_steering_rate_deg_s = std::max(n.max_steering_rate_deg_s, c.result.indicators.max_steering_rate_deg_s);
+  }
+  return n;
 }
 
 CompletionCount count_completed(const ThesisReproduction& rep) {
@@ -297,6 +344,58 @@ std::string other_heading_outcome(const ThesisReproduction& rep) {
          std::to_string(s3.runs) + " of their runs on the dynamic plant fail.";
 }
 
+// The thesis's configurations under the alternative formulations, beside the thesis formulation.
+std::string alternatives_markdown(const ThesisReproduction& rep, double half_width) {
+  bool any = false;
+  for (const AlternativeComparison& a : rep.alternatives) any = any || a.built;
+  if (!any) return "";
+  std::string md =
+      "\n## The same configurations under other formulations\n\n"
+      "Which assumption carries which result: every configuration above is driven again by the counterpart of "
+      "its variant under two formulations the thesis does not state. **robust** "
+      "(`examples/robust/`, [docs/robustness.md](robustness.md)): the same model, weights and limits, 25 stages "
+      "that look 1.05 s ahead (5 of 10 ms, 20 of 50 ms) instead of 0.25 s, the 40 deg/s steering-rate row on "
+      "the first step kept. **free first step** (`examples/free_first_step/`): the thesis formulation without "
+      "the rate row between u_0 and the input applied last period, as CVXGEN formulations often state it; "
+      "the rate limit then binds only inside the plan, and the steering applied to the car may move faster. "
+      "Cells: result, zmax [cm], fastest applied steering [deg/s].\n\n"
+      "| table | run | thesis | thesis formulation |";
+  for (const std::string& f : alternative_formulations()) md += " " + f + " |";
+  md += "\n| --- | --- | --- | --- |";
+  for (std::size_t i = 0; i < alternative_formulations().size(); ++i) md += " --- |";
+  md += "\n";
+  auto cell = [half_width](bool built, const RunResult& r) -> std::string {
+    if (!built) return "not built";
+    const Indicators& k = r.indicators;
+    return std::string(k.failure() ? "**fails** (" + failure_text(r, half_width) + ")" : "completes") + ", " +
+           num(k.zmax_cm) + ", " + fmt("%.0f", k.max_steering_rate_deg_s);
+  };
+  for (const ThesisComparison& c : rep.runs) {
+    md += "| " + c.run->table + " | " + c.run->label + " | " + (c.run->thesis.fails ? "fails" : "completes") + " | " +
+          cell(c.built, c.result) + " |";
+    for (const std::string& f : alternative_formulations()) {
+      const AlternativeComparison* found = nullptr;
+      for (const AlternativeComparison& a : rep.alternatives)
+        if (a.run == c.run && a.formulation == f) found = &a;
+      md += " " + (found ? (found->variant.empty() ? std::string("—") : "`" + found->variant + "`: " +
+                                                                          cell(found->built, found->result))
+                         : std::string("—")) +
+            " |";
+    }
+    md += "\n";
+  }
+  const CompletionCount n = count_completed(rep);
+  md += "\nCompleted: thesis formulation " + std::to_string(n.ours) + " of " + std::to_string(n.built);
+  for (const std::string& f : alternative_formulations()) {
+    const AlternativeCount a = count_completed(rep, f);
+    if (a.built == 0) continue;
+    md += "; " + f + " " + std::to_string(a.ours) + " of " + std::to_string(a.built) + ", applied steering up to " +
+          fmt("%.0f", a.max_steering_rate_deg_s) + " deg/s";
+  }
+  md += " (the thesis: " + std::to_string(n.thesis) + " of " + std::to_string(n.built) + ").\n";
+  return md;
+}
+
 }  // namespace
 
 std::string thesis_summary_line(const ThesisReproduction& rep, const std::vector<ConclusionResult>& conclusions) {
@@ -312,6 +411,12 @@ std::string thesis_summary_line(const ThesisReproduction& rep, const std::vector
                      " thesis configurations completed the corner (thesis: " + std::to_string(n.thesis) + " of " +
                      std::to_string(n.built) + ")";
   if (n.built < n.total) line += ", " + std::to_string(n.total - n.built) + " not built";
+  for (const std::string& formulation : alternative_formulations()) {
+    const AlternativeCount a = count_completed(rep, formulation);
+    if (a.built == 0) continue;
+    line += "; " + formulation + ": " + std::to_string(a.ours) + " of " + std::to_string(a.built) +
+            " (applied steering up to " + fmt("%.0f", a.max_steering_rate_deg_s) + " deg/s)";
+  }
   line += "; conclusions: " + std::to_string(confirmed) + " confirmed, " + std::to_string(partly) +
           " partly confirmed, " + std::to_string(not_confirmed) + " not confirmed";
   if (not_evaluated) line += ", " + std::to_string(not_evaluated) + " not evaluated";
@@ -403,6 +508,8 @@ std::string thesis_reproduction_markdown(const ThesisReproduction& rep,
             r.tsol + " | " + r.thesis_tsol + " | " + r.result + " |\n";
     }
   }
+
+  md += alternatives_markdown(rep, half);
 
   // Plots.
   if (!context.plots.empty()) {

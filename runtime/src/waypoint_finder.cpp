@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace mpcgen::sim {
 
@@ -110,15 +111,23 @@ void WaypointFinder::find(double x, double y, double step_distance, std::size_t 
   fill_stages(path_, nearest(x, y), x, y, step_distance, settings_.spacing, out);
 }
 
-void space_stages_for_acceleration(const Path& path, double v, double a, double ts, WaypointSelection& out) {
+namespace {
+
+// Stage i at s_0 + v t_i + a t_i^2 / 2, t_i = time_of(i).
+// flag_end: set out.reached_end when a stage falls past the path's end (the finder's own test
+// only knows the uniform spacing).
+template <class TimeOf>
+void space_stages(const Path& path, double v, double a, TimeOf time_of, bool flag_end, WaypointSelection& out) {
   const std::size_t count = out.index.size();
   if (count < 2 || out.s.size() != count) return;
   const std::size_t last = path.size() - 1;
   const double s0 = out.s[0];
   double previous = s0;
   for (std::size_t i = 1; i < count; ++i) {
-    const double t = static_cast<double>(i) * ts;
-    const double target = std::clamp(s0 + v * t + 0.5 * a * t * t, previous, path.length());
+    const double t = time_of(i);
+    const double unclamped = s0 + v * t + 0.5 * a * t * t;
+    if (flag_end && unclamped > path.length()) out.reached_end = true;
+    const double target = std::clamp(unclamped, previous, path.length());
     previous = target;
     std::size_t j = out.index[i - 1];
     while (j < last && path[j + 1].s <= target) ++j;
@@ -131,6 +140,19 @@ void space_stages_for_acceleration(const Path& path, double v, double a, double 
       out.s[i] = path[j].s;
     }
   }
+}
+
+}  // namespace
+
+void space_stages_for_acceleration(const Path& path, double v, double a, double ts, WaypointSelection& out) {
+  space_stages(path, v, a, [ts](std::size_t i) { return static_cast<double>(i) * ts; }, false, out);
+}
+
+void space_stages_at_times(const Path& path, double v, double a, const std::vector<double>& stage_times,
+                           WaypointSelection& out) {
+  if (stage_times.size() < out.index.size())
+    throw std::invalid_argument("space_stages_at_times: fewer stage times than stages");
+  space_stages(path, v, a, [&stage_times](std::size_t i) { return stage_times[i]; }, true, out);
 }
 
 std::size_t brute_force_nearest(const Path& path, double x, double y) {

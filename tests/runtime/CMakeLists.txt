@@ -10,6 +10,7 @@ add_executable(mpcgen_sim_tests
   test_plants.cpp
   test_plots.cpp
   test_references.cpp
+  test_robust_variants.cpp
   test_speed_profile.cpp
   test_thesis_runs.cpp
   test_waypoint_finder.cpp

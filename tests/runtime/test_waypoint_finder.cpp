@@ -136,5 +136,33 @@ TEST(WaypointFinder, AcceleratedStagesFollowConstantAcceleration) {
   for (std::size_t i = 1; i < stop.s.size(); ++i) EXPECT_GE(stop.s[i], stop.s[i - 1]);
 }
 
+// A horizon of unequal stages: stage i at s_0 + v t_i + a t_i^2 / 2 for its own start time t_i,
+// and the end of the path is reported once a stage lies beyond it.
+TEST(WaypointFinder, StagesAtTheirStartTimes) {
+  const Path path = make_thesis_corner();
+  WaypointFinder finder(path);
+  const double v = 8.0;
+  std::vector<double> times{0.0};
+  for (int i = 0; i < 25; ++i) times.push_back(times.back() + (i < 5 ? 0.01 : 0.05));
+  WaypointSelection sel;
+  finder.find(path[700].x, path[700].y, v * 0.01, times.size(), sel);
+  WaypointSelection spaced = sel;
+  space_stages_at_times(path, v, -2.0, times, spaced);
+  EXPECT_FALSE(spaced.reached_end);
+  for (std::size_t i = 1; i < spaced.s.size(); ++i) {
+    EXPECT_NEAR(spaced.s[i], sel.s[0] + v * times[i] - 1.0 * times[i] * times[i], 1e-12) << i;
+    EXPECT_LE(path[spaced.index[i]].s, spaced.s[i]) << i;
+    EXPECT_GT(path[spaced.index[i] + 1].s, spaced.s[i]) << i;
+  }
+  // 1.05 s at 8 m/s from 3 m before the end runs off the path.
+  const std::size_t near_end = path.size() - 1 - static_cast<std::size_t>(3.0 / 0.045);
+  finder.reset(near_end);
+  finder.find(path[near_end].x, path[near_end].y, v * 0.01, times.size(), sel);
+  ASSERT_FALSE(sel.reached_end);  // the uniform spacing (0.25 s) still fits
+  space_stages_at_times(path, v, 0.0, times, sel);
+  EXPECT_TRUE(sel.reached_end);
+  EXPECT_THROW(space_stages_at_times(path, v, 0.0, std::vector<double>(3, 0.0), sel), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace mpcgen::sim

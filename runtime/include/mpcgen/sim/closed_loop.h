@@ -48,7 +48,8 @@ struct Scenario {
   KinematicHeading kinematic_heading = KinematicHeading::kCourse;
   // Space the horizon's stages by the planned acceleration (space_stages_for_acceleration: the
   // PI's output, or under the coupled strategy the previous period's acceleration) instead of
-  // v Ts apart as Algorithm 1 does. Off by default, as in the thesis.
+  // v Ts apart as Algorithm 1 does. Off by default, as in the thesis; a controller whose stages
+  // differ in length (Controller::stage_times) is always spaced this way, at its stage times.
   bool accelerated_stages = false;
   double initial_offset = 0.0;       // start this far left of the centre line [m]
   double max_time = 60.0;            // [s]; not finishing by then counts as failure

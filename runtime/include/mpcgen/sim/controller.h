@@ -30,6 +30,13 @@ class Controller {
   virtual std::string name() const = 0;
   virtual int horizon() const = 0;             // Hp
   virtual double sampling_time() const = 0;    // Ts [s]
+  // Start time of each stage 0..Hp relative to now [s]: i Ts unless the stages differ in length
+  // (horizon.stage_durations); the references are spaced along the road by these times.
+  virtual std::vector<double> stage_times() const {
+    std::vector<double> t(static_cast<std::size_t>(horizon()) + 1);
+    for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<double>(i) * sampling_time();
+    return t;
+  }
   virtual bool commands_acceleration() const = 0;  // has input "a": the coupled strategy
   virtual ReferenceModel reference_model() const = 0;  // how find_input should build references
   virtual void reset() = 0;                    // forget warm starts

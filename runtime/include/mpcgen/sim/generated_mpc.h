@@ -18,6 +18,7 @@
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "mpcgen/sim/controller.h"
 #include "mpcgen/sim/name_binding.h"
@@ -36,6 +37,11 @@ struct has_static_to_string : std::false_type {};
 template <class T>
 struct has_static_to_string<T, std::void_t<decltype(T::to_string(std::declval<typename T::Status>()))>>
     : std::true_type {};
+
+template <class T, class = void>
+struct has_stage_duration : std::false_type {};
+template <class T>
+struct has_stage_duration<T, std::void_t<decltype(T::stage_duration(0))>> : std::true_type {};
 
 template <class T, class = void>
 struct has_name_functions : std::false_type {};
@@ -107,6 +113,16 @@ class GeneratedMpc : public Controller {
   std::string name() const override { return name_; }
   int horizon() const override { return Traits::kHorizon; }
   double sampling_time() const override { return static_cast<double>(Traits::kSamplingTime); }
+  std::vector<double> stage_times() const override {
+    if constexpr (generated_mpc_detail::has_stage_duration<Traits>::value) {
+      std::vector<double> t(static_cast<std::size_t>(Traits::kHorizon) + 1, 0.0);
+      for (int i = 0; i < Traits::kHorizon; ++i)
+        t[static_cast<std::size_t>(i) + 1] = t[static_cast<std::size_t>(i)] + static_cast<double>(Traits::stage_duration(i));
+      return t;
+    } else {
+      return Controller::stage_times();
+    }
+  }
   bool commands_acceleration() const override { return commands_a_; }
   ReferenceModel reference_model() const override {
     return dynamic_ ? ReferenceModel::kSteadyState : ReferenceModel::kKinematic;

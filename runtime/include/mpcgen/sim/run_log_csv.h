@@ -14,5 +14,8 @@ void write_run_log_csv(const std::string& file, const RunResult& run);  // throw
 // "controller plant strategy profile | dz zmax Tsol(mean/median/p99/max) udev iter status".
 std::string indicator_table_header();
 std::string indicator_table_row(const RunResult& run);
+// The row's last column: "ok", or "FAIL(left road unfinished no re-entry)" with the reasons that
+// apply, followed by " nonoptimal=N" when N solves were not optimal.
+std::string indicator_verdict(const Indicators& indicators);
 
 }  // namespace mpcgen::sim

@@ -54,10 +54,27 @@ struct SupplementaryComparison {
   RunResult result;
 };
 
+// A thesis configuration driven by the counterpart of its variant under another formulation,
+// so the report shows which assumption carries which result: "robust" (examples/robust/: the same
+// model, weights and limits over 25 stages that look 1.05 s ahead) and "free first step"
+// (examples/free_first_step/: no rate row between u_0 and the applied input, as CVXGEN
+// formulations often state it, so the applied steering may move faster than the limit).
+struct AlternativeComparison {
+  const ThesisRun* run = nullptr;
+  std::string formulation;  // "robust" or "free first step"
+  std::string variant;      // the counterpart's name
+  bool built = false;       // the counterpart is in this build
+  RunResult result;
+};
+// The counterpart of a thesis variant under a formulation ("" when there is none).
+std::string alternative_variant(const std::string& thesis_variant, const std::string& formulation);
+const std::vector<std::string>& alternative_formulations();
+
 struct ThesisReproduction {
   ReproductionSetup setup;
   std::vector<ThesisComparison> runs;                   // thesis_runs() order
   std::vector<SupplementaryComparison> supplementary;  // supplementary_runs() order
+  std::vector<AlternativeComparison> alternatives;     // per formulation, thesis_runs() order
 };
 
 // `progress`, if given, receives one line per finished run.
@@ -76,6 +93,13 @@ struct CompletionCount {
   int built = 0, total = 0, ours = 0, thesis = 0;
 };
 CompletionCount count_completed(const ThesisReproduction& rep);
+// The same count for one alternative formulation (`thesis` stays the thesis's count over the
+// runs whose counterpart is built), with the fastest applied steering over its runs.
+struct AlternativeCount {
+  int built = 0, ours = 0, thesis = 0;
+  double max_steering_rate_deg_s = 0.0;
+};
+AlternativeCount count_completed(const ThesisReproduction& rep, const std::string& formulation);
 
 // The thesis's conclusions (chapter 8, and those drawn from Tables 7.1.2 and 7.3.1) checked
 // against the measured numbers (thesis_conclusions.cpp). Each conclusion is broken into criteria

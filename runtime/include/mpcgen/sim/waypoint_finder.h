@@ -69,6 +69,10 @@ class WaypointFinder {
 // its own prediction while braking, behind it while accelerating, by a t^2 / 2 at stage i.
 // Not part of the thesis: Scenario::accelerated_stages, `mpcsim --accelerated-stages`.
 void space_stages_for_acceleration(const Path& path, double v, double a, double ts, WaypointSelection& out);
+// The same with stage i at time stage_times[i] (a horizon of unequal stages, Controller::stage_times),
+// a = 0 for Algorithm 1's constant speed. Sets out.reached_end when a stage lies past the path's end.
+void space_stages_at_times(const Path& path, double v, double a, const std::vector<double>& stage_times,
+                           WaypointSelection& out);
 
 // Reference implementations over the whole path, for tests.
 std::size_t brute_force_nearest(const Path& path, double x, double y);
