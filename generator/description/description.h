@@ -14,6 +14,9 @@ namespace mpcgen {
 enum class ModelType { kNonlinear, kLinear };
 enum class Discretization { kEuler, kRk4 };
 enum class Precision { kDouble, kFloat };
+// What the first input change u_0 - u_{-1} is taken against: the applied input u_prev, nothing
+// (u_0 free of u_prev), or, for rate rows only, u_prev with its own slack.
+enum class FirstStep { kApplied, kFree, kSoft };
 
 struct NamedConstant {
   std::string name;
@@ -65,6 +68,8 @@ struct ConstraintSet {
 struct Constraints {
   ConstraintSet<InputBound> input_bounds;
   ConstraintSet<InputRate> input_rates;
+  FirstStep rate_first_step = FirstStep::kApplied;  // the rate rows on u_0 - u_prev
+  std::optional<SoftPenalty> rate_first_step_soft;  // their penalty when kSoft
   ConstraintSet<TubeLimit> tube;
   ConstraintSet<StateBound> state_bounds;
 };
@@ -85,6 +90,8 @@ struct Description {
   int horizon = 0;          // Hp
   int control_horizon = 0;  // Hc (defaults to Hp)
   WeightMatrix Q, R, P;
+  WeightMatrix S;           // input-change weight; size 0 = no input-change cost
+  FirstStep S_first_step = FirstStep::kApplied;  // u_{-1} = u_prev, or no term on u_0 (kFree)
   Constraints constraints;
   SolverOptions solver;
 };

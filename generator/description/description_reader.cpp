@@ -291,12 +291,26 @@ class Reader {
   }
 
   void read_cost(const YAML::Node& node, Description& d) {
-    const Mapping cost(file_, node, "cost", {"Q", "R", "P"});
+    const Mapping cost(file_, node, "cost", {"Q", "R", "P", "S", "S_first_step"});
     const int nx = static_cast<int>(d.model.states.size());
     d.Q = read_weight(cost.require("Q"), "cost.Q", nx, false);
     // R > 0 keeps the condensed Hessian positive definite whatever Q and P are.
     d.R = read_weight(cost.require("R"), "cost.R", static_cast<int>(d.model.inputs.size()), true);
     d.P = cost.has("P") ? read_weight(cost.get("P"), "cost.P", nx, false) : d.Q;
+    if (cost.has("S")) d.S = read_weight(cost.get("S"), "cost.S", static_cast<int>(d.model.inputs.size()), false);
+    if (cost.has("S_first_step")) {
+      if (!cost.has("S")) throw DescriptionError(cost.key_location("S_first_step"), "'cost.S_first_step' needs an input-change weight 'cost.S'");
+      d.S_first_step = read_first_step(cost.get("S_first_step"), "cost.S_first_step", false);
+    }
+  }
+
+  FirstStep read_first_step(const YAML::Node& node, const std::string& what, bool soft_allowed) {
+    const std::string value = scalar(file_, node, what);
+    if (value == "applied") return FirstStep::kApplied;
+    if (value == "free") return FirstStep::kFree;
+    if (value == "soft" && soft_allowed) return FirstStep::kSoft;
+    throw DescriptionError(text_location_of(file_, node), "expected '" + what + "' to be 'applied' or 'free'" +
+                                                              std::string(soft_allowed ? " or 'soft'" : "") + ", got '" + value + "'");
   }
 
   int index_of(const std::vector<std::string>& names, const KeyValue& entry, const std::string& kind,
@@ -326,10 +340,10 @@ class Reader {
     return {lower, upper};
   }
 
-  std::optional<SoftPenalty> read_soft(const Mapping& set, const std::string& what) {
-    if (!set.has("soft")) return std::nullopt;
-    const std::string soft_what = what + ".soft";
-    const Mapping soft(file_, set.get("soft"), soft_what, {"weight", "quadratic_weight"});
+  std::optional<SoftPenalty> read_soft(const Mapping& set, const std::string& what, const std::string& key = "soft") {
+    if (!set.has(key)) return std::nullopt;
+    const std::string soft_what = what + "." + key;
+    const Mapping soft(file_, set.get(key), soft_what, {"weight", "quadratic_weight"});
     SoftPenalty penalty;
     const YAML::Node weight = soft.require("weight");
     penalty.linear_weight = number(file_, weight, soft_what + ".weight");
@@ -359,7 +373,7 @@ class Reader {
     }
     if (constraints.has("input_rates")) {
       const std::string what = "constraints.input_rates";
-      const Mapping set(file_, constraints.get("input_rates"), what, {"limits", "per", "soft"});
+      const Mapping set(file_, constraints.get("input_rates"), what, {"limits", "per", "soft", "first_step", "first_step_soft"});
       double scale = m.sampling_time;  // limits are per second unless said otherwise
       if (set.has("per")) {
         const std::string per = scalar(file_, set.get("per"), what + ".per");
@@ -373,6 +387,16 @@ class Reader {
         c.input_rates.limits.push_back({input, limit * scale});
       }
       c.input_rates.soft = read_soft(set, what);
+      if (set.has("first_step")) c.rate_first_step = read_first_step(set.get("first_step"), what + ".first_step", true);
+      c.rate_first_step_soft = read_soft(set, what, "first_step_soft");
+      if (c.rate_first_step == FirstStep::kSoft && !c.rate_first_step_soft) {
+        throw DescriptionError(set.key_location("first_step"), "'" + what + ".first_step: soft' needs its penalty in '" + what +
+                                                                   ".first_step_soft: { weight: ... }'");
+      }
+      if (c.rate_first_step != FirstStep::kSoft && c.rate_first_step_soft) {
+        throw DescriptionError(set.key_location("first_step_soft"), "'" + what + ".first_step_soft' applies only with '" + what +
+                                                                        ".first_step: soft'");
+      }
     }
     if (constraints.has("tube")) {
       const std::string what = "constraints.tube";

@@ -79,13 +79,21 @@ Json ir_to_json(const ProblemIR& ir) {
   j["jacobian_A"] = structure(ir.A);
   j["jacobian_B"] = structure(ir.B);
   j["cost"] = {{"Q", weight(d.Q)}, {"R", weight(d.R)}, {"P", weight(d.P)}};
+  if (d.S.size > 0) {  // only when present, so that the manifests of problems without it keep their hash
+    j["cost"]["S"] = weight(d.S);
+    j["cost"]["S_first_step"] = d.S_first_step == FirstStep::kFree ? "free" : "applied";
+  }
   Json slacks = Json::array();
   for (const auto& s : ir.slacks) slacks.push_back({{"set", s.constraint_set}, {"linear_weight", s.linear_weight}, {"quadratic_weight", s.quadratic_weight}});
-  Json input_rows = Json::array();
-  for (const auto& r : ir.input_rows) {
-    input_rows.push_back({{"kind", r.is_rate ? "rate" : "bound"}, {"input", d.model.inputs[static_cast<std::size_t>(r.input)]},
-                          {"lower", r.lower}, {"upper", r.upper}, {"slack", r.slack}, {"local_row", r.local_row}});
-  }
+  auto input_row_list = [&](const std::vector<InputRowSpec>& rows) {
+    Json list = Json::array();
+    for (const auto& r : rows) {
+      list.push_back({{"kind", r.is_rate ? "rate" : "bound"}, {"input", d.model.inputs[static_cast<std::size_t>(r.input)]},
+                      {"lower", r.lower}, {"upper", r.upper}, {"slack", r.slack}, {"local_row", r.local_row}});
+    }
+    return list;
+  };
+  const Json input_rows = input_row_list(ir.input_rows);
   Json state_rows = Json::array();
   for (const auto& r : ir.state_rows) {
     state_rows.push_back({{"kind", r.relative_to_reference ? "tube" : "bound"}, {"state", d.model.states[static_cast<std::size_t>(r.state)]},
@@ -100,6 +108,11 @@ Json ir_to_json(const ProblemIR& ir) {
                     {"state_rows", state_rows},
                     {"state_rows_per_stage", ir.state_rows_per_stage},
                     {"state_rows_offset", ir.state_rows_offset}};
+  if (ir.distinct_first_step) {  // step 0's rows, then steps 1..Hc-1 at input_rows_offset + first_step_rows_count
+    j["qp_layout"]["first_step"] = d.constraints.rate_first_step == FirstStep::kFree ? "free" : "soft";
+    j["qp_layout"]["first_step_rows"] = input_row_list(ir.first_step_rows);
+    j["qp_layout"]["first_step_rows_count"] = ir.first_step_rows_count;
+  }
   j["solver"] = {{"tolerance", d.solver.tolerance}, {"max_iterations", d.solver.max_iterations},
                  {"warm_start", d.solver.warm_start},
                  {"precision", d.solver.precision == Precision::kDouble ? "double" : "float"}};

@@ -27,6 +27,7 @@ class KernelWriter {
     kernels.push_back(weight("apply_Q", "y = Q x (stage state weight)", ir_.description.Q));
     kernels.push_back(weight("apply_P", "y = P x (terminal state weight)", ir_.description.P));
     kernels.push_back(weight("apply_R", "y = R x (input weight)", ir_.description.R));
+    if (ir_.description.S.size > 0) kernels.push_back(weight("apply_S", "y = S x (input-change weight)", ir_.description.S));
     kernels.push_back(dot("dot_states", ir_.nx));
     kernels.push_back(dot("dot_inputs", ir_.nu));
     kernels.push_back(expand());

@@ -64,6 +64,10 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
   std::string cost = "  minimise  sum_{i=1}^{Hp-1} dz_i' Q dz_i + dz_Hp' P dz_Hp + sum_{i=0}^{Hp-1} du_i' R du_i";
   if (!ir.slacks.empty()) cost += " + sum_k (rho_k s_k + q_k s_k^2)";
   add(cost);
+  if (d.S.size > 0) {
+    add(d.S_first_step == FirstStep::kFree ? "            + sum_{j=1}^{Hc-1} (u_j - u_{j-1})' S (u_j - u_{j-1})"
+                                           : "            + sum_{j=0}^{Hc-1} (u_j - u_{j-1})' S (u_j - u_{j-1}),  u_{-1} = u_prev");
+  }
   add("  subject to  dz_0 = x0 - zref_0, the linearised dynamics, u_i = u_{Hc-1} for i >= Hc,");
   const Constraints& c = d.constraints;
   for (const auto& b : c.input_bounds.limits) {
@@ -72,7 +76,10 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
   }
   for (const auto& r : c.input_rates.limits) {
     add("    |" + m.inputs[static_cast<std::size_t>(r.input)] + "_j - " + m.inputs[static_cast<std::size_t>(r.input)] +
-        "_{j-1}| <= " + round_trip(r.per_step) + " per step, j = 0..Hc-1, with u_{-1} = u_prev" +
+        "_{j-1}| <= " + round_trip(r.per_step) + " per step, " +
+        (c.rate_first_step == FirstStep::kFree   ? std::string("j = 1..Hc-1 (no row on u_0)")
+         : c.rate_first_step == FirstStep::kSoft ? std::string("j = 0..Hc-1, with u_{-1} = u_prev (soft at j = 0)")
+                                                 : std::string("j = 0..Hc-1, with u_{-1} = u_prev")) +
         (c.input_rates.soft ? "  (soft)" : ""));
   }
   for (const auto& t : c.tube.limits) {
@@ -87,7 +94,8 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
     add("    soft set " + ir.slacks[k].constraint_set + ": every row relaxed by s_" + std::to_string(k) + " >= 0, rho = " +
         round_trip(ir.slacks[k].linear_weight) + ", q = " + round_trip(ir.slacks[k].quadratic_weight));
   }
-  add("  Q = " + weight_text(d.Q) + ", R = " + weight_text(d.R) + ", P = " + weight_text(d.P));
+  add("  Q = " + weight_text(d.Q) + ", R = " + weight_text(d.R) + ", P = " + weight_text(d.P) +
+      (d.S.size > 0 ? ", S = " + weight_text(d.S) : ""));
   add("");
   add("Condensed into a dense QP in x = [s; w_0 .. w_{Hc-1}], w_j = u_j - uref_j (n = " + std::to_string(ir.num_variables) +
       ", m = " + std::to_string(ir.num_constraints) + " rows):");

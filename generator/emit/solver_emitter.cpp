@@ -126,6 +126,8 @@ class Emitter {
       box.push_back(item);
     }
     t.set("input_box", box);
+    t.set("input_change", d_.S.size > 0 ? data(data::type::bool_true) : data(data::type::bool_false));
+    t.set("first_change", d_.S_first_step == FirstStep::kFree ? "1" : "0");
     add_rows(t);
     t.set("tolerance", literal(d_.solver.tolerance));
     t.set("max_iterations", std::to_string(d_.solver.max_iterations));
@@ -143,9 +145,9 @@ class Emitter {
 
   // The QP rows (input rows per control step, state rows per stage): the header lays them out,
   // the source fills them.
-  void add_rows(data& t) const {
+  data input_row_list(const std::vector<InputRowSpec>& rows) const {
     data input_rows{data::type::list};
-    for (const auto& r : ir_.input_rows) {
+    for (const auto& r : rows) {
       data item;
       item.set("local_row", std::to_string(r.local_row));
       item.set("is_rate", flag(r.is_rate));
@@ -156,7 +158,14 @@ class Emitter {
       item.set("soft", flag(r.slack >= 0));
       input_rows.push_back(item);
     }
-    t.set("input_rows", input_rows);
+    return input_rows;
+  }
+
+  void add_rows(data& t) const {
+    t.set("input_rows", input_row_list(ir_.input_rows));
+    t.set("distinct_first_step", ir_.distinct_first_step ? data(data::type::bool_true) : data(data::type::bool_false));
+    t.set("first_step_rows", input_row_list(ir_.first_step_rows));
+    t.set("first_step_rows_count", std::to_string(ir_.first_step_rows_count));
     data state_rows{data::type::list};
     for (const auto& r : ir_.state_rows) {
       data item;

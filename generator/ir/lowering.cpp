@@ -101,6 +101,8 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
   // Slacks come first in x, so that every row's nonzero columns form one contiguous span.
   const int input_bound_slack = add_slack(ir, c.input_bounds.soft, "input_bounds");
   const int rate_slack = add_slack(ir, c.input_rates.soft, "input_rates");
+  const int first_rate_slack =
+      c.rate_first_step == FirstStep::kSoft && !c.input_rates.empty() ? add_slack(ir, c.rate_first_step_soft, "input_rates_first_step") : -1;
   const int tube_slack = add_slack(ir, c.tube.soft, "tube");
   const int state_bound_slack = add_slack(ir, c.state_bounds.soft, "state_bounds");
   ir.num_variables = static_cast<int>(ir.slacks.size()) + ir.control_horizon * ir.nu;
@@ -125,6 +127,19 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
   ir.input_rows_per_stage = row;
   ir.input_rows_offset = 0;
 
+  ir.distinct_first_step = c.rate_first_step != FirstStep::kApplied && !c.input_rates.empty();
+  if (ir.distinct_first_step) {
+    row = 0;
+    for (InputRowSpec spec : ir.input_rows) {
+      if (spec.is_rate && c.rate_first_step == FirstStep::kFree) continue;
+      if (spec.is_rate) spec.slack = first_rate_slack;
+      spec.local_row = row;
+      row += rows_of(spec.slack);
+      ir.first_step_rows.push_back(spec);
+    }
+    ir.first_step_rows_count = row;
+  }
+
   row = 0;
   for (const auto& t : c.tube.limits) {
     ir.state_rows.push_back({t.state, true, -t.epsilon, t.epsilon, tube_slack, row});
@@ -135,7 +150,9 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
     row += rows_of(state_bound_slack);
   }
   ir.state_rows_per_stage = row;
-  ir.state_rows_offset = ir.input_rows_per_stage * ir.control_horizon;
+  ir.state_rows_offset = ir.distinct_first_step
+                             ? ir.first_step_rows_count + ir.input_rows_per_stage * (ir.control_horizon - 1)
+                             : ir.input_rows_per_stage * ir.control_horizon;
   ir.num_constraints = ir.state_rows_offset + ir.state_rows_per_stage * ir.horizon;
 }
 

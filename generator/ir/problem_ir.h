@@ -77,6 +77,11 @@ struct ProblemIR {
   std::vector<double> input_lower, input_upper;  // hard input bounds (box on w); +-inf if none
   std::vector<InputRowSpec> input_rows;  // per stage j < Hc
   int input_rows_per_stage = 0;
+  // When the rate rows on u_0 - u_prev are dropped or get their own slack, step 0 has its own
+  // rows (first_step_rows, first_step_rows_count of them) and steps 1..Hc-1 follow them.
+  bool distinct_first_step = false;
+  std::vector<InputRowSpec> first_step_rows;
+  int first_step_rows_count = 0;
   std::vector<StateRowSpec> state_rows;  // per stage i = 1..Hp
   int state_rows_per_stage = 0;
   int input_rows_offset = 0, state_rows_offset = 0;

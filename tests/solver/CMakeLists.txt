@@ -27,3 +27,14 @@ foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
            COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
                    -c ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_${name}.o)
 endforeach()
+
+# The problem-class options, each on a small linear test problem generated at build time,
+# against Ipopt on a dense formulation written in the test (tests/solver/mpc_reference.h).
+set(problem_class_solvers "")
+foreach(problem change_cost_applied change_cost_free rate_first_soft)
+  mpcgen_add_solver(test_solver_${problem} DESCRIPTION ${CMAKE_CURRENT_SOURCE_DIR}/problems/${problem}.yaml)
+  list(APPEND problem_class_solvers test_solver_${problem})
+endforeach()
+add_executable(problem_class_test problem_class_test.cpp)
+target_link_libraries(problem_class_test PRIVATE ${problem_class_solvers} mpcgen_ipopt_reference GTest::gtest_main)
+gtest_discover_tests(problem_class_test DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,188 @@
+// The problem-class options (input-change cost S, the first-step rate row applied / free /
+// soft) against Ipopt on the textbook dense formulation of tests/solver/mpc_reference.h, on
+// >= 200 random instances per solver, with the new terms and rows active.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "change_cost_applied.h"
+#include "change_cost_free.h"
+#include "mpc_reference.h"
+#include "rate_first_soft.h"
+
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+using mpc_reference::FirstStep;
+namespace ref = mpcgen::reference;
+
+MatrixXd diagonal(std::initializer_list<double> values) {
+  VectorXd v(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (double x : values) v(i++) = x;
+  return v.asDiagonal();
+}
+
+// The problem each test description states (tests/solver/problems/*.yaml), written again here.
+mpc_reference::Problem common_problem(int hp, int hc) {
+  mpc_reference::Problem p;
+  p.hp = hp;
+  p.hc = hc;
+  p.Q = diagonal({5, 5, 1, 1});
+  p.R = diagonal({0.1, 0.2});
+  p.P = diagonal({50, 50, 10, 10});
+  p.u_lower = VectorXd::Constant(2, -1);
+  p.u_upper = VectorXd::Constant(2, 1);
+  p.rate = VectorXd::Constant(2, 0.3);
+  return p;
+}
+
+template <class T>
+mpc_reference::Problem problem_of();
+
+template <>
+mpc_reference::Problem problem_of<change_cost_applied::Traits>() {
+  auto p = common_problem(12, 8);
+  p.S = (MatrixXd(2, 2) << 2, 0.5, 0.5, 1).finished();
+  return p;
+}
+
+template <>
+mpc_reference::Problem problem_of<change_cost_free::Traits>() {
+  auto p = common_problem(12, 8);
+  p.S = diagonal({3, 1});
+  p.S_from_applied = false;
+  p.rate_first_step = FirstStep::kFree;
+  return p;
+}
+
+template <>
+mpc_reference::Problem problem_of<rate_first_soft::Traits>() {
+  auto p = common_problem(12, 8);
+  p.bounds_soft = true;
+  p.bounds_penalty = {500, 10};
+  p.rate_first_step = FirstStep::kSoft;
+  p.first_step_penalty = {20, 5};
+  return p;
+}
+
+// A perturbed planar double integrator per stage, a drifting reference, and a previous input
+// far enough from the optimum that the first-step rows and the change cost matter.
+template <class T>
+mpc_reference::Data random_instance(std::mt19937& rng, typename T::Input& in) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double ts = static_cast<double>(T::kSamplingTime);
+  mpc_reference::Data d;
+  for (int i = 0; i < T::kHorizon; ++i) {
+    MatrixXd A = MatrixXd::Identity(4, 4);
+    A(0, 2) = A(1, 3) = ts;
+    A += 0.02 * MatrixXd::NullaryExpr(4, 4, [&]() { return unit(rng); });
+    MatrixXd B(4, 2);
+    B << 0.5 * ts * ts, 0, 0, 0.5 * ts * ts, ts, 0, 0, ts;
+    B += 0.01 * MatrixXd::NullaryExpr(4, 2, [&]() { return unit(rng); });
+    const VectorXd c = 0.01 * VectorXd::NullaryExpr(4, [&]() { return unit(rng); });
+    d.A.push_back(A);
+    d.B.push_back(B);
+    d.c.push_back(c);
+    for (int r = 0; r < 4; ++r) {
+      for (int k = 0; k < 4; ++k) in.A[i][r][k] = A(r, k);
+      for (int k = 0; k < 2; ++k) in.B[i][r][k] = B(r, k);
+      in.c[i][r] = c(r);
+    }
+  }
+  const double speed = unit(rng);
+  for (int i = 0; i <= T::kHorizon; ++i) {
+    VectorXd z(4);
+    z << speed * ts * i + 0.3 * unit(rng), 0.5 * unit(rng), speed, 0;
+    d.zref.push_back(z);
+    for (int s = 0; s < 4; ++s) in.zref[i][s] = z(s);
+    if (i < T::kHorizon) {
+      VectorXd u = 0.2 * VectorXd::NullaryExpr(2, [&]() { return unit(rng); });
+      d.uref.push_back(u);
+      for (int q = 0; q < 2; ++q) in.uref[i][q] = u(q);
+    }
+  }
+  d.x0 = d.zref[0] + VectorXd::NullaryExpr(4, [&]() { return 2 * unit(rng); });
+  d.u_prev = 0.95 * VectorXd::NullaryExpr(2, [&]() { return unit(rng); });
+  for (int s = 0; s < 4; ++s) in.x0[s] = d.x0(s);
+  for (int q = 0; q < 2; ++q) in.u_prev[q] = d.u_prev(q);
+  return d;
+}
+
+template <class T>
+class ProblemClassTest : public ::testing::Test {};
+using ProblemClassSolvers = ::testing::Types<change_cost_applied::Traits, change_cost_free::Traits, rate_first_soft::Traits>;
+struct SolverName {
+  template <class T>
+  static std::string GetName(int) { return T::kName; }
+};
+TYPED_TEST_SUITE(ProblemClassTest, ProblemClassSolvers, SolverName);
+
+TYPED_TEST(ProblemClassTest, SolutionsMatchIpoptOnTheDenseFormulation) {
+  using T = TypeParam;
+  const mpc_reference::Problem problem = problem_of<T>();
+  std::mt19937 rng(7);
+  static typename T::Workspace ws{};
+  static typename T::Input in{};
+  typename T::Solution sol{};
+  typename T::Info info{};
+  typename T::Settings settings = T::default_settings();
+  constexpr int kInstances = 200;
+  int first_rate_active = 0, first_rate_exceeded = 0, changes_weighted = 0;
+  for (int trial = 0; trial < kInstances; ++trial) {
+    const mpc_reference::Data data = random_instance<T>(rng, in);
+    settings.warm_start = trial % 2 == 1;
+    const auto status = T::solve(in, settings, ws, sol, info);
+    ASSERT_EQ(status, T::Status::kOptimal) << "trial " << trial << ": " << T::to_string(status);
+
+    const mpc_reference::Reference reference = mpc_reference::build(problem, data);
+    const ref::IpoptQpResult expected = ref::solve_with_ipopt(reference.qp, 1e-10);
+    ASSERT_TRUE(expected.ok) << "Ipopt failed on trial " << trial;
+    for (int j = 0; j < T::kControlHorizon; ++j) {
+      for (int q = 0; q < T::kNumInputs; ++q) {
+        ASSERT_NEAR(sol.u[j][q], expected.x(j * T::kNumInputs + q), 1e-6) << "u_" << j << "[" << q << "], trial " << trial;
+      }
+    }
+    for (int k = 0; k < reference.num_slacks; ++k) {
+      EXPECT_NEAR(sol.slack[k], expected.x(reference.num_inputs + k), 1e-6) << "slack " << k << ", trial " << trial;
+    }
+    // The reported cost is the MPC cost of the problem definition at the solution.
+    const double cost = mpc_reference::mpc_cost(problem, data, expected.x);
+    EXPECT_NEAR(info.objective, cost, 1e-7 * (1 + std::fabs(cost))) << "trial " << trial;
+
+    const double first_change = (VectorXd::Map(&sol.u[0][0], 2) - data.u_prev).cwiseAbs().maxCoeff();
+    first_rate_active += std::fabs(first_change - 0.3) < 1e-7;
+    first_rate_exceeded += first_change > 0.3 + 1e-6;
+    changes_weighted += (VectorXd::Map(&sol.u[1][0], 2) - VectorXd::Map(&sol.u[0][0], 2)).norm() > 1e-3;
+  }
+  // Each option must show in the instances: an active first-step row (applied), a first step
+  // beyond the limit (free, soft), and inputs that change.
+  if (problem.rate_first_step == FirstStep::kApplied) EXPECT_GE(first_rate_active, 20);
+  if (problem.rate_first_step != FirstStep::kApplied) EXPECT_GE(first_rate_exceeded, 20);
+  EXPECT_GE(changes_weighted, 20);
+  std::printf("[ %s ] first-step rate active in %d, exceeded in %d of %d instances\n", T::kName, first_rate_active,
+              first_rate_exceeded, kInstances);
+}
+
+// With the first step free and no change cost on it, u_0 does not depend on u_prev at all.
+TEST(ProblemClassFreeFirstStep, FirstInputIgnoresThePreviousInput) {
+  using T = change_cost_free::Traits;
+  std::mt19937 rng(11);
+  static T::Workspace ws{};
+  static T::Input in{};
+  T::Solution a{}, b{};
+  T::Info info{};
+  random_instance<T>(rng, in);
+  in.u_prev[0] = -1;
+  ASSERT_EQ(T::solve(in, T::default_settings(), ws, a, info), T::Status::kOptimal);
+  in.u_prev[0] = 1;
+  ASSERT_EQ(T::solve(in, T::default_settings(), ws, b, info), T::Status::kOptimal);
+  for (int j = 0; j < T::kHorizon; ++j) {
+    for (int q = 0; q < T::kNumInputs; ++q) EXPECT_NEAR(a.u[j][q], b.u[j][q], 1e-12);
+  }
+}
+
+}  // namespace
