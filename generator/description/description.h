@@ -90,6 +90,7 @@ struct Description {
   int horizon = 0;          // Hp
   int control_horizon = 0;  // Hc (defaults to Hp)
   WeightMatrix Q, R, P;
+  bool R_singular = false;  // R is only semidefinite: the QP Hessian may be singular
   WeightMatrix S;           // input-change weight; size 0 = no input-change cost
   FirstStep S_first_step = FirstStep::kApplied;  // u_{-1} = u_prev, or no term on u_0 (kFree)
   Constraints constraints;

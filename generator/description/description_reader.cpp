@@ -290,12 +290,21 @@ class Reader {
     return w;
   }
 
+  // Singular to the same relative threshold read_weight uses for definiteness.
+  static bool is_singular(const WeightMatrix& w) {
+    const Eigen::MatrixXd m = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(w.values.data(), w.size, w.size);
+    const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues().minCoeff();
+    return smallest <= 1e-12 * (1 + m.cwiseAbs().maxCoeff());
+  }
+
   void read_cost(const YAML::Node& node, Description& d) {
     const Mapping cost(file_, node, "cost", {"Q", "R", "P", "S", "S_first_step"});
     const int nx = static_cast<int>(d.model.states.size());
     d.Q = read_weight(cost.require("Q"), "cost.Q", nx, false);
-    // R > 0 keeps the condensed Hessian positive definite whatever Q and P are.
-    d.R = read_weight(cost.require("R"), "cost.R", static_cast<int>(d.model.inputs.size()), true);
+    // R may be semidefinite (R = 0 for a tracker without input weight): the emitted solver then
+    // regularises the QP (docs/problem-format.md, "A semidefinite R").
+    d.R = read_weight(cost.require("R"), "cost.R", static_cast<int>(d.model.inputs.size()), false);
+    d.R_singular = is_singular(d.R);
     d.P = cost.has("P") ? read_weight(cost.get("P"), "cost.P", nx, false) : d.Q;
     if (cost.has("S")) d.S = read_weight(cost.get("S"), "cost.S", static_cast<int>(d.model.inputs.size()), false);
     if (cost.has("S_first_step")) {

@@ -79,6 +79,7 @@ Json ir_to_json(const ProblemIR& ir) {
   j["jacobian_A"] = structure(ir.A);
   j["jacobian_B"] = structure(ir.B);
   j["cost"] = {{"Q", weight(d.Q)}, {"R", weight(d.R)}, {"P", weight(d.P)}};
+  if (d.R_singular) j["cost"]["R_singular"] = true;  // the QP is regularised (only when set, like S)
   if (d.S.size > 0) {  // only when present, so that the manifests of problems without it keep their hash
     j["cost"]["S"] = weight(d.S);
     j["cost"]["S_first_step"] = d.S_first_step == FirstStep::kFree ? "free" : "applied";

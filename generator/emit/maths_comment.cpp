@@ -102,6 +102,11 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
   add("  minimise 1/2 x'Hx + f'x  subject to  lbA <= A x <= ubA,  lb <= x <= ub;");
   add("  the MPC cost is the QP objective plus a constant (Info::objective reports the MPC cost).");
   add("Solved by a Goldfarb-Idnani dual active-set method, warm-started from the previous active set.");
+  if (d.R_singular) {
+    add(std::string("R is only semidefinite, so H may be singular: the QP is solved with H + eps I, eps = ") +
+        (d.solver.precision == Precision::kFloat ? "1e-3" : "1e-8") + " max_i H_ii,");
+    add("and refined by proximal-point steps until x stops moving (Info::hessian_singular, Info::proximal_steps).");
+  }
   return out;
 }
 

@@ -81,6 +81,7 @@ class Emitter {
     t.set("linear_inputs", ir_.is_linear() ? data(data::type::bool_true) : data(data::type::bool_false));
     t.set("nonlinear_model", ir_.is_linear() ? data(data::type::bool_false) : data(data::type::bool_true));
     t.set("qp_solver", embedded_template("qp/dual_active_set.inc"));
+    t.set("semidefinite", d_.R_singular ? data(data::type::bool_true) : data(data::type::bool_false));
     add_rows(t);
     return t;
   }
@@ -126,6 +127,7 @@ class Emitter {
       box.push_back(item);
     }
     t.set("input_box", box);
+    t.set("semidefinite", d_.R_singular ? data(data::type::bool_true) : data(data::type::bool_false));
     t.set("input_change", d_.S.size > 0 ? data(data::type::bool_true) : data(data::type::bool_false));
     t.set("first_change", d_.S_first_step == FirstStep::kFree ? "1" : "0");
     add_rows(t);

@@ -31,7 +31,7 @@ endforeach()
 # The problem-class options, each on a small linear test problem generated at build time,
 # against Ipopt on a dense formulation written in the test (tests/solver/mpc_reference.h).
 set(problem_class_solvers "")
-foreach(problem change_cost_applied change_cost_free rate_first_soft)
+foreach(problem change_cost_applied change_cost_free rate_first_soft tracker_r0 tracker_r0_singular)
   mpcgen_add_solver(test_solver_${problem} DESCRIPTION ${CMAKE_CURRENT_SOURCE_DIR}/problems/${problem}.yaml)
   list(APPEND problem_class_solvers test_solver_${problem})
 endforeach()

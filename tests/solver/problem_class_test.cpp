@@ -6,11 +6,14 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <type_traits>
 
 #include "change_cost_applied.h"
 #include "change_cost_free.h"
 #include "mpc_reference.h"
 #include "rate_first_soft.h"
+#include "tracker_r0.h"
+#include "tracker_r0_singular.h"
 
 namespace {
 
@@ -69,10 +72,29 @@ mpc_reference::Problem problem_of<rate_first_soft::Traits>() {
   return p;
 }
 
+template <>
+mpc_reference::Problem problem_of<tracker_r0::Traits>() {
+  auto p = common_problem(12, 8);
+  p.R = MatrixXd::Zero(2, 2);
+  p.S = diagonal({0.5, 0.5});
+  return p;
+}
+
+template <>
+mpc_reference::Problem problem_of<tracker_r0_singular::Traits>() {
+  auto p = common_problem(12, 12);
+  p.Q = diagonal({5, 5, 0, 0});
+  p.R = MatrixXd::Zero(2, 2);
+  p.P = diagonal({50, 50, 0, 0});
+  return p;
+}
+
 // A perturbed planar double integrator per stage, a drifting reference, and a previous input
-// far enough from the optimum that the first-step rows and the change cost matter.
+// far enough from the optimum that the first-step rows and the change cost matter. With
+// `inputs_move_positions` false the inputs drive only the velocities (Euler), so the last input
+// moves no weighted state of tracker_r0_singular.
 template <class T>
-mpc_reference::Data random_instance(std::mt19937& rng, typename T::Input& in) {
+mpc_reference::Data random_instance(std::mt19937& rng, typename T::Input& in, bool inputs_move_positions = true) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const double ts = static_cast<double>(T::kSamplingTime);
   mpc_reference::Data d;
@@ -83,6 +105,7 @@ mpc_reference::Data random_instance(std::mt19937& rng, typename T::Input& in) {
     MatrixXd B(4, 2);
     B << 0.5 * ts * ts, 0, 0, 0.5 * ts * ts, ts, 0, 0, ts;
     B += 0.01 * MatrixXd::NullaryExpr(4, 2, [&]() { return unit(rng); });
+    if (!inputs_move_positions) B.topRows(2).setZero();
     const VectorXd c = 0.01 * VectorXd::NullaryExpr(4, [&]() { return unit(rng); });
     d.A.push_back(A);
     d.B.push_back(B);
@@ -114,7 +137,8 @@ mpc_reference::Data random_instance(std::mt19937& rng, typename T::Input& in) {
 
 template <class T>
 class ProblemClassTest : public ::testing::Test {};
-using ProblemClassSolvers = ::testing::Types<change_cost_applied::Traits, change_cost_free::Traits, rate_first_soft::Traits>;
+using ProblemClassSolvers =
+    ::testing::Types<change_cost_applied::Traits, change_cost_free::Traits, rate_first_soft::Traits, tracker_r0::Traits>;
 struct SolverName {
   template <class T>
   static std::string GetName(int) { return T::kName; }
@@ -137,6 +161,7 @@ TYPED_TEST(ProblemClassTest, SolutionsMatchIpoptOnTheDenseFormulation) {
     settings.warm_start = trial % 2 == 1;
     const auto status = T::solve(in, settings, ws, sol, info);
     ASSERT_EQ(status, T::Status::kOptimal) << "trial " << trial << ": " << T::to_string(status);
+    if constexpr (std::is_same_v<T, tracker_r0::Traits>) EXPECT_FALSE(info.hessian_singular) << "trial " << trial;
 
     const mpc_reference::Reference reference = mpc_reference::build(problem, data);
     const ref::IpoptQpResult expected = ref::solve_with_ipopt(reference.qp, 1e-10);
@@ -183,6 +208,53 @@ TEST(ProblemClassFreeFirstStep, FirstInputIgnoresThePreviousInput) {
   for (int j = 0; j < T::kHorizon; ++j) {
     for (int q = 0; q < T::kNumInputs; ++q) EXPECT_NEAR(a.u[j][q], b.u[j][q], 1e-12);
   }
+}
+
+// R = 0 with a singular Hessian: the regularised solver reaches Ipopt's optimal cost, reports that
+// the solution may not be unique, and agrees on the inputs the cost determines (all but the last).
+TEST(ProblemClassSemidefiniteR, SingularHessianMatchesIpoptOn200Instances) {
+  using T = tracker_r0_singular::Traits;
+  const mpc_reference::Problem problem = problem_of<T>();
+  std::mt19937 rng(13);
+  static T::Workspace ws{};
+  static T::Input in{};
+  T::Solution sol{};
+  T::Info info{};
+  T::Settings settings = T::default_settings();
+  int most_steps = 0, bound_active = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const mpc_reference::Data data = random_instance<T>(rng, in, false);
+    settings.warm_start = trial % 2 == 1;
+    ASSERT_EQ(T::solve(in, settings, ws, sol, info), T::Status::kOptimal) << "trial " << trial;
+    EXPECT_TRUE(info.hessian_singular) << "trial " << trial;
+    most_steps = std::max(most_steps, info.proximal_steps);
+
+    const mpc_reference::Reference reference = mpc_reference::build(problem, data);
+    const ref::IpoptQpResult expected = ref::solve_with_ipopt(reference.qp, 1e-10);
+    ASSERT_TRUE(expected.ok) << "Ipopt failed on trial " << trial;
+    VectorXd x(reference.num_inputs);
+    for (int j = 0; j < T::kHorizon; ++j) {
+      for (int q = 0; q < T::kNumInputs; ++q) x(j * T::kNumInputs + q) = sol.u[j][q];
+    }
+    const double cost = mpc_reference::mpc_cost(problem, data, x);
+    const double best = mpc_reference::mpc_cost(problem, data, expected.x);
+    EXPECT_NEAR(cost, best, 1e-8 * (1 + best)) << "trial " << trial;
+    EXPECT_NEAR(info.objective, best, 1e-7 * (1 + best)) << "trial " << trial;
+    for (int v = 0; v < reference.num_inputs - T::kNumInputs; ++v) {
+      ASSERT_NEAR(x(v), expected.x(v), 1e-6) << "variable " << v << ", trial " << trial;
+    }
+    // Every constraint holds, the non-unique last input included.
+    const VectorXd rows = reference.qp.A * x;
+    for (int r = 0; r < rows.size(); ++r) {
+      EXPECT_GE(rows(r), reference.qp.lbA(r) - 1e-8) << "row " << r << ", trial " << trial;
+      EXPECT_LE(rows(r), reference.qp.ubA(r) + 1e-8) << "row " << r << ", trial " << trial;
+    }
+    EXPECT_LE(x.cwiseAbs().maxCoeff(), 1 + 1e-9) << "trial " << trial;
+    bound_active += std::fabs(x.cwiseAbs().maxCoeff() - 1) < 1e-7;
+  }
+  EXPECT_GE(bound_active, 20);
+  std::printf("[ tracker_r0_singular ] at most %d proximal steps, an input bound active in %d of 200 instances\n",
+              most_steps, bound_active);
 }
 
 }  // namespace
