@@ -67,6 +67,10 @@ void lower_dynamics(const Description& d, ProblemIR& ir) {
   for (const auto& s : ir.input_symbols) table.symbols[s.get_name()] = s;
   for (const auto& s : ir.parameter_symbols) table.symbols[s.get_name()] = s;
   for (const auto& s : ir.constant_symbols) table.symbols[s.get_name()] = s;
+  table.require_derivatives = true;  // a derivative undefined at a reference would fail every solve there
+  for (std::size_t i = 0; i < ir.constant_symbols.size(); ++i) {
+    table.constant_values[ir.constant_symbols[i]] = GiNaC::numeric(d.model.constants[i].value);
+  }
   for (const auto& eq : d.model.dynamics) {
     const symbolic::ParseResult parsed = symbolic::parse_expression(eq.expression, table);
     if (!parsed.ok()) {

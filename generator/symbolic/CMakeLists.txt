@@ -3,6 +3,7 @@ add_library(mpcgen_symbolic STATIC
   canonical_form.cpp
   cpp_literal.cpp
   cse_printer.cpp
+  derivative_domain.cpp
   exact_to_double.cpp
   expression_parser.cpp
   function_table.cpp

@@ -1,5 +1,6 @@
 #include "expression_parser.h"
 
+#include "derivative_domain.h"
 #include "function_table.h"
 #include "number_scanner.h"
 
@@ -115,12 +116,19 @@ class Parser {
   }
 
   GiNaC::ex parse_power() {
+    skip_space();
+    const std::size_t base_offset = pos_;
     const GiNaC::ex base = parse_primary();
+    const std::size_t base_end = pos_;
     skip_space();
     if (at_end() || peek() != '^') return base;
     const std::size_t op_offset = pos_++;
     const NestingGuard guard(*this, op_offset);
+    skip_space();
+    const std::size_t exponent_offset = pos_;
     const GiNaC::ex exponent = parse_unary();  // recursion makes '^' right-associative
+    check_derivative(op_offset, "pow", {base, exponent},
+                     {text_.substr(base_offset, base_end - base_offset), text_.substr(exponent_offset, pos_ - exponent_offset)});
     return evaluate(op_offset, "'^'", RealCheck::kNeeded, [&] { return GiNaC::pow(base, exponent); });
   }
 
@@ -178,12 +186,16 @@ class Parser {
     const std::size_t open_offset = pos_++;  // the '('
     const NestingGuard guard(*this, open_offset);
     std::vector<GiNaC::ex> arguments;
+    std::vector<std::string> arguments_text;
     skip_space();
     if (!at_end() && peek() == ')') {
       ++pos_;
     } else {
       while (true) {
+        skip_space();
+        const std::size_t argument_offset = pos_;
         arguments.push_back(parse_sum());
+        arguments_text.push_back(text_.substr(argument_offset, pos_ - argument_offset));
         skip_space();
         if (!at_end() && peek() == ',') {
           ++pos_;
@@ -202,7 +214,16 @@ class Parser {
                             (spec->arity == 1 ? " argument" : " arguments") + ", got " +
                             std::to_string(arguments.size()));
     }
+    check_derivative(name_offset, name, arguments, arguments_text);
     return evaluate(name_offset, "'" + name + "(...)'", RealCheck::kNeeded, [&] { return spec->build(arguments); });
+  }
+
+  void check_derivative(std::size_t offset, const std::string& function, const std::vector<GiNaC::ex>& arguments,
+                        const std::vector<std::string>& arguments_text) {
+    if (!table_.require_derivatives) return;
+    std::vector<std::string> trimmed = arguments_text;
+    for (auto& t : trimmed) t = t.substr(0, t.find_last_not_of(" \t\r\n") + 1);
+    if (const auto gap = derivative_gap(function, arguments, trimmed, table_.constant_values)) fail(offset, *gap);
   }
 
   void expect_close(std::size_t open_offset) {

@@ -28,6 +28,11 @@ namespace mpcgen::symbolic {
 // conjugate() terms, which cannot be emitted.
 struct SymbolTable {
   std::map<std::string, GiNaC::ex> symbols;
+  // When set, calls whose derivative is undefined somewhere they are defined (abs at 0, sqrt and
+  // fractional powers at 0, atan2 at the origin; derivative_domain.h) are rejected unless their
+  // arguments' form rules that point out; the constants' values count for that.
+  bool require_derivatives = false;
+  GiNaC::exmap constant_values;
 };
 
 struct ParseResult {

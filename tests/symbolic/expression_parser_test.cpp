@@ -274,5 +274,39 @@ TEST_F(ExpressionParserTest, NestingIsLimited) {
   EXPECT_EQ(parse_error(std::string(100000, '-') + "x").message, "expression nested too deeply (limit 256)");
 }
 
+// With require_derivatives (how the dynamics are parsed), calls whose derivative is undefined
+// at a point where they are defined are rejected at the call, unless the argument's form rules
+// that point out.
+TEST_F(ExpressionParserTest, CallsWithoutADerivativeSomewhereAreRejectedWhereWritten) {
+  table.require_derivatives = true;
+  SourceError error = parse_error("v*abs(x)");
+  EXPECT_EQ(error.offset, 2u);
+  EXPECT_NE(error.message.find("abs has no derivative where its argument is 0"), std::string::npos) << error.message;
+  EXPECT_NE(error.message.find("sqrt((x)^2 + c)"), std::string::npos) << error.message;
+  error = parse_error("1 + sqrt(x^2 + y)");
+  EXPECT_EQ(error.offset, 4u);
+  EXPECT_NE(error.message.find("sqrt(x^2 + y + c)"), std::string::npos) << error.message;
+  error = parse_error("atan2(y, x)");
+  EXPECT_EQ(error.offset, 0u);
+  EXPECT_NE(error.message.find("both arguments are 0"), std::string::npos) << error.message;
+  error = parse_error("v * x^0.5");
+  EXPECT_EQ(error.offset, 5u);
+  EXPECT_NE(error.message.find("fractional exponent below 1"), std::string::npos) << error.message;
+  error = parse_error("pow(x, y)");
+  EXPECT_NE(error.message.find("variable exponent"), std::string::npos) << error.message;
+  error = parse_error("x^(1/3)");
+  EXPECT_EQ(error.offset, 1u);
+
+  // Arguments positive by their form (constants by their value), whole and >= 1 exponents, and
+  // constant arguments are differentiable everywhere.
+  table.constant_values[table.symbols["y"]] = GiNaC::numeric(3);  // y stands for a constant 3 here
+  for (const char* text : {"sqrt(x^2 + 1)", "sqrt(exp(v) + x^4)", "abs(x^2 + 0.1)", "atan2(v, x^2 + 1)", "x^1.5",
+                           "x^-2", "x^2", "(psi^2 + 1)^0.5", "sqrt(L)", "2^x", "sqrt(y)", "sqrt(x^2 + y)", "abs(L)"}) {
+    parse_ok(text);
+  }
+  table.require_derivatives = false;  // the parser alone accepts them all
+  for (const char* text : {"abs(x)", "sqrt(x)", "atan2(y, x)", "x^0.5"}) parse_ok(text);
+}
+
 }  // namespace
 }  // namespace mpcgen::symbolic
