@@ -38,3 +38,8 @@ endforeach()
 add_executable(problem_class_test problem_class_test.cpp)
 target_link_libraries(problem_class_test PRIVATE ${problem_class_solvers} mpcgen_ipopt_reference GTest::gtest_main)
 gtest_discover_tests(problem_class_test DISCOVERY_TIMEOUT 60)
+foreach(problem change_cost_applied change_cost_free rate_first_soft tracker_r0 tracker_r0_singular)
+  add_test(NAME strict_compile.${problem}
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
+                   -c ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem}/${problem}.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_${problem}.o)
+endforeach()

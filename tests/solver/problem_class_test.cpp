@@ -155,13 +155,16 @@ TYPED_TEST(ProblemClassTest, SolutionsMatchIpoptOnTheDenseFormulation) {
   typename T::Info info{};
   typename T::Settings settings = T::default_settings();
   constexpr int kInstances = 200;
-  int first_rate_active = 0, first_rate_exceeded = 0, changes_weighted = 0;
+  int first_rate_active = 0, first_rate_exceeded = 0, changes_weighted = 0, most_proximal_steps = 0;
   for (int trial = 0; trial < kInstances; ++trial) {
     const mpc_reference::Data data = random_instance<T>(rng, in);
     settings.warm_start = trial % 2 == 1;
     const auto status = T::solve(in, settings, ws, sol, info);
     ASSERT_EQ(status, T::Status::kOptimal) << "trial " << trial << ": " << T::to_string(status);
-    if constexpr (std::is_same_v<T, tracker_r0::Traits>) EXPECT_FALSE(info.hessian_singular) << "trial " << trial;
+    if constexpr (std::is_same_v<T, tracker_r0::Traits>) {
+      EXPECT_FALSE(info.hessian_singular) << "trial " << trial;
+      most_proximal_steps = std::max(most_proximal_steps, info.proximal_steps);
+    }
 
     const mpc_reference::Reference reference = mpc_reference::build(problem, data);
     const ref::IpoptQpResult expected = ref::solve_with_ipopt(reference.qp, 1e-10);
@@ -188,8 +191,8 @@ TYPED_TEST(ProblemClassTest, SolutionsMatchIpoptOnTheDenseFormulation) {
   if (problem.rate_first_step == FirstStep::kApplied) EXPECT_GE(first_rate_active, 20);
   if (problem.rate_first_step != FirstStep::kApplied) EXPECT_GE(first_rate_exceeded, 20);
   EXPECT_GE(changes_weighted, 20);
-  std::printf("[ %s ] first-step rate active in %d, exceeded in %d of %d instances\n", T::kName, first_rate_active,
-              first_rate_exceeded, kInstances);
+  std::printf("[ %s ] first-step rate active in %d, exceeded in %d of %d instances; at most %d proximal steps\n", T::kName,
+              first_rate_active, first_rate_exceeded, kInstances, most_proximal_steps);
 }
 
 // With the first step free and no change cost on it, u_0 does not depend on u_prev at all.

@@ -66,6 +66,10 @@ NmpcProblem load_nmpc_problem(const std::string& variant) {
   if (j.at("dimensions").at("control_horizon").get<int>() != p.horizon)
     throw std::runtime_error(variant + ": the NMPC reference needs Hc = Hp");
   const auto& cost = j.at("cost");
+  // Terms this reference does not model: refuse rather than solve another problem.
+  if (cost.contains("S")) throw std::runtime_error(variant + ": the NMPC reference has no input-change cost S");
+  if (j.at("qp_layout").contains("first_step"))
+    throw std::runtime_error(variant + ": the NMPC reference needs the first rate step against u_prev (first_step: applied)");
   p.Q = flat_matrix(cost.at("Q"), p.nx, p.nx, "Q");
   p.R = flat_matrix(cost.at("R"), p.nu, p.nu, "R");
   p.P = flat_matrix(cost.at("P"), p.nx, p.nx, "P");
