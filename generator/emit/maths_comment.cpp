@@ -75,6 +75,10 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
   std::string cost = "  minimise  sum_{i=1}^{Hp-1} dz_i' Q dz_i + dz_Hp' P dz_Hp + sum_{i=0}^{Hp-1} du_i' R du_i";
   if (!ir.slacks.empty()) cost += " + sum_k (rho_k s_k + q_k s_k^2)";
   add(cost);
+  if (d.S.size > 0) {
+    add(d.S_first_step == FirstStep::kFree ? "            + sum_{j=1}^{Hc-1} (u_j - u_{j-1})' S (u_j - u_{j-1})"
+                                           : "            + sum_{j=0}^{Hc-1} (u_j - u_{j-1})' S (u_j - u_{j-1}),  u_{-1} = u_prev");
+  }
   add("  subject to  dz_0 = x0 - zref_0, the linearised dynamics, u_i = u_{Hc-1} for i >= Hc,");
   const Constraints& c = d.constraints;
   for (const auto& b : c.input_bounds.limits) {
@@ -83,7 +87,10 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
   }
   for (const auto& r : c.input_rates.limits) {
     add("    |" + m.inputs[static_cast<std::size_t>(r.input)] + "_j - " + m.inputs[static_cast<std::size_t>(r.input)] +
-        "_{j-1}| <= " + round_trip(r.per_step) + " per step, j = 0..Hc-1, with u_{-1} = u_prev" +
+        "_{j-1}| <= " + round_trip(r.per_step) + " per step, " +
+        (c.rate_first_step == FirstStep::kFree   ? std::string("j = 1..Hc-1 (no row on u_0)")
+         : c.rate_first_step == FirstStep::kSoft ? std::string("j = 0..Hc-1, with u_{-1} = u_prev (soft at j = 0)")
+                                                 : std::string("j = 0..Hc-1, with u_{-1} = u_prev")) +
         (c.input_rates.soft ? "  (soft)" : ""));
   }
   for (const auto& t : c.tube.limits) {
@@ -98,7 +105,8 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
     add("    soft set " + ir.slacks[k].constraint_set + ": every row relaxed by s_" + std::to_string(k) + " >= 0, rho = " +
         round_trip(ir.slacks[k].linear_weight) + ", q = " + round_trip(ir.slacks[k].quadratic_weight));
   }
-  add("  Q = " + weight_text(d.Q) + ", R = " + weight_text(d.R) + ", P = " + weight_text(d.P));
+  add("  Q = " + weight_text(d.Q) + ", R = " + weight_text(d.R) + ", P = " + weight_text(d.P) +
+      (d.S.size > 0 ? ", S = " + weight_text(d.S) : ""));
   if (d.terminal_riccati_stages > 0) {
     add("  The terminal weight is not P itself but P_Hp, the cost-to-go of " + std::to_string(d.terminal_riccati_stages) +
         " further stages of the last stage's");
@@ -111,6 +119,11 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
   add("  minimise 1/2 x'Hx + f'x  subject to  lbA <= A x <= ubA,  lb <= x <= ub;");
   add("  the MPC cost is the QP objective plus a constant (Info::objective reports the MPC cost).");
   add("Solved by a Goldfarb-Idnani dual active-set method, warm-started from the previous active set.");
+  if (d.R_singular) {
+    add(std::string("R is only semidefinite, so H may be singular: the QP is solved with H + eps I, eps = ") +
+        (d.solver.precision == Precision::kFloat ? "1e-3" : "1e-8") + " max_i H_ii,");
+    add("and refined by proximal-point steps until x stops moving (Info::hessian_singular, Info::proximal_steps).");
+  }
   return out;
 }
 

@@ -89,6 +89,7 @@ class Emitter {
     t.set("nonlinear_model", ir_.is_linear() ? data(data::type::bool_false) : data(data::type::bool_true));
     t.set("qp_solver", embedded_template("qp/dual_active_set.inc"));
     t.set("terminal_riccati", section(d_.terminal_riccati_stages > 0));
+    t.set("semidefinite", d_.R_singular ? data(data::type::bool_true) : data(data::type::bool_false));
     add_rows(t);
     return t;
   }
@@ -137,6 +138,9 @@ class Emitter {
       box.push_back(item);
     }
     t.set("input_box", box);
+    t.set("semidefinite", d_.R_singular ? data(data::type::bool_true) : data(data::type::bool_false));
+    t.set("input_change", d_.S.size > 0 ? data(data::type::bool_true) : data(data::type::bool_false));
+    t.set("first_change", d_.S_first_step == FirstStep::kFree ? "1" : "0");
     add_rows(t);
     t.set("tolerance", literal(d_.solver.tolerance));
     t.set("max_iterations", std::to_string(d_.solver.max_iterations));
@@ -178,9 +182,9 @@ class Emitter {
 
   // The QP rows (input rows per control step, state rows per stage): the header lays them out,
   // the source fills them.
-  void add_rows(data& t) const {
+  data input_row_list(const std::vector<InputRowSpec>& rows) const {
     data input_rows{data::type::list};
-    for (const auto& r : ir_.input_rows) {
+    for (const auto& r : rows) {
       data item;
       item.set("local_row", std::to_string(r.local_row));
       item.set("is_rate", flag(r.is_rate));
@@ -191,7 +195,14 @@ class Emitter {
       item.set("soft", flag(r.slack >= 0));
       input_rows.push_back(item);
     }
-    t.set("input_rows", input_rows);
+    return input_rows;
+  }
+
+  void add_rows(data& t) const {
+    t.set("input_rows", input_row_list(ir_.input_rows));
+    t.set("distinct_first_step", ir_.distinct_first_step ? data(data::type::bool_true) : data(data::type::bool_false));
+    t.set("first_step_rows", input_row_list(ir_.first_step_rows));
+    t.set("first_step_rows_count", std::to_string(ir_.first_step_rows_count));
     data state_rows{data::type::list};
     for (const auto& r : ir_.state_rows) {
       data item;

@@ -1,5 +1,5 @@
-# expect: 15:7: expected 'cost.R' entries to be positive, got 0
-# defect: R must be positive definite
+# expect: 16:7: expected 'cost.S' entries to be non-negative, got -1
+# defect: a negative input-change weight
 name: malformed_case
 model:
   states: [x, v]
@@ -12,4 +12,5 @@ horizon:
   prediction: 10
 cost:
   Q: [1, 1]
-  R: [0]
+  R: [1]
+  S: [-1]
