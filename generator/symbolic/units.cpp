@@ -5,7 +5,6 @@
 
 #include <ginac/ginac.h>
 
-#include <array>
 #include <exception>
 
 namespace mpcgen::symbolic {
@@ -19,26 +18,38 @@ struct Unit {
 
 GiNaC::ex one() { return 1; }
 GiNaC::ex degree() { return GiNaC::Pi / 180; }
-GiNaC::ex millisecond() { return GiNaC::numeric(1, 1000); }
 GiNaC::ex kilometre_per_hour() { return GiNaC::numeric(1000, 3600); }
+GiNaC::ex centi() { return GiNaC::numeric(1, 100); }
+GiNaC::ex milli() { return GiNaC::numeric(1, 1000); }
+GiNaC::ex kilo() { return 1000; }
+GiNaC::ex revolution_per_minute() { return 2 * GiNaC::Pi / 60; }
+GiNaC::ex standard_gravity() { return GiNaC::numeric(980665, 100000); }  // g_n = 9.80665 m/s^2 exactly
 
-const std::array<Unit, 15> kUnits = {{
+// A plain array: its size is the number of entries, so adding a unit cannot leave an empty slot.
+const Unit kUnits[] = {
     {"rad", "rad", one},
     {"deg", "rad", degree},
     {"s", "s", one},
-    {"ms", "s", millisecond},
+    {"ms", "s", milli},
     {"m", "m", one},
+    {"cm", "m", centi},
+    {"mm", "m", milli},
     {"m/s", "m/s", one},
     {"km/h", "m/s", kilometre_per_hour},
     {"m/s^2", "m/s^2", one},
+    {"g", "m/s^2", standard_gravity},  // standard gravity, as in "0.8 g" of lateral acceleration
     {"rad/s", "rad/s", one},
     {"deg/s", "rad/s", degree},
+    {"rpm", "rad/s", revolution_per_minute},
+    {"rad/s^2", "rad/s^2", one},
     {"kg", "kg", one},
     {"kg*m^2", "kg*m^2", one},
     {"N", "N", one},
+    {"kN", "N", kilo},
+    {"N/s", "N/s", one},
     {"N/rad", "N/rad", one},
     {"1/s", "1/s", one},
-}};
+};
 
 const Unit* find_unit(const std::string& name) {
   for (const Unit& unit : kUnits) {

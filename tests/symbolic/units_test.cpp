@@ -64,12 +64,35 @@ TEST(UnitsTest, SiUnitsKeepTheirValue) {
   }
 }
 
+// Engineering units against their definitions (g_n = 9.80665 m/s^2 by the CGPM 1901, rpm = 2 pi
+// rad per 60 s), each converted exactly and rounded once.
+TEST(UnitsTest, EngineeringUnitsConvertToSi) {
+  struct Case {
+    const char* text;
+    double value;
+    const char* si_unit;
+  };
+  const Case cases[] = {
+      {"25 cm", 0.25, "m"},           {"4 mm", 0.004, "m"},         {"3 kN", 3000.0, "N"},
+      {"1.5 kN", 1500.0, "N"},        {"500 N/s", 500.0, "N/s"},    {"2 rad/s^2", 2.0, "rad/s^2"},
+      {"1 g", 9.80665, "m/s^2"},      {"0.5 g", 4.903325, "m/s^2"}, {"60 rpm", 2 * kPi, "rad/s"},
+      {"30 rpm", kPi, "rad/s"},       {"-7 mm", -0.007, "m"},
+  };
+  for (const Case& c : cases) {
+    const UnitResult result = parse_ok(c.text);
+    EXPECT_EQ(result.value, c.value) << c.text;
+    EXPECT_EQ(result.si_unit, c.si_unit) << c.text;
+  }
+  EXPECT_DOUBLE_EQ(parse_ok("1000 rpm").value, 1000.0 * 2.0 * kPi / 60.0);
+  EXPECT_EQ(parse_ok("36 km/h").value, 10.0);
+}
+
 TEST(UnitsTest, UnknownUnitListsTheKnownOnes) {
   const SourceError error = parse_error("50 degs");
   EXPECT_EQ(error.offset, 3u);
   EXPECT_EQ(error.message,
-            "unknown unit 'degs' (known: rad, deg, s, ms, m, m/s, km/h, m/s^2, rad/s, deg/s, kg, "
-            "kg*m^2, N, N/rad, 1/s)");
+            "unknown unit 'degs' (known: rad, deg, s, ms, m, cm, mm, m/s, km/h, m/s^2, g, rad/s, "
+            "deg/s, rpm, rad/s^2, kg, kg*m^2, N, kN, N/s, N/rad, 1/s)");
   EXPECT_EQ(parse_error("5 m / s").offset, 2u);  // units are written without inner spaces
 }
 
