@@ -1,16 +1,19 @@
 # One static library `mpcgen_solver_<name>` per checked-in solver under generated/<name>/.
 # These are the thesis variants, emitted by mpcgen and compared with a fresh generation by
-# the golden test; the harness, tests and benchmarks link them.
+# the golden test; the harness, tests and benchmarks link them (a generator-only build, with the
+# simulator off, defines none of them).
 set(MPCGEN_GENERATED_DIR ${PROJECT_SOURCE_DIR}/generated)
 file(GLOB MPCGEN_GENERATED_SOLVERS LIST_DIRECTORIES true CONFIGURE_DEPENDS RELATIVE ${MPCGEN_GENERATED_DIR} ${MPCGEN_GENERATED_DIR}/*)
 list(SORT MPCGEN_GENERATED_SOLVERS)
 set(MPCGEN_SOLVER_NAMES "")
 foreach(name IN LISTS MPCGEN_GENERATED_SOLVERS)
-  if(IS_DIRECTORY ${MPCGEN_GENERATED_DIR}/${name} AND EXISTS ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp)
+  if(MPCGEN_BUILD_SIMULATOR AND IS_DIRECTORY ${MPCGEN_GENERATED_DIR}/${name} AND EXISTS ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp)
     add_library(mpcgen_solver_${name} STATIC ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp)
     target_include_directories(mpcgen_solver_${name} PUBLIC ${MPCGEN_GENERATED_DIR}/${name})
     # The emitted code's contract: warning-free, no exceptions, no RTTI.
     target_compile_options(mpcgen_solver_${name} PRIVATE -Wall -Wextra -Werror -fno-exceptions -fno-rtti)
+    set_target_properties(mpcgen_solver_${name} PROPERTIES MPCGEN_SOLVER_NAME ${name}
+                          MPCGEN_SOLVER_DIR ${MPCGEN_GENERATED_DIR}/${name})
     list(APPEND MPCGEN_SOLVER_NAMES ${name})
   endif()
 endforeach()

@@ -40,3 +40,8 @@ target_compile_options(mpcgen_core PRIVATE -Wall -Wextra)
 add_executable(mpcgen main.cpp)
 target_link_libraries(mpcgen PRIVATE mpcgen_core CLI11::CLI11)
 target_compile_options(mpcgen PRIVATE -Wall -Wextra)
+
+# Prints a description's `name:` (yaml-cpp only); mpcgen_add_solver() runs it at configure time.
+add_executable(mpcgen-solver-name solver_name/mpcgen_solver_name.cpp)
+target_link_libraries(mpcgen-solver-name PRIVATE yaml-cpp)
+target_compile_options(mpcgen-solver-name PRIVATE -Wall -Wextra)

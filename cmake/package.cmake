@@ -1,0 +1,33 @@
+# Install rules, the package config for find_package(mpcgen CONFIG) and the CPack Debian package.
+# Installed: bin/mpcgen (the templates are compiled into it), bin/mpcgen-solver-name and
+# lib/cmake/mpcgen/ (config, version, mpcgen.cmake and the binding functions with their sources).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(MPCGEN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/mpcgen)
+install(TARGETS mpcgen mpcgen-solver-name RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/mpcgenConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/mpcgenConfig.cmake
+  INSTALL_DESTINATION ${MPCGEN_INSTALL_CMAKEDIR}
+  PATH_VARS CMAKE_INSTALL_BINDIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/mpcgenConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  ${PROJECT_BINARY_DIR}/mpcgenConfig.cmake
+  ${PROJECT_BINARY_DIR}/mpcgenConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/mpcgen.cmake
+  DESTINATION ${MPCGEN_INSTALL_CMAKEDIR})
+
+if(PROJECT_IS_TOP_LEVEL)
+  set(CPACK_PACKAGE_NAME mpcgen)
+  set(CPACK_PACKAGE_VENDOR mpcgen)
+  set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "generator of allocation-free C++ MPC solvers, with its CMake package")
+  set(CPACK_PACKAGE_CONTACT "mpcgen maintainers")
+  set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+  set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+  set(CPACK_DEBIAN_PACKAGE_SECTION devel)
+  # The run-time libraries (GiNaC, CLN, yaml-cpp) are found by dpkg-shlibdeps from the binaries.
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "cmake, g++")
+  include(CPack)
+endif()

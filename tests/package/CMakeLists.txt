@@ -1,0 +1,21 @@
+# The CMake package end to end: install into a temporary prefix, then configure, build and run an
+# outside project (consumer/) that only does find_package(mpcgen CONFIG) and mpcgen_add_solver.
+add_test(NAME package.install_and_consume
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_and_consume
+          -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
+set_tests_properties(package.install_and_consume PROPERTIES TIMEOUT 600)
+
+# cpack -G DEB: the Debian package holds the generator and the CMake package.
+add_test(NAME package.debian
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/debian
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/debian_package.cmake)
+set_tests_properties(package.debian PROPERTIES TIMEOUT 600)
+
+# A quoted `name:` and a missing one, through the configure-time name reader.
+add_test(NAME package.solver_name_quoted COMMAND mpcgen-solver-name ${CMAKE_CURRENT_SOURCE_DIR}/consumer/cartpole.yaml)
+set_tests_properties(package.solver_name_quoted PROPERTIES PASS_REGULAR_EXPRESSION "^cartpole\n$")
+add_test(NAME package.solver_name_missing COMMAND mpcgen-solver-name ${CMAKE_CURRENT_SOURCE_DIR}/no_name.yaml)
+set_tests_properties(package.solver_name_missing PROPERTIES WILL_FAIL TRUE)
+add_test(NAME package.solver_name_missing_message COMMAND mpcgen-solver-name ${CMAKE_CURRENT_SOURCE_DIR}/no_name.yaml)
+set_tests_properties(package.solver_name_missing_message PROPERTIES
+  PASS_REGULAR_EXPRESSION "no_name.yaml:2:1: error: missing required key 'name'")

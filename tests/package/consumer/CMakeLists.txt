@@ -1,0 +1,10 @@
+# An outside project that uses an installed mpcgen, exactly as README's "CMake integration"
+# shows; tests/package/install_and_consume.cmake configures, builds and runs it.
+cmake_minimum_required(VERSION 3.25)
+project(mpcgen_consumer LANGUAGES CXX)
+
+find_package(mpcgen 0.1 CONFIG REQUIRED)
+message(STATUS "mpcgen generator: ${MPCGEN_EXECUTABLE}")
+mpcgen_add_solver(cartpole_solver DESCRIPTION cartpole.yaml)
+add_executable(cartpole_demo main.cpp)
+target_link_libraries(cartpole_demo PRIVATE cartpole_solver)

@@ -1,0 +1,26 @@
+# Builds the Debian package of this build with CPack and checks that it holds the generator and
+# the CMake package. cmake -DBUILD_DIR=... -DWORK_DIR=... -P debian_package.cmake
+file(REMOVE_RECURSE "${WORK_DIR}")
+execute_process(COMMAND cpack -G DEB -B "${WORK_DIR}" --config "${BUILD_DIR}/CPackConfig.cmake"
+                RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "cpack -G DEB failed:\n${out}\n${err}")
+endif()
+file(GLOB packages "${WORK_DIR}/mpcgen_*.deb")
+list(LENGTH packages count)
+if(NOT count EQUAL 1)
+  message(FATAL_ERROR "expected one mpcgen_*.deb in ${WORK_DIR}, found ${count}")
+endif()
+execute_process(COMMAND dpkg-deb --contents ${packages} OUTPUT_VARIABLE contents RESULT_VARIABLE result)
+execute_process(COMMAND dpkg-deb --field ${packages} Depends OUTPUT_VARIABLE depends)
+message("${packages}\nDepends: ${depends}\n${contents}")
+foreach(file ./usr/bin/mpcgen ./usr/bin/mpcgen-solver-name ./usr/lib/cmake/mpcgen/mpcgenConfig.cmake
+             ./usr/lib/cmake/mpcgen/mpcgen.cmake)
+  string(FIND "${contents}" "${file}\n" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "${packages} does not hold ${file}")
+  endif()
+endforeach()
+if(NOT depends MATCHES "libginac")
+  message(FATAL_ERROR "${packages} does not depend on GiNaC's run-time library: Depends: ${depends}")
+endif()

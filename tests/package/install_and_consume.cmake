@@ -1,0 +1,37 @@
+# Installs this build into a fresh prefix, then configures, builds and runs the outside project
+# consumer/ against that prefix only (find_package(mpcgen CONFIG)). Fails when any step fails or
+# when the consumer picked up a generator outside the prefix.
+# cmake -DBUILD_DIR=... -DWORK_DIR=... -DCONSUMER_DIR=... [-DCONSUMER_ARGS=a|b] -P install_and_consume.cmake
+set(prefix "${WORK_DIR}/prefix")
+set(consumer_build "${WORK_DIR}/consumer-build")
+file(REMOVE_RECURSE "${WORK_DIR}")
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("${out}")
+  if(NOT result EQUAL 0)
+    string(REPLACE ";" " " command "${ARGN}")
+    message(FATAL_ERROR "failed (${result}): ${command}\n${err}")
+  endif()
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+
+run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
+foreach(file bin/mpcgen bin/mpcgen-solver-name lib/cmake/mpcgen/mpcgenConfig.cmake
+             lib/cmake/mpcgen/mpcgenConfigVersion.cmake lib/cmake/mpcgen/mpcgen.cmake)
+  if(NOT EXISTS "${prefix}/${file}")
+    message(FATAL_ERROR "not installed: ${prefix}/${file}")
+  endif()
+endforeach()
+
+string(REPLACE "|" ";" consumer_args "${CONSUMER_ARGS}")
+# The outside project finds mpcgen through the prefix only (no package registry); it prints the
+# generator it uses, which must be the installed one.
+run(${CMAKE_COMMAND} -S "${CONSUMER_DIR}" -B "${consumer_build}" -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF ${consumer_args})
+string(FIND "${last_output}" "mpcgen generator: ${prefix}/bin/mpcgen" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "the consumer did not use the installed generator under ${prefix}")
+endif()
+run(${CMAKE_COMMAND} --build "${consumer_build}" -j2)
+run("${consumer_build}/cartpole_demo")

@@ -1,0 +1,3 @@
+# No `name:` key: mpcgen-solver-name must fail with file:line:column.
+model:
+  states: [x]
