@@ -11,6 +11,14 @@
 include_guard(GLOBAL)
 
 set(MPCGEN_CMAKE_DIR "${CMAKE_CURRENT_LIST_DIR}" CACHE INTERNAL "folder of mpcgen.cmake")
+# The binding sources (bindings/ of the source tree; the package config points at the installed copy).
+if(MPCGEN_BINDINGS_DIR)
+  set(_mpcgen_bindings_dir "${MPCGEN_BINDINGS_DIR}")
+else()
+  set(_mpcgen_bindings_dir "${CMAKE_CURRENT_LIST_DIR}/../bindings")
+endif()
+set(MPCGEN_BINDINGS_DIR "${_mpcgen_bindings_dir}" CACHE INTERNAL "folder of the binding sources")
+include("${CMAKE_CURRENT_LIST_DIR}/mpcgen_python.cmake")
 
 if(NOT TARGET mpcgen)
   find_program(MPCGEN_EXECUTABLE mpcgen DOC "the mpcgen generator")

@@ -1,22 +1,26 @@
 # Install rules, the package config for find_package(mpcgen CONFIG) and the CPack Debian package.
 # Installed: bin/mpcgen (the templates are compiled into it), bin/mpcgen-solver-name and
-# lib/cmake/mpcgen/ (config, version, mpcgen.cmake and the binding functions with their sources).
+# lib/cmake/mpcgen/ (config, version, mpcgen.cmake and the binding functions), share/mpcgen/bindings/
+# (the binding sources those functions compile).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(MPCGEN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/mpcgen)
+set(MPCGEN_INSTALL_BINDINGSDIR ${CMAKE_INSTALL_DATADIR}/mpcgen/bindings)
 install(TARGETS mpcgen mpcgen-solver-name RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/mpcgenConfig.cmake.in
   ${PROJECT_BINARY_DIR}/mpcgenConfig.cmake
   INSTALL_DESTINATION ${MPCGEN_INSTALL_CMAKEDIR}
-  PATH_VARS CMAKE_INSTALL_BINDIR)
+  PATH_VARS CMAKE_INSTALL_BINDIR MPCGEN_INSTALL_BINDINGSDIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/mpcgenConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES
   ${PROJECT_BINARY_DIR}/mpcgenConfig.cmake
   ${PROJECT_BINARY_DIR}/mpcgenConfigVersion.cmake
   ${PROJECT_SOURCE_DIR}/cmake/mpcgen.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/mpcgen_python.cmake
   DESTINATION ${MPCGEN_INSTALL_CMAKEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/bindings/ DESTINATION ${MPCGEN_INSTALL_BINDINGSDIR})
 
 if(PROJECT_IS_TOP_LEVEL)
   set(CPACK_PACKAGE_NAME mpcgen)

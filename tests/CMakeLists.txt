@@ -1,5 +1,10 @@
-# GoogleTest suites, one folder per part of the project, all run by CTest.
-foreach(part symbolic reference qp generator solver runtime bench embed package)
+# GoogleTest suites, one folder per part of the project, all run by CTest; python/ and package/
+# also run Python: Debian's python3 (with python3-numpy), not a python3 first on the PATH.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+foreach(part symbolic reference qp generator solver runtime bench embed package python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -2,7 +2,8 @@
 # outside project (consumer/) that only does find_package(mpcgen CONFIG) and mpcgen_add_solver.
 add_test(NAME package.install_and_consume
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_and_consume
-          -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
+          -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DPYTHON=${Python_EXECUTABLE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(package.install_and_consume PROPERTIES TIMEOUT 600)
 
 # cpack -G DEB: the Debian package holds the generator and the CMake package.

@@ -1,7 +1,9 @@
 # Installs this build into a fresh prefix, then configures, builds and runs the outside project
 # consumer/ against that prefix only (find_package(mpcgen CONFIG)). Fails when any step fails or
 # when the consumer picked up a generator outside the prefix.
-# cmake -DBUILD_DIR=... -DWORK_DIR=... -DCONSUMER_DIR=... [-DCONSUMER_ARGS=a|b] -P install_and_consume.cmake
+# With -DPYTHON=<python3> the consumer also builds its Python module (mpcgen_add_python_module)
+# and runs its closed loop from Python.
+# cmake -DBUILD_DIR=... -DWORK_DIR=... -DCONSUMER_DIR=... [-DPYTHON=...] -P install_and_consume.cmake
 set(prefix "${WORK_DIR}/prefix")
 set(consumer_build "${WORK_DIR}/consumer-build")
 file(REMOVE_RECURSE "${WORK_DIR}")
@@ -18,13 +20,17 @@ endfunction()
 
 run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
 foreach(file bin/mpcgen bin/mpcgen-solver-name lib/cmake/mpcgen/mpcgenConfig.cmake
-             lib/cmake/mpcgen/mpcgenConfigVersion.cmake lib/cmake/mpcgen/mpcgen.cmake)
+             lib/cmake/mpcgen/mpcgenConfigVersion.cmake lib/cmake/mpcgen/mpcgen.cmake
+             lib/cmake/mpcgen/mpcgen_python.cmake share/mpcgen/bindings/python/mpcgen_python_module.h)
   if(NOT EXISTS "${prefix}/${file}")
     message(FATAL_ERROR "not installed: ${prefix}/${file}")
   endif()
 endforeach()
 
-string(REPLACE "|" ";" consumer_args "${CONSUMER_ARGS}")
+set(consumer_args "")
+if(PYTHON)
+  set(consumer_args -DCONSUMER_PYTHON=ON -DPython_EXECUTABLE=${PYTHON})
+endif()
 # The outside project finds mpcgen through the prefix only (no package registry); it prints the
 # generator it uses, which must be the installed one.
 run(${CMAKE_COMMAND} -S "${CONSUMER_DIR}" -B "${consumer_build}" -DCMAKE_BUILD_TYPE=Release
@@ -35,3 +41,7 @@ if(at EQUAL -1)
 endif()
 run(${CMAKE_COMMAND} --build "${consumer_build}" -j2)
 run("${consumer_build}/cartpole_demo")
+if(PYTHON)
+  run(${CMAKE_COMMAND} -E env PYTHONPATH=${consumer_build} PYTHONDONTWRITEBYTECODE=1
+      ${PYTHON} "${CONSUMER_DIR}/cartpole_loop.py")
+endif()

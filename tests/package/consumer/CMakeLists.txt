@@ -8,3 +8,9 @@ message(STATUS "mpcgen generator: ${MPCGEN_EXECUTABLE}")
 mpcgen_add_solver(cartpole_solver DESCRIPTION cartpole.yaml)
 add_executable(cartpole_demo main.cpp)
 target_link_libraries(cartpole_demo PRIVATE cartpole_solver)
+
+# The same solver as a Python module (README "Python"): import cartpole; cartpole.Solver().
+option(CONSUMER_PYTHON "also build the Python module of the solver" OFF)
+if(CONSUMER_PYTHON)
+  mpcgen_add_python_module(cartpole SOLVER cartpole_solver)
+endif()
