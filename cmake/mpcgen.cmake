@@ -19,6 +19,7 @@ else()
 endif()
 set(MPCGEN_BINDINGS_DIR "${_mpcgen_bindings_dir}" CACHE INTERNAL "folder of the binding sources")
 include("${CMAKE_CURRENT_LIST_DIR}/mpcgen_python.cmake")
+include("${CMAKE_CURRENT_LIST_DIR}/mpcgen_octave.cmake")
 
 if(NOT TARGET mpcgen)
   find_program(MPCGEN_EXECUTABLE mpcgen DOC "the mpcgen generator")

@@ -19,6 +19,7 @@ install(FILES
   ${PROJECT_BINARY_DIR}/mpcgenConfigVersion.cmake
   ${PROJECT_SOURCE_DIR}/cmake/mpcgen.cmake
   ${PROJECT_SOURCE_DIR}/cmake/mpcgen_python.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/mpcgen_octave.cmake
   DESTINATION ${MPCGEN_INSTALL_CMAKEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/bindings/ DESTINATION ${MPCGEN_INSTALL_BINDINGSDIR})
 
