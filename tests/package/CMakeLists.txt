@@ -1,8 +1,10 @@
 # The CMake package end to end: install into a temporary prefix, then configure, build and run an
-# outside project (consumer/) that only does find_package(mpcgen CONFIG) and mpcgen_add_solver.
+# outside project (consumer/) that only does find_package(mpcgen CONFIG) and mpcgen_add_solver,
+# with its Python module and its Octave MEX file.
+find_program(OCTAVE_CLI octave-cli REQUIRED)
 add_test(NAME package.install_and_consume
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_and_consume
-          -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DPYTHON=${Python_EXECUTABLE}
+          -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DPYTHON=${Python_EXECUTABLE} -DOCTAVE=${OCTAVE_CLI}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(package.install_and_consume PROPERTIES TIMEOUT 600)
 

@@ -2,8 +2,9 @@
 # consumer/ against that prefix only (find_package(mpcgen CONFIG)). Fails when any step fails or
 # when the consumer picked up a generator outside the prefix.
 # With -DPYTHON=<python3> the consumer also builds its Python module (mpcgen_add_python_module)
-# and runs its closed loop from Python.
-# cmake -DBUILD_DIR=... -DWORK_DIR=... -DCONSUMER_DIR=... [-DPYTHON=...] -P install_and_consume.cmake
+# and runs its closed loop from Python; with -DOCTAVE=<octave-cli> it builds the MEX file and
+# solves once from Octave.
+# cmake -DBUILD_DIR=... -DWORK_DIR=... -DCONSUMER_DIR=... [-DPYTHON=...] [-DOCTAVE=...] -P install_and_consume.cmake
 set(prefix "${WORK_DIR}/prefix")
 set(consumer_build "${WORK_DIR}/consumer-build")
 file(REMOVE_RECURSE "${WORK_DIR}")
@@ -21,7 +22,8 @@ endfunction()
 run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
 foreach(file bin/mpcgen bin/mpcgen-solver-name lib/cmake/mpcgen/mpcgenConfig.cmake
              lib/cmake/mpcgen/mpcgenConfigVersion.cmake lib/cmake/mpcgen/mpcgen.cmake
-             lib/cmake/mpcgen/mpcgen_python.cmake share/mpcgen/bindings/python/mpcgen_python_module.h)
+             lib/cmake/mpcgen/mpcgen_python.cmake share/mpcgen/bindings/python/mpcgen_python_module.h
+             lib/cmake/mpcgen/mpcgen_octave.cmake share/mpcgen/bindings/octave/mpcgen_octave_mex.h)
   if(NOT EXISTS "${prefix}/${file}")
     message(FATAL_ERROR "not installed: ${prefix}/${file}")
   endif()
@@ -29,7 +31,10 @@ endforeach()
 
 set(consumer_args "")
 if(PYTHON)
-  set(consumer_args -DCONSUMER_PYTHON=ON -DPython_EXECUTABLE=${PYTHON})
+  list(APPEND consumer_args -DCONSUMER_PYTHON=ON -DPython_EXECUTABLE=${PYTHON})
+endif()
+if(OCTAVE)
+  list(APPEND consumer_args -DCONSUMER_OCTAVE=ON)
 endif()
 # The outside project finds mpcgen through the prefix only (no package registry); it prints the
 # generator it uses, which must be the installed one.
@@ -44,4 +49,7 @@ run("${consumer_build}/cartpole_demo")
 if(PYTHON)
   run(${CMAKE_COMMAND} -E env PYTHONPATH=${consumer_build} PYTHONDONTWRITEBYTECODE=1
       ${PYTHON} "${CONSUMER_DIR}/cartpole_loop.py")
+endif()
+if(OCTAVE)
+  run(${OCTAVE} --no-init-file --no-window-system --path "${consumer_build}" "${CONSUMER_DIR}/cartpole_once.m")
 endif()

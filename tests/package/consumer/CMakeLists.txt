@@ -14,3 +14,9 @@ option(CONSUMER_PYTHON "also build the Python module of the solver" OFF)
 if(CONSUMER_PYTHON)
   mpcgen_add_python_module(cartpole SOLVER cartpole_solver)
 endif()
+
+# And as an Octave MEX file (README "Octave"): [u, info] = cartpole(params).
+option(CONSUMER_OCTAVE "also build the Octave MEX file of the solver" OFF)
+if(CONSUMER_OCTAVE)
+  mpcgen_add_octave_mex(cartpole_mex SOLVER cartpole_solver)
+endif()
