@@ -5,6 +5,7 @@ find_program(OCTAVE_CLI octave-cli REQUIRED)
 add_test(NAME package.install_and_consume
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_and_consume
           -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DPYTHON=${Python_EXECUTABLE} -DOCTAVE=${OCTAVE_CLI}
+          -DMPCGEN_SOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(package.install_and_consume PROPERTIES TIMEOUT 600)
 
@@ -22,3 +23,13 @@ set_tests_properties(package.solver_name_missing PROPERTIES WILL_FAIL TRUE)
 add_test(NAME package.solver_name_missing_message COMMAND mpcgen-solver-name ${CMAKE_CURRENT_SOURCE_DIR}/no_name.yaml)
 set_tests_properties(package.solver_name_missing_message PROPERTIES
   PASS_REGULAR_EXPRESSION "no_name.yaml:2:1: error: missing required key 'name'")
+
+# include(<source>/cmake/mpcgen.cmake) without any installed generator (nothing searched but the
+# empty prefix) stops with the commands that install one.
+add_test(NAME package.include_without_generator
+  COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/no_generator -B ${CMAKE_CURRENT_BINARY_DIR}/no_generator
+          -DMPCGEN_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_FIND_USE_SYSTEM_ENVIRONMENT_PATH=OFF
+          -DCMAKE_FIND_USE_CMAKE_SYSTEM_PATH=OFF -DCMAKE_FIND_USE_CMAKE_ENVIRONMENT_PATH=OFF
+          -DCMAKE_MAKE_PROGRAM=${CMAKE_MAKE_PROGRAM} -G ${CMAKE_GENERATOR})
+set_tests_properties(package.include_without_generator PROPERTIES
+  PASS_REGULAR_EXPRESSION "no installed mpcgen generator found.*cmake --install mpcgen-build --prefix")

@@ -4,7 +4,9 @@
 # With -DPYTHON=<python3> the consumer also builds its Python module (mpcgen_add_python_module)
 # and runs its closed loop from Python; with -DOCTAVE=<octave-cli> it builds the MEX file and
 # solves once from Octave.
-# cmake -DBUILD_DIR=... -DWORK_DIR=... -DCONSUMER_DIR=... [-DPYTHON=...] [-DOCTAVE=...] -P install_and_consume.cmake
+# With -DMPCGEN_SOURCE_DIR=<source> it also builds the C++ demo through include(<source>/cmake/mpcgen.cmake).
+# cmake -DBUILD_DIR=... -DWORK_DIR=... -DCONSUMER_DIR=... [-DPYTHON=...] [-DOCTAVE=...]
+#       [-DMPCGEN_SOURCE_DIR=...] -P install_and_consume.cmake
 set(prefix "${WORK_DIR}/prefix")
 set(consumer_build "${WORK_DIR}/consumer-build")
 file(REMOVE_RECURSE "${WORK_DIR}")
@@ -46,6 +48,19 @@ if(at EQUAL -1)
 endif()
 run(${CMAKE_COMMAND} --build "${consumer_build}" -j2)
 run("${consumer_build}/cartpole_demo")
+
+# The same project through include(<source>/cmake/mpcgen.cmake) instead of find_package.
+if(MPCGEN_SOURCE_DIR)
+  set(include_build "${WORK_DIR}/include-build")
+  run(${CMAKE_COMMAND} -S "${CONSUMER_DIR}" -B "${include_build}" -DCMAKE_BUILD_TYPE=Release
+      -DCMAKE_PREFIX_PATH=${prefix} -DMPCGEN_INCLUDE=${MPCGEN_SOURCE_DIR}/cmake/mpcgen.cmake)
+  string(FIND "${last_output}" "mpcgen generator: ${prefix}/bin/mpcgen" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "include(mpcgen.cmake) did not find the installed generator under ${prefix}")
+  endif()
+  run(${CMAKE_COMMAND} --build "${include_build}" -j2 --target cartpole_demo)
+  run("${include_build}/cartpole_demo")
+endif()
 if(PYTHON)
   run(${CMAKE_COMMAND} -E env PYTHONPATH=${consumer_build} PYTHONDONTWRITEBYTECODE=1
       ${PYTHON} "${CONSUMER_DIR}/cartpole_loop.py")

@@ -3,7 +3,13 @@
 cmake_minimum_required(VERSION 3.25)
 project(mpcgen_consumer LANGUAGES CXX)
 
-find_package(mpcgen 0.1 CONFIG REQUIRED)
+# MPCGEN_INCLUDE=<source>/cmake/mpcgen.cmake takes the other documented way in: include() the
+# source tree's file, which finds the installed generator under CMAKE_PREFIX_PATH.
+if(MPCGEN_INCLUDE)
+  include(${MPCGEN_INCLUDE})
+else()
+  find_package(mpcgen 0.1 CONFIG REQUIRED)
+endif()
 message(STATUS "mpcgen generator: ${MPCGEN_EXECUTABLE}")
 mpcgen_add_solver(cartpole_solver DESCRIPTION cartpole.yaml)
 add_executable(cartpole_demo main.cpp)
