@@ -48,6 +48,12 @@ set(MPCGEN_SIM_VARIANTS
   dyn_coupled_robust
   kin_lat_hp25_riccati
   kin_lat_robust_riccati
+  kin_lat_hp10_free
+  kin_lat_hp25_free
+  kin_lat_hp30_free
+  kin_coupled_hp25_free
+  dyn_lat_hp25_free
+  dyn_coupled_hp25_free
 )
 
 set(MPCGEN_SIM_VARIANT_INCLUDES "")

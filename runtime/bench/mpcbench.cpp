@@ -16,6 +16,7 @@
 
 #include "mpcbench/bench_driver.h"
 #include "mpcgen/sim/thesis_corner.h"
+#include "mpcgen/sim/thesis_report.h"
 
 namespace fs = std::filesystem;
 using namespace mpcbench;
@@ -24,10 +25,24 @@ namespace {
 
 // The thesis-corner run of a variant: its own row in tables 7.1.2 / 7.1.3 / 7.1.5 / 7.2.2 / 7.2.4
 // (the first one; not the cruise run 6.5.1, the stability runs 7.3.1 or the profile runs 7.4.1).
+// A variant outside the thesis (a robust or free-first-step counterpart, thesis_report.h) drives
+// the run of the thesis variant it stands for, so the two are timed on the same scenario.
 const mpcgen::sim::ThesisRun* corner_run(const std::string& variant) {
+  auto corner = [](const mpcgen::sim::ThesisRun& run) {
+    return run.table != "6.5.1" && run.table != "7.3.1" && run.table != "7.4.1";
+  };
   for (const auto& run : mpcgen::sim::thesis_runs())
-    if (run.variant == variant && run.table != "6.5.1" && run.table != "7.3.1" && run.table != "7.4.1") return &run;
-  return nullptr;
+    if (run.variant == variant && corner(run)) return &run;
+  // kin_lat_robust stands for all three horizons of Table 7.1.2: it takes Hp = 25's run, the
+  // horizon it keeps.
+  const mpcgen::sim::ThesisRun* first = nullptr;
+  for (const std::string& formulation : mpcgen::sim::alternative_formulations())
+    for (const auto& run : mpcgen::sim::thesis_runs())
+      if (corner(run) && mpcgen::sim::alternative_variant(run.variant, formulation) == variant) {
+        if (run.variant.find("hp25") != std::string::npos) return &run;
+        if (!first) first = &run;
+      }
+  return first;
 }
 
 int solve_file(const std::string& file, const std::string& variant_name, int repeats,

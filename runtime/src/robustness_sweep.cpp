@@ -145,19 +145,22 @@ std::string robustness_markdown(const RobustnessSweep& sweep, const std::string&
         "car over all the variant's runs (the descriptions allow 40 deg/s, the first step included).\n\n";
   md << "## Recovered runs per plant\n\n| variant |";
   for (PlantKind p : g.plants) md << " " << plant_label(p) << " |";
-  md << " fastest applied steering [deg/s] |\n| --- |";
+  md << " kinematic + linear tyres, speeds <= 10 m/s | fastest applied steering [deg/s] |\n| --- |";
   for (std::size_t i = 0; i < g.plants.size(); ++i) md << " ---: |";
-  md << " ---: |\n";
+  md << " ---: | ---: |\n";
   for (const std::string& v : g.variants) {
     md << "| " << v << " |";
-    Tally all;
+    Tally all, design;
     for (PlantKind p : g.plants) {
       Tally t;
       for (const RobustnessRun& r : sweep.runs)
-        if (r.variant == v && r.plant == p) t.add(r), all.add(r);
+        if (r.variant == v && r.plant == p) {
+          t.add(r), all.add(r);
+          if (p != PlantKind::kDynamicPacejka && r.speed <= 10.0) design.add(r);
+        }
       md << " " << t.text() << " |";
     }
-    md << " " << number_text("%.1f", all.max_rate) << " |\n";
+    md << " " << design.text() << " | " << number_text("%.1f", all.max_rate) << " |\n";
   }
   for (PlantKind p : g.plants) {
     md << "\n## " << plant_label(p) << " plant: recovered runs per speed and offset (of "

@@ -1,0 +1,56 @@
+# dyn_lat_hp25 with the first step free of the applied input: no rate row between u_0 and u_prev, as
+# CVXGEN formulations often state it. The rate limit binds only inside the plan, so the steering
+# applied to the car may move faster than 40 deg/s; the thesis reproduction runs it to show which
+# of the thesis's results rest on that (docs/thesis-reproduction.md).
+name: dyn_lat_hp25_free
+description: Dynamic lateral MPC, decoupled from a PI speed loop (thesis Table 7.1.4); first step free of the applied input
+model:
+  states: [X, Y, psi, vx, vy, r]
+  inputs: [delta]
+  parameters: [a]          # longitudinal acceleration planned by the speed loop [m/s^2]
+  constants:
+    # Cadillac SRX: M. Althoff and J. M. Dolan, "Online verification of automated road
+    # vehicles using reachability analysis", IEEE Trans. Robotics 30(4), 2014.
+    m: 2278 kg             # mass
+    Iz: 3210 kg*m^2        # yaw inertia
+    lf: 1.292 m            # centre of gravity to front axle
+    lr: 1.515 m            # centre of gravity to rear axle
+    Cf: 108000 N/rad       # front axle cornering stiffness
+    Cr: 108000 N/rad       # rear axle cornering stiffness
+  dynamics:
+    # Slip angles alpha_f = atan((vy + lf r)/vx) - delta, alpha_r = atan((vy - lr r)/vx);
+    # tyre forces F12 = -Cf alpha_f, F34 = -Cr alpha_r.
+    X: vx*cos(psi) - vy*sin(psi)
+    Y: vx*sin(psi) + vy*cos(psi)
+    psi: r
+    vx: r*vy + Cf*(atan((vy + lf*r)/vx) - delta)*sin(delta)/m + a
+    vy: -r*vx - (Cr*atan((vy - lr*r)/vx) + Cf*(atan((vy + lf*r)/vx) - delta)*cos(delta))/m
+    r: (lr*Cr*atan((vy - lr*r)/vx) - lf*Cf*(atan((vy + lf*r)/vx) - delta)*cos(delta))/Iz
+  discretization: euler
+  Ts: 0.01 s
+horizon:
+  prediction: 25
+cost:
+  Q: [100, 100, 10, 1, 0, 0]   # Table 7.1.4 weighs X, Y, psi, vx; vy and r are free
+  R: [10]
+  P: [500, 500, 50, 5, 0, 0]
+constraints:
+  input_bounds:
+    limits:
+      delta: [-45 deg, 45 deg]
+  input_rates:
+    per: second
+    first_step: free       # no row between u_0 and the input applied last period
+    limits:
+      delta: 40 deg/s
+  tube:
+    limits:
+      X: 1 m
+      Y: 1 m
+    soft:
+      weight: 100000
+      quadratic_weight: 1000
+solver:
+  tolerance: 1e-9
+  max_iterations: 1000
+  warm_start: true
