@@ -421,9 +421,57 @@ class Reader {
   }
 };
 
+// Length of the well-formed UTF-8 sequence starting at text[i], or 0 if it is not one
+// (overlong forms, surrogates and code points above U+10FFFF are not well formed).
+std::size_t utf8_sequence_length(const std::string& text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char b0 = byte(i);
+  if (b0 < 0x80) return 1;
+  std::size_t length = 0;
+  unsigned char low = 0x80, high = 0xBF;  // allowed range of the second byte
+  if (b0 >= 0xC2 && b0 <= 0xDF) length = 2;
+  else if (b0 == 0xE0) { length = 3; low = 0xA0; }
+  else if (b0 >= 0xE1 && b0 <= 0xEC) length = 3;
+  else if (b0 == 0xED) { length = 3; high = 0x9F; }
+  else if (b0 >= 0xEE && b0 <= 0xEF) length = 3;
+  else if (b0 == 0xF0) { length = 4; low = 0x90; }
+  else if (b0 >= 0xF1 && b0 <= 0xF3) length = 4;
+  else if (b0 == 0xF4) { length = 4; high = 0x8F; }
+  else return 0;
+  if (i + length > text.size()) return 0;
+  if (byte(i + 1) < low || byte(i + 1) > high) return 0;
+  for (std::size_t k = 2; k < length; ++k) {
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+  }
+  return length;
+}
+
+// The emitted banner and the IR manifest (JSON) carry text from the description, so a byte
+// that is not UTF-8 is reported here, where it can be located, and not by the JSON writer.
+void check_utf8(const std::string& text, const std::string& file) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t length = utf8_sequence_length(text, i);
+    if (length == 0) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(text[i])));
+      throw DescriptionError({file, line, column}, std::string("the description is not valid UTF-8: byte ") + hex +
+                                                       " does not start or continue a UTF-8 character");
+    }
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += length;
+  }
+}
+
 }  // namespace
 
 Description read_description_text(const std::string& text, const std::string& file) {
+  check_utf8(text, file);
   YAML::Node root;
   try {
     root = YAML::Load(text);

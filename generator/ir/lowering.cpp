@@ -61,12 +61,45 @@ JacobianStructure dense_structure(int rows, int cols) {
   return J;
 }
 
+// The discretisation and differentiation multiply constants together (Ts/6, 2*L, ...), so a
+// description whose every expression is in range can still produce a literal or a Jacobian
+// constant outside the double range: report it at the dynamics entry of its row.
+void check_emitted_numbers(const Description& d, const ProblemIR& ir, const GiNaC::exmap& constant_values) {
+  const auto check = [&](const GiNaC::ex& e, std::size_t row, const std::string& what) {
+    const auto& eq = d.model.dynamics[row];
+    const GiNaC::ex value = e.subs(constant_values);
+    if (symbolic::exceeds_double_range(e) || symbolic::exceeds_double_range(value) ||
+        symbolic::exceeds_double_range(value.evalf())) {
+      throw DescriptionError(eq.where, "in the dynamics of '" + d.model.states[static_cast<std::size_t>(eq.state)] +
+                                           "': " + what + " has a number outside the double range");
+    }
+  };
+  std::vector<std::size_t> row_of_state(ir.discrete_rhs.size(), 0);
+  for (std::size_t k = 0; k < d.model.dynamics.size(); ++k) row_of_state[static_cast<std::size_t>(d.model.dynamics[k].state)] = k;
+  for (std::size_t i = 0; i < ir.discrete_rhs.size(); ++i) {
+    check(ir.discrete_rhs[i], row_of_state[i], "the discretised model");
+    for (const auto* J : {&ir.A, &ir.B}) {
+      for (int j = 0; j < J->cols; ++j) {
+        const JacobianEntry& entry = J->entries[i * static_cast<std::size_t>(J->cols) + static_cast<std::size_t>(j)];
+        check(entry.expression, row_of_state[i], "its Jacobian");
+        if (entry.kind == EntryKind::kConstant && !std::isfinite(entry.constant)) {
+          throw DescriptionError(d.model.dynamics[row_of_state[i]].where, "in the dynamics of '" + d.model.states[i] +
+                                                                            "': its Jacobian has a number outside the double range");
+        }
+      }
+    }
+  }
+}
+
 void lower_dynamics(const Description& d, ProblemIR& ir) {
   symbolic::SymbolTable table;
   for (const auto& s : ir.state_symbols) table.symbols[s.get_name()] = s;
   for (const auto& s : ir.input_symbols) table.symbols[s.get_name()] = s;
   for (const auto& s : ir.parameter_symbols) table.symbols[s.get_name()] = s;
-  for (const auto& s : ir.constant_symbols) table.symbols[s.get_name()] = s;
+  for (std::size_t i = 0; i < ir.constant_symbols.size(); ++i) {
+    table.symbols[ir.constant_symbols[i].get_name()] = ir.constant_symbols[i];
+    table.constant_values[ir.constant_symbols[i]] = GiNaC::numeric(d.model.constants[i].value);
+  }
   for (const auto& eq : d.model.dynamics) {
     const symbolic::ParseResult parsed = symbolic::parse_expression(eq.expression, table);
     if (!parsed.ok()) {
@@ -88,6 +121,7 @@ void lower_dynamics(const Description& d, ProblemIR& ir) {
   variables.insert(variables.end(), ir.parameter_symbols.begin(), ir.parameter_symbols.end());
   ir.A = classify(ir.discrete_rhs, ir.state_symbols, variables, constant_values);
   ir.B = classify(ir.discrete_rhs, ir.input_symbols, variables, constant_values);
+  check_emitted_numbers(d, ir, constant_values);
 }
 
 int add_slack(ProblemIR& ir, const std::optional<SoftPenalty>& soft, const std::string& set) {

@@ -3,7 +3,12 @@
 #include "function_table.h"
 #include "number_scanner.h"
 
+#include <algorithm>
+#include <cmath>
 #include <exception>
+#include <limits>
+#include <optional>
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -58,6 +63,34 @@ bool contains_imaginary(const GiNaC::ex& e) {
   return false;
 }
 
+}  // namespace
+
+bool exceeds_double_range(const GiNaC::ex& e) {
+  if (GiNaC::is_a<GiNaC::numeric>(e)) {
+    const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
+    static const GiNaC::numeric kLargest(std::numeric_limits<double>::max());
+    static const GiNaC::numeric kSmallest(std::numeric_limits<double>::denorm_min());
+    if (!n.is_real()) return exceeds_double_range(n.real()) || exceeds_double_range(n.imag());
+    return GiNaC::abs(n) > kLargest || (!n.is_zero() && GiNaC::abs(n) < kSmallest);
+  }
+  for (std::size_t i = 0; i < e.nops(); ++i) {
+    if (exceeds_double_range(e.op(i))) return true;
+  }
+  return false;
+}
+
+namespace {
+
+// The value of a constant expression as a double, if it is one (after substituting the
+// named constants); evalf is safe here because every power inside was already bounded.
+std::optional<double> constant_value(const GiNaC::ex& e, const GiNaC::exmap& constant_values) {
+  const GiNaC::ex value = e.subs(constant_values).evalf();
+  if (!GiNaC::is_a<GiNaC::numeric>(value)) return std::nullopt;
+  const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(value);
+  if (!n.is_real()) return std::nullopt;
+  return n.to_double();
+}
+
 class Parser {
  public:
   Parser(const std::string& text, const SymbolTable& table) : text_(text), table_(table) {}
@@ -83,9 +116,11 @@ class Parser {
     while (true) {
       skip_space();
       if (at_end() || (peek() != '+' && peek() != '-')) return result;
+      const std::size_t op_offset = pos_;
       const char op = text_[pos_++];
       const GiNaC::ex rhs = parse_product();
-      result = op == '+' ? result + rhs : result - rhs;
+      result = evaluate(op_offset, std::string("'") + op + "'", RealCheck::kNotNeeded,
+                        [&] { return op == '+' ? result + rhs : result - rhs; });
     }
   }
 
@@ -121,6 +156,7 @@ class Parser {
     const std::size_t op_offset = pos_++;
     const NestingGuard guard(*this, op_offset);
     const GiNaC::ex exponent = parse_unary();  // recursion makes '^' right-associative
+    check_power(base, exponent, op_offset, "'^'");
     return evaluate(op_offset, "'^'", RealCheck::kNeeded, [&] { return GiNaC::pow(base, exponent); });
   }
 
@@ -202,6 +238,7 @@ class Parser {
                             (spec->arity == 1 ? " argument" : " arguments") + ", got " +
                             std::to_string(arguments.size()));
     }
+    if (name == "pow") check_power(arguments[0], arguments[1], name_offset, "'pow(...)'");
     return evaluate(name_offset, "'" + name + "(...)'", RealCheck::kNeeded, [&] { return spec->build(arguments); });
   }
 
@@ -221,6 +258,37 @@ class Parser {
     return std::to_string(distance) + (distance == 1 ? " character" : " characters") + " earlier";
   }
 
+  // GiNaC raises exact numbers to exact powers exactly, so 2^1e308 or 9^9^9 would never end:
+  // the size of a constant power is checked from doubles before GiNaC sees it. A power of an
+  // expression of the variables is bounded too, since the discretisation expands it.
+  void check_power(const GiNaC::ex& base, const GiNaC::ex& exponent, std::size_t offset, const std::string& what) {
+    const std::optional<double> b = constant_value(base, table_.constant_values);
+    const std::optional<double> e = constant_value(exponent, table_.constant_values);
+    if (b && *b == 0 && !(e && *e > 0)) {
+      fail(offset, what + " raises 0 to a power that is not a positive constant: undefined for exponents <= 0");
+    }
+    if (!e) return;
+    if (!std::isfinite(*e)) fail(offset, what + ": the exponent is outside the double range");
+    if (!b) {
+      if (std::fabs(*e) > kMaxVariablePowerExponent) {
+        std::ostringstream shown;
+        shown << exponent;
+        fail(offset, what + ": exponent " + shown.str() + " is too large for a power of a variable expression (limit " +
+                         std::to_string(kMaxVariablePowerExponent) + "; its expansion would not end in reasonable time)");
+      }
+      return;
+    }
+    if (*b == 0 || std::fabs(*b) == 1) {
+      if (std::fabs(*e) > 1e6) fail(offset, what + ": the exponent is too large (limit 1e6)");
+      return;
+    }
+    const double log10_magnitude = *e * std::log10(std::fabs(*b));
+    if (log10_magnitude > 308 || std::fabs(*e) > 1e6) {
+      fail(offset, what + " gives a value outside the double range (about 1e" +
+                       std::to_string(static_cast<long long>(std::min(log10_magnitude, 1e18))) + ")");
+    }
+  }
+
   // GiNaC evaluates eagerly and throws on e.g. 1/0, log(0), tan(pi/2); report
   // those at the operator or function name. Complex results (log(-1), (-1)^0.5)
   // are rejected too: the emitted solver works in real arithmetic. Only powers
@@ -235,6 +303,13 @@ class Parser {
       fail(offset, "cannot evaluate " + what + ": " + e.what());
     }
     if (check == RealCheck::kNeeded && contains_imaginary(result)) fail(offset, what + " gives a complex value here");
+    if (!table_.constant_values.empty() || exceeds_double_range(result)) {
+      const GiNaC::ex with_constants = result.subs(table_.constant_values);
+      if (exceeds_double_range(with_constants)) fail(offset, what + " gives a value outside the double range");
+      if (check == RealCheck::kNeeded && contains_imaginary(with_constants.evalf())) {
+        fail(offset, what + " gives a complex value here with the constants' values");
+      }
+    }
     return result;
   }
 

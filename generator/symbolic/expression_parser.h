@@ -10,6 +10,9 @@
 //   primary := number | identifier | identifier '(' sum (',' sum)* ')' | '(' sum ')'
 // so -x^2 = -(x^2) and 2^-x = 2^(-x). Numbers become exact rationals (see
 // number_scanner.h). `pi` is built in unless the symbol table defines it.
+// Every intermediate constant must be a finite real double: 2^1e308, 9^9^9, 1e300*1e300,
+// 0^x and sqrt(-1) are errors located at their operator, so no input makes the exact
+// arithmetic run unbounded.
 #pragma once
 
 #include "source_error.h"
@@ -28,7 +31,14 @@ namespace mpcgen::symbolic {
 // conjugate() terms, which cannot be emitted.
 struct SymbolTable {
   std::map<std::string, GiNaC::ex> symbols;
+  // Numeric values of symbols that are named constants (they stay symbols in the result),
+  // so that powers and values outside the double range are rejected at the operator.
+  GiNaC::exmap constant_values;
 };
+
+// Largest |n| accepted in x^n when x depends on a state, input or parameter: larger powers
+// are expanded by the discretisation and differentiation into expressions that take minutes.
+constexpr int kMaxVariablePowerExponent = 32;
 
 struct ParseResult {
   GiNaC::ex expression;              // valid when ok()
@@ -40,5 +50,9 @@ struct ParseResult {
 // offending token and a message naming what was expected, e.g.
 // "unknown symbol 'vz' (known: L, X, Y, delta, psi, v)".
 ParseResult parse_expression(const std::string& text, const SymbolTable& table);
+
+// True if some number in `e` is not a finite real double (too large, or nonzero and
+// smaller than the smallest denormal), e.g. after substituting constants' values.
+bool exceeds_double_range(const GiNaC::ex& e);
 
 }  // namespace mpcgen::symbolic

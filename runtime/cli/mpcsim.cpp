@@ -2,6 +2,8 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -91,6 +93,24 @@ int run_thesis(const VariantRegistry& registry, const ReproductionSetup& setup, 
   return 0;
 }
 
+// A number flag must be finite and within [lowest, highest] (strictly above `lowest` when
+// `lowest_excluded`): CLI::Range lets NaN through, and a NaN or negative time limit used to be
+// turned into a step count by an overflowing float-to-integer cast.
+CLI::Validator finite_within(double lowest, double highest, bool lowest_excluded = false) {
+  const std::string range = std::string(lowest_excluded ? "(" : "[") + CLI::detail::to_string(lowest) + ", " +
+                            CLI::detail::to_string(highest) + "]";
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0') return "'" + text + "' is not a number";
+        if (!std::isfinite(v)) return "'" + text + "' is not a finite number";
+        if (v < lowest || v > highest || (lowest_excluded && v == lowest)) return "'" + text + "' is outside " + range;
+        return "";
+      },
+      "finite, in " + range);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -110,16 +130,21 @@ int main(int argc, char** argv) {
                  "what kinematic variants get as psi and v on a slipping plant: course (default: the direction "
                  "of travel psi + atan(vy/vx) and the total speed, what the slip-free kinematic model describes) "
                  "or yaw (psi and vx)");
-  app.add_option("--cruise-speed", cruise_speed, "constant speed for the cruise strategy [m/s]");
-  app.add_option("--v-cap", v_cap, "straight-road speed limit of the profile [m/s]");
-  app.add_option("--profile-mu", profile_mu, "friction the speed profile assumes (default: the road's mu)");
+  app.add_option("--cruise-speed", cruise_speed, "constant speed for the cruise strategy [m/s]")
+      ->check(finite_within(0.0, 100.0));
+  app.add_option("--v-cap", v_cap, "straight-road speed limit of the profile [m/s]")
+      ->check(finite_within(0.0, 100.0, true));
+  app.add_option("--profile-mu", profile_mu, "friction the speed profile assumes (default: the road's mu)")
+      ->check(finite_within(0.0, 3.0));
   app.add_option("--transition", transition,
-                 "clothoid length at each end of the test corner's arc [m] (0: the curvature steps)");
+                 "clothoid length at each end of the test corner's arc [m] (0: the curvature steps)")
+      ->check(finite_within(0.0, 1000.0));
   app.add_flag("--accelerated-stages", accelerated_stages,
                "space the horizon's stages by the planned acceleration (v t + a t^2/2) instead of v Ts apart "
                "(Algorithm 1); not in the thesis");
-  app.add_option("--offset", offset, "initial lateral offset, left positive [m]");
-  app.add_option("--max-time", max_time, "give up after this simulated time [s]");
+  app.add_option("--offset", offset, "initial lateral offset, left positive [m]")->check(finite_within(-100.0, 100.0));
+  app.add_option("--max-time", max_time, "give up after this simulated time [s]")
+      ->check(finite_within(0.0, 1e5, true));
   app.add_option("--log", log_file, "write the per-step CSV log here");
   app.add_option("--plots", plots_prefix,
                  "write PREFIX_path.png, PREFIX_speed.png, PREFIX_steering.png (with --thesis: PREFIX<run>_*.png "
@@ -178,6 +203,8 @@ int main(int argc, char** argv) {
     scenario.record_log = !log_file.empty() || !plots_prefix.empty();
 
     const RunResult run = run_closed_loop(path, *plant, *controller, scenario, params);
+    if (run.indicators.no_steps())
+      std::cerr << "mpcsim: the run made no control step: the road ends within the first horizon at this speed\n";
     if (!no_header) std::cout << indicator_table_header() << "\n";
     std::cout << indicator_table_row(run) << "\n";
     if (!log_file.empty()) write_run_log_csv(log_file, run);

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -13,6 +14,9 @@ PathFileError::PathFileError(const std::string& file, int line, const std::strin
     : std::runtime_error(file + ":" + std::to_string(line) + ": error: " + what), line_(line) {}
 
 namespace {
+
+constexpr double kMaxCoordinate = 1e7;  // [m]: beyond this the differences lose their metres
+constexpr double kMaxTurnDeg = 90.0;    // heading change allowed at one point of the centre line
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
@@ -67,9 +71,25 @@ Path parse_centre_line_csv(const std::string& text, const std::string& file, dou
     }
     seen_data_or_header = true;
     if (v[2] <= 0.0) throw PathFileError(file, line_no, "road width must be positive");
+    if (std::fabs(v[0]) > kMaxCoordinate || std::fabs(v[1]) > kMaxCoordinate || v[2] > kMaxCoordinate)
+      throw PathFileError(file, line_no, "coordinates and width must be within +-1e7 m");
     if (!x.empty() && x.back() == v[0] && y.back() == v[1])
       throw PathFileError(file, line_no, "point repeats the previous point (line " +
                                              std::to_string(source_line.back()) + ")");
+    if (x.size() >= 2) {
+      // The heading change between the previous segment and this one; a road cannot turn by
+      // more than a right angle between two points (it would fold back on itself and give
+      // curvatures no vehicle can follow).
+      const std::size_t k = x.size() - 1;
+      const double ax = x[k] - x[k - 1], ay = y[k] - y[k - 1], bx = v[0] - x[k], by = v[1] - y[k];
+      const double turn_deg = std::fabs(std::atan2(ax * by - ay * bx, ax * bx + ay * by)) * 180.0 / M_PI;
+      if (turn_deg > kMaxTurnDeg) {
+        char what[160];
+        std::snprintf(what, sizeof what, "the centre line turns back on itself: it turns by %.0f deg at line %d (limit %.0f deg)",
+                      turn_deg, source_line[k], kMaxTurnDeg);
+        throw PathFileError(file, line_no, what);
+      }
+    }
     x.push_back(v[0]);
     y.push_back(v[1]);
     width.push_back(v[2]);

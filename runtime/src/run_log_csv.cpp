@@ -41,6 +41,7 @@ std::string indicator_table_row(const RunResult& run) {
     if (k.left_road) status += "left road ";
     if (!k.completed) status += "unfinished ";
     if (!k.reentered) status += "no re-entry ";
+    if (k.no_steps()) status += "no control step ";
     status.back() = ')';
   }
   if (k.nonoptimal_steps > 0) status += " nonoptimal=" + std::to_string(k.nonoptimal_steps);

@@ -109,6 +109,19 @@ TEST(MpcbenchCli, MalformedFileFailsWithFileAndLine) {
   fs::remove_all(dir);
 }
 
+// An 8-byte file whose header announces n = 83222 once made the reader reserve n*n doubles
+// (55 GB) before reading any data, and std::bad_alloc escaped main.
+TEST(MpcbenchCli, HeaderLargerThanTheFileFailsAtItsEnd) {
+  const fs::path dir = temp_dir("huge_header");
+  const fs::path bad = dir / "huge.qp";
+  std::ofstream(bad) << "83222  2";
+  const Result r = run("--solve-qp " + bad.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(bad.string() + ":2: unexpected end of file: expected row 1 of H"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("bad_alloc"), std::string::npos) << r.out;
+  fs::remove_all(dir);
+}
+
 TEST(MpcbenchCli, SizeWithoutSolverIsExplained) {
   const fs::path dir = temp_dir("size");
   const fs::path qp = dir / "tiny.txt";

@@ -130,6 +130,10 @@ TEST(CentreLineCsv, ErrorsNameFileAndLine) {
   EXPECT_EQ(error_of("0,0\n1,0,1,2\n").rfind("road.csv:2: error: expected 2 or 3", 0), 0u);
   EXPECT_EQ(error_of("0,0\n1,0\n1,0\n").rfind("road.csv:3: error: point repeats", 0), 0u);
   EXPECT_EQ(error_of("0,0\n1,0,-2\n").rfind("road.csv:2: error: road width must be positive", 0), 0u);
+  // A centre line that folds back (here 0 -> 1 -> 0.975 along x) once gave a curvature of 40 1/m.
+  EXPECT_EQ(error_of("0,0\n1,0\n0.975,0.001\n2,0\n").rfind("road.csv:3: error: the centre line turns back on itself: it turns by 178 deg at line 2", 0), 0u)
+      << error_of("0,0\n1,0\n0.975,0.001\n2,0\n");
+  EXPECT_EQ(error_of("0,0\n1e308,0\n2e308,0\n").rfind("road.csv:2: error: coordinates and width must be within", 0), 0u);
   EXPECT_NE(error_of("0,0\n1,0\n").find("at least 3 points"), std::string::npos);
   EXPECT_NE(error_of("0,0\n1,nan\n2,0\n").find("road.csv:2:"), std::string::npos);
 }

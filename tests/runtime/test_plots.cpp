@@ -65,7 +65,8 @@ TEST(RunPlots, BuildTheThreeThesisFigures) {
   EXPECT_TRUE(p.equal_aspect);
   EXPECT_EQ(p.series[3].x.size(), run.log.size());
   EXPECT_EQ(speed_plot(run).series.size(), 2u);
-  const std::vector<double>& reference = steering_plot(run).series[1].y;
+  const LinePlot steering = steering_plot(run);  // kept: a reference into the temporary was used after free
+  const std::vector<double>& reference = steering.series[1].y;
   EXPECT_NEAR(*std::max_element(reference.begin(), reference.end()), std::atan(2.807 / 7.0) * 180 / M_PI, 1e-9);
   const auto files = write_run_plots(::testing::TempDir() + "run_plots_test", path, run);
   EXPECT_EQ(files.size(), 3u);

@@ -56,8 +56,8 @@ class LineReader {
       ++line_;  // the line that should have been there
       fail("unexpected end of file: expected " + what + " (" + std::to_string(count) + " numbers)");
     }
+    // No reserve(count): memory must follow what the file holds, not what its header claims.
     std::vector<double> values;
-    values.reserve(static_cast<std::size_t>(count));
     const char* p = text.c_str();
     int column = 0;
     while (true) {
@@ -131,13 +131,13 @@ QpData read_qp(std::istream& in, const std::string& name) {
     qp.m = static_cast<int>(m);
   }
   const int n = qp.n, m = qp.m;
-  qp.H.reserve(static_cast<std::size_t>(n) * n);
+  // H and A grow line by line: each line of n numbers takes at least 2n bytes of the file, so a
+  // header announcing more data than the file holds fails at its end instead of allocating n*n.
   for (int i = 0; i < n; ++i) {
     const auto row = reader.numbers(n, "row " + std::to_string(i + 1) + " of H", false);
     qp.H.insert(qp.H.end(), row.begin(), row.end());
   }
   qp.f = reader.numbers(n, "f", false);
-  qp.A.reserve(static_cast<std::size_t>(m) * n);
   for (int r = 0; r < m; ++r) {
     const auto row = reader.numbers(n, "row " + std::to_string(r + 1) + " of A", false);
     qp.A.insert(qp.A.end(), row.begin(), row.end());

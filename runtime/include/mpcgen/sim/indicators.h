@@ -28,7 +28,10 @@ struct Indicators {
   bool completed = false;  // reached the end of the path within the time limit
   bool left_road = false;  // |lateral deviation| > road width / 2 at some step
   bool reentered = true;   // back within the tolerance of the centre line at the end
-  bool failure() const { return left_road || !completed || !reentered; }
+  // A run without a single control step (the road ends inside the first horizon) measured
+  // nothing, so it is no success whatever the other flags say.
+  bool no_steps() const { return steps == 0; }
+  bool failure() const { return left_road || !completed || !reentered || no_steps(); }
 };
 
 class IndicatorAccumulator {

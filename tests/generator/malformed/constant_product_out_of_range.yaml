@@ -1,0 +1,18 @@
+# expect: 11:9: '*' gives a value outside the double range
+# defect: K*K with K = 1e200 is not a double
+name: malformed_case
+model:
+  states: [x, v]
+  inputs: [u]
+  constants:
+    K: 1e200
+  dynamics:
+    x: v
+    v: K*K*x + u
+  discretization: euler
+  Ts: 0.1 s
+horizon:
+  prediction: 10
+cost:
+  Q: [1, 1]
+  R: [1]
