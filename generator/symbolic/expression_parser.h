@@ -33,7 +33,7 @@ struct SymbolTable {
   std::map<std::string, GiNaC::ex> symbols;
   // Numeric values of symbols that are named constants (they stay symbols in the result),
   // so that powers and values outside the double range are rejected at the operator.
-  GiNaC::exmap constant_values;
+  GiNaC::exmap constant_values = {};
 };
 
 // Largest |n| accepted in x^n when x depends on a state, input or parameter: larger powers
