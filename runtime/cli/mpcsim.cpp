@@ -157,7 +157,11 @@ int main(int argc, char** argv) {
                  "docs/thesis-reproduction.md");
   app.add_flag("--list", list, "list the controller variants in this build and exit");
   app.add_flag("--no-header", no_header, "print the indicator row only");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;  // --help is 0; every usage error is 1, as documented
+  }
 
   try {
     VariantRegistry& registry = generated_variants();

@@ -33,3 +33,20 @@ add_test(NAME mpcsim.ThesisReproduction
 set_tests_properties(mpcsim.ThesisReproduction PROPERTIES
                      PASS_REGULAR_EXPRESSION "mpcsim --thesis: [0-9]+ of [0-9]+ thesis configurations completed"
                      TIMEOUT 180)
+
+# Hostile command lines and roads: exit 1 with a message naming the flag or FILE:LINE, and a run
+# that made no control step is a failure (exit 2), not "ok".
+function(mpcsim_expect name exit match)
+  add_test(NAME mpcsim.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:mpcsim>;${ARGN}" -DEXIT=${exit} "-DMATCH=${match}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+endfunction()
+mpcsim_expect(NegativeMaxTimeIsRejected 1 "--max-time: '-1' is outside" --max-time -1)
+mpcsim_expect(NanMaxTimeIsRejected 1 "--max-time: 'nan' is not a finite number" --max-time nan --v-cap 5)
+mpcsim_expect(ZeroSpeedCapIsRejected 1 "--v-cap: '0' is outside" --v-cap 0)
+mpcsim_expect(NanCruiseSpeedIsRejected 1 "--cruise-speed: 'nan' is not a finite number" --cruise-speed nan)
+mpcsim_expect(InfiniteOffsetIsRejected 1 "--offset: 'inf' is not a finite number" --offset inf)
+mpcsim_expect(RunWithoutControlStepFails 2 "FAIL\\(no control step\\)"
+              -c kin_lat_hp25 -p kinematic --cruise-speed 10 -r ${CMAKE_CURRENT_SOURCE_DIR}/data/road_2m.csv)
+mpcsim_expect(BacktrackingRoadIsRejected 1 "road_backtracking.csv:4: error: the centre line turns back on itself"
+              -c kin_lat_hp25 -p kinematic --cruise-speed 10 -r ${CMAKE_CURRENT_SOURCE_DIR}/data/road_backtracking.csv)
