@@ -69,7 +69,9 @@ bool exceeds_double_range(const GiNaC::ex& e) {
   if (GiNaC::is_a<GiNaC::numeric>(e)) {
     const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
     static const GiNaC::numeric kLargest(std::numeric_limits<double>::max());
-    static const GiNaC::numeric kSmallest(std::numeric_limits<double>::denorm_min());
+    // 2^-1074, the smallest denormal, built exactly: cln throws "floating point underflow" when
+    // given a denormal double.
+    static const GiNaC::numeric kSmallest = GiNaC::numeric(1) / GiNaC::numeric(2).power(1074);
     if (!n.is_real()) return exceeds_double_range(n.real()) || exceeds_double_range(n.imag());
     return GiNaC::abs(n) > kLargest || (!n.is_zero() && GiNaC::abs(n) < kSmallest);
   }
@@ -156,7 +158,7 @@ class Parser {
     const std::size_t op_offset = pos_++;
     const NestingGuard guard(*this, op_offset);
     const GiNaC::ex exponent = parse_unary();  // recursion makes '^' right-associative
-    check_power(base, exponent, op_offset, "'^'");
+    if (check_power(base, exponent, op_offset, "'^'")) return GiNaC::ex(0);
     return evaluate(op_offset, "'^'", RealCheck::kNeeded, [&] { return GiNaC::pow(base, exponent); });
   }
 
@@ -238,7 +240,7 @@ class Parser {
                             (spec->arity == 1 ? " argument" : " arguments") + ", got " +
                             std::to_string(arguments.size()));
     }
-    if (name == "pow") check_power(arguments[0], arguments[1], name_offset, "'pow(...)'");
+    if (name == "pow" && check_power(arguments[0], arguments[1], name_offset, "'pow(...)'")) return GiNaC::ex(0);
     return evaluate(name_offset, "'" + name + "(...)'", RealCheck::kNeeded, [&] { return spec->build(arguments); });
   }
 
@@ -261,13 +263,18 @@ class Parser {
   // GiNaC raises exact numbers to exact powers exactly, so 2^1e308 or 9^9^9 would never end:
   // the size of a constant power is checked from doubles before GiNaC sees it. A power of an
   // expression of the variables is bounded too, since the discretisation expands it.
-  void check_power(const GiNaC::ex& base, const GiNaC::ex& exponent, std::size_t offset, const std::string& what) {
+  // Returns true if the power is 0 (a zero base to a positive constant power), which the caller
+  // returns as the number 0: GiNaC would keep e.g. 0^K and fail (0/0) differentiating it.
+  bool check_power(const GiNaC::ex& base, const GiNaC::ex& exponent, std::size_t offset, const std::string& what) {
     const std::optional<double> b = constant_value(base, table_.constant_values);
     const std::optional<double> e = constant_value(exponent, table_.constant_values);
     if (b && *b == 0 && !(e && *e > 0)) {
       fail(offset, what + " raises 0 to a power that is not a positive constant: undefined for exponents <= 0");
     }
-    if (!e) return;
+    if (b && *b < 0 && !(e && std::nearbyint(*e) == *e)) {
+      fail(offset, what + " raises a negative constant to a power that is not a constant integer: not a real number");
+    }
+    if (!e) return false;
     if (!std::isfinite(*e)) fail(offset, what + ": the exponent is outside the double range");
     if (!b) {
       if (std::fabs(*e) > kMaxVariablePowerExponent) {
@@ -276,17 +283,18 @@ class Parser {
         fail(offset, what + ": exponent " + shown.str() + " is too large for a power of a variable expression (limit " +
                          std::to_string(kMaxVariablePowerExponent) + "; its expansion would not end in reasonable time)");
       }
-      return;
+      return false;
     }
     if (*b == 0 || std::fabs(*b) == 1) {
       if (std::fabs(*e) > 1e6) fail(offset, what + ": the exponent is too large (limit 1e6)");
-      return;
+      return *b == 0;
     }
     const double log10_magnitude = *e * std::log10(std::fabs(*b));
-    if (log10_magnitude > 308 || std::fabs(*e) > 1e6) {
+    if (log10_magnitude > 308 || log10_magnitude < -324 || std::fabs(*e) > 1e6) {
       fail(offset, what + " gives a value outside the double range (about 1e" +
                        std::to_string(static_cast<long long>(std::min(log10_magnitude, 1e18))) + ")");
     }
+    return false;
   }
 
   // GiNaC evaluates eagerly and throws on e.g. 1/0, log(0), tan(pi/2); report
