@@ -225,7 +225,7 @@ namespace qp {
 //
 //   Start. x = −H⁻¹ f (the unconstrained minimiser), 𝒜 = ∅. This is dual feasible (u = ∅ ≥ 0).
 //
-//   Step 1 (choose). If no constraint has sₖ(x) < −tol, x is optimal: stop. Otherwise pick a
+//   Step 1 (choose). If no constraint has sₖ(x)/‖nₖ‖ < −tol·(1 + |bₖ|/‖nₖ‖), x is optimal: stop. Otherwise pick a
 //   violated p (any violated one keeps the method correct). Warm start: first the constraints of
 //   the previous solve's final active set, in their previous order; otherwise the most violated
 //   one, measured as sₖ / ‖nₖ‖.  u⁺ = 0 is the multiplier of p.
@@ -284,12 +284,14 @@ namespace qp {
 //     condensed rows only their nonzero span (rate rows are two-element differences).
 //
 // STATUS
-//   kOptimal          all violations ≤ tol at x, u ≥ 0.
+//   kOptimal          all violations ≤ tol·(‖nₖ‖ + |bₖ|) at x, u ≥ 0, and the final KKT check
+//                     (kkt_met: stationarity relative to ‖H‖ and ‖x‖) holds.
 //   kMaxIterations    add + drop steps reached max_iterations; the result is the last iterate.
 //   kInfeasible       a violated constraint can be neither reached (t₂ = ∞) nor traded (t₁ = ∞),
 //                     or some lower bound exceeds its upper bound.
 //   kNumericalFailure H not positive definite (Cholesky pivot ≤ ε_piv·Hᵢᵢ), NaN/Inf in data,
-//                     or a row layout that does not fit (see qp_pack_rows).
+//                     a row layout that does not fit (see qp_pack_rows), or a final point whose
+//                     KKT residuals miss the tolerance: it is never called optimal.
 //   In every case result.x is finite (last iterate, or the origin clipped to the bounds).
 // ============================================================================================
 
@@ -408,6 +410,8 @@ struct QpDualActiveSet {
   // Linear dependence of a new normal on the active ones: ‖d₂‖ ≤ kDependence · ‖d‖.
   static constexpr Scalar kDependence = sizeof(Scalar) <= 4 ? Scalar(3e-5) : Scalar(1e-10);
   static constexpr Scalar kDefaultTolerance = sizeof(Scalar) <= 4 ? Scalar(1e-5) : Scalar(1e-9);
+  // √ε: the final stationarity check asks for x to about half the digits (see kkt_met).
+  static constexpr Scalar kSqrtEpsilon = sizeof(Scalar) <= 4 ? Scalar(3.4526698e-04) : Scalar(1.4901161193847656e-08);
 
   static Scalar abs(Scalar v) { return std::fabs(v); }
   static Scalar max(Scalar a, Scalar b) { return a > b ? a : b; }
@@ -707,13 +711,23 @@ struct QpDualActiveSet {
 
   // --- step 1: choose a violated constraint --------------------------------------------------
 
+  // The violation accepted on a side with bound b, as a distance (violation / ‖aᵣ‖ for a row):
+  // tol·(1 + |b| / ‖aᵣ‖), so that a bound of 1e6 is not held to 1e-9 (rounding alone exceeds
+  // that), and a QP whose rows or objective are rescaled stops at the same point.
+  static Scalar tolerance_at(Scalar tol, Scalar bound) { return tol * (Scalar(1) + abs(bound)); }
+  static bool violated_beyond_tolerance(const Qp& qp, int group, Scalar violation, Scalar bound, Scalar tol) {
+    const Scalar distance_scale = is_row(group) ? row_scale(qp, group) : Scalar(1);
+    return violation * distance_scale > tolerance_at(tol, bound * distance_scale);
+  }
+
   static int choose(const Qp& qp, const QpSettings& settings, const Workspace& ws, Scalar tol) {
     if (settings.warm_start && ws.previous_count > 0) {
       for (int a = 0; a < ws.previous_count; ++a) {
         const int id = ws.previous_active[a];
         if (id < 0 || id >= 2 * (M + N)) continue;  // defensive: stale or uninitialised memory
         if (ws.group_side[id >> 1] != 0 || !side_exists(qp, id)) continue;
-        if (slack(qp, id, ws.x) < -tol) return id;
+        const Scalar s = slack(qp, id, ws.x);
+        if (s < Scalar(0) && violated_beyond_tolerance(qp, id >> 1, -s, rhs(qp, id), tol)) return id;
       }
     }
     int best = -1;
@@ -727,10 +741,13 @@ struct QpDualActiveSet {
       if (!has_lower && !has_upper) continue;
       // One row product serves both sides: s(lower) = aᵀx − lbA, s(upper) = ubA − aᵀx.
       const Scalar value = row ? row_dot(qp, group, ws.x) : ws.x[group - M];
-      const bool below = has_lower && lower - value > tol;
-      const bool above = has_upper && value - upper > tol;
-      if (!below && !above) continue;
+      const bool below_at_all = has_lower && lower - value > Scalar(0);
+      const bool above_at_all = has_upper && value - upper > Scalar(0);
+      if (!below_at_all && !above_at_all) continue;
       const Scalar distance_scale = row ? row_scale(qp, group) : Scalar(1);  // only for violated rows
+      const bool below = below_at_all && (lower - value) * distance_scale > tolerance_at(tol, lower * distance_scale);
+      const bool above = above_at_all && (value - upper) * distance_scale > tolerance_at(tol, upper * distance_scale);
+      if (!below && !above) continue;
       if (below && (lower - value) * distance_scale > best_violation) {
         best_violation = (lower - value) * distance_scale;
         best = 2 * group;
@@ -1107,6 +1124,28 @@ struct QpDualActiveSet {
     result.dual_residual = finite_or_infinity(dual);
   }
 
+  // The final KKT check, on the reported point and multipliers (report() computed the residuals):
+  // `optimal` only if every violation is within tol·(1 + largest finite |bound|) and
+  //     ‖Hx + f + Aᵀy_rows + y_bounds‖∞ ≤ max(tol, √ε) · maxᵢ Hᵢᵢ · (1 + ‖x‖∞).
+  // Divided by ‖H‖ (≤ maxᵢ Hᵢᵢ for H ≻ 0) the residual bounds the error of x, so the test does not
+  // depend on how H, f and the rows are scaled; a gradient whose rounding alone exceeds it (an
+  // entry of 1e18 cancelled by multipliers of 1e18 against H ~ 1e4) is not certified.
+  static bool kkt_met(const Qp& qp, const Result& result, Scalar tol) {
+    Scalar h_max = Scalar(0), x_max = Scalar(0), bound_max = Scalar(0);
+    for (int i = 0; i < N; ++i) {
+      h_max = max(h_max, qp.h(i, i));
+      x_max = max(x_max, abs(result.x[i]));
+      if (finite_bound(qp.lb[i])) bound_max = max(bound_max, abs(qp.lb[i]));
+      if (finite_bound(qp.ub[i])) bound_max = max(bound_max, abs(qp.ub[i]));
+    }
+    for (int j = 0; j < M; ++j) {
+      if (finite_bound(qp.lbA[j])) bound_max = max(bound_max, abs(qp.lbA[j]));
+      if (finite_bound(qp.ubA[j])) bound_max = max(bound_max, abs(qp.ubA[j]));
+    }
+    const Scalar dual_tolerance = max(tol, kSqrtEpsilon) * h_max * (Scalar(1) + x_max);
+    return result.primal_residual <= tolerance_at(tol, bound_max) && result.dual_residual <= dual_tolerance;
+  }
+
   static bool x_is_finite(const Workspace& ws) {
     for (int i = 0; i < N; ++i)
       if (!std::isfinite(ws.x[i])) return false;
@@ -1144,8 +1183,9 @@ struct QpDualActiveSet {
       report(qp, ws, iterations, false, result);
       return QpStatus::kNumericalFailure;
     }
-    if (status == QpStatus::kOptimal || status == QpStatus::kMaxIterations) remember_active_set(ws);
     report(qp, ws, iterations, status != QpStatus::kNumericalFailure, result);
+    if (status == QpStatus::kOptimal && !kkt_met(qp, result, tol)) status = QpStatus::kNumericalFailure;
+    if (status == QpStatus::kOptimal || status == QpStatus::kMaxIterations) remember_active_set(ws);
     return status;
   }
 };
