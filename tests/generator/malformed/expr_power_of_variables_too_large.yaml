@@ -1,4 +1,4 @@
-# expect: 9:17: exponent 1000 is too large for a power of a variable expression
+# expect: 9:15: exponent 1000 is too large for a power of a variable expression
 # defect: rk4 expands (x+v+u)^1000 for minutes
 name: malformed_case
 model:
