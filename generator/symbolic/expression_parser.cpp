@@ -292,7 +292,7 @@ class Parser {
     const double log10_magnitude = *e * std::log10(std::fabs(*b));
     if (log10_magnitude > 308 || log10_magnitude < -324 || std::fabs(*e) > 1e6) {
       fail(offset, what + " gives a value outside the double range (about 1e" +
-                       std::to_string(static_cast<long long>(std::min(log10_magnitude, 1e18))) + ")");
+                       std::to_string(static_cast<long long>(std::max(-1e18, std::min(log10_magnitude, 1e18)))) + ")");
     }
     return false;
   }

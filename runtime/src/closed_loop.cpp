@@ -112,7 +112,7 @@ RunResult run_closed_loop(const Path& path, Plant& plant, Controller& controller
     finder.find(x.X, x.Y, step_distance, stages, selection);
     const std::size_t nearest = selection.index[0];
     if (selection.reached_end) {  // the horizon runs off the path: the drive is over
-      completed = true;
+      completed = step > 0;       // without one control step nothing was driven (road shorter than a horizon)
       final_offset = lateral_offset(path, nearest, x.X, x.Y);
       distance = selection.s[0];
       break;

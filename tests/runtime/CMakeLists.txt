@@ -46,7 +46,7 @@ mpcsim_expect(NanMaxTimeIsRejected 1 "--max-time: 'nan' is not a finite number" 
 mpcsim_expect(ZeroSpeedCapIsRejected 1 "--v-cap: '0' is outside" --v-cap 0)
 mpcsim_expect(NanCruiseSpeedIsRejected 1 "--cruise-speed: 'nan' is not a finite number" --cruise-speed nan)
 mpcsim_expect(InfiniteOffsetIsRejected 1 "--offset: 'inf' is not a finite number" --offset inf)
-mpcsim_expect(RunWithoutControlStepFails 2 "FAIL\\(no control step\\)"
+mpcsim_expect(RunWithoutControlStepFails 2 "FAIL\\(unfinished no control step\\)"
               -c kin_lat_hp25 -p kinematic --cruise-speed 10 -r ${CMAKE_CURRENT_SOURCE_DIR}/data/road_2m.csv)
 mpcsim_expect(BacktrackingRoadIsRejected 1 "road_backtracking.csv:4: error: the centre line turns back on itself"
               -c kin_lat_hp25 -p kinematic --cruise-speed 10 -r ${CMAKE_CURRENT_SOURCE_DIR}/data/road_backtracking.csv)

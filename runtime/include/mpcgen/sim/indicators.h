@@ -29,9 +29,9 @@ struct Indicators {
   bool left_road = false;  // |lateral deviation| > road width / 2 at some step
   bool reentered = true;   // back within the tolerance of the centre line at the end
   // A run without a single control step (the road ends inside the first horizon) measured
-  // nothing, so it is no success whatever the other flags say.
+  // nothing: the closed loop reports it as not completed.
   bool no_steps() const { return steps == 0; }
-  bool failure() const { return left_road || !completed || !reentered || no_steps(); }
+  bool failure() const { return left_road || !completed || !reentered; }
 };
 
 class IndicatorAccumulator {
