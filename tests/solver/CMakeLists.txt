@@ -16,10 +16,13 @@ target_link_libraries(solver_ipopt_test PRIVATE ${thesis_solvers} mpcgen_ipopt_r
 target_compile_definitions(solver_ipopt_test PRIVATE MPCGEN_GENERATED_DIR="${MPCGEN_GENERATED_DIR}")
 gtest_discover_tests(solver_ipopt_test DISCOVERY_TIMEOUT 60)
 
-# Its own executable: it replaces the global operator new and malloc.
-add_executable(no_allocation_test no_allocation_test.cpp)
-target_link_libraries(no_allocation_test PRIVATE ${thesis_solvers} GTest::gtest_main)
-gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)
+# Its own executable: it replaces the global operator new and malloc. Not in a sanitizer build:
+# AddressSanitizer must own malloc itself (its runtime aborts at start-up when replaced).
+if(NOT MPCGEN_SANITIZE)
+  add_executable(no_allocation_test no_allocation_test.cpp)
+  target_link_libraries(no_allocation_test PRIVATE ${thesis_solvers} GTest::gtest_main)
+  gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)
+endif()
 
 # Each emitted folder compiles on its own with the emitted code's contract and no include path.
 foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
