@@ -17,13 +17,21 @@ bool depends_on_any(const GiNaC::ex& e, const std::vector<GiNaC::realsymbol>& sy
   return false;
 }
 
+// A row of the model or its Jacobians that GiNaC cannot evaluate with the constants' values
+// (e.g. 0/0 in the derivative of sqrt(3*K*u - 9*u) with K = 3); lower_dynamics locates it.
+struct RowEvaluationError {
+  std::size_t row;
+  std::string message;
+};
+
 JacobianStructure classify(const std::vector<GiNaC::ex>& g, const std::vector<GiNaC::realsymbol>& wrt,
                            const std::vector<GiNaC::realsymbol>& variables, const GiNaC::exmap& constant_values) {
   JacobianStructure J;
   J.rows = static_cast<int>(g.size());
   J.cols = static_cast<int>(wrt.size());
-  for (const auto& gi : g) {
-    for (const auto& s : wrt) {
+  for (std::size_t row = 0; row < g.size(); ++row) {
+    const GiNaC::ex& gi = g[row];
+    for (const auto& s : wrt) try {
       JacobianEntry entry;
       entry.expression = gi.diff(s);
       if (entry.expression.is_zero()) {
@@ -42,6 +50,8 @@ JacobianStructure classify(const std::vector<GiNaC::ex>& g, const std::vector<Gi
       }
       if (entry.kind == EntryKind::kVariable) entry.value_index = J.num_variable++;
       J.entries.push_back(entry);
+    } catch (const std::exception& e) {
+      throw RowEvaluationError{row, e.what()};
     }
   }
   return J;
@@ -67,9 +77,17 @@ JacobianStructure dense_structure(int rows, int cols) {
 void check_emitted_numbers(const Description& d, const ProblemIR& ir, const GiNaC::exmap& constant_values) {
   const auto check = [&](const GiNaC::ex& e, std::size_t row, const std::string& what) {
     const auto& eq = d.model.dynamics[row];
-    const GiNaC::ex value = e.subs(constant_values);
-    if (symbolic::exceeds_double_range(e) || symbolic::exceeds_double_range(value) ||
-        symbolic::exceeds_double_range(value.evalf())) {
+    bool out_of_range = false;
+    try {
+      const GiNaC::ex value = e.subs(constant_values);
+      out_of_range = symbolic::exceeds_double_range(e) || symbolic::exceeds_double_range(value) ||
+                     symbolic::exceeds_double_range(value.evalf());
+    } catch (const std::exception& error) {  // e.g. 0/0 once the constants are substituted
+      throw DescriptionError(eq.where, "in the dynamics of '" + d.model.states[static_cast<std::size_t>(eq.state)] +
+                                           "': " + what + " cannot be evaluated with the constants' values (" +
+                                           error.what() + ")");
+    }
+    if (out_of_range) {
       throw DescriptionError(eq.where, "in the dynamics of '" + d.model.states[static_cast<std::size_t>(eq.state)] +
                                            "': " + what + " has a number outside the double range");
     }
@@ -119,8 +137,15 @@ void lower_dynamics(const Description& d, ProblemIR& ir) {
   std::vector<GiNaC::realsymbol> variables = ir.state_symbols;
   variables.insert(variables.end(), ir.input_symbols.begin(), ir.input_symbols.end());
   variables.insert(variables.end(), ir.parameter_symbols.begin(), ir.parameter_symbols.end());
-  ir.A = classify(ir.discrete_rhs, ir.state_symbols, variables, constant_values);
-  ir.B = classify(ir.discrete_rhs, ir.input_symbols, variables, constant_values);
+  try {
+    ir.A = classify(ir.discrete_rhs, ir.state_symbols, variables, constant_values);
+    ir.B = classify(ir.discrete_rhs, ir.input_symbols, variables, constant_values);
+  } catch (const RowEvaluationError& e) {
+    const auto& eq = d.model.dynamics[e.row];
+    throw DescriptionError(eq.where, "in the dynamics of '" + d.model.states[e.row] +
+                                         "': its Jacobian cannot be evaluated with the constants' values (" +
+                                         e.message + ")");
+  }
   check_emitted_numbers(d, ir, constant_values);
 }
 

@@ -1,7 +1,7 @@
 // Fuzz target: the expression parser (generator/symbolic) on one line of maths, then the
 // derivatives the generator takes (by every symbol). Parse errors must point into the text and
 // never be internal; a parsed expression must hold only finite real numbers with the constant
-// K = 3 substituted, and differentiating and evaluating it must not throw.
+// K = 3 substituted, and differentiating it must not throw.
 #include <cstddef>
 #include <cstdint>
 #include <exception>
@@ -24,9 +24,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   try {
-    // Derivatives may leave the double range (the generator reports that at the dynamics
-    // entry); they must not throw, nor may evaluating them with the constant's value.
-    for (const GiNaC::realsymbol& s : {x, v, u}) (void)parsed.expression.diff(s).subs(table.constant_values).evalf();
+    // Derivatives may leave the double range or be 0/0 with the constant's value (sqrt(3*K*u - 9*u)
+    // at K = 3): the generator reports those at the dynamics entry (fuzz_description checks
+    // that). Taking them must not throw.
+    for (const GiNaC::realsymbol& s : {x, v, u}) (void)parsed.expression.diff(s);
     if (mpcgen::symbolic::exceeds_double_range(parsed.expression.subs(table.constant_values)))
       mpcgen_fuzz::finding("accepted an expression with a number outside the double range");
   } catch (const std::exception& e) {
