@@ -4,7 +4,13 @@ if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3)
 endif()
 find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
-foreach(part symbolic reference qp generator solver runtime bench embed package python octave)
+# A sanitizer or fuzz build leaves out embed/ (it cross-compiles for Cortex-M and aarch64 and runs
+# under qemu, where none of the host code the sanitizers instrument runs) and the parts that load
+# our code into Python or Octave processes, which do not carry the sanitizer runtimes.
+foreach(part symbolic reference qp generator solver runtime bench embed package python octave fuzz)
+  if((MPCGEN_SANITIZE OR MPCGEN_FUZZ) AND part MATCHES "^(embed|package|python|octave)$")
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -17,13 +17,21 @@ bool depends_on_any(const GiNaC::ex& e, const std::vector<GiNaC::realsymbol>& sy
   return false;
 }
 
+// A row of the model or its Jacobians that GiNaC cannot evaluate with the constants' values
+// (e.g. 0/0 in the derivative of sqrt(3*K*u - 9*u) with K = 3); lower_dynamics locates it.
+struct RowEvaluationError {
+  std::size_t row;
+  std::string message;
+};
+
 JacobianStructure classify(const std::vector<GiNaC::ex>& g, const std::vector<GiNaC::realsymbol>& wrt,
                            const std::vector<GiNaC::realsymbol>& variables, const GiNaC::exmap& constant_values) {
   JacobianStructure J;
   J.rows = static_cast<int>(g.size());
   J.cols = static_cast<int>(wrt.size());
-  for (const auto& gi : g) {
-    for (const auto& s : wrt) {
+  for (std::size_t row = 0; row < g.size(); ++row) {
+    const GiNaC::ex& gi = g[row];
+    for (const auto& s : wrt) try {
       JacobianEntry entry;
       entry.expression = gi.diff(s);
       if (entry.expression.is_zero()) {
@@ -42,6 +50,8 @@ JacobianStructure classify(const std::vector<GiNaC::ex>& g, const std::vector<Gi
       }
       if (entry.kind == EntryKind::kVariable) entry.value_index = J.num_variable++;
       J.entries.push_back(entry);
+    } catch (const std::exception& e) {
+      throw RowEvaluationError{row, e.what()};
     }
   }
   return J;
@@ -61,14 +71,52 @@ JacobianStructure dense_structure(int rows, int cols) {
   return J;
 }
 
+// The discretisation and differentiation multiply constants together (Ts/6, 2*L, ...), so a
+// description whose every expression is in range can still produce a literal or a Jacobian
+// constant outside the double range: report it at the dynamics entry of its row.
+void check_emitted_numbers(const Description& d, const ProblemIR& ir, const GiNaC::exmap& constant_values) {
+  const auto check = [&](const GiNaC::ex& e, std::size_t row, const std::string& what) {
+    const auto& eq = d.model.dynamics[row];
+    bool out_of_range = false;
+    try {
+      const GiNaC::ex value = e.subs(constant_values);
+      out_of_range = symbolic::exceeds_double_range(e) || symbolic::exceeds_double_range(value) ||
+                     symbolic::exceeds_double_range(value.evalf());
+    } catch (const std::exception& error) {  // e.g. 0/0 once the constants are substituted
+      throw DescriptionError(eq.where, "in the dynamics of '" + d.model.states[static_cast<std::size_t>(eq.state)] +
+                                           "': " + what + " cannot be evaluated with the constants' values (" +
+                                           error.what() + ")");
+    }
+    if (out_of_range) {
+      throw DescriptionError(eq.where, "in the dynamics of '" + d.model.states[static_cast<std::size_t>(eq.state)] +
+                                           "': " + what + " has a number outside the double range");
+    }
+  };
+  std::vector<std::size_t> row_of_state(ir.discrete_rhs.size(), 0);
+  for (std::size_t k = 0; k < d.model.dynamics.size(); ++k) row_of_state[static_cast<std::size_t>(d.model.dynamics[k].state)] = k;
+  for (std::size_t i = 0; i < ir.discrete_rhs.size(); ++i) {
+    check(ir.discrete_rhs[i], row_of_state[i], "the discretised model");
+    for (const auto* J : {&ir.A, &ir.B}) {
+      for (int j = 0; j < J->cols; ++j) {
+        const JacobianEntry& entry = J->entries[i * static_cast<std::size_t>(J->cols) + static_cast<std::size_t>(j)];
+        check(entry.expression, row_of_state[i], "its Jacobian");
+        if (entry.kind == EntryKind::kConstant && !std::isfinite(entry.constant)) {
+          throw DescriptionError(d.model.dynamics[row_of_state[i]].where, "in the dynamics of '" + d.model.states[i] +
+                                                                            "': its Jacobian has a number outside the double range");
+        }
+      }
+    }
+  }
+}
+
 void lower_dynamics(const Description& d, ProblemIR& ir) {
   symbolic::SymbolTable table;
   for (const auto& s : ir.state_symbols) table.symbols[s.get_name()] = s;
   for (const auto& s : ir.input_symbols) table.symbols[s.get_name()] = s;
   for (const auto& s : ir.parameter_symbols) table.symbols[s.get_name()] = s;
-  for (const auto& s : ir.constant_symbols) table.symbols[s.get_name()] = s;
   table.require_derivatives = true;  // a derivative undefined at a reference would fail every solve there
   for (std::size_t i = 0; i < ir.constant_symbols.size(); ++i) {
+    table.symbols[ir.constant_symbols[i].get_name()] = ir.constant_symbols[i];
     table.constant_values[ir.constant_symbols[i]] = GiNaC::numeric(d.model.constants[i].value);
   }
   for (const auto& eq : d.model.dynamics) {
@@ -94,8 +142,16 @@ void lower_dynamics(const Description& d, ProblemIR& ir) {
   }
   variables.insert(variables.end(), ir.input_symbols.begin(), ir.input_symbols.end());
   variables.insert(variables.end(), ir.parameter_symbols.begin(), ir.parameter_symbols.end());
-  ir.A = classify(ir.discrete_rhs, ir.state_symbols, variables, constant_values);
-  ir.B = classify(ir.discrete_rhs, ir.input_symbols, variables, constant_values);
+  try {
+    ir.A = classify(ir.discrete_rhs, ir.state_symbols, variables, constant_values);
+    ir.B = classify(ir.discrete_rhs, ir.input_symbols, variables, constant_values);
+  } catch (const RowEvaluationError& e) {
+    const auto& eq = d.model.dynamics[e.row];
+    throw DescriptionError(eq.where, "in the dynamics of '" + d.model.states[e.row] +
+                                         "': its Jacobian cannot be evaluated with the constants' values (" +
+                                         e.message + ")");
+  }
+  check_emitted_numbers(d, ir, constant_values);
 }
 
 int add_slack(ProblemIR& ir, const std::optional<SoftPenalty>& soft, const std::string& set) {

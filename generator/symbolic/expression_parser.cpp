@@ -4,7 +4,12 @@
 #include "function_table.h"
 #include "number_scanner.h"
 
+#include <algorithm>
+#include <cmath>
 #include <exception>
+#include <limits>
+#include <optional>
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -59,6 +64,36 @@ bool contains_imaginary(const GiNaC::ex& e) {
   return false;
 }
 
+}  // namespace
+
+bool exceeds_double_range(const GiNaC::ex& e) {
+  if (GiNaC::is_a<GiNaC::numeric>(e)) {
+    const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
+    static const GiNaC::numeric kLargest(std::numeric_limits<double>::max());
+    // 2^-1074, the smallest denormal, built exactly: cln throws "floating point underflow" when
+    // given a denormal double.
+    static const GiNaC::numeric kSmallest = GiNaC::numeric(1) / GiNaC::numeric(2).power(1074);
+    if (!n.is_real()) return exceeds_double_range(n.real()) || exceeds_double_range(n.imag());
+    return GiNaC::abs(n) > kLargest || (!n.is_zero() && GiNaC::abs(n) < kSmallest);
+  }
+  for (std::size_t i = 0; i < e.nops(); ++i) {
+    if (exceeds_double_range(e.op(i))) return true;
+  }
+  return false;
+}
+
+namespace {
+
+// The value of a constant expression as a double, if it is one (after substituting the
+// named constants); evalf is safe here because every power inside was already bounded.
+std::optional<double> constant_value(const GiNaC::ex& e, const GiNaC::exmap& constant_values) {
+  const GiNaC::ex value = e.subs(constant_values).evalf();
+  if (!GiNaC::is_a<GiNaC::numeric>(value)) return std::nullopt;
+  const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(value);
+  if (!n.is_real()) return std::nullopt;
+  return n.to_double();
+}
+
 class Parser {
  public:
   Parser(const std::string& text, const SymbolTable& table) : text_(text), table_(table) {}
@@ -84,9 +119,11 @@ class Parser {
     while (true) {
       skip_space();
       if (at_end() || (peek() != '+' && peek() != '-')) return result;
+      const std::size_t op_offset = pos_;
       const char op = text_[pos_++];
       const GiNaC::ex rhs = parse_product();
-      result = op == '+' ? result + rhs : result - rhs;
+      result = evaluate(op_offset, std::string("'") + op + "'", RealCheck::kNotNeeded,
+                        [&] { return op == '+' ? result + rhs : result - rhs; });
     }
   }
 
@@ -127,6 +164,7 @@ class Parser {
     skip_space();
     const std::size_t exponent_offset = pos_;
     const GiNaC::ex exponent = parse_unary();  // recursion makes '^' right-associative
+    if (check_power(base, exponent, op_offset, "'^'")) return GiNaC::ex(0);
     check_derivative(op_offset, "pow", {base, exponent},
                      {text_.substr(base_offset, base_end - base_offset), text_.substr(exponent_offset, pos_ - exponent_offset)});
     return evaluate(op_offset, "'^'", RealCheck::kNeeded, [&] { return GiNaC::pow(base, exponent); });
@@ -214,6 +252,7 @@ class Parser {
                             (spec->arity == 1 ? " argument" : " arguments") + ", got " +
                             std::to_string(arguments.size()));
     }
+    if (name == "pow" && check_power(arguments[0], arguments[1], name_offset, "'pow(...)'")) return GiNaC::ex(0);
     check_derivative(name_offset, name, arguments, arguments_text);
     return evaluate(name_offset, "'" + name + "(...)'", RealCheck::kNeeded, [&] { return spec->build(arguments); });
   }
@@ -242,6 +281,43 @@ class Parser {
     return std::to_string(distance) + (distance == 1 ? " character" : " characters") + " earlier";
   }
 
+  // GiNaC raises exact numbers to exact powers exactly, so 2^1e308 or 9^9^9 would never end:
+  // the size of a constant power is checked from doubles before GiNaC sees it. A power of an
+  // expression of the variables is bounded too, since the discretisation expands it.
+  // Returns true if the power is 0 (a zero base to a positive constant power), which the caller
+  // returns as the number 0: GiNaC would keep e.g. 0^K and fail (0/0) differentiating it.
+  bool check_power(const GiNaC::ex& base, const GiNaC::ex& exponent, std::size_t offset, const std::string& what) {
+    const std::optional<double> b = constant_value(base, table_.constant_values);
+    const std::optional<double> e = constant_value(exponent, table_.constant_values);
+    if (b && *b == 0 && !(e && *e > 0)) {
+      fail(offset, what + " raises 0 to a power that is not a positive constant: undefined for exponents <= 0");
+    }
+    if (b && *b < 0 && !(e && std::nearbyint(*e) == *e)) {
+      fail(offset, what + " raises a negative constant to a power that is not a constant integer: not a real number");
+    }
+    if (!e) return false;
+    if (!std::isfinite(*e)) fail(offset, what + ": the exponent is outside the double range");
+    if (!b) {
+      if (std::fabs(*e) > kMaxVariablePowerExponent) {
+        std::ostringstream shown;
+        shown << exponent;
+        fail(offset, what + ": exponent " + shown.str() + " is too large for a power of a variable expression (limit " +
+                         std::to_string(kMaxVariablePowerExponent) + "; its expansion would not end in reasonable time)");
+      }
+      return false;
+    }
+    if (*b == 0 || std::fabs(*b) == 1) {
+      if (std::fabs(*e) > 1e6) fail(offset, what + ": the exponent is too large (limit 1e6)");
+      return *b == 0;
+    }
+    const double log10_magnitude = *e * std::log10(std::fabs(*b));
+    if (log10_magnitude > 308 || log10_magnitude < -324 || std::fabs(*e) > 1e6) {
+      fail(offset, what + " gives a value outside the double range (about 1e" +
+                       std::to_string(static_cast<long long>(std::max(-1e18, std::min(log10_magnitude, 1e18)))) + ")");
+    }
+    return false;
+  }
+
   // GiNaC evaluates eagerly and throws on e.g. 1/0, log(0), tan(pi/2); report
   // those at the operator or function name. Complex results (log(-1), (-1)^0.5)
   // are rejected too: the emitted solver works in real arithmetic. Only powers
@@ -256,6 +332,13 @@ class Parser {
       fail(offset, "cannot evaluate " + what + ": " + e.what());
     }
     if (check == RealCheck::kNeeded && contains_imaginary(result)) fail(offset, what + " gives a complex value here");
+    if (!table_.constant_values.empty() || exceeds_double_range(result)) {
+      const GiNaC::ex with_constants = result.subs(table_.constant_values);
+      if (exceeds_double_range(with_constants)) fail(offset, what + " gives a value outside the double range");
+      if (check == RealCheck::kNeeded && contains_imaginary(with_constants.evalf())) {
+        fail(offset, what + " gives a complex value here with the constants' values");
+      }
+    }
     return result;
   }
 

@@ -29,6 +29,9 @@ struct Indicators {
   bool completed = false;  // reached the end of the path within the time limit
   bool left_road = false;  // |lateral deviation| > road width / 2 at some step
   bool reentered = true;   // back within the tolerance of the centre line at the end
+  // A run without a single control step (the road ends inside the first horizon) measured
+  // nothing: the closed loop reports it as not completed.
+  bool no_steps() const { return steps == 0; }
   bool failure() const { return left_road || !completed || !reentered; }
 };
 
