@@ -139,7 +139,9 @@ TEST(RobustnessSweep, RunsEveryGridPointLikeADirectClosedLoop) {
         const RunResult direct = run_closed_loop(make_thesis_corner(corner), *plant, *controller, scenario);
         EXPECT_EQ(r.recovered, !direct.indicators.failure() && direct.indicators.nonoptimal_steps == 0) << variant;
         EXPECT_DOUBLE_EQ(r.zmax_cm, direct.indicators.zmax_cm) << variant;
-        EXPECT_DOUBLE_EQ(r.max_rate_deg_s, largest_applied_steering_rate(direct) * 180.0 / M_PI) << variant;
+        // The indicator divides by Ts, the log by the logged times' differences: equal to rounding.
+        EXPECT_NEAR(r.max_rate_deg_s, largest_applied_steering_rate(direct) * 180.0 / M_PI, 1e-9 * r.max_rate_deg_s)
+            << variant;
       }
   // The thesis formulation leaves the road from 0.6 m; the robust one recovers from everything.
   EXPECT_FALSE(sweep.runs[1].recovered);
