@@ -115,10 +115,15 @@ RunResult run_closed_loop(const Path& path, Plant& plant, Controller& controller
     const double step_distance = std::max(x.vx, 0.1) * ts;
     finder.find(x.X, x.Y, step_distance, stages, selection);
     const std::size_t nearest = selection.index[0];
-    if (selection.reached_end) {  // the horizon runs off the path: the drive is over
-      completed = step > 0;       // without one control step nothing was driven (road shorter than a horizon)
+    // The horizon runs off the path: the drive is over (without one control step nothing was
+    // driven: a road shorter than a horizon).
+    auto end_of_drive = [&] {
+      completed = step > 0;
       final_offset = lateral_offset(path, nearest, x.X, x.Y);
       distance = selection.s[0];
+    };
+    if (selection.reached_end) {
+      end_of_drive();
       break;
     }
     builder.build(selection, x.psi, refs);
@@ -134,9 +139,7 @@ RunResult run_closed_loop(const Path& path, Plant& plant, Controller& controller
       else
         space_stages_at_times(path, step_distance / ts, planned, stage_times, selection);
       if (selection.reached_end) {  // the longer horizon runs off the path first
-        completed = true;
-        final_offset = lateral_offset(path, nearest, x.X, x.Y);
-        distance = selection.s[0];
+        end_of_drive();
         break;
       }
       builder.build(selection, x.psi, refs);
