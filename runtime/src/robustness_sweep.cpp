@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cmath>
-#include <map>
 #include <sstream>
 #include <thread>
 
@@ -38,7 +36,7 @@ RobustnessRun run_one(const VariantRegistry& registry, const std::string& varian
   scenario.profile_settings.mu = params.mu;
   scenario.profile_settings.gravity = params.gravity;
   scenario.initial_offset = offset;
-  scenario.record_log = true;
+  scenario.record_log = false;  // the indicators carry all the sweep reports, the steering rate included
   const RunResult run = run_closed_loop(path, *plant, *controller, scenario, params);
   return {variant,
           plant_kind,
