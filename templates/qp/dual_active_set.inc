@@ -9,6 +9,7 @@
 //
 //     min  ½ xᵀH x + fᵀx     s.t.   lbA ≤ A x ≤ ubA,   lb ≤ x ≤ ub,      H = Hᵀ ≻ 0,
 //
+// (optionally with some rows soft: an exact penalty on their violation instead, see SOFT ROWS)
 // with |bound| ≥ kQpInfinity meaning "no bound". Every finite side is one inequality in the
 // "≥" form  nₖᵀx ≥ bₖ  used below:
 //
@@ -82,6 +83,43 @@
 //   rounding accumulated by x ← x + t z; a step is kept only if it reduces the residual and keeps
 //   u ≥ 0.
 //
+// SOFT ROWS (DenseQp<…, kSoftRows = true>; without it none of this code is compiled)
+//
+//   A row with 0 < ρ = row_penalty[r] < ∞ is soft: each side k costs φ(vₖ) = ρ·vₖ + q·vₖ², vₖ =
+//   max(0, −sₖ(x)) its violation, q = row_quadratic[r] ≥ 0 — an exact (L1) penalty per row, with
+//   no slack variable. By duality, φ's subgradient at v = 0 is [0, ρ]: a soft side is an ordinary
+//   constraint whose multiplier is capped, 0 ≤ uₖ ≤ ρ, and for u > ρ the side is violated.
+//
+//   Saturation. Step 3 gets a third length,
+//        t₃ = min { (ρ − uⱼ)/(−rⱼ) : j soft, rⱼ < 0 }  and  ρ − u⁺ if p is soft,
+//   where a soft multiplier reaches its cap. There the side saturates: it leaves 𝒜 (or p is not
+//   added) and its term ρ·nₖ moves from N u into the linear term, f_eff = f − ρ nₖ. x is
+//   continuous at that point, so H x + f_eff = N u + u⁺ n_p stays exact and the dual path goes
+//   on (for q = 0 the same iteration continues; x and u are not touched).
+//   A saturated side equals the linear term −ρ nₖᵀx plus its reversal −nₖᵀx ≥ −bₖ (the row back
+//   inside its bound) with multiplier w = ρ − uₖ ∈ [0, ρ]. The reversal (id kReversed + k) is the
+//   only candidate of a saturated group in step 1, enters when violated, and is capped by ρ as
+//   well: when w reaches ρ, uₖ = 0 and the saturation ends (f_eff += ρ nₖ, the reversal leaves).
+//   Both transitions are f_eff −= ρ·n of the capped normal.
+//
+//   Quadratic weight (q > 0). On a saturated side φ = ρ v + q v² with v = bₖ − nₖᵀx ≥ 0 is smooth
+//   and quadratic: f_eff = f − (ρ + 2q bₖ) nₖ and H_eff = H + 2q nₖnₖᵀ. Since H changes, the
+//   factorisation does not carry over: a saturation (or its end) of a side with q > 0 restarts the
+//   method on the new subproblem (H_eff, f_eff) — x = −H_eff⁻¹f_eff, 𝒜 = ∅, warm started from
+//   the active set reached so far — which is again strictly convex and dual feasible. The cost is
+//   one factorisation per change of that saturation; the saturation of the previous solve is
+//   where the next one starts (warm start), so a row that stays violated costs nothing after its
+//   first solve. Each restart counts as an iteration: max_iterations bounds them.
+//   (Alternatives: explicit slack variables, one per soft row, grow n by the number of soft rows,
+//   O(n³) per solve; a regularised dual with a 1/(2q) diagonal needs a factorisation of
+//   changing dimension. Measured in docs/benchmarks.md.)
+//
+//   Reporting. y of a saturated side is −sign·(ρ + 2q·v) on its row (uₖ on the row's normal), plus
+//   the reversal's w with the opposite sign; the objective is ½xᵀHx + fᵀx + Σ φ(vₖ); soft rows
+//   are left out of the primal residual (their violation is paid for), and the final KKT check
+//   takes the stationarity of the original H, f with these multipliers, so it certifies the
+//   penalised problem. Warm start keeps the saturated sides in QpWorkspace::saturated.
+//
 // WHY THIS METHOD FOR SMALL DENSE MPC QPs
 //
 //   • Cheap start: the unconstrained minimiser needs no phase 1 and is usually close to the
@@ -129,7 +167,7 @@ struct QpSettings {
 // values from a[row_start[r]]. K is the capacity for those values (default: every row dense).
 // Set the spans, call qp_pack_rows() to place the rows one after another (it zeroes them), then
 // write coefficients through coefficient(r, c).
-template <int N, int M, int K = (M > 0 ? M : 1) * N>
+template <int N, int M, int K = (M > 0 ? M : 1) * N, bool kSoftRows = false>
 struct DenseQp {
   static_assert(N > 0, "a QP needs at least one variable");
   static_assert(M >= 0, "negative number of rows");
@@ -137,6 +175,7 @@ struct DenseQp {
   static constexpr int kRowSlots = M > 0 ? M : 1;
   static constexpr int kTriangle = N * (N + 1) / 2;
   static constexpr int kRowCapacity = K;
+  static constexpr int kSoftSlots = kSoftRows && M > 0 ? M : 1;
   Scalar H[kTriangle];  // Hᵢₖ for k ≥ i at upper_index(i, k)
   Scalar f[N];
   Scalar a[K];          // the rows' coefficients over their spans, one row after another
@@ -147,6 +186,11 @@ struct DenseQp {
   int row_begin[kRowSlots];
   int row_end[kRowSlots];
   int row_start[kRowSlots];
+  // With kSoftRows: row r is soft when 0 < row_penalty[r] < kQpInfinity. Each side then costs
+  // row_penalty[r]·v + row_quadratic[r]·v² for its violation v ≥ 0 instead of being a constraint
+  // (see SOFT ROWS above). A penalty of 0 (or ≥ kQpInfinity) keeps the row hard.
+  Scalar row_penalty[kSoftSlots];
+  Scalar row_quadratic[kSoftSlots];
 
   // Row i of the upper triangle starts after rows 0 … i−1 (N, N−1, … values).
   static constexpr int upper_index(int i, int k) { return i * (2 * N - i - 1) / 2 + k; }
@@ -161,8 +205,8 @@ struct DenseQp {
 
 // Places the rows one after another from their spans and zeroes their coefficients. Returns
 // false if a span is not within [0, N) or the rows need more than K values.
-template <int N, int M, int K>
-bool qp_pack_rows(DenseQp<N, M, K>& qp) {
+template <int N, int M, int K, bool S>
+bool qp_pack_rows(DenseQp<N, M, K, S>& qp) {
   int next = 0;
   for (int r = 0; r < M; ++r) {
     const int b = qp.row_begin[r], e = qp.row_end[r];
@@ -175,10 +219,13 @@ bool qp_pack_rows(DenseQp<N, M, K>& qp) {
 }
 
 // All solver memory. Keep it between calls: it carries the warm-start active set.
-template <int N, int M>
+template <int N, int M, bool kSoftRows = false>
 struct QpWorkspace {
   static constexpr int kGroups = M + N;  // rows, then bounds
   static constexpr int kTriangle = N * (N + 1) / 2;
+  static constexpr int kSoftSlots = kSoftRows && M > 0 ? M : 1;
+  static constexpr int kSoftVectors = kSoftRows ? N : 1;
+  static constexpr int kSoftTriangle = kSoftRows ? kTriangle : 1;
   Scalar Jt[N][N];        // Jᵀ: row i is column i of J = L⁻ᵀQ
   // R (upper triangular, active_count columns) column by column: Rᵢⱼ (i ≤ j) at j(j+1)/2 + i.
   // While factorising it holds U = Lᵀ row by row instead (DenseQp::upper_index).
@@ -193,9 +240,17 @@ struct QpWorkspace {
   Scalar u_trial[N];      // refinement candidate
   int active[N];          // constraint ids of the active set, in R order
   int active_count;
-  int group_side[kGroups];  // 0 inactive, 1 lower side active, 2 upper side active
+  // 0 inactive, 1 lower side active, 2 upper side active; plus 3 (lower) or 6 (upper) while a
+  // soft row's side is saturated (see SOFT ROWS), so group_side % 3 is the active part.
+  int group_side[kGroups];
   int previous_active[N];   // final active set of the last solve (warm start)
   int previous_count;       // -1 or 0: no warm start available
+  // Soft rows only: the sides saturated at the end of the last solve (0 none, 1 lower, 2 upper),
+  // which the next solve starts from; the effective linear term f_eff and, once a row with a
+  // quadratic weight saturates, the effective Hessian H_eff of the current saturation.
+  int saturated[kSoftSlots];
+  Scalar f_eff[kSoftVectors];
+  Scalar H_eff[kSoftTriangle];
 };
 
 template <int N, int M>
@@ -213,10 +268,10 @@ struct QpResult {
 
 // Implementation details, gathered in a class template so that nothing but the API above is
 // visible at namespace scope.
-template <int N, int M, int K = (M > 0 ? M : 1) * N>
+template <int N, int M, int K = (M > 0 ? M : 1) * N, bool kSoftRows = false>
 struct QpDualActiveSet {
-  using Qp = DenseQp<N, M, K>;
-  using Workspace = QpWorkspace<N, M>;
+  using Qp = DenseQp<N, M, K, kSoftRows>;
+  using Workspace = QpWorkspace<N, M, kSoftRows>;
   using Result = QpResult<N, M>;
 
   static constexpr Scalar kEpsilon =
@@ -235,6 +290,57 @@ struct QpDualActiveSet {
   static bool is_nan(Scalar v) { return std::isnan(v); }
   // `M > 0 &&` makes the row branch a compile-time dead branch when the QP has no rows.
   static constexpr bool is_row(int group) { return M > 0 && group < M; }
+
+  // Constraint ids (see SOFT ROWS): k = 2·group + side, and kReversed + k for the reversal of a
+  // saturated soft row's side k (normal −nₖ, bound −bₖ). Without soft rows no id is reversed and
+  // every branch below on it is a compile-time constant.
+  static constexpr int kReversed = 2 * (M + N);
+  static constexpr bool is_reversed(int id) { return kSoftRows && id >= kReversed; }
+  static constexpr int base_of(int id) { return is_reversed(id) ? id - kReversed : id; }
+  static constexpr int group_of(int id) { return base_of(id) >> 1; }
+  static constexpr int side_of(int id) { return base_of(id) & 1; }
+  // nₖ = +a (lower side, or the reversal of an upper side) or −a.
+  static constexpr bool negated(int id) { return (side_of(id) == 1) != is_reversed(id); }
+  static constexpr Scalar normal_sign(int id) { return negated(id) ? Scalar(-1) : Scalar(1); }
+
+  static bool is_soft(const Qp& qp, int group) {
+    if constexpr (kSoftRows) {
+      return is_row(group) && qp.row_penalty[group] > Scalar(0) && qp.row_penalty[group] < kQpInfinity;
+    } else {
+      (void)qp;
+      (void)group;
+      return false;
+    }
+  }
+  static Scalar penalty_of(const Qp& qp, int group) {
+    if constexpr (kSoftRows) return qp.row_penalty[group];
+    (void)qp;
+    (void)group;
+    return Scalar(0);
+  }
+  static Scalar quadratic_of(const Qp& qp, int group) {
+    if constexpr (kSoftRows) return qp.row_quadratic[group] > Scalar(0) ? qp.row_quadratic[group] : Scalar(0);
+    (void)qp;
+    (void)group;
+    return Scalar(0);
+  }
+  // The upper limit ρ of constraint id's multiplier: a soft row's side or its reversal.
+  static bool cap_of(const Qp& qp, int id, Scalar& cap) {
+    if (!kSoftRows || !is_soft(qp, group_of(id))) return false;
+    cap = penalty_of(qp, group_of(id));
+    return true;
+  }
+  static int saturated_side(const Workspace& ws, int group) {
+    if constexpr (kSoftRows) return is_row(group) ? ws.saturated[group] : 0;
+    (void)ws;
+    (void)group;
+    return 0;
+  }
+  // The linear term and Hessian of the current subproblem: f and H, or f_eff and H_eff.
+  struct Objective {
+    const Scalar* H;
+    const Scalar* f;
+  };
 
   // The active-set size, provably within [0, N] (for the compiler's bounds analysis).
   static int active_size(const Workspace& ws) {
@@ -286,19 +392,19 @@ struct QpDualActiveSet {
   // i of the lower triangle, yₖ += Hᵢₖxᵢ for k ≥ i (an axpy), and as the strict upper part of row
   // i, yᵢ += Σₖ>ᵢ Hᵢₖxₖ (a dot product, four rows at a time for four independent sums).
   template <bool kAbsolute>
-  static void multiply_h(const Qp& qp, const Scalar* x, Scalar* y) {
+  static void multiply_h(const Scalar* H, const Scalar* x, Scalar* y) {
     auto entry = [](Scalar v) { return kAbsolute ? abs(v) : v; };
     for (int k = 0; k < N; ++k) y[k] = Scalar(0);
     for (int i = 0; i < N; ++i) {
-      const Scalar* h = upper_row(qp.H, i);
+      const Scalar* h = upper_row(H, i);
       const Scalar xi = entry(x[i]);
       for (int k = i; k < N; ++k) y[k] += entry(h[k]) * xi;
     }
     int i = 0;
     if constexpr (N >= 4) {  // (for N < 4 the compiler cannot see that the block never runs)
       for (; i + 4 <= N; i += 4) {
-        const Scalar *h0 = upper_row(qp.H, i), *h1 = upper_row(qp.H, i + 1);
-        const Scalar *h2 = upper_row(qp.H, i + 2), *h3 = upper_row(qp.H, i + 3);
+        const Scalar *h0 = upper_row(H, i), *h1 = upper_row(H, i + 1);
+        const Scalar *h2 = upper_row(H, i + 2), *h3 = upper_row(H, i + 3);
         Scalar s0 = Scalar(0), s1 = Scalar(0), s2 = Scalar(0), s3 = Scalar(0);
         for (int k = i + 1; k < i + 4; ++k) {  // the corner: row r has entries for k > r only
           const Scalar xk = entry(x[k]);
@@ -320,7 +426,7 @@ struct QpDualActiveSet {
       }
     }
     for (; i < N; ++i) {
-      const Scalar* h = upper_row(qp.H, i);
+      const Scalar* h = upper_row(H, i);
       Scalar s = Scalar(0);
       for (int k = i + 1; k < N; ++k) s += entry(h[k]) * entry(x[k]);
       y[i] += s;
@@ -358,22 +464,25 @@ struct QpDualActiveSet {
 
   // nₖᵀv
   static Scalar normal_dot(const Qp& qp, int id, const Scalar* v) {
-    const int group = id >> 1;
+    const int group = group_of(id);
     const Scalar value = is_row(group) ? row_dot(qp, group, v) : v[group - M];
-    return (id & 1) ? -value : value;
+    return negated(id) ? -value : value;
   }
 
   // bₖ (only meaningful for finite sides)
-  static Scalar rhs(const Qp& qp, int id) {
-    const int group = id >> 1;
-    if (is_row(group)) return (id & 1) ? -qp.ubA[group] : qp.lbA[group];
-    return (id & 1) ? -qp.ub[group - M] : qp.lb[group - M];
+  static Scalar base_rhs(const Qp& qp, int id) {
+    const int group = group_of(id);
+    const bool upper = side_of(id) == 1;
+    if (is_row(group)) return upper ? -qp.ubA[group] : qp.lbA[group];
+    return upper ? -qp.ub[group - M] : qp.lb[group - M];
   }
+  static Scalar rhs(const Qp& qp, int id) { return is_reversed(id) ? -base_rhs(qp, id) : base_rhs(qp, id); }
 
   static bool side_exists(const Qp& qp, int id) {
-    const int group = id >> 1;
-    if (is_row(group)) return finite_bound((id & 1) ? qp.ubA[group] : qp.lbA[group]);
-    return finite_bound((id & 1) ? qp.ub[group - M] : qp.lb[group - M]);
+    const int group = group_of(id);
+    const bool upper = side_of(id) == 1;
+    if (is_row(group)) return finite_bound(upper ? qp.ubA[group] : qp.lbA[group]);
+    return finite_bound(upper ? qp.ub[group - M] : qp.lb[group - M]);
   }
 
   static Scalar slack(const Qp& qp, int id, const Scalar* x) { return normal_dot(qp, id, x) - rhs(qp, id); }
@@ -414,6 +523,9 @@ struct QpDualActiveSet {
       if (is_nan(qp.lb[i]) || is_nan(qp.ub[i])) return false;
     for (int j = 0; j < M; ++j) {
       if (is_nan(qp.lbA[j]) || is_nan(qp.ubA[j])) return false;
+      if constexpr (kSoftRows) {
+        if (is_nan(qp.row_penalty[j]) || is_nan(qp.row_quadratic[j]) || !(qp.row_quadratic[j] < kQpInfinity)) return false;
+      }
       const Row row = row_of(qp, j);
       if (!all_finite(row.values, row.length)) return false;
     }
@@ -434,9 +546,9 @@ struct QpDualActiveSet {
   // later row is read and written once per panel (a rank-4 update). The textbook dot-product forms are
   // several times slower here: their inner loops are reductions (a serial chain of additions the
   // compiler may not reorder) or update one row over and over (each pass waits for the last).
-  static bool finish_factor_row(const Qp& qp, Scalar* U, int k) {
+  static bool finish_factor_row(const Scalar* H, Scalar* U, int k) {
     Scalar* u = upper_row(U, k);
-    const Scalar h = upper_row(qp.H, k)[k];
+    const Scalar h = upper_row(H, k)[k];
     const Scalar pivot = u[k];
     if (!(pivot > kPivot * abs(h)) || !(h > Scalar(0))) return false;
     const Scalar diagonal = std::sqrt(pivot);
@@ -454,10 +566,10 @@ struct QpDualActiveSet {
     ws.Jt[m][m] = inverse_pivot;
   }
 
-  static bool factorize(const Qp& qp, Workspace& ws) {
+  static bool factorize(const Scalar* H, Workspace& ws) {
     constexpr int kPanel = 4;  // pivots per pass over the later rows
     Scalar* U = ws.R;
-    for (int t = 0; t < Qp::kTriangle; ++t) U[t] = qp.H[t];
+    for (int t = 0; t < Qp::kTriangle; ++t) U[t] = H[t];
     for (int k0 = 0; k0 < N; k0 += kPanel) {
       const int k1 = k0 + kPanel < N ? k0 + kPanel : N;
       // The panel's rows: each takes the panel rows above it, then is final.
@@ -468,7 +580,7 @@ struct QpDualActiveSet {
           const Scalar l = up[k];
           for (int j = k; j < N; ++j) uk[j] -= l * up[j];
         }
-        if (!finish_factor_row(qp, U, k)) return false;
+        if (!finish_factor_row(H, U, k)) return false;
       }
       if constexpr (N > kPanel) {  // (later rows exist only after a full panel)
         if (k1 < N) {
@@ -516,11 +628,11 @@ struct QpDualActiveSet {
   }
 
   // x = −H⁻¹f = −J Jᵀ f = −Σᵢ (Jtᵢ·f) Jtᵢ
-  static void unconstrained_minimizer(const Qp& qp, Workspace& ws) {
+  static void unconstrained_minimizer(const Scalar* f, Workspace& ws) {
     for (int k = 0; k < N; ++k) ws.x[k] = Scalar(0);
     for (int i = 0; i < N; ++i) {
       Scalar w = Scalar(0);
-      for (int k = 0; k <= i; ++k) w += ws.Jt[i][k] * qp.f[k];  // Jt = L⁻¹ is lower triangular
+      for (int k = 0; k <= i; ++k) w += ws.Jt[i][k] * f[k];  // Jt = L⁻¹ is lower triangular
       for (int k = 0; k <= i; ++k) ws.x[k] -= w * ws.Jt[i][k];
     }
   }
@@ -540,16 +652,35 @@ struct QpDualActiveSet {
     if (settings.warm_start && ws.previous_count > 0) {
       for (int a = 0; a < ws.previous_count; ++a) {
         const int id = ws.previous_active[a];
-        if (id < 0 || id >= 2 * (M + N)) continue;  // defensive: stale or uninitialised memory
-        if (ws.group_side[id >> 1] != 0 || !side_exists(qp, id)) continue;
+        if (id < 0 || id >= (kSoftRows ? 2 : 1) * kReversed) continue;  // defensive: stale or uninitialised memory
+        const int group = group_of(id);
+        if (ws.group_side[group] != 0 || !side_exists(qp, id)) continue;
+        // a reversal is a candidate exactly while its side is saturated, the side itself only while not
+        if (saturated_side(ws, group) != (is_reversed(id) ? side_of(id) + 1 : 0)) continue;
         const Scalar s = slack(qp, id, ws.x);
-        if (s < Scalar(0) && violated_beyond_tolerance(qp, id >> 1, -s, rhs(qp, id), tol)) return id;
+        if (s < Scalar(0) && violated_beyond_tolerance(qp, group, -s, rhs(qp, id), tol)) return id;
       }
     }
     int best = -1;
     Scalar best_violation = Scalar(0);
     for (int group = 0; group < M + N; ++group) {
       if (ws.group_side[group] != 0) continue;  // an active group's other side cannot be violated
+      if constexpr (kSoftRows) {
+        // A saturated side: only its reversal (the row back inside its bound) can be violated.
+        const int saturated = saturated_side(ws, group);
+        if (saturated != 0) {
+          const int id = kReversed + 2 * group + saturated - 1;
+          const Scalar s = slack(qp, id, ws.x);
+          if (s < Scalar(0)) {
+            const Scalar distance_scale = row_scale(qp, group);
+            if (-s * distance_scale > tolerance_at(tol, rhs(qp, id) * distance_scale) && -s * distance_scale > best_violation) {
+              best_violation = -s * distance_scale;
+              best = id;
+            }
+          }
+          continue;
+        }
+      }
       const bool row = is_row(group);
       const Scalar lower = row ? qp.lbA[group] : qp.lb[group - M];
       const Scalar upper = row ? qp.ubA[group] : qp.ub[group - M];
@@ -579,12 +710,12 @@ struct QpDualActiveSet {
   // --- step 2: d = Jᵀn_p, z = J₂d₂, r = R⁻¹d₁ ----------------------------------------------
 
   static void compute_d(const Qp& qp, Workspace& ws, int id) {
-    const int group = id >> 1;
-    const Scalar sign = (id & 1) ? Scalar(-1) : Scalar(1);
+    const int group = group_of(id);
+    const Scalar sign = normal_sign(id);
     if (is_row(group)) {
       const Row row = row_of(qp, group);
       multiply_rows(ws.Jt, 0, N, row.begin, row.length, row.values, ws.d);
-      if (id & 1)
+      if (negated(id))
         for (int i = 0; i < N; ++i) ws.d[i] = -ws.d[i];
     } else {
       const int var = group - M;
@@ -693,7 +824,7 @@ struct QpDualActiveSet {
     for (int i = 0; i <= q; ++i) column[i] = ws.d[i];
     ws.active[q] = id;
     ws.u[q] = up;
-    ws.group_side[id >> 1] = (id & 1) ? 2 : 1;
+    ws.group_side[group_of(id)] = side_of(id) + 1;
     ws.active_count = q + 1;
     return true;
   }
@@ -706,7 +837,7 @@ struct QpDualActiveSet {
   static void drop_constraint(Workspace& ws, int l) {
     const int q = ws.active_count;
     if (q <= 0 || q > N || l < 0 || l >= q) return;  // cannot happen; keeps indices provable
-    ws.group_side[ws.active[l] >> 1] = 0;
+    ws.group_side[group_of(ws.active[l])] = 0;
     for (int j = l; j < q - 1; ++j) {
       ws.active[j] = ws.active[j + 1];
       ws.u[j] = ws.u[j + 1];
@@ -736,13 +867,49 @@ struct QpDualActiveSet {
 
   // --- the GI iteration ------------------------------------------------------------------------
 
+  // f_eff −= c·n_id (soft rows: c = ρ when id saturates or its reversal's multiplier reaches ρ).
+  static void shift_linear_term(const Qp& qp, Workspace& ws, int id, Scalar c) {
+    if constexpr (kSoftRows) {
+      const Row row = row_of(qp, group_of(id));
+      const Scalar w = negated(id) ? c : -c;
+      for (int t = 0; t < row.length; ++t) ws.f_eff[row.begin + t] += w * row.values[t];
+    } else {
+      (void)qp;
+      (void)ws;
+      (void)id;
+      (void)c;
+    }
+  }
+
+  // Constraint id's multiplier reached its cap ρ: a side saturates, a reversal ends its side's
+  // saturation. Returns true when the side has a quadratic weight: the Hessian of the subproblem
+  // changes, and solve() restarts from the new saturation (see SOFT ROWS).
+  static bool reach_cap(const Qp& qp, Workspace& ws, int id, Scalar cap) {
+    if constexpr (kSoftRows) {
+      const int group = group_of(id);
+      ws.saturated[group] = is_reversed(id) ? 0 : side_of(id) + 1;
+      if (quadratic_of(qp, group) > Scalar(0)) return true;
+      shift_linear_term(qp, ws, id, cap);
+    } else {
+      (void)qp;
+      (void)ws;
+      (void)id;
+      (void)cap;
+    }
+    return false;
+  }
+
+  // `restart`: a side with a quadratic weight saturated or left saturation (solve() rebuilds).
   static QpStatus iterate(const Qp& qp, const QpSettings& settings, Workspace& ws, Scalar tol,
-                          int& iterations) {
+                          int& iterations, bool& restart) {
+    restart = false;
     for (;;) {
       const int p = choose(qp, settings, ws, tol);
       if (p < 0) return QpStatus::kOptimal;
       Scalar up = Scalar(0);  // multiplier of p
       Scalar sp = slack(qp, p, ws.x);
+      Scalar p_cap = Scalar(0);
+      const bool p_capped = cap_of(qp, p, p_cap);
       for (;;) {
         if (iterations >= settings.max_iterations) return QpStatus::kMaxIterations;
         const int q = ws.active_count;
@@ -778,10 +945,34 @@ struct QpDualActiveSet {
             }
           }
         }
-        if (!full_possible && l < 0) return QpStatus::kInfeasible;
+        // Cap step length t₃ (soft rows): an active multiplier rising to its ρ (uⱼ − t rⱼ = ρ), or
+        // p's own (u⁺ + t = ρ); c = q stands for p.
+        int c = -1;
+        Scalar t3 = Scalar(0), c_cap = Scalar(0);
+        if constexpr (kSoftRows) {
+          for (int j = 0; j < q; ++j) {
+            Scalar cap;
+            if (ws.r[j] < Scalar(0) && cap_of(qp, ws.active[j], cap)) {
+              const Scalar ratio = (cap - ws.u[j]) / -ws.r[j];
+              if (c < 0 || ratio < t3) {
+                t3 = ratio;
+                c = j;
+                c_cap = cap;
+              }
+            }
+          }
+          if (p_capped && (c < 0 || p_cap - up < t3)) {
+            t3 = p_cap - up;
+            c = q;
+            c_cap = p_cap;
+          }
+          if (t3 < Scalar(0)) t3 = Scalar(0);
+        }
+        if (!full_possible && l < 0 && c < 0) return QpStatus::kInfeasible;
 
-        const bool take_full = full_possible && (l < 0 || t2 <= t1);
-        const Scalar t = take_full ? t2 : t1;
+        const bool take_full = full_possible && (l < 0 || t2 <= t1) && (c < 0 || t2 <= t3);
+        const bool take_cap = !take_full && c >= 0 && (l < 0 || t3 < t1);
+        const Scalar t = take_full ? t2 : (take_cap ? t3 : t1);
         if (!std::isfinite(t)) return QpStatus::kNumericalFailure;
 
         if (full_possible) {
@@ -798,6 +989,19 @@ struct QpDualActiveSet {
           if (!add_constraint(ws, p, up, d2)) return QpStatus::kNumericalFailure;
           break;  // back to step 1
         }
+        if (take_cap) {
+          if (c == q) {  // p saturates (or its reversal ends the saturation): it is not added
+            restart = reach_cap(qp, ws, p, c_cap);
+            if (restart) return QpStatus::kOptimal;
+            break;
+          }
+          const int id = ws.active[c];
+          drop_constraint(ws, c);
+          restart = reach_cap(qp, ws, id, c_cap);
+          if (restart) return QpStatus::kOptimal;
+          sp = slack(qp, p, ws.x);
+          continue;
+        }
         ws.u[l] = Scalar(0);
         drop_constraint(ws, l);
         sp = slack(qp, p, ws.x);
@@ -811,21 +1015,21 @@ struct QpDualActiveSet {
   // `magnitude` (optional, with N scratch values `sizes`) receives max_i (|f_i| + Σ_k |H_ik x_k|),
   // the size of the terms that cancel in ρ_d: a residual below a few ε times it is rounding, not
   // an error to refine away.
-  static Scalar active_residual(const Qp& qp, const Workspace& ws, const Scalar* x, const Scalar* u,
-                                Scalar* rd, Scalar* rp, Scalar* magnitude = nullptr,
+  static Scalar active_residual(const Qp& qp, const Objective& objective, const Workspace& ws, const Scalar* x,
+                                const Scalar* u, Scalar* rd, Scalar* rp, Scalar* magnitude = nullptr,
                                 Scalar* sizes = nullptr) {
-    multiply_h<false>(qp, x, rd);
-    for (int i = 0; i < N; ++i) rd[i] += qp.f[i];
+    multiply_h<false>(objective.H, x, rd);
+    for (int i = 0; i < N; ++i) rd[i] += objective.f[i];
     if (magnitude && sizes) {
-      multiply_h<true>(qp, x, sizes);
+      multiply_h<true>(objective.H, x, sizes);
       Scalar largest = Scalar(0);
-      for (int i = 0; i < N; ++i) largest = max(largest, abs(qp.f[i]) + sizes[i]);
+      for (int i = 0; i < N; ++i) largest = max(largest, abs(objective.f[i]) + sizes[i]);
       *magnitude = largest;
     }
     for (int a = 0; a < ws.active_count; ++a) {
       const int id = ws.active[a];
-      const int group = id >> 1;
-      const Scalar w = (id & 1) ? u[a] : -u[a];  // −u·nₖ
+      const int group = group_of(id);
+      const Scalar w = negated(id) ? u[a] : -u[a];  // −u·nₖ
       if (is_row(group)) {
         const Row row = row_of(qp, group);
         for (int t = 0; t < row.length; ++t) rd[row.begin + t] += w * row.values[t];
@@ -842,12 +1046,12 @@ struct QpDualActiveSet {
     return worst;
   }
 
-  static void refine(const Qp& qp, Workspace& ws) {
+  static void refine(const Qp& qp, const Objective& objective, Workspace& ws) {
     const int q = ws.active_count;
     Scalar* rd = ws.work;
     Scalar* rp = ws.r;
     Scalar magnitude = Scalar(0);
-    Scalar current = active_residual(qp, ws, ws.x, ws.u, rd, rp, &magnitude, ws.x_trial);
+    Scalar current = active_residual(qp, objective, ws, ws.x, ws.u, rd, rp, &magnitude, ws.x_trial);
     const Scalar rounding = Scalar(16) * kEpsilon * (Scalar(1) + magnitude);
     for (int pass = 0; pass < 2 && current > rounding; ++pass) {
       // w₁ = R⁻ᵀ(−ρ_p) into d[0..q); w₂ = −J₂ᵀρ_d into d[q..n)
@@ -869,9 +1073,11 @@ struct QpDualActiveSet {
       for (int a = 0; a < q; ++a) {
         ws.u_trial[a] = ws.u[a] + ws.z[a];
         if (!(ws.u_trial[a] >= Scalar(0))) signs_ok = false;
+        Scalar cap;
+        if (kSoftRows && cap_of(qp, ws.active[a], cap) && !(ws.u_trial[a] <= cap)) signs_ok = false;
       }
       if (!signs_ok) break;
-      const Scalar trial = active_residual(qp, ws, ws.x_trial, ws.u_trial, rd, rp);
+      const Scalar trial = active_residual(qp, objective, ws, ws.x_trial, ws.u_trial, rd, rp);
       if (!(trial < current)) break;
       current = trial;
       for (int k = 0; k < N; ++k) ws.x[k] = ws.x_trial[k];
@@ -908,10 +1114,19 @@ struct QpDualActiveSet {
     if (with_multipliers) {
       for (int a = 0; a < ws.active_count; ++a) {
         const int id = ws.active[a];
-        const int group = id >> 1;
-        const Scalar y = (id & 1) ? ws.u[a] : -ws.u[a];
+        const int group = group_of(id);
+        const Scalar y = negated(id) ? ws.u[a] : -ws.u[a];
         if (is_row(group)) result.y_rows[group] += y;
         else result.y_bounds[group - M] += y;
+      }
+      // A saturated side carries ρ + 2q·v (v its violation) on its own normal.
+      for (int j = 0; j < (kSoftRows ? M : 0); ++j) {
+        const int side = saturated_side(ws, j);
+        if (side == 0) continue;
+        const int id = 2 * j + side - 1;
+        const Scalar v = max(Scalar(0), -slack(qp, id, result.x));
+        const Scalar lambda = penalty_of(qp, j) + Scalar(2) * quadratic_of(qp, j) * v;
+        result.y_rows[j] += negated(id) ? lambda : -lambda;
       }
     }
     result.iterations = iterations;
@@ -920,7 +1135,7 @@ struct QpDualActiveSet {
     // objective, stationarity and feasibility at the reported point
     Scalar objective = Scalar(0), dual = Scalar(0), primal = Scalar(0);
     Scalar grad[N];
-    multiply_h<false>(qp, result.x, grad);
+    multiply_h<false>(qp.H, result.x, grad);
     for (int i = 0; i < N; ++i) {
       objective += result.x[i] * (Scalar(0.5) * grad[i] + qp.f[i]);
       grad[i] += qp.f[i] + result.y_bounds[i];
@@ -932,7 +1147,12 @@ struct QpDualActiveSet {
         const Row row = row_of(qp, j);
         for (int t = 0; t < row.length; ++t) grad[row.begin + t] += row.values[t] * y;
       }
-      primal = max(primal, violation(row_dot(qp, j, result.x), qp.lbA[j], qp.ubA[j]));
+      const Scalar row_violation = violation(row_dot(qp, j, result.x), qp.lbA[j], qp.ubA[j]);
+      if (kSoftRows && is_soft(qp, j)) {  // a soft row's violation is paid for, not an error
+        objective += penalty_of(qp, j) * row_violation + quadratic_of(qp, j) * row_violation * row_violation;
+      } else {
+        primal = max(primal, row_violation);
+      }
     }
     for (int i = 0; i < N; ++i) dual = max(dual, abs(grad[i]));
     result.objective = finite_or_infinity(objective);
@@ -973,28 +1193,92 @@ struct QpDualActiveSet {
     ws.previous_count = ws.active_count;
   }
 
+  static void clear_saturation(Workspace& ws) {
+    if constexpr (kSoftRows)
+      for (int j = 0; j < Workspace::kSoftSlots; ++j) ws.saturated[j] = 0;
+    (void)ws;
+  }
+
+  // The subproblem of the current saturation (see SOFT ROWS): f_eff = f − Σ (ρ + 2q·b) n over the
+  // saturated sides, and H_eff = H + Σ 2q·n nᵀ once a saturated side has a quadratic weight.
+  static Objective subproblem(const Qp& qp, Workspace& ws) {
+    if constexpr (kSoftRows) {
+      for (int i = 0; i < N; ++i) ws.f_eff[i] = qp.f[i];
+      bool quadratic = false;
+      for (int j = 0; j < M; ++j) {
+        if (!is_soft(qp, j) || ws.saturated[j] < 0 || ws.saturated[j] > 2) ws.saturated[j] = 0;
+        const int side = ws.saturated[j];
+        if (side == 0) continue;
+        const int id = 2 * j + side - 1;
+        if (!side_exists(qp, id)) {
+          ws.saturated[j] = 0;
+          continue;
+        }
+        const Scalar q2 = Scalar(2) * quadratic_of(qp, j);
+        shift_linear_term(qp, ws, id, penalty_of(qp, j) + q2 * rhs(qp, id));
+        quadratic = quadratic || q2 > Scalar(0);
+      }
+      if (!quadratic) return {qp.H, ws.f_eff};
+      for (int t = 0; t < Qp::kTriangle; ++t) ws.H_eff[t] = qp.H[t];
+      for (int j = 0; j < M; ++j) {
+        const Scalar q2 = Scalar(2) * quadratic_of(qp, j);
+        if (ws.saturated[j] == 0 || !(q2 > Scalar(0))) continue;
+        const Row row = row_of(qp, j);
+        for (int a = 0; a < row.length; ++a) {
+          Scalar* h = upper_row(ws.H_eff, row.begin + a);
+          const Scalar va = q2 * row.values[a];
+          for (int b = a; b < row.length; ++b) h[row.begin + b] += va * row.values[b];
+        }
+      }
+      return {ws.H_eff, ws.f_eff};
+    } else {
+      (void)ws;
+      return {qp.H, qp.f};
+    }
+  }
+
   static QpStatus solve(const Qp& qp, const QpSettings& settings, Workspace& ws, Result& result) {
     const Scalar tol = settings.tolerance > Scalar(0) ? settings.tolerance : kDefaultTolerance;
     int iterations = 0;
-    ws.active_count = 0;
-    for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
     if (ws.previous_count < 0 || ws.previous_count > N) ws.previous_count = 0;
+    if (!settings.warm_start) clear_saturation(ws);
 
-    if (!data_is_valid(qp) || !factorize(qp, ws)) {
+    if (!data_is_valid(qp)) {
+      clear_saturation(ws);
       fallback_point(qp, ws);
       report(qp, ws, 0, false, result);
       return QpStatus::kNumericalFailure;
     }
-    unconstrained_minimizer(qp, ws);
-    if (!bounds_are_consistent(qp)) {
-      fallback_point(qp, ws);
-      report(qp, ws, 0, false, result);
-      return QpStatus::kInfeasible;
+    // Once per saturation of the soft rows: without soft rows, or when no side with a quadratic
+    // weight saturates or leaves saturation, exactly once.
+    QpStatus status = QpStatus::kOptimal;
+    Objective objective{qp.H, qp.f};
+    for (bool restart = true; restart;) {
+      ws.active_count = 0;
+      for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
+      objective = subproblem(qp, ws);
+      if (!factorize(objective.H, ws)) {
+        clear_saturation(ws);
+        fallback_point(qp, ws);
+        report(qp, ws, 0, false, result);
+        return QpStatus::kNumericalFailure;
+      }
+      unconstrained_minimizer(objective.f, ws);
+      if (!bounds_are_consistent(qp)) {
+        clear_saturation(ws);
+        fallback_point(qp, ws);
+        report(qp, ws, 0, false, result);
+        return QpStatus::kInfeasible;
+      }
+      status = iterate(qp, settings, ws, tol, iterations, restart);
+      if (restart) {
+        ++iterations;  // a restart counts as a step, so max_iterations bounds the restarts too
+        if (settings.warm_start) remember_active_set(ws);
+      }
     }
-
-    QpStatus status = iterate(qp, settings, ws, tol, iterations);
-    if (status == QpStatus::kOptimal) refine(qp, ws);
+    if (status == QpStatus::kOptimal) refine(qp, objective, ws);
     if (!x_is_finite(ws)) {
+      clear_saturation(ws);
       fallback_point(qp, ws);
       report(qp, ws, iterations, false, result);
       return QpStatus::kNumericalFailure;
@@ -1002,21 +1286,23 @@ struct QpDualActiveSet {
     report(qp, ws, iterations, status != QpStatus::kNumericalFailure, result);
     if (status == QpStatus::kOptimal && !kkt_met(qp, result, tol)) status = QpStatus::kNumericalFailure;
     if (status == QpStatus::kOptimal || status == QpStatus::kMaxIterations) remember_active_set(ws);
+    else clear_saturation(ws);
     return status;
   }
 };
 
 // Forget the warm-start active set (and clear the workspace).
-template <int N, int M>
-void qp_reset(QpWorkspace<N, M>& ws) {
+template <int N, int M, bool S>
+void qp_reset(QpWorkspace<N, M, S>& ws) {
   ws.active_count = 0;
   ws.previous_count = 0;
   for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
+  for (int g = 0; g < QpWorkspace<N, M, S>::kSoftSlots; ++g) ws.saturated[g] = 0;
 }
 
 // Solve the QP. `ws` must have been qp_reset() once before its first use.
-template <int N, int M, int K>
-QpStatus qp_solve(const DenseQp<N, M, K>& qp, const QpSettings& settings, QpWorkspace<N, M>& ws,
+template <int N, int M, int K, bool S>
+QpStatus qp_solve(const DenseQp<N, M, K, S>& qp, const QpSettings& settings, QpWorkspace<N, M, S>& ws,
                   QpResult<N, M>& result) {
-  return QpDualActiveSet<N, M, K>::solve(qp, settings, ws, result);
+  return QpDualActiveSet<N, M, K, S>::solve(qp, settings, ws, result);
 }

@@ -10,7 +10,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     -Wfloat-equal -Wcast-qual -fno-exceptions -fno-rtti)
 endif()
 
-add_executable(qp_test dual_active_set_test.cpp dual_active_set_scaling_test.cpp $<TARGET_OBJECTS:mpcgen_qp_strict_check>)
+add_executable(qp_test dual_active_set_test.cpp dual_active_set_scaling_test.cpp soft_rows_test.cpp $<TARGET_OBJECTS:mpcgen_qp_strict_check>)
 target_link_libraries(qp_test PRIVATE mpcgen_ipopt_reference GTest::gtest_main)
 target_include_directories(qp_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(qp_test DISCOVERY_TIMEOUT 60)
