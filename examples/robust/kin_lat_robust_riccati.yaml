@@ -43,6 +43,7 @@ constraints:
     soft:
       weight: 100000
       quadratic_weight: 1000
+      slack: shared
 solver:
   tolerance: 1e-9
   max_iterations: 1000

@@ -48,9 +48,13 @@ struct WeightMatrix {
   double at(int r, int c) const { return values[static_cast<std::size_t>(r * size + c)]; }
 };
 
+// soft: { weight, quadratic_weight, slack: per_row | shared }. Per row (the default), every row
+// side costs rho*v + q*v^2 for its own violation v, in the QP's dual (no slack variable); shared,
+// one slack variable s bounds every violation of the set and costs rho*s + q*s^2.
 struct SoftPenalty {
-  double linear_weight = 0;     // exact-penalty weight rho on the slack
-  double quadratic_weight = 0;  // keeps the QP strictly convex in the slack
+  double linear_weight = 0;     // exact-penalty weight rho
+  double quadratic_weight = 0;  // q (per row: 0 unless given; shared: 1 unless given)
+  bool shared = false;          // slack: shared
 };
 
 struct InputBound { int input; double lower, upper; };  // SI, absolute

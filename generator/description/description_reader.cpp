@@ -405,16 +405,29 @@ class Reader {
   std::optional<SoftPenalty> read_soft(const Mapping& set, const std::string& what, const std::string& key = "soft") {
     if (!set.has(key)) return std::nullopt;
     const std::string soft_what = what + "." + key;
-    const Mapping soft(file_, set.get(key), soft_what, {"weight", "quadratic_weight"});
+    const Mapping soft(file_, set.get(key), soft_what, {"weight", "quadratic_weight", "slack"});
     SoftPenalty penalty;
     const YAML::Node weight = soft.require("weight");
     penalty.linear_weight = number(file_, weight, soft_what + ".weight");
     if (!(penalty.linear_weight > 0)) throw DescriptionError(text_location_of(file_, weight), "expected '" + soft_what + ".weight' to be positive");
-    penalty.quadratic_weight = 1.0;
+    if (soft.has("slack")) {
+      const YAML::Node slack = soft.get("slack");
+      const std::string value = slack.IsScalar() ? slack.Scalar() : std::string();
+      if (value != "per_row" && value != "shared") {
+        throw DescriptionError(text_location_of(file_, slack), "expected '" + soft_what + ".slack' to be 'per_row' or 'shared', got '" + value + "'");
+      }
+      penalty.shared = value == "shared";
+    }
+    // A shared slack is a QP variable and needs a curvature; a per-row penalty lives in the dual.
+    penalty.quadratic_weight = penalty.shared ? 1.0 : 0.0;
     if (soft.has("quadratic_weight")) {
       const YAML::Node q = soft.get("quadratic_weight");
       penalty.quadratic_weight = number(file_, q, soft_what + ".quadratic_weight");
       if (!(penalty.quadratic_weight > 0)) throw DescriptionError(text_location_of(file_, q), "expected '" + soft_what + ".quadratic_weight' to be positive (it keeps the QP strictly convex)");
+      if (!penalty.shared) {
+        throw DescriptionError(text_location_of(file_, q), "'" + soft_what + ".quadratic_weight' needs '" + soft_what +
+                                                               ".slack: shared': a per-row penalty (the default) is exact L1 only");
+      }
     }
     return penalty;
   }

@@ -74,6 +74,7 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
   add("MPC problem solved every sampling period:");
   std::string cost = "  minimise  sum_{i=1}^{Hp-1} dz_i' Q dz_i + dz_Hp' P dz_Hp + sum_{i=0}^{Hp-1} du_i' R du_i";
   if (!ir.slacks.empty()) cost += " + sum_k (rho_k s_k + q_k s_k^2)";
+  if (ir.soft_rows) cost += " + sum_rows rho_r v_r";
   add(cost);
   if (d.S.size > 0) {
     add(d.S_first_step == FirstStep::kFree ? "            + sum_{j=1}^{Hc-1} (u_j - u_{j-1})' S (u_j - u_{j-1})"
@@ -104,6 +105,11 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
   for (std::size_t k = 0; k < ir.slacks.size(); ++k) {
     add("    soft set " + ir.slacks[k].constraint_set + ": every row relaxed by s_" + std::to_string(k) + " >= 0, rho = " +
         round_trip(ir.slacks[k].linear_weight) + ", q = " + round_trip(ir.slacks[k].quadratic_weight));
+  }
+  for (const auto& s : ir.soft_sets) {
+    if (s.slack >= 0) continue;
+    add("    soft set " + s.constraint_set + " (per row): each row side costs rho v_r for its own violation v_r >= 0, rho = " +
+        round_trip(s.linear_weight) + " (in the QP's dual: no slack variable)");
   }
   add("  Q = " + weight_text(d.Q) + ", R = " + weight_text(d.R) + ", P = " + weight_text(d.P) +
       (d.S.size > 0 ? ", S = " + weight_text(d.S) : ""));

@@ -1,6 +1,7 @@
 #include "emit/solver_emitter.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "emit/ir_json.h"
 #include "emit/kernel_emitter.h"
@@ -71,6 +72,8 @@ class Emitter {
     t.set("horizon", std::to_string(ir_.horizon));
     t.set("control_horizon", std::to_string(ir_.control_horizon));
     t.set("num_slacks", std::to_string(ir_.slacks.size()));
+    t.set("num_soft_sets", std::to_string(ir_.soft_sets.size()));
+    t.set("soft_rows_flag", flag(ir_.soft_rows));
     t.set("num_variables", std::to_string(ir_.num_variables));
     t.set("num_constraints", std::to_string(ir_.num_constraints));
     t.set("a_values", std::to_string(ir_.A.num_variable));
@@ -128,6 +131,7 @@ class Emitter {
       slacks.push_back(item);
     }
     t.set("slacks", slacks);
+    add_soft_sets(t);
     data box{data::type::list};
     for (int u = 0; u < ir_.nu; ++u) {
       if (ir_.input_lower[static_cast<std::size_t>(u)] <= -1e20 && ir_.input_upper[static_cast<std::size_t>(u)] >= 1e20) continue;
@@ -178,6 +182,45 @@ class Emitter {
     t.set("stage_weights", literal_list(stage_weights));
     t.set("control_step_weights", literal_list(control_step_weights));
     t.set("rate_scales", literal_list(rate_scales));
+  }
+
+  // Soft sets: Solution::slack[set] is a shared slack variable, or (per row) the largest
+  // violation of the set's rows, whose penalties the QP carries (kRowSoftSet maps rows to sets).
+  void add_soft_sets(data& t) const {
+    t.set("soft_rows", section(ir_.soft_rows));
+    data shared{data::type::list};
+    std::string penalties, quadratics;
+    for (std::size_t k = 0; k < ir_.soft_sets.size(); ++k) {
+      const SoftSet& s = ir_.soft_sets[k];
+      penalties += (k ? ", " : "") + literal(s.slack < 0 ? s.linear_weight : 0.0);
+      quadratics += (k ? ", " : "") + literal(s.slack < 0 ? s.quadratic_weight : 0.0);
+      if (s.slack < 0) continue;
+      data item;
+      item.set("set", std::to_string(k));
+      item.set("slack", std::to_string(s.slack));
+      shared.push_back(item);
+    }
+    t.set("shared_slacks", shared);
+    t.set("soft_set_penalties", penalties);
+    t.set("soft_set_quadratics", quadratics);
+    std::string rows;
+    int count = 0;
+    auto add = [&rows, &count](int rows_of_spec, int set) {
+      for (int r = 0; r < rows_of_spec; ++r) rows += (count++ ? ", " : "") + std::to_string(set);
+    };
+    auto add_input = [&add](const InputRowSpec& s) { add(s.slack >= 0 ? 2 : 1, s.per_row() ? s.soft_set : -1); };
+    if (ir_.distinct_first_step) {
+      for (const auto& s : ir_.first_step_rows) add_input(s);
+      for (int j = 1; j < ir_.control_horizon; ++j)
+        for (const auto& s : ir_.input_rows) add_input(s);
+    } else {
+      for (int j = 0; j < ir_.control_horizon; ++j)
+        for (const auto& s : ir_.input_rows) add_input(s);
+    }
+    for (int i = 1; i <= ir_.horizon; ++i)
+      for (const auto& s : ir_.state_rows) add(s.slack >= 0 ? 2 : 1, s.per_row() ? s.soft_set : -1);
+    if (count != ir_.num_constraints) throw std::logic_error("soft row table does not match the QP rows");
+    t.set("row_soft_sets", rows);
   }
 
   // The QP rows (input rows per control step, state rows per stage): the header lays them out,

@@ -60,12 +60,18 @@ SolverStorage solver_storage(const ProblemIR& ir) {
   const auto z = static_cast<std::size_t>(ir.nx), u = static_cast<std::size_t>(ir.nu);
   const auto H = static_cast<std::size_t>(hp);
 
-  Layout qp;  // DenseQp<N, M, K>
+  // Soft rows (DenseQp/QpWorkspace with kSoftRows): row penalties, the saturated sides, f_eff and
+  // H_eff; without them one element each.
+  const bool soft = ir.soft_rows;
+  const int soft_slots = soft && m > 0 ? m : 1;
+  Layout qp;  // DenseQp<N, M, K, kSoftRows>
   qp.add(static_cast<std::size_t>(s.hessian_values + n + s.row_values + 2 * row_slots + 2 * n), f);
   qp.add(static_cast<std::size_t>(3 * row_slots), i4);
-  Layout qp_workspace;  // QpWorkspace<N, M>
+  qp.add(static_cast<std::size_t>(2 * soft_slots), f);
+  Layout qp_workspace;  // QpWorkspace<N, M, kSoftRows>
   qp_workspace.add(static_cast<std::size_t>(s.j_values + s.r_values + 8 * n), f);
-  qp_workspace.add(static_cast<std::size_t>(n + 1 + (m + n) + n + 1), i4);
+  qp_workspace.add(static_cast<std::size_t>(n + 1 + (m + n) + n + 1 + soft_slots), i4);
+  qp_workspace.add(static_cast<std::size_t>((soft ? n : 1) + (soft ? s.hessian_values : 1)), f);
   Layout qp_result;  // QpResult<N, M>
   qp_result.add(static_cast<std::size_t>(n + row_slots + n), f);
   qp_result.add(2, i4);

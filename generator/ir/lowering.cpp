@@ -154,21 +154,34 @@ void lower_dynamics(const Description& d, ProblemIR& ir) {
   check_emitted_numbers(d, ir, constant_values);
 }
 
-int add_slack(ProblemIR& ir, const std::optional<SoftPenalty>& soft, const std::string& set) {
+// The soft set's index in ir.soft_sets (-1: hard); a shared one also gets its slack variable.
+int add_soft_set(ProblemIR& ir, const std::optional<SoftPenalty>& soft, const std::string& set) {
   if (!soft) return -1;
-  ir.slacks.push_back({set, soft->linear_weight, soft->quadratic_weight});
-  return static_cast<int>(ir.slacks.size()) - 1;
+  SoftSet s{set, soft->linear_weight, soft->quadratic_weight, -1};
+  if (soft->shared) {
+    s.slack = static_cast<int>(ir.slacks.size());
+    ir.slacks.push_back({set, soft->linear_weight, soft->quadratic_weight});
+  } else {
+    ir.soft_rows = true;
+  }
+  ir.soft_sets.push_back(s);
+  return static_cast<int>(ir.soft_sets.size()) - 1;
 }
 
 void lay_out_qp(const Description& d, ProblemIR& ir) {
   const Constraints& c = d.constraints;
   // Slacks come first in x, so that every row's nonzero columns form one contiguous span.
-  const int input_bound_slack = add_slack(ir, c.input_bounds.soft, "input_bounds");
-  const int rate_slack = add_slack(ir, c.input_rates.soft, "input_rates");
-  const int first_rate_slack =
-      c.rate_first_step == FirstStep::kSoft && !c.input_rates.empty() ? add_slack(ir, c.rate_first_step_soft, "input_rates_first_step") : -1;
-  const int tube_slack = add_slack(ir, c.tube.soft, "tube");
-  const int state_bound_slack = add_slack(ir, c.state_bounds.soft, "state_bounds");
+  const int input_bound_set = add_soft_set(ir, c.input_bounds.soft, "input_bounds");
+  const int rate_set = add_soft_set(ir, c.input_rates.soft, "input_rates");
+  const int first_rate_set = c.rate_first_step == FirstStep::kSoft && !c.input_rates.empty()
+                                 ? add_soft_set(ir, c.rate_first_step_soft, "input_rates_first_step")
+                                 : -1;
+  const int tube_set = add_soft_set(ir, c.tube.soft, "tube");
+  const int state_bound_set = add_soft_set(ir, c.state_bounds.soft, "state_bounds");
+  auto slack_of = [&ir](int set) { return set < 0 ? -1 : ir.soft_sets[static_cast<std::size_t>(set)].slack; };
+  const int input_bound_slack = slack_of(input_bound_set), rate_slack = slack_of(rate_set);
+  const int first_rate_slack = slack_of(first_rate_set), tube_slack = slack_of(tube_set);
+  const int state_bound_slack = slack_of(state_bound_set);
   ir.num_variables = static_cast<int>(ir.slacks.size()) + ir.control_horizon * ir.nu;
 
   ir.input_lower.assign(static_cast<std::size_t>(ir.nu), -kInfinity);
@@ -176,16 +189,16 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
   int row = 0;
   auto rows_of = [](int slack) { return slack < 0 ? 1 : 2; };  // a soft two-sided row splits in two
   for (const auto& b : c.input_bounds.limits) {
-    if (input_bound_slack < 0) {
+    if (input_bound_set < 0) {
       ir.input_lower[static_cast<std::size_t>(b.input)] = b.lower;
       ir.input_upper[static_cast<std::size_t>(b.input)] = b.upper;
     } else {
-      ir.input_rows.push_back({false, b.input, b.lower, b.upper, input_bound_slack, row});
+      ir.input_rows.push_back({false, b.input, b.lower, b.upper, input_bound_slack, row, input_bound_set});
       row += rows_of(input_bound_slack);
     }
   }
   for (const auto& r : c.input_rates.limits) {
-    ir.input_rows.push_back({true, r.input, -r.per_step, r.per_step, rate_slack, row});
+    ir.input_rows.push_back({true, r.input, -r.per_step, r.per_step, rate_slack, row, rate_set});
     row += rows_of(rate_slack);
   }
   ir.input_rows_per_stage = row;
@@ -196,7 +209,10 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
     row = 0;
     for (InputRowSpec spec : ir.input_rows) {
       if (spec.is_rate && c.rate_first_step == FirstStep::kFree) continue;
-      if (spec.is_rate) spec.slack = first_rate_slack;
+      if (spec.is_rate) {
+        spec.slack = first_rate_slack;
+        spec.soft_set = first_rate_set;
+      }
       spec.local_row = row;
       row += rows_of(spec.slack);
       ir.first_step_rows.push_back(spec);
@@ -206,11 +222,11 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
 
   row = 0;
   for (const auto& t : c.tube.limits) {
-    ir.state_rows.push_back({t.state, true, -t.epsilon, t.epsilon, tube_slack, row});
+    ir.state_rows.push_back({t.state, true, -t.epsilon, t.epsilon, tube_slack, row, tube_set});
     row += rows_of(tube_slack);
   }
   for (const auto& b : c.state_bounds.limits) {
-    ir.state_rows.push_back({b.state, false, b.lower, b.upper, state_bound_slack, row});
+    ir.state_rows.push_back({b.state, false, b.lower, b.upper, state_bound_slack, row, state_bound_set});
     row += rows_of(state_bound_slack);
   }
   ir.state_rows_per_stage = row;

@@ -36,14 +36,25 @@ struct SlackVariable {
   double quadratic_weight = 0;
 };
 
+// Every soft constraint set, in the order of Solution::slack: a shared slack variable (slack >= 0)
+// or one exact penalty per row in the QP's dual (slack = -1, soft.shared false).
+struct SoftSet {
+  std::string constraint_set;
+  double linear_weight = 0;
+  double quadratic_weight = 0;
+  int slack = -1;  // QP variable of a shared slack
+};
+
 // A constraint on the input change u_j - u_{j-1} (u_{-1} = u_prev) or, for soft input
 // bounds, on u_j itself; instantiated for every j < Hc.
 struct InputRowSpec {
   bool is_rate = true;
   int input = 0;
   double lower = 0, upper = 0;  // absolute (bounds) or on the change (rates)
-  int slack = -1;               // QP variable index of the slack, -1 = hard
+  int slack = -1;               // QP variable index of a shared slack, -1 = none
   int local_row = 0;            // first row of this spec within one stage's block
+  int soft_set = -1;            // index into ProblemIR::soft_sets, -1 = hard
+  bool per_row() const { return soft_set >= 0 && slack < 0; }
 };
 
 // A constraint on one predicted state z_i, i = 1..Hp: either on the deviation from the
@@ -54,6 +65,8 @@ struct StateRowSpec {
   double lower = 0, upper = 0;
   int slack = -1;
   int local_row = 0;
+  int soft_set = -1;
+  bool per_row() const { return soft_set >= 0 && slack < 0; }
 };
 
 struct ProblemIR {
@@ -78,6 +91,8 @@ struct ProblemIR {
 
   // QP layout: x = [slacks..., w_0, ..., w_{Hc-1}], w_j = u_j - uref_j.
   std::vector<SlackVariable> slacks;
+  std::vector<SoftSet> soft_sets;
+  bool soft_rows = false;  // some set is soft per row: the QP carries row penalties
   int num_variables = 0;
   std::vector<double> input_lower, input_upper;  // hard input bounds (box on w); +-inf if none
   std::vector<InputRowSpec> input_rows;  // per stage j < Hc

@@ -240,9 +240,7 @@ struct QpWorkspace {
   Scalar u_trial[N];      // refinement candidate
   int active[N];          // constraint ids of the active set, in R order
   int active_count;
-  // 0 inactive, 1 lower side active, 2 upper side active; plus 3 (lower) or 6 (upper) while a
-  // soft row's side is saturated (see SOFT ROWS), so group_side % 3 is the active part.
-  int group_side[kGroups];
+  int group_side[kGroups];  // 0 inactive, 1 lower side active, 2 upper side active
   int previous_active[N];   // final active set of the last solve (warm start)
   int previous_count;       // -1 or 0: no warm start available
   // Soft rows only: the sides saturated at the end of the last solve (0 none, 1 lower, 2 upper),
@@ -657,6 +655,7 @@ struct QpDualActiveSet {
         if (ws.group_side[group] != 0 || !side_exists(qp, id)) continue;
         // a reversal is a candidate exactly while its side is saturated, the side itself only while not
         if (saturated_side(ws, group) != (is_reversed(id) ? side_of(id) + 1 : 0)) continue;
+        if (is_reversed(id) && quadratic_of(qp, group) > Scalar(0)) continue;
         const Scalar s = slack(qp, id, ws.x);
         if (s < Scalar(0) && violated_beyond_tolerance(qp, group, -s, rhs(qp, id), tol)) return id;
       }
@@ -668,6 +667,7 @@ struct QpDualActiveSet {
       if constexpr (kSoftRows) {
         // A saturated side: only its reversal (the row back inside its bound) can be violated.
         const int saturated = saturated_side(ws, group);
+        if (saturated != 0 && quadratic_of(qp, group) > Scalar(0)) continue;  // see leave_quadratic_saturation
         if (saturated != 0) {
           const int id = kReversed + 2 * group + saturated - 1;
           const Scalar s = slack(qp, id, ws.x);
@@ -899,17 +899,68 @@ struct QpDualActiveSet {
     return false;
   }
 
-  // `restart`: a side with a quadratic weight saturated or left saturation (solve() rebuilds).
+  // (J, R) for the subproblem of the current saturation and the current active set, keeping x and
+  // u: factorise H_eff, then append the active normals in order (each one Householder step).
+  static bool refactorize(const Qp& qp, Workspace& ws) {
+    const Objective objective = subproblem(qp, ws);
+    if (!factorize(objective.H, ws)) return false;
+    const int q = active_size(ws);
+    ws.active_count = 0;
+    for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
+    for (int a = 0; a < q; ++a) {
+      const int id = ws.active[a];
+      compute_d(qp, ws, id);
+      Scalar d2 = Scalar(0);
+      for (int i = a; i < N; ++i) d2 += ws.d[i] * ws.d[i];
+      compute_z(ws);
+      if (!add_constraint(ws, id, ws.u[a], d2)) return false;
+    }
+    return true;
+  }
+
+  // At the optimum of the subproblem: a saturated side with a quadratic weight back inside its
+  // bound (v < 0, where its model ρv + qv² is no longer the penalty) leaves saturation, and the
+  // method restarts on the new subproblem. (Entering its reversal instead would change the
+  // gradient where the multiplier reaches ρ with v ≠ 0: the dual path would break.)
+  static bool leave_quadratic_saturation(const Qp& qp, Workspace& ws, Scalar tol) {
+    bool changed = false;
+    if constexpr (kSoftRows) {
+      for (int j = 0; j < M; ++j) {
+        const int side = ws.saturated[j];
+        if (side == 0 || !(quadratic_of(qp, j) > Scalar(0))) continue;
+        const int id = kReversed + 2 * j + side - 1;
+        const Scalar s = slack(qp, id, ws.x);
+        if (s < Scalar(0) && violated_beyond_tolerance(qp, j, -s, rhs(qp, id), tol)) {
+          ws.saturated[j] = 0;
+          changed = true;
+        }
+      }
+    } else {
+      (void)qp;
+      (void)ws;
+      (void)tol;
+    }
+    return changed;
+  }
+
+  // `restart`: p, a side with a quadratic weight, saturated or left saturation while violated,
+  // where the new quadratic term moves the gradient (solve() restarts on the new subproblem).
   static QpStatus iterate(const Qp& qp, const QpSettings& settings, Workspace& ws, Scalar tol,
                           int& iterations, bool& restart) {
     restart = false;
     for (;;) {
       const int p = choose(qp, settings, ws, tol);
-      if (p < 0) return QpStatus::kOptimal;
+      if (p < 0) {
+        restart = leave_quadratic_saturation(qp, ws, tol);
+        return QpStatus::kOptimal;
+      }
       Scalar up = Scalar(0);  // multiplier of p
       Scalar sp = slack(qp, p, ws.x);
       Scalar p_cap = Scalar(0);
-      const bool p_capped = cap_of(qp, p, p_cap);
+      bool p_capped = cap_of(qp, p, p_cap);
+      // p a soft side with a quadratic weight whose multiplier passed ρ: it stays violated by
+      // v = (u⁺ − ρ)/(2q), the full step ends there (sₚ + t·zᵀnₚ + t/(2q) = 0), and p saturates.
+      Scalar p_regularisation = Scalar(0);
       for (;;) {
         if (iterations >= settings.max_iterations) return QpStatus::kMaxIterations;
         const int q = ws.active_count;
@@ -924,7 +975,8 @@ struct QpDualActiveSet {
         // Full step length t₂.
         bool full_possible = false;
         Scalar t2 = Scalar(0), ztn = Scalar(0);
-        if (q < N && d2 > kDependence * kDependence * dd) {
+        const bool moves = q < N && d2 > kDependence * kDependence * dd;
+        if (moves) {
           compute_z(ws);
           ztn = normal_dot(qp, p, ws.z);
           if (ztn > Scalar(0)) {
@@ -932,6 +984,11 @@ struct QpDualActiveSet {
             t2 = -sp / ztn;
             if (t2 < Scalar(0)) t2 = Scalar(0);
           }
+        }
+        if (kSoftRows && p_regularisation > Scalar(0)) {
+          full_possible = true;
+          t2 = (-sp - (up - p_cap) * p_regularisation) / ((moves ? ztn : Scalar(0)) + p_regularisation);
+          if (t2 < Scalar(0)) t2 = Scalar(0);
         }
         // Partial (dual) step length t₁ and the blocking constraint.
         int l = -1;
@@ -975,7 +1032,7 @@ struct QpDualActiveSet {
         const Scalar t = take_full ? t2 : (take_cap ? t3 : t1);
         if (!std::isfinite(t)) return QpStatus::kNumericalFailure;
 
-        if (full_possible) {
+        if (moves && (ztn > Scalar(0) || p_regularisation > Scalar(0))) {
           for (int k = 0; k < N; ++k) ws.x[k] += t * ws.z[k];
         }
         for (int j = 0; j < q; ++j) {
@@ -985,20 +1042,33 @@ struct QpDualActiveSet {
         up += t;
         ++iterations;
 
+        if (take_full && kSoftRows && p_regularisation > Scalar(0)) {
+          // v = (u⁺ − ρ)/(2q): H_eff x + f_eff = N u holds for the saturated subproblem.
+          reach_cap(qp, ws, p, p_cap);
+          if (!refactorize(qp, ws)) return QpStatus::kNumericalFailure;
+          break;
+        }
         if (take_full) {
           if (!add_constraint(ws, p, up, d2)) return QpStatus::kNumericalFailure;
           break;  // back to step 1
         }
         if (take_cap) {
           if (c == q) {  // p saturates (or its reversal ends the saturation): it is not added
+            if (!is_reversed(p) && quadratic_of(qp, group_of(p)) > Scalar(0)) {
+              p_regularisation = Scalar(1) / (Scalar(2) * quadratic_of(qp, group_of(p)));
+              p_capped = false;
+              sp = slack(qp, p, ws.x);
+              continue;
+            }
             restart = reach_cap(qp, ws, p, c_cap);
             if (restart) return QpStatus::kOptimal;
             break;
           }
           const int id = ws.active[c];
           drop_constraint(ws, c);
-          restart = reach_cap(qp, ws, id, c_cap);
-          if (restart) return QpStatus::kOptimal;
+          // An active side is met with equality: the quadratic term changes H but not the
+          // gradient at x, so x and u stay a point of the dual path; only (J, R) is rebuilt.
+          if (reach_cap(qp, ws, id, c_cap) && !refactorize(qp, ws)) return QpStatus::kNumericalFailure;
           sp = slack(qp, p, ws.x);
           continue;
         }
@@ -1237,6 +1307,18 @@ struct QpDualActiveSet {
     }
   }
 
+  // The subproblem subproblem() built last, as changed since (f_eff in place).
+  static Objective current_objective(const Qp& qp, const Workspace& ws) {
+    if constexpr (kSoftRows) {
+      for (int j = 0; j < M; ++j)
+        if (ws.saturated[j] != 0 && quadratic_of(qp, j) > Scalar(0)) return {ws.H_eff, ws.f_eff};
+      return {qp.H, ws.f_eff};
+    } else {
+      (void)ws;
+      return {qp.H, qp.f};
+    }
+  }
+
   static QpStatus solve(const Qp& qp, const QpSettings& settings, Workspace& ws, Result& result) {
     const Scalar tol = settings.tolerance > Scalar(0) ? settings.tolerance : kDefaultTolerance;
     int iterations = 0;
@@ -1252,11 +1334,10 @@ struct QpDualActiveSet {
     // Once per saturation of the soft rows: without soft rows, or when no side with a quadratic
     // weight saturates or leaves saturation, exactly once.
     QpStatus status = QpStatus::kOptimal;
-    Objective objective{qp.H, qp.f};
     for (bool restart = true; restart;) {
       ws.active_count = 0;
       for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
-      objective = subproblem(qp, ws);
+      const Objective objective = subproblem(qp, ws);
       if (!factorize(objective.H, ws)) {
         clear_saturation(ws);
         fallback_point(qp, ws);
@@ -1276,7 +1357,7 @@ struct QpDualActiveSet {
         if (settings.warm_start) remember_active_set(ws);
       }
     }
-    if (status == QpStatus::kOptimal) refine(qp, objective, ws);
+    if (status == QpStatus::kOptimal) refine(qp, current_objective(qp, ws), ws);
     if (!x_is_finite(ws)) {
       clear_saturation(ws);
       fallback_point(qp, ws);

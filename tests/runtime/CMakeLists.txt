@@ -51,3 +51,11 @@ mpcsim_expect(RunWithoutControlStepFails 2 "FAIL\\(unfinished no control step\\)
               -c kin_lat_hp25 -p kinematic --cruise-speed 10 -r ${CMAKE_CURRENT_SOURCE_DIR}/data/road_2m.csv)
 mpcsim_expect(BacktrackingRoadIsRejected 1 "road_backtracking.csv:4: error: the centre line turns back on itself"
               -c kin_lat_hp25 -p kinematic --cruise-speed 10 -r ${CMAKE_CURRENT_SOURCE_DIR}/data/road_backtracking.csv)
+
+# The cart-pole of issue #9 in closed loop: per-row soft bound (recovers) against the shared slack.
+if(TARGET mpcgen_solver_cartpole AND TARGET mpcgen_solver_cartpole_shared)
+  add_executable(mpcgen_cartpole_test test_cartpole.cpp)
+  target_link_libraries(mpcgen_cartpole_test PRIVATE mpcgen_solver_cartpole mpcgen_solver_cartpole_shared GTest::gtest_main)
+  target_compile_options(mpcgen_cartpole_test PRIVATE -Wall -Wextra)
+  gtest_discover_tests(mpcgen_cartpole_test)
+endif()

@@ -19,3 +19,4 @@ constraints:
       x: 0.5 m
     soft:
       quadratic_weight: 10
+      slack: shared

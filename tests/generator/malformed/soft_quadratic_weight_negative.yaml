@@ -20,3 +20,4 @@ constraints:
     soft:
       weight: 1000
       quadratic_weight: -1
+      slack: shared

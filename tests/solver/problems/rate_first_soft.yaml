@@ -21,12 +21,14 @@ constraints:
     soft:
       weight: 500
       quadratic_weight: 10
+      slack: shared
   input_rates:
     per: step
     first_step: soft
     first_step_soft:
       weight: 20
       quadratic_weight: 5
+      slack: shared
     limits:
       ax: 0.3
       ay: 0.3

@@ -38,6 +38,7 @@ constraints:
     soft:
       weight: 10000
       quadratic_weight: 100
+      slack: shared
 solver:
   tolerance: 1e-9
   max_iterations: 300
