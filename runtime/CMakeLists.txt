@@ -77,8 +77,18 @@ foreach(variant IN LISTS MPCGEN_SIM_VARIANTS)
   endif()
 endforeach()
 
-add_executable(mpcsim cli/mpcsim.cpp)
-target_link_libraries(mpcsim PRIVATE mpcgen_sim_variants CLI11::CLI11)
+# Sweeps (docs/simulator.md "Sweeps"): specs, jobs, GNU parallel / Slurm scripts, merge.
+add_library(mpcgen_sweep STATIC
+  src/sweep/sweep_job.cpp
+  src/sweep/sweep_merge.cpp
+  src/sweep/sweep_scripts.cpp
+  src/sweep/sweep_spec.cpp
+)
+target_link_libraries(mpcgen_sweep PUBLIC mpcgen_sim PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_options(mpcgen_sweep PRIVATE -Wall -Wextra)
+
+add_executable(mpcsim cli/mpcsim.cpp cli/sweep_commands.cpp)
+target_link_libraries(mpcsim PRIVATE mpcgen_sim_variants mpcgen_sweep CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(mpcsim PRIVATE -Wall -Wextra)
 if(MPCGEN_BUILD_BENCHMARKS)
   add_subdirectory(bench)

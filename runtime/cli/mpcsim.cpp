@@ -21,6 +21,7 @@
 #include "mpcgen/sim/thesis_corner.h"
 #include "mpcgen/sim/thesis_report.h"
 #include "mpcgen/sim/variant_registry.h"
+#include "sweep_commands.h"
 
 using namespace mpcgen::sim;
 
@@ -133,6 +134,8 @@ CLI::Validator finite_within(double lowest, double highest, bool lowest_excluded
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "sweep") return sweep_command(argc - 1, argv + 1, command_line(argc, argv));
+  if (argc > 1 && std::string(argv[1]) == "merge") return merge_command(argc - 1, argv + 1, command_line(argc, argv));
   CLI::App app{"Closed-loop simulation of a generated MPC variant (thesis chapter 6)."};
   std::string variant = "kin_lat_hp25", plant_name = "linear", path_name = "corner";
   std::string strategy_name = "auto", profile_name = "vmax", heading_name = "course", log_file, markdown_file, plots_prefix;

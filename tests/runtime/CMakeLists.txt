@@ -51,3 +51,12 @@ mpcsim_expect(RunWithoutControlStepFails 2 "FAIL\\(unfinished no control step\\)
               -c kin_lat_hp25 -p kinematic --cruise-speed 10 -r ${CMAKE_CURRENT_SOURCE_DIR}/data/road_2m.csv)
 mpcsim_expect(BacktrackingRoadIsRejected 1 "road_backtracking.csv:4: error: the centre line turns back on itself"
               -c kin_lat_hp25 -p kinematic --cruise-speed 10 -r ${CMAKE_CURRENT_SOURCE_DIR}/data/road_backtracking.csv)
+
+# Sweeps (runtime/src/sweep): spec expansion and errors, merge tables, and a small sweep through
+# mpcsim on local threads, GNU parallel and Slurm (test_sweep_runners.cpp says what runs where).
+add_executable(mpcgen_sweep_tests test_sweep_spec.cpp test_sweep_merge.cpp test_sweep_runners.cpp)
+target_link_libraries(mpcgen_sweep_tests PRIVATE mpcgen_sweep nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(mpcgen_sweep_tests PRIVATE MPCSIM_PROGRAM="$<TARGET_FILE:mpcsim>")
+target_compile_options(mpcgen_sweep_tests PRIVATE -Wall -Wextra)
+add_dependencies(mpcgen_sweep_tests mpcsim)
+gtest_discover_tests(mpcgen_sweep_tests PROPERTIES TIMEOUT 120)
