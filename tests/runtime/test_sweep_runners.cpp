@@ -284,7 +284,6 @@ class SingleNodeSlurm {
   explicit SingleNodeSlurm(const fs::path& dir) : dir_(dir) {
     fs::create_directories(dir / "state");
     fs::create_directories(dir / "spool");
-    const unsigned cpus = std::max(1u, std::thread::hardware_concurrency());
     std::ofstream conf(dir / "slurm.conf");
     conf << "ClusterName=mpcgentest\nSlurmctldHost=localhost\n"
          << "SlurmctldPort=" << free_port() << "\nSlurmdPort=" << free_port() << "\n"
@@ -295,7 +294,9 @@ class SingleNodeSlurm {
          << "ProctrackType=proctrack/pgid\nTaskPlugin=task/none\nJobAcctGatherType=jobacct_gather/none\n"
          << "SchedulerType=sched/builtin\nSelectType=select/cons_tres\nSelectTypeParameters=CR_Core\n"
          << "ReturnToService=2\nMpiDefault=none\n"
-         << "NodeName=localhost CPUs=" << cpus << " State=UNKNOWN\n"
+         // 8 CPUs whatever the machine has (config_overrides: slurmd takes the configured count), so
+         // the five short tasks start at once instead of in rounds a few seconds apart.
+         << "SlurmdParameters=config_overrides\nNodeName=localhost CPUs=8 State=UNKNOWN\n"
          << "PartitionName=test Nodes=localhost Default=YES MaxTime=INFINITE State=UP\n";
     conf.close();
     conf_ = (dir / "slurm.conf").string();

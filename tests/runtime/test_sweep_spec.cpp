@@ -87,6 +87,7 @@ TEST(SweepSpec, CsvRoadsResolveAgainstTheSpecFolder) {
                                           (dir / "s.yaml").string(), fake_registry());
   EXPECT_EQ(spec.jobs[0].settings.road, "straight.csv");
   EXPECT_EQ(spec.jobs[0].settings.road_file, (dir / "straight.csv").string());
+  std::filesystem::remove_all(dir);
 }
 
 struct Malformed {
