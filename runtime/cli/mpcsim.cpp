@@ -181,6 +181,8 @@ int main(int argc, char** argv) {
                  "with --thesis: write the report (tables, plots, verdicts, assumptions) here, e.g. "
                  "docs/thesis-reproduction.md; with --robustness: the sweep's tables, e.g. docs/robustness.md");
   app.add_flag("--list", list, "list the controller variants in this build and exit");
+  app.footer("Sweeps of many runs: mpcsim sweep SPEC.yaml ... and mpcsim merge LINES... (see their --help and "
+             "docs/simulator.md \"Sweeps\")");
   app.add_flag("--no-header", no_header, "print the indicator row only");
   try {
     app.parse(argc, argv);

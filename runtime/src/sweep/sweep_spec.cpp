@@ -285,7 +285,7 @@ class SpecReader {
       fail_at(job.line, job.column, where + ": " + s.variant + " commands the acceleration: it runs the coupled strategy only");
     if (s.strategy == "cruise" && s.cruise_speed <= 0.0)
       fail_at(job.line, job.column, where + ": the cruise strategy needs a cruise_speed above 0");
-    if (s.road == "corner") {
+    if (s.road == "corner" && checked_transitions_.insert(s.transition).second) {  // once per length
       CornerGeometry corner;
       corner.transition_length = s.transition;
       try {
@@ -302,6 +302,7 @@ class SpecReader {
   mutable std::set<std::string> checked_roads_;
   mutable std::map<std::string, std::string> resolved_roads_;
   mutable std::map<std::string, bool> commands_acceleration_;
+  mutable std::set<double> checked_transitions_;
 };
 
 }  // namespace
