@@ -22,16 +22,17 @@ option(MPCGEN_SANITIZE "Build everything with AddressSanitizer and UndefinedBeha
 option(MPCGEN_FUZZ "Link the fuzz targets of tests/fuzz with libFuzzer (clang only; .ci/fuzz)" OFF)
 
 # Sanitizers for the host code; a report aborts (no recovery), so any finding fails its test.
+# -g1 (line tables) is all a report's stack trace needs and compiles much faster than -g.
 set(MPCGEN_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
     -fno-omit-frame-pointer)
 if(MPCGEN_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "MPCGEN_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link ${MPCGEN_SANITIZER_FLAGS} -g)
+  add_compile_options(-fsanitize=fuzzer-no-link ${MPCGEN_SANITIZER_FLAGS} -g1)
   add_link_options(${MPCGEN_SANITIZER_FLAGS})
 elseif(MPCGEN_SANITIZE)
-  add_compile_options(${MPCGEN_SANITIZER_FLAGS} -g)
+  add_compile_options(${MPCGEN_SANITIZER_FLAGS} -g1)
   add_link_options(${MPCGEN_SANITIZER_FLAGS})
 endif()
 

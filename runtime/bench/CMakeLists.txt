@@ -42,13 +42,19 @@ std::unique_ptr<VariantBench> make_bench_${name}() {
   string(APPEND registry_declarations "std::unique_ptr<VariantBench> make_bench_${name}();\n")
   string(APPEND registry_entries "  v.push_back(make_bench_${name}());\n")
 
-  # The solver compiled once more with -fstack-usage, for the .su file next to its object.
-  add_library(mpcbench_stack_usage_${name} OBJECT ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp)
-  target_include_directories(mpcbench_stack_usage_${name} PRIVATE ${MPCGEN_GENERATED_DIR}/${name})
-  target_compile_options(mpcbench_stack_usage_${name} PRIVATE -fno-exceptions -fno-rtti -fstack-usage)
+  # The solver compiled once more with -fstack-usage, for the .su file next to its object. Not in
+  # the sanitizer and fuzz builds: instrumented frames say nothing about the real stack.
+  if(MPCGEN_SANITIZE OR MPCGEN_FUZZ)
+    set(stack_usage_file "")
+  else()
+    add_library(mpcbench_stack_usage_${name} OBJECT ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp)
+    target_include_directories(mpcbench_stack_usage_${name} PRIVATE ${MPCGEN_GENERATED_DIR}/${name})
+    target_compile_options(mpcbench_stack_usage_${name} PRIVATE -fno-exceptions -fno-rtti -fstack-usage)
+    set(stack_usage_file "$<TARGET_OBJECTS:mpcbench_stack_usage_${name}>")
+  endif()
   string(APPEND registry_paths
     "  if (variant == \"${name}\")\n"
-    "    return {\"$<TARGET_FILE:mpcgen_solver_${name}>\", su_path(\"$<TARGET_OBJECTS:mpcbench_stack_usage_${name}>\"),\n"
+    "    return {\"$<TARGET_FILE:mpcgen_solver_${name}>\", su_path(\"${stack_usage_file}\"),\n"
     "            \"${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp\", \"${MPCGEN_GENERATED_DIR}/${name}\"};\n")
 endforeach()
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/bench_registry.cpp CONTENT
@@ -62,6 +68,7 @@ ${registry_entries}  return v;
 }
 namespace {
 std::string su_path(std::string object) {
+  if (object.empty()) return object;  // no stack-usage object in this build
   if (object.size() > 2 && object.compare(object.size() - 2, 2, \".o\") == 0) object.resize(object.size() - 2);
   return object + \".su\";
 }
