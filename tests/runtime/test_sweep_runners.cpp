@@ -57,6 +57,13 @@ Outcome run(const std::string& command, const fs::path& dir) {
 
 bool on_path(const std::string& program) { return std::system(("command -v " + program + " > /dev/null 2>&1").c_str()) == 0; }
 
+// A Slurm daemon: on PATH, or in /usr/sbin where Debian puts them (root's PATH may lack it).
+std::string daemon_program(const std::string& name) {
+  if (on_path(name)) return name;
+  const std::string sbin = "/usr/sbin/" + name;
+  return ::access(sbin.c_str(), X_OK) == 0 ? sbin : "";
+}
+
 std::vector<json> json_lines(const std::string& text) {
   std::vector<json> out;
   std::istringstream in(text);
@@ -282,11 +289,14 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
 class SingleNodeSlurm {
  public:
   explicit SingleNodeSlurm(const fs::path& dir) : dir_(dir) {
+    const int controller_port = free_port();
+    int node_port = free_port();
+    while (node_port == controller_port) node_port = free_port();
     fs::create_directories(dir / "state");
     fs::create_directories(dir / "spool");
     std::ofstream conf(dir / "slurm.conf");
     conf << "ClusterName=mpcgentest\nSlurmctldHost=localhost\n"
-         << "SlurmctldPort=" << free_port() << "\nSlurmdPort=" << free_port() << "\n"
+         << "SlurmctldPort=" << controller_port << "\nSlurmdPort=" << node_port << "\n"
          << "AuthType=auth/none\nCredType=cred/none\nSlurmUser=root\nSlurmdUser=root\n"
          << "StateSaveLocation=" << (dir / "state").string() << "\nSlurmdSpoolDir=" << (dir / "spool").string() << "\n"
          << "SlurmctldPidFile=" << (dir / "slurmctld.pid").string() << "\nSlurmdPidFile=" << (dir / "slurmd.pid").string() << "\n"
@@ -301,8 +311,8 @@ class SingleNodeSlurm {
     conf.close();
     conf_ = (dir / "slurm.conf").string();
     ::setenv("SLURM_CONF", conf_.c_str(), 1);
-    controller_ = spawn({"slurmctld", "-D", "-f", conf_}, dir / "slurmctld.out");
-    node_ = spawn({"slurmd", "-D", "-f", conf_, "-N", "localhost"}, dir / "slurmd.out");
+    controller_ = spawn({daemon_program("slurmctld"), "-D", "-f", conf_}, dir / "slurmctld.out");
+    node_ = spawn({daemon_program("slurmd"), "-D", "-f", conf_, "-N", "localhost"}, dir / "slurmd.out");
   }
   ~SingleNodeSlurm() {
     for (pid_t p : {node_, controller_})
@@ -334,7 +344,7 @@ class SingleNodeSlurm {
 };
 
 TEST_F(SweepRunners, SlurmArrayOnASingleNodeSlurm) {
-  if (::geteuid() != 0 || !on_path("slurmctld") || !on_path("slurmd") || !on_path("sbatch"))
+  if (::geteuid() != 0 || daemon_program("slurmctld").empty() || daemon_program("slurmd").empty() || !on_path("sbatch"))
     GTEST_SKIP() << "needs root and Slurm (Debian slurm-wlm; .ci/install-deps installs it): the array script is "
                     "still run task by task in SlurmArrayScriptRunsEachTaskAsSlurmWould";
   const fs::path results = dir_ / "results", script = dir_ / "small.sbatch";

@@ -4,9 +4,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <string>
 
 #include "fake_solvers.h"
+#include "mpcgen/sim/sweep/sweep_job.h"
 #include "mpcgen/sim/sweep/sweep_spec.h"
 
 namespace mpcgen::sim::sweep {
@@ -96,6 +98,8 @@ struct Malformed {
   const char* message;  // must appear in the error, location first
 };
 
+void PrintTo(const Malformed& m, std::ostream* out) { *out << m.label; }  // names the ctest case
+
 class MalformedSpec : public testing::TestWithParam<Malformed> {};
 
 TEST_P(MalformedSpec, IsALocatedError) {
@@ -152,6 +156,39 @@ INSTANTIATE_TEST_SUITE_P(
         Malformed{"MissingRoadFile", "runs:\n  - {variant: fake_kin_lat, road: no_such_road.csv}\n",
                   "bad.yaml:2:35: error: road 'no_such_road.csv'"}),
     [](const testing::TestParamInfo<Malformed>& info) { return std::string(info.param.label); });
+
+}  // namespace
+}  // namespace mpcgen::sim::sweep
+
+namespace mpcgen::sim::sweep {
+namespace {
+
+// A job that throws is an error reported with its number; the other jobs still run and keep
+// their lines. "broken" builds once (for the spec's check), then every construction throws.
+TEST(SweepLocalRun, AThrowingJobIsAnErrorAndTheOthersStillRun) {
+  VariantRegistry registry = fake_registry();
+  auto built = std::make_shared<int>(0);
+  registry.add("broken", [built]() -> std::unique_ptr<Controller> {
+    if ((*built)++ > 0) throw std::runtime_error("the solver could not be built");
+    return std::make_unique<GeneratedMpc<fake::KinLat>>("broken");
+  });
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mpcgen_sweep_local_run";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream road(dir / "straight.csv");
+    for (int i = 0; i <= 100; ++i) road << i * 0.1 << ",0\n";
+  }
+  const SweepSpec spec = parse_sweep_spec(
+      "name: t\ngrid:\n  variant: [fake_kin_lat, broken, fake_kin_lat]\n  road: straight.csv\n  plant: kinematic\n",
+      (dir / "t.yaml").string(), registry);
+  const LocalRunResult result = run_jobs_locally(spec, registry, 2);
+  ASSERT_EQ(result.lines.size(), 3u);
+  EXPECT_NE(result.lines[0].find("\"job\":0,\"jobs\":3,\"variant\":\"fake_kin_lat\""), std::string::npos) << result.lines[0];
+  EXPECT_TRUE(result.lines[1].empty());
+  EXPECT_NE(result.lines[2].find("\"job\":2,"), std::string::npos);
+  EXPECT_EQ(result.errors, std::vector<std::string>{"job 1: the solver could not be built"});
+  std::filesystem::remove_all(dir);
+}
 
 }  // namespace
 }  // namespace mpcgen::sim::sweep
