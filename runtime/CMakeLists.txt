@@ -2,29 +2,29 @@
 # references, PI, the generated-solver adapter, the closed loop with its indicators, and mpcsim.
 
 add_library(mpcgen_sim STATIC
-  src/centre_line_csv.cpp
-  src/closed_loop.cpp
-  src/curvature.cpp
-  src/indicators.cpp
-  src/line_plot.cpp
-  src/name_binding.cpp
-  src/path.cpp
-  src/pi_speed_controller.cpp
-  src/plant.cpp
-  src/png_writer.cpp
-  src/raster_canvas.cpp
-  src/reference_builder.cpp
-  src/robustness_sweep.cpp
-  src/run_log_csv.cpp
-  src/run_plots.cpp
-  src/speed_profile.cpp
-  src/thesis_conclusions.cpp
-  src/thesis_corner.cpp
-  src/thesis_report.cpp
-  src/thesis_runs.cpp
-  src/tyre_model.cpp
-  src/variant_registry.cpp
-  src/waypoint_finder.cpp
+  src/control/closed_loop.cpp
+  src/control/name_binding.cpp
+  src/control/pi_speed_controller.cpp
+  src/control/variant_registry.cpp
+  src/reference/reference_builder.cpp
+  src/reference/speed_profile.cpp
+  src/reference/waypoint_finder.cpp
+  src/report/indicators.cpp
+  src/report/line_plot.cpp
+  src/report/png_writer.cpp
+  src/report/raster_canvas.cpp
+  src/report/run_log_csv.cpp
+  src/report/run_plots.cpp
+  src/road/centre_line_csv.cpp
+  src/road/curvature.cpp
+  src/road/path.cpp
+  src/road/thesis_corner.cpp
+  src/thesis/robustness_sweep.cpp
+  src/thesis/thesis_conclusions.cpp
+  src/thesis/thesis_report.cpp
+  src/thesis/thesis_runs.cpp
+  src/vehicle/plant.cpp
+  src/vehicle/tyre_model.cpp
 )
 find_package(Threads REQUIRED)
 target_include_directories(mpcgen_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "mpcbench/bench_driver.h"
-#include "mpcgen/sim/thesis_corner.h"
+#include "mpcgen/sim/road/thesis_corner.h"
 
 #if __has_include("kin_lat_hp10.h")
 #include "kin_lat_hp10.h"

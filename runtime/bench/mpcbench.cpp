@@ -15,8 +15,8 @@
 #include <CLI/CLI.hpp>
 
 #include "mpcbench/bench_driver.h"
-#include "mpcgen/sim/thesis_corner.h"
-#include "mpcgen/sim/thesis_report.h"
+#include "mpcgen/sim/road/thesis_corner.h"
+#include "mpcgen/sim/thesis/thesis_report.h"
 
 namespace fs = std::filesystem;
 using namespace mpcbench;

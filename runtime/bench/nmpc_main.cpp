@@ -21,11 +21,11 @@
 #include "kin_coupled_hp25.h"
 #include "kin_lat_hp25.h"
 #include "mpcbench/nmpc_controller.h"
-#include "mpcgen/sim/closed_loop.h"
-#include "mpcgen/sim/number_text.h"
-#include "mpcgen/sim/plant.h"
-#include "mpcgen/sim/thesis_corner.h"
-#include "mpcgen/sim/thesis_runs.h"
+#include "mpcgen/sim/control/closed_loop.h"
+#include "mpcgen/sim/report/number_text.h"
+#include "mpcgen/sim/vehicle/plant.h"
+#include "mpcgen/sim/road/thesis_corner.h"
+#include "mpcgen/sim/thesis/thesis_runs.h"
 
 namespace {
 

@@ -13,14 +13,14 @@
 #include <string>
 #include <thread>
 
-#include "mpcgen/sim/centre_line_csv.h"
-#include "mpcgen/sim/closed_loop.h"
-#include "mpcgen/sim/run_log_csv.h"
-#include "mpcgen/sim/robustness_sweep.h"
-#include "mpcgen/sim/run_plots.h"
-#include "mpcgen/sim/thesis_corner.h"
-#include "mpcgen/sim/thesis_report.h"
-#include "mpcgen/sim/variant_registry.h"
+#include "mpcgen/sim/road/centre_line_csv.h"
+#include "mpcgen/sim/control/closed_loop.h"
+#include "mpcgen/sim/report/run_log_csv.h"
+#include "mpcgen/sim/thesis/robustness_sweep.h"
+#include "mpcgen/sim/report/run_plots.h"
+#include "mpcgen/sim/road/thesis_corner.h"
+#include "mpcgen/sim/thesis/thesis_report.h"
+#include "mpcgen/sim/control/variant_registry.h"
 
 using namespace mpcgen::sim;
 

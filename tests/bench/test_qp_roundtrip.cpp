@@ -12,7 +12,7 @@
 #include "kin_lat_hp10.h"
 #include "kin_lat_hp25.h"
 #include "mpcbench/bench_driver.h"
-#include "mpcgen/sim/thesis_corner.h"
+#include "mpcgen/sim/road/thesis_corner.h"
 
 namespace {
 

@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "mpcgen/sim/closed_loop.h"
-#include "mpcgen/sim/generated_mpc.h"
-#include "mpcgen/sim/plant.h"
-#include "mpcgen/sim/thesis_corner.h"
-#include "mpcgen/sim/thesis_runs.h"
+#include "mpcgen/sim/control/closed_loop.h"
+#include "mpcgen/sim/control/generated_mpc.h"
+#include "mpcgen/sim/vehicle/plant.h"
+#include "mpcgen/sim/road/thesis_corner.h"
+#include "mpcgen/sim/thesis/thesis_runs.h"
 
 namespace corner_recording {
 

@@ -11,8 +11,8 @@ target_link_libraries(fuzz_expression PRIVATE mpcgen_symbolic)
 # The two readers are compiled in alone: the fuzzers need no solver, plant or Ipopt.
 add_executable(fuzz_qp_file fuzz_qp_file.cpp ${PROJECT_SOURCE_DIR}/runtime/bench/src/qp_file.cpp)
 target_include_directories(fuzz_qp_file PRIVATE ${PROJECT_SOURCE_DIR}/runtime/bench/include)
-add_executable(fuzz_road_csv fuzz_road_csv.cpp ${PROJECT_SOURCE_DIR}/runtime/src/centre_line_csv.cpp
-               ${PROJECT_SOURCE_DIR}/runtime/src/path.cpp ${PROJECT_SOURCE_DIR}/runtime/src/curvature.cpp)
+add_executable(fuzz_road_csv fuzz_road_csv.cpp ${PROJECT_SOURCE_DIR}/runtime/src/road/centre_line_csv.cpp
+               ${PROJECT_SOURCE_DIR}/runtime/src/road/path.cpp ${PROJECT_SOURCE_DIR}/runtime/src/road/curvature.cpp)
 target_include_directories(fuzz_road_csv PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
 
 foreach(target IN LISTS MPCGEN_FUZZ_TARGETS)

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "fuzz_check.h"
-#include "mpcgen/sim/centre_line_csv.h"
+#include "mpcgen/sim/road/centre_line_csv.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -2,8 +2,8 @@
 // share.
 #pragma once
 
-#include "mpcgen/sim/closed_loop.h"
-#include "mpcgen/sim/thesis_corner.h"
+#include "mpcgen/sim/control/closed_loop.h"
+#include "mpcgen/sim/road/thesis_corner.h"
 
 namespace mpcgen::sim {
 

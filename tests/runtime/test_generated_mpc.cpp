@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
 #include "fake_solvers.h"
-#include "mpcgen/sim/generated_mpc.h"
-#include "mpcgen/sim/variant_registry.h"
+#include "mpcgen/sim/control/generated_mpc.h"
+#include "mpcgen/sim/control/variant_registry.h"
 
 namespace mpcgen::sim {
 namespace {

@@ -2,10 +2,10 @@
 // variant is not part of this build (its mpcgen_solver_<name> target does not exist).
 #include <gtest/gtest.h>
 
-#include "mpcgen/sim/closed_loop.h"
-#include "mpcgen/sim/run_log_csv.h"
-#include "mpcgen/sim/thesis_corner.h"
-#include "mpcgen/sim/variant_registry.h"
+#include "mpcgen/sim/control/closed_loop.h"
+#include "mpcgen/sim/report/run_log_csv.h"
+#include "mpcgen/sim/road/thesis_corner.h"
+#include "mpcgen/sim/control/variant_registry.h"
 
 namespace mpcgen::sim {
 namespace {

@@ -4,10 +4,10 @@
 
 #include "corner_drive.h"
 #include "lq_tracking_mpc.h"
-#include "mpcgen/sim/closed_loop.h"
-#include "mpcgen/sim/generated_mpc.h"
-#include "mpcgen/sim/run_log_csv.h"
-#include "mpcgen/sim/thesis_corner.h"
+#include "mpcgen/sim/control/closed_loop.h"
+#include "mpcgen/sim/control/generated_mpc.h"
+#include "mpcgen/sim/report/run_log_csv.h"
+#include "mpcgen/sim/road/thesis_corner.h"
 
 namespace mpcgen::sim {
 namespace {

@@ -4,10 +4,10 @@
 #include <fstream>
 #include <string>
 
-#include "mpcgen/sim/centre_line_csv.h"
-#include "mpcgen/sim/curvature.h"
-#include "mpcgen/sim/path.h"
-#include "mpcgen/sim/thesis_corner.h"
+#include "mpcgen/sim/road/centre_line_csv.h"
+#include "mpcgen/sim/road/curvature.h"
+#include "mpcgen/sim/road/path.h"
+#include "mpcgen/sim/road/thesis_corner.h"
 
 namespace mpcgen::sim {
 namespace {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "mpcgen/sim/pi_speed_controller.h"
+#include "mpcgen/sim/control/pi_speed_controller.h"
 
 namespace mpcgen::sim {
 namespace {

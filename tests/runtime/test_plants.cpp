@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "mpcgen/sim/plant.h"
+#include "mpcgen/sim/vehicle/plant.h"
 
 namespace mpcgen::sim {
 namespace {

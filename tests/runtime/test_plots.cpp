@@ -3,11 +3,11 @@
 #include <algorithm>
 
 #include "fake_solvers.h"
-#include "mpcgen/sim/generated_mpc.h"
-#include "mpcgen/sim/line_plot.h"
-#include "mpcgen/sim/png_writer.h"
-#include "mpcgen/sim/run_plots.h"
-#include "mpcgen/sim/thesis_corner.h"
+#include "mpcgen/sim/control/generated_mpc.h"
+#include "mpcgen/sim/report/line_plot.h"
+#include "mpcgen/sim/report/png_writer.h"
+#include "mpcgen/sim/report/run_plots.h"
+#include "mpcgen/sim/road/thesis_corner.h"
 
 namespace mpcgen::sim {
 namespace {

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "mpcgen/sim/reference_builder.h"
-#include "mpcgen/sim/thesis_corner.h"
-#include "mpcgen/sim/waypoint_finder.h"
+#include "mpcgen/sim/reference/reference_builder.h"
+#include "mpcgen/sim/road/thesis_corner.h"
+#include "mpcgen/sim/reference/waypoint_finder.h"
 
 namespace mpcgen::sim {
 namespace {

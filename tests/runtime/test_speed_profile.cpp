@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mpcgen/sim/speed_profile.h"
-#include "mpcgen/sim/thesis_corner.h"
+#include "mpcgen/sim/reference/speed_profile.h"
+#include "mpcgen/sim/road/thesis_corner.h"
 
 namespace mpcgen::sim {
 namespace {

@@ -4,7 +4,7 @@
 #include <set>
 
 #include "fake_solvers.h"
-#include "mpcgen/sim/thesis_report.h"
+#include "mpcgen/sim/thesis/thesis_report.h"
 
 namespace mpcgen::sim {
 namespace {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <random>
 
-#include "mpcgen/sim/thesis_corner.h"
-#include "mpcgen/sim/waypoint_finder.h"
+#include "mpcgen/sim/road/thesis_corner.h"
+#include "mpcgen/sim/reference/waypoint_finder.h"
 
 namespace mpcgen::sim {
 namespace {

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "mpcgen/sim/number_text.h"
+#include "mpcgen/sim/report/number_text.h"
 
 #ifndef MPCBENCH_CXX_FLAGS_RELEASE
 #define MPCBENCH_CXX_FLAGS_RELEASE "unknown"

@@ -19,13 +19,13 @@
 #include "ipopt_qp.h"
 #include "mpcbench/qp_file.h"
 #include "mpcbench/report.h"
-#include "mpcgen/sim/closed_loop.h"
-#include "mpcgen/sim/controller.h"
-#include "mpcgen/sim/generated_mpc.h"
-#include "mpcgen/sim/name_binding.h"
-#include "mpcgen/sim/path.h"
-#include "mpcgen/sim/plant.h"
-#include "mpcgen/sim/thesis_runs.h"
+#include "mpcgen/sim/control/closed_loop.h"
+#include "mpcgen/sim/control/controller.h"
+#include "mpcgen/sim/control/generated_mpc.h"
+#include "mpcgen/sim/control/name_binding.h"
+#include "mpcgen/sim/road/path.h"
+#include "mpcgen/sim/vehicle/plant.h"
+#include "mpcgen/sim/thesis/thesis_runs.h"
 
 namespace mpcbench {
 

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "mpcbench/nmpc_solver.h"
-#include "mpcgen/sim/generated_mpc.h"
-#include "mpcgen/sim/name_binding.h"
+#include "mpcgen/sim/control/generated_mpc.h"
+#include "mpcgen/sim/control/name_binding.h"
 
 namespace mpcbench {
 

@@ -1,0 +1,39 @@
+// Named controller variants. Generated solvers are registered by listing their names in
+// runtime/CMakeLists.txt (MPCGEN_SIM_VARIANTS); tests and users may add their own at run time.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mpcgen/sim/control/controller.h"
+#include "mpcgen/sim/control/generated_mpc.h"
+
+namespace mpcgen::sim {
+
+class VariantRegistry {
+ public:
+  using Factory = std::function<std::unique_ptr<Controller>()>;
+
+  void add(const std::string& name, Factory factory);
+  template <class Traits>
+  void add_generated(const std::string& name) {
+    add(name, [name] { return std::make_unique<GeneratedMpc<Traits>>(name); });
+  }
+
+  bool contains(const std::string& name) const { return factories_.count(name) != 0; }
+  // Throws std::invalid_argument listing the known names if `name` is not registered.
+  std::unique_ptr<Controller> create(const std::string& name) const;
+  std::vector<std::string> names() const;
+
+ private:
+  std::map<std::string, Factory> factories_;
+};
+
+// Every generated solver this build links (the ones whose mpcgen_solver_<name> target exists).
+// Defined in the generated registered_variants.cpp of the mpcgen_sim_variants library.
+VariantRegistry& generated_variants();
+
+}  // namespace mpcgen::sim
