@@ -17,7 +17,7 @@
 #include "mpcgen/sim/sweep/sweep_merge.h"
 #include "mpcgen/sim/sweep/sweep_scripts.h"
 #include "mpcgen/sim/sweep/sweep_spec.h"
-#include "mpcgen/sim/variant_registry.h"
+#include "mpcgen/sim/control/variant_registry.h"
 
 namespace fs = std::filesystem;
 using namespace mpcgen::sim;

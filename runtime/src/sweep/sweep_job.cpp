@@ -13,10 +13,10 @@
 #include <stdexcept>
 #include <thread>
 
-#include "mpcgen/sim/centre_line_csv.h"
-#include "mpcgen/sim/closed_loop.h"
-#include "mpcgen/sim/run_log_csv.h"
-#include "mpcgen/sim/thesis_corner.h"
+#include "mpcgen/sim/road/centre_line_csv.h"
+#include "mpcgen/sim/control/closed_loop.h"
+#include "mpcgen/sim/report/run_log_csv.h"
+#include "mpcgen/sim/road/thesis_corner.h"
 
 namespace mpcgen::sim::sweep {
 

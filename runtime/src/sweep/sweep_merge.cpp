@@ -8,7 +8,7 @@
 #include <map>
 #include <sstream>
 
-#include "mpcgen/sim/number_text.h"
+#include "mpcgen/sim/report/number_text.h"
 #include "mpcgen/sim/sweep/sweep_spec.h"
 
 namespace mpcgen::sim::sweep {

@@ -12,9 +12,9 @@
 #include <set>
 #include <sstream>
 
-#include "mpcgen/sim/centre_line_csv.h"
-#include "mpcgen/sim/number_text.h"
-#include "mpcgen/sim/thesis_corner.h"
+#include "mpcgen/sim/road/centre_line_csv.h"
+#include "mpcgen/sim/report/number_text.h"
+#include "mpcgen/sim/road/thesis_corner.h"
 
 namespace mpcgen::sim::sweep {
 

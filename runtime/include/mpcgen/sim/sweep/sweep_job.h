@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "mpcgen/sim/sweep/sweep_spec.h"
-#include "mpcgen/sim/variant_registry.h"
+#include "mpcgen/sim/control/variant_registry.h"
 
 namespace mpcgen::sim::sweep {
 

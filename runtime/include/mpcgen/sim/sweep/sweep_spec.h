@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "mpcgen/sim/variant_registry.h"
+#include "mpcgen/sim/control/variant_registry.h"
 
 namespace mpcgen::sim::sweep {
 
