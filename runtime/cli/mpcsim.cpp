@@ -13,14 +13,15 @@
 #include <string>
 #include <thread>
 
-#include "mpcgen/sim/centre_line_csv.h"
-#include "mpcgen/sim/closed_loop.h"
-#include "mpcgen/sim/run_log_csv.h"
-#include "mpcgen/sim/robustness_sweep.h"
-#include "mpcgen/sim/run_plots.h"
-#include "mpcgen/sim/thesis_corner.h"
-#include "mpcgen/sim/thesis_report.h"
-#include "mpcgen/sim/variant_registry.h"
+#include "mpcgen/sim/road/centre_line_csv.h"
+#include "mpcgen/sim/control/closed_loop.h"
+#include "mpcgen/sim/report/run_log_csv.h"
+#include "mpcgen/sim/thesis/robustness_sweep.h"
+#include "mpcgen/sim/report/run_plots.h"
+#include "mpcgen/sim/road/thesis_corner.h"
+#include "mpcgen/sim/thesis/thesis_report.h"
+#include "mpcgen/sim/control/variant_registry.h"
+#include "sweep_commands.h"
 
 using namespace mpcgen::sim;
 
@@ -133,6 +134,8 @@ CLI::Validator finite_within(double lowest, double highest, bool lowest_excluded
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "sweep") return sweep_command(argc - 1, argv + 1, command_line(argc, argv));
+  if (argc > 1 && std::string(argv[1]) == "merge") return merge_command(argc - 1, argv + 1, command_line(argc, argv));
   CLI::App app{"Closed-loop simulation of a generated MPC variant (thesis chapter 6)."};
   std::string variant = "kin_lat_hp25", plant_name = "linear", path_name = "corner";
   std::string strategy_name = "auto", profile_name = "vmax", heading_name = "course", log_file, markdown_file, plots_prefix;
@@ -178,6 +181,8 @@ int main(int argc, char** argv) {
                  "with --thesis: write the report (tables, plots, verdicts, assumptions) here, e.g. "
                  "docs/thesis-reproduction.md; with --robustness: the sweep's tables, e.g. docs/robustness.md");
   app.add_flag("--list", list, "list the controller variants in this build and exit");
+  app.footer("Sweeps of many runs: mpcsim sweep SPEC.yaml ... and mpcsim merge LINES... (see their --help and "
+             "docs/simulator.md \"Sweeps\")");
   app.add_flag("--no-header", no_header, "print the indicator row only");
   try {
     app.parse(argc, argv);
