@@ -33,6 +33,10 @@ const mpcgen::sim::ThesisRun* corner_run(const std::string& variant) {
   };
   for (const auto& run : mpcgen::sim::thesis_runs())
     if (run.variant == variant && corner(run)) return &run;
+  // <thesis variant>_row_soft (examples/soft_rows): the same controller with its soft sets per row.
+  const std::string row_soft = "_row_soft";
+  if (variant.size() > row_soft.size() && variant.compare(variant.size() - row_soft.size(), row_soft.size(), row_soft) == 0)
+    return corner_run(variant.substr(0, variant.size() - row_soft.size()));
   // kin_lat_robust stands for all three horizons of Table 7.1.2: it takes Hp = 25's run, the
   // horizon it keeps.
   const mpcgen::sim::ThesisRun* first = nullptr;
