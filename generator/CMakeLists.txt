@@ -28,6 +28,7 @@ add_library(mpcgen_core STATIC
   emit/maths_comment.cpp
   emit/number_format.cpp
   emit/output_sink.cpp
+  emit/runtime_data.cpp
   emit/solver_emitter.cpp
   emit/storage.cpp
   emit/template_renderer.cpp

@@ -17,6 +17,9 @@ enum class Precision { kDouble, kFloat };
 // What the first input change u_0 - u_{-1} is taken against: the applied input u_prev, nothing
 // (u_0 free of u_prev), or, for rate rows only, u_prev with its own slack.
 enum class FirstStep { kApplied, kFree, kSoft };
+// Whether a weight or a set's limits are folded into the emitted code (kLiteral) or given at
+// solve time in Input::data: one value for the whole horizon, or one per stage.
+enum class RuntimeKind { kLiteral, kHorizon, kStage };
 
 struct NamedConstant {
   std::string name;
@@ -44,7 +47,8 @@ struct Model {
 struct WeightMatrix {
   int size = 0;
   bool diagonal = true;
-  std::vector<double> values;  // size*size entries
+  std::vector<double> values;  // size*size entries (the default when run-time)
+  RuntimeKind runtime = RuntimeKind::kLiteral;
   double at(int r, int c) const { return values[static_cast<std::size_t>(r * size + c)]; }
 };
 
@@ -54,7 +58,7 @@ struct SoftPenalty {
 };
 
 struct InputBound { int input; double lower, upper; };  // SI, absolute
-struct InputRate { int input; double per_step; };       // |u_{i+1} - u_i| <= per_step
+struct InputRate { int input; double per_step; double as_written; };  // |u_{i+1} - u_i| <= per_step = as_written * rate_unit
 struct TubeLimit { int state; double epsilon; };        // |z_i - zref_i| <= epsilon
 struct StateBound { int state; double lower, upper; };  // lower <= z_i <= upper
 
@@ -62,12 +66,15 @@ template <class Limit>
 struct ConstraintSet {
   std::vector<Limit> limits;
   std::optional<SoftPenalty> soft;
+  RuntimeKind runtime = RuntimeKind::kLiteral;  // the limits (their literals are the defaults)
+  bool soft_runtime = false;                    // the soft penalties, one value for the horizon
   bool empty() const { return limits.empty(); }
 };
 
 struct Constraints {
   ConstraintSet<InputBound> input_bounds;
   ConstraintSet<InputRate> input_rates;
+  double rate_unit = 1;  // per_step = (limit as written, SI) * rate_unit: Ts for 'per: second', 1 for 'per: step'
   FirstStep rate_first_step = FirstStep::kApplied;  // the rate rows on u_0 - u_prev
   std::optional<SoftPenalty> rate_first_step_soft;  // their penalty when kSoft
   ConstraintSet<TubeLimit> tube;
@@ -99,6 +106,15 @@ struct Description {
   FirstStep S_first_step = FirstStep::kApplied;  // u_{-1} = u_prev, or no term on u_0 (kFree)
   Constraints constraints;
   SolverOptions solver;
+
+  // Any weight, limit or penalty given at solve time (Input::data).
+  bool has_runtime_data() const {
+    const Constraints& c = constraints;
+    const auto set = [](const auto& s) { return s.runtime != RuntimeKind::kLiteral || s.soft_runtime; };
+    return Q.runtime != RuntimeKind::kLiteral || R.runtime != RuntimeKind::kLiteral || P.runtime != RuntimeKind::kLiteral ||
+           S.runtime != RuntimeKind::kLiteral || set(c.input_bounds) || set(c.input_rates) || set(c.tube) ||
+           set(c.state_bounds);
+  }
 };
 
 }  // namespace mpcgen

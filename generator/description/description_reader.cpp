@@ -32,6 +32,8 @@ const std::set<std::string>& reserved_words() {
       "decltype", "dynamic_cast", "not_eq", "or_eq", "reinterpret_cast", "requires",
       "static_assert", "static_cast", "thread_local", "typeid", "wchar_t", "xor_eq", "std",
       "Scalar", "Input", "Settings", "Solution", "Info", "Workspace", "Status", "Traits", "state",
+      "RuntimeData", "RuntimeField", "Interval", "InputBoundLimits", "InputRateLimits", "TubeLimits",
+      "StateBoundLimits", "SoftPenalty", "InvalidInput",
       "input", "parameter", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh",
       "tanh", "exp", "log", "sqrt", "abs", "pow", "pi"};
   return words;
@@ -284,7 +286,24 @@ class Reader {
     d.stage_durations = durations;
   }
 
-  WeightMatrix read_weight(const YAML::Node& node, const std::string& what, int size, bool definite) {
+  static RuntimeKind runtime_kind(const std::string& file, const YAML::Node& node, const std::string& what, bool stage_allowed) {
+    const std::string value = scalar(file, node, what);
+    if (value == "horizon") return RuntimeKind::kHorizon;
+    if (value == "stage" && stage_allowed) return RuntimeKind::kStage;
+    throw DescriptionError(text_location_of(file, node), "expected '" + what + "' to be 'horizon'" +
+                                                             std::string(stage_allowed ? " or 'stage'" : "") + ", got '" + value + "'" +
+                                                             (value == "stage" ? " (it has a single stage)" : ""));
+  }
+
+  // A weight as written (a list of diagonal entries or a matrix), or { default: <that>, runtime:
+  // horizon | stage } for a weight given at solve time with that default.
+  WeightMatrix read_weight(const YAML::Node& node, const std::string& what, int size, bool definite, bool stage_allowed = true) {
+    if (node.IsMap()) {
+      const Mapping runtime(file_, node, what, {"default", "runtime"});
+      WeightMatrix w = read_weight(runtime.require("default"), what + ".default", size, definite);
+      w.runtime = runtime_kind(file_, runtime.require("runtime"), what + ".runtime", stage_allowed);
+      return w;
+    }
     WeightMatrix w;
     w.size = size;
     w.values.assign(static_cast<std::size_t>(size * size), 0.0);
@@ -293,7 +312,7 @@ class Reader {
       throw DescriptionError(location_of(file_, node),
                              "expected '" + what + "' to have " + std::to_string(size) +
                                  (size == 1 ? " entry" : " entries") + " (one per " +
-                                 (what == "cost.R" ? "input" : "state") +
+                                 (what.rfind("cost.R", 0) == 0 || what.rfind("cost.S", 0) == 0 ? "input" : "state") +
                                  "), got " + std::to_string(rows.size()));
     }
     w.diagonal = !rows.empty() && rows[0].IsScalar();
@@ -348,7 +367,12 @@ class Reader {
     // regularises the QP (docs/problem-format.md, "A semidefinite R").
     d.R = read_weight(cost.require("R"), "cost.R", static_cast<int>(d.model.inputs.size()), false);
     d.R_singular = is_singular(d.R);
-    d.P = cost.has("P") ? read_weight(cost.get("P"), "cost.P", nx, false) : d.Q;
+    if (cost.has("P")) {
+      d.P = read_weight(cost.get("P"), "cost.P", nx, false, false);  // one terminal stage: 'runtime: stage' means nothing
+    } else {
+      d.P = d.Q;
+      d.P.runtime = RuntimeKind::kLiteral;  // a run-time Q does not make the terminal weight run-time
+    }
     if (cost.has("terminal_riccati")) {
       const Mapping riccati(file_, cost.get("terminal_riccati"), "cost.terminal_riccati", {"stages"});
       const YAML::Node stages = riccati.require("stages");
@@ -402,11 +426,18 @@ class Reader {
     return {lower, upper};
   }
 
-  std::optional<SoftPenalty> read_soft(const Mapping& set, const std::string& what, const std::string& key = "soft") {
+  std::optional<SoftPenalty> read_soft(const Mapping& set, const std::string& what, const std::string& key = "soft",
+                                       bool* soft_runtime = nullptr) {
+    bool ignored = false;
+    if (soft_runtime == nullptr) soft_runtime = &ignored;
     if (!set.has(key)) return std::nullopt;
     const std::string soft_what = what + "." + key;
-    const Mapping soft(file_, set.get(key), soft_what, {"weight", "quadratic_weight"});
+    const Mapping soft(file_, set.get(key), soft_what, {"weight", "quadratic_weight", "runtime"});
     SoftPenalty penalty;
+    if (soft.has("runtime")) {
+      if (key != "soft") throw DescriptionError(soft.key_location("runtime"), "'" + soft_what + "' takes no 'runtime' (its penalty stays literal)");
+      *soft_runtime = runtime_kind(file_, soft.get("runtime"), soft_what + ".runtime", false) != RuntimeKind::kLiteral;
+    }
     const YAML::Node weight = soft.require("weight");
     penalty.linear_weight = number(file_, weight, soft_what + ".weight");
     if (!(penalty.linear_weight > 0)) throw DescriptionError(text_location_of(file_, weight), "expected '" + soft_what + ".weight' to be positive");
@@ -425,17 +456,18 @@ class Reader {
     Constraints& c = d.constraints;
     if (constraints.has("input_bounds")) {
       const std::string what = "constraints.input_bounds";
-      const Mapping set(file_, constraints.get("input_bounds"), what, {"limits", "soft"});
+      const Mapping set(file_, constraints.get("input_bounds"), what, {"limits", "soft", "runtime"});
       for (const auto& e : entries(file_, set.require("limits"), what + ".limits")) {
         const int input = index_of(m.inputs, e, "an input", what + ".limits");
         const auto [lower, upper] = read_interval(e.value, what + ".limits." + e.key);
         c.input_bounds.limits.push_back({input, lower, upper});
       }
-      c.input_bounds.soft = read_soft(set, what);
+      c.input_bounds.soft = read_soft(set, what, "soft", &c.input_bounds.soft_runtime);
+      if (set.has("runtime")) c.input_bounds.runtime = runtime_kind(file_, set.get("runtime"), what + ".runtime", true);
     }
     if (constraints.has("input_rates")) {
       const std::string what = "constraints.input_rates";
-      const Mapping set(file_, constraints.get("input_rates"), what, {"limits", "per", "soft", "first_step", "first_step_soft"});
+      const Mapping set(file_, constraints.get("input_rates"), what, {"limits", "per", "soft", "first_step", "first_step_soft", "runtime"});
       double scale = m.sampling_time;  // limits are per second unless said otherwise
       if (set.has("per")) {
         const std::string per = scalar(file_, set.get("per"), what + ".per");
@@ -446,9 +478,11 @@ class Reader {
         const int input = index_of(m.inputs, e, "an input", what + ".limits");
         const double limit = quantity(file_, e.value, what + ".limits." + e.key);
         if (!(limit > 0)) throw DescriptionError(text_location_of(file_, e.value), "expected the rate limit of '" + e.key + "' to be positive, got '" + e.value.Scalar() + "'");
-        c.input_rates.limits.push_back({input, limit * scale});
+        c.input_rates.limits.push_back({input, limit * scale, limit});
+        c.rate_unit = scale;
       }
-      c.input_rates.soft = read_soft(set, what);
+      c.input_rates.soft = read_soft(set, what, "soft", &c.input_rates.soft_runtime);
+      if (set.has("runtime")) c.input_rates.runtime = runtime_kind(file_, set.get("runtime"), what + ".runtime", true);
       if (set.has("first_step")) c.rate_first_step = read_first_step(set.get("first_step"), what + ".first_step", true);
       c.rate_first_step_soft = read_soft(set, what, "first_step_soft");
       if (c.rate_first_step == FirstStep::kSoft && !c.rate_first_step_soft) {
@@ -462,24 +496,26 @@ class Reader {
     }
     if (constraints.has("tube")) {
       const std::string what = "constraints.tube";
-      const Mapping set(file_, constraints.get("tube"), what, {"limits", "soft"});
+      const Mapping set(file_, constraints.get("tube"), what, {"limits", "soft", "runtime"});
       for (const auto& e : entries(file_, set.require("limits"), what + ".limits")) {
         const int state = index_of(m.states, e, "a state", what + ".limits");
         const double epsilon = quantity(file_, e.value, what + ".limits." + e.key);
         if (!(epsilon > 0)) throw DescriptionError(text_location_of(file_, e.value), "expected the tube half-width of '" + e.key + "' to be positive, got '" + e.value.Scalar() + "'");
         c.tube.limits.push_back({state, epsilon});
       }
-      c.tube.soft = read_soft(set, what);
+      c.tube.soft = read_soft(set, what, "soft", &c.tube.soft_runtime);
+      if (set.has("runtime")) c.tube.runtime = runtime_kind(file_, set.get("runtime"), what + ".runtime", true);
     }
     if (constraints.has("state_bounds")) {
       const std::string what = "constraints.state_bounds";
-      const Mapping set(file_, constraints.get("state_bounds"), what, {"limits", "soft"});
+      const Mapping set(file_, constraints.get("state_bounds"), what, {"limits", "soft", "runtime"});
       for (const auto& e : entries(file_, set.require("limits"), what + ".limits")) {
         const int state = index_of(m.states, e, "a state", what + ".limits");
         const auto [lower, upper] = read_interval(e.value, what + ".limits." + e.key);
         c.state_bounds.limits.push_back({state, lower, upper});
       }
-      c.state_bounds.soft = read_soft(set, what);
+      c.state_bounds.soft = read_soft(set, what, "soft", &c.state_bounds.soft_runtime);
+      if (set.has("runtime")) c.state_bounds.runtime = runtime_kind(file_, set.get("runtime"), what + ".runtime", true);
     }
   }
 

@@ -86,6 +86,23 @@ Json ir_to_json(const ProblemIR& ir) {
     j["cost"]["S"] = weight(d.S);
     j["cost"]["S_first_step"] = d.S_first_step == FirstStep::kFree ? "free" : "applied";
   }
+  if (d.has_runtime_data()) {  // only when present, so that literal problems keep their hash
+    const Constraints& c = d.constraints;
+    const auto kind = [](RuntimeKind k) { return k == RuntimeKind::kHorizon ? "horizon" : k == RuntimeKind::kStage ? "stage" : "literal"; };
+    Json runtime = Json::object();
+    for (const auto& [name, w] : {std::pair<const char*, const WeightMatrix*>{"Q", &d.Q}, {"R", &d.R}, {"P", &d.P}, {"S", &d.S}}) {
+      if (w->size > 0 && w->runtime != RuntimeKind::kLiteral) runtime[name] = kind(w->runtime);
+    }
+    const auto set = [&](const char* name, const auto& s) {
+      if (!s.empty() && s.runtime != RuntimeKind::kLiteral) runtime[name] = kind(s.runtime);
+      if (s.soft && s.soft_runtime) runtime[std::string(name) + "_soft"] = "horizon";
+    };
+    set("input_bounds", c.input_bounds);
+    set("input_rates", c.input_rates);
+    set("tube", c.tube);
+    set("state_bounds", c.state_bounds);
+    j["runtime_data"] = runtime;
+  }
   Json slacks = Json::array();
   for (const auto& s : ir.slacks) slacks.push_back({{"set", s.constraint_set}, {"linear_weight", s.linear_weight}, {"quadratic_weight", s.quadratic_weight}});
   auto input_row_list = [&](const std::vector<InputRowSpec>& rows) {

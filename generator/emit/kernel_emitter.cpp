@@ -24,10 +24,12 @@ class KernelWriter {
     kernels.push_back(product("apply_At", "y = A' x", ir_.A, true, "a"));
     kernels.push_back(product("apply_B", "y = B x over the structural nonzeros of B", ir_.B, false, "b"));
     kernels.push_back(product("apply_Bt", "y = B' x", ir_.B, true, "b"));
-    kernels.push_back(weight("apply_Q", "y = Q x (stage state weight)", ir_.description.Q));
-    kernels.push_back(weight("apply_P", "y = P x (terminal state weight)", ir_.description.P));
-    kernels.push_back(weight("apply_R", "y = R x (input weight)", ir_.description.R));
-    if (ir_.description.S.size > 0) kernels.push_back(weight("apply_S", "y = S x (input-change weight)", ir_.description.S));
+    // A run-time weight's kernel takes the weight (emit/runtime_data.cpp).
+    const Description& d = ir_.description;
+    if (d.Q.runtime == RuntimeKind::kLiteral) kernels.push_back(weight("apply_Q", "y = Q x (stage state weight)", d.Q));
+    if (d.P.runtime == RuntimeKind::kLiteral) kernels.push_back(weight("apply_P", "y = P x (terminal state weight)", d.P));
+    if (d.R.runtime == RuntimeKind::kLiteral) kernels.push_back(weight("apply_R", "y = R x (input weight)", d.R));
+    if (d.S.size > 0 && d.S.runtime == RuntimeKind::kLiteral) kernels.push_back(weight("apply_S", "y = S x (input-change weight)", d.S));
     kernels.push_back(dot("dot_states", ir_.nx));
     kernels.push_back(dot("dot_inputs", ir_.nu));
     kernels.push_back(expand());

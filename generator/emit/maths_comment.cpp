@@ -107,6 +107,23 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
   }
   add("  Q = " + weight_text(d.Q) + ", R = " + weight_text(d.R) + ", P = " + weight_text(d.P) +
       (d.S.size > 0 ? ", S = " + weight_text(d.S) : ""));
+  if (d.has_runtime_data()) {
+    add("  Given at solve time in Input::data (RuntimeData; the values above are its defaults, default_data()):");
+    std::string fields;
+    const auto kind = [](RuntimeKind k) { return k == RuntimeKind::kStage ? " (per stage)" : " (one for the horizon)"; };
+    for (const auto& [name, w] : {std::pair<const char*, const WeightMatrix*>{"Q", &d.Q}, {"R", &d.R}, {"P", &d.P}, {"S", &d.S}}) {
+      if (w->size > 0 && w->runtime != RuntimeKind::kLiteral) fields += std::string(fields.empty() ? "" : ", ") + name + kind(w->runtime);
+    }
+    const auto set = [&](const char* name, const auto& s) {
+      if (!s.empty() && s.runtime != RuntimeKind::kLiteral) fields += std::string(fields.empty() ? "" : ", ") + name + kind(s.runtime);
+      if (s.soft && s.soft_runtime) fields += std::string(fields.empty() ? "" : ", ") + name + "_soft";
+    };
+    set("input_bounds", c.input_bounds);
+    set("input_rates", c.input_rates);
+    set("tube", c.tube);
+    set("state_bounds", c.state_bounds);
+    add("    " + fields);
+  }
   if (d.terminal_riccati_stages > 0) {
     add("  The terminal weight is not P itself but P_Hp, the cost-to-go of " + std::to_string(d.terminal_riccati_stages) +
         " further stages of the last stage's");

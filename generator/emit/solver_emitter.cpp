@@ -6,6 +6,7 @@
 #include "emit/kernel_emitter.h"
 #include "emit/maths_comment.h"
 #include "emit/number_format.h"
+#include "emit/runtime_data.h"
 #include "emit/template_renderer.h"
 #include "version.h"
 
@@ -90,6 +91,12 @@ class Emitter {
     t.set("qp_solver", embedded_template("qp/dual_active_set.inc"));
     t.set("terminal_riccati", section(d_.terminal_riccati_stages > 0));
     t.set("semidefinite", d_.R_singular ? data(data::type::bool_true) : data(data::type::bool_false));
+    const RuntimeDataCode runtime = runtime_data_code(ir_);
+    t.set("runtime_data", section(d_.has_runtime_data()));
+    t.set("runtime_types", lines_list(runtime.types));
+    t.set("runtime_defaults", lines_list(runtime.defaults));
+    t.set("runtime_fields", lines_list(runtime.fields));
+    t.set("num_runtime_fields", std::to_string(runtime.fields.size()));
     add_rows(t);
     return t;
   }
@@ -108,7 +115,9 @@ class Emitter {
     }
     t.set("constants", constants);
     data kernels{data::type::list};
-    for (const auto& k : emit_kernels(ir_)) {
+    std::vector<Kernel> all_kernels = emit_kernels(ir_);
+    for (auto& k : runtime_data_kernels(ir_)) all_kernels.push_back(std::move(k));
+    for (const auto& k : all_kernels) {
       data item;
       item.set("comment", k.comment);
       item.set("signature", k.signature);
@@ -123,8 +132,8 @@ class Emitter {
     for (std::size_t k = 0; k < ir_.slacks.size(); ++k) {
       data item;
       item.set("index", std::to_string(k));
-      item.set("linear_weight", literal(ir_.slacks[k].linear_weight));
-      item.set("quadratic_weight", literal(ir_.slacks[k].quadratic_weight));
+      item.set("linear_weight", slack_penalty(ir_, static_cast<int>(k), false));
+      item.set("quadratic_weight", slack_penalty(ir_, static_cast<int>(k), true));
       slacks.push_back(item);
     }
     t.set("slacks", slacks);
@@ -133,14 +142,15 @@ class Emitter {
       if (ir_.input_lower[static_cast<std::size_t>(u)] <= -1e20 && ir_.input_upper[static_cast<std::size_t>(u)] >= 1e20) continue;
       data item;
       item.set("input", std::to_string(u));
-      item.set("lower", literal(ir_.input_lower[static_cast<std::size_t>(u)]));
-      item.set("upper", literal(ir_.input_upper[static_cast<std::size_t>(u)]));
+      item.set("lower", box_limit(ir_, u, false));
+      item.set("upper", box_limit(ir_, u, true));
       box.push_back(item);
     }
     t.set("input_box", box);
     t.set("semidefinite", d_.R_singular ? data(data::type::bool_true) : data(data::type::bool_false));
     t.set("input_change", d_.S.size > 0 ? data(data::type::bool_true) : data(data::type::bool_false));
     t.set("first_change", d_.S_first_step == FirstStep::kFree ? "1" : "0");
+    add_runtime_weights(t);
     add_rows(t);
     t.set("tolerance", literal(d_.solver.tolerance));
     t.set("max_iterations", std::to_string(d_.solver.max_iterations));
@@ -180,6 +190,21 @@ class Emitter {
     t.set("rate_scales", literal_list(rate_scales));
   }
 
+  // Run-time weights: the condensing passes the weight of the stage (W_at) to apply_W, and
+  // the functions that apply them take the Input.
+  void add_runtime_weights(data& t) const {
+    const auto runtime = [](const WeightMatrix& w) { return section(w.size > 0 && w.runtime != RuntimeKind::kLiteral); };
+    t.set("runtime_data", section(d_.has_runtime_data()));
+    t.set("runtime_Q", runtime(d_.Q));
+    t.set("runtime_R", runtime(d_.R));
+    t.set("runtime_P", runtime(d_.P));
+    t.set("runtime_S", runtime(d_.S));
+    t.set("R_per_stage", section(d_.R.runtime == RuntimeKind::kStage));
+    t.set("R_per_step", section(d_.R.runtime != RuntimeKind::kStage));
+    t.set("data_param", d_.has_runtime_data() ? "const Input& in, " : "");
+    t.set("data_arg", d_.has_runtime_data() ? "in, " : "");
+  }
+
   // The QP rows (input rows per control step, state rows per stage): the header lays them out,
   // the source fills them.
   data input_row_list(const std::vector<InputRowSpec>& rows) const {
@@ -189,8 +214,8 @@ class Emitter {
       item.set("local_row", std::to_string(r.local_row));
       item.set("is_rate", flag(r.is_rate));
       item.set("input", std::to_string(r.input));
-      item.set("lower", literal(r.lower));
-      item.set("upper", literal(r.upper));
+      item.set("lower", input_row_limit(ir_, r, false));
+      item.set("upper", input_row_limit(ir_, r, true));
       item.set("slack", std::to_string(r.slack));
       item.set("soft", flag(r.slack >= 0));
       input_rows.push_back(item);
@@ -209,8 +234,8 @@ class Emitter {
       item.set("local_row", std::to_string(r.local_row));
       item.set("state", std::to_string(r.state));
       item.set("relative", flag(r.relative_to_reference));
-      item.set("lower", literal(r.lower));
-      item.set("upper", literal(r.upper));
+      item.set("lower", state_row_limit(ir_, r, false));
+      item.set("upper", state_row_limit(ir_, r, true));
       item.set("slack", std::to_string(r.slack));
       item.set("soft", flag(r.slack >= 0));
       state_rows.push_back(item);
