@@ -33,6 +33,11 @@ const mpcgen::sim::ThesisRun* corner_run(const std::string& variant) {
   };
   for (const auto& run : mpcgen::sim::thesis_runs())
     if (run.variant == variant && corner(run)) return &run;
+  // A variant with run-time data (examples/runtime_data/) drives its literal twin's run.
+  const std::string runtime_suffix = "_runtime";
+  if (variant.size() > runtime_suffix.size() &&
+      variant.compare(variant.size() - runtime_suffix.size(), runtime_suffix.size(), runtime_suffix) == 0)
+    return corner_run(variant.substr(0, variant.size() - runtime_suffix.size()));
   // kin_lat_robust stands for all three horizons of Table 7.1.2: it takes Hp = 25's run, the
   // horizon it keeps.
   const mpcgen::sim::ThesisRun* first = nullptr;

@@ -5,6 +5,7 @@
 #include <new>
 #include <random>
 
+#include "dyn_coupled_hp25_runtime.h"
 #include "scenario.h"
 #include "variants.h"
 
@@ -35,7 +36,15 @@ namespace {
 
 template <class T>
 class NoAllocationTest : public ::testing::Test {};
-TYPED_TEST_SUITE(NoAllocationTest, AllVariants, VariantName);
+// Every checked-in solver, and one whose weights and limits come at solve time.
+template <class... Extra>
+struct WithExtra;
+template <class... Ts, class... Extra>
+struct WithExtra<::testing::Types<Ts...>, Extra...> {
+  using type = ::testing::Types<Ts..., Extra...>;
+};
+using NoAllocationVariants = WithExtra<AllVariants, dyn_coupled_hp25_runtime::Traits>::type;
+TYPED_TEST_SUITE(NoAllocationTest, NoAllocationVariants, VariantName);
 
 TYPED_TEST(NoAllocationTest, SolveAllocatesNothing) {
   using T = TypeParam;

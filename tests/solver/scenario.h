@@ -42,6 +42,7 @@ struct Builder {
   double speed = 0, curvature = 0;
 
   void build(std::mt19937& rng, const Knobs& k = {}) {
+    T::default_data(input);  // the description's run-time weights and limits, if any
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     speed = 7.0 + 4.0 * unit(rng);
     curvature = k.max_curvature * unit(rng);

@@ -38,6 +38,13 @@ template <class T>
 struct has_static_to_string<T, std::void_t<decltype(T::to_string(std::declval<typename T::Status>()))>>
     : std::true_type {};
 
+// Solvers with run-time data (mpcgen's Traits::default_data) start from the description's values.
+template <class T, class = void>
+struct has_default_data : std::false_type {};
+template <class T>
+struct has_default_data<T, std::void_t<decltype(T::default_data(std::declval<typename T::Input&>()))>>
+    : std::true_type {};
+
 template <class T, class = void>
 struct has_stage_duration : std::false_type {};
 template <class T>
@@ -130,6 +137,7 @@ class GeneratedMpc : public Controller {
   void reset() override {
     generated_mpc_detail::reset_workspace<Traits>(storage_->workspace);
     storage_->input = {};
+    if constexpr (generated_mpc_detail::has_default_data<Traits>::value) Traits::default_data(storage_->input);
   }
 
   ControllerOutput compute(const ControllerInput& in) override {
