@@ -233,6 +233,8 @@ TEST(RuntimeData, RandomDataMatchesIpoptOn200Instances) {
   for (int trial = 0; trial < 200; ++trial) {
     random_model(rng, in);
     random_data(rng, in.data);
+    // Every step's bounds contain [-0.4, 0.4] and u_0 may move 0.1 from u_prev: feasible.
+    for (int q = 0; q < kNu; ++q) in.u_prev[q] *= 0.45;
     settings.warm_start = trial % 2 == 1;
     ASSERT_EQ(R::solve(in, settings, ws, sol, info), R::Status::kOptimal) << "trial " << trial;
     ASSERT_EQ(info.invalid_input, R::InvalidInput::kNone);
