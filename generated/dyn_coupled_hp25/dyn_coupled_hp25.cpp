@@ -354,29 +354,54 @@ const char* to_string(Status status) {
   return "unknown";
 }
 
+const char* to_string(InvalidInput reason) {
+  switch (reason) {
+    case InvalidInput::kNone: return "none";
+    case InvalidInput::kNonFiniteState: return "non_finite_state";
+    case InvalidInput::kNonFiniteReference: return "non_finite_reference";
+    case InvalidInput::kNonFiniteParameter: return "non_finite_parameter";
+    case InvalidInput::kNonFinitePreviousInput: return "non_finite_previous_input";
+    case InvalidInput::kNonFiniteModel: return "non_finite_model";
+    case InvalidInput::kModelUndefined: return "model_undefined";
+    case InvalidInput::kNonFiniteData: return "non_finite_data";
+    case InvalidInput::kLowerAboveUpper: return "lower_above_upper";
+    case InvalidInput::kNegativeLimit: return "negative_limit";
+    case InvalidInput::kWeightNotSymmetric: return "weight_not_symmetric";
+    case InvalidInput::kWeightNotSemidefinite: return "weight_not_semidefinite";
+    case InvalidInput::kInputWeightNotDefinite: return "input_weight_not_definite";
+    case InvalidInput::kPenaltyNotPositive: return "penalty_not_positive";
+  }
+  return "unknown";
+}
+
 Settings default_settings() { return { 1e-09, 1000, true }; }
 
 void reset(Workspace& ws) { qp::qp_reset(ws.qp_workspace); }
 
-Status check_input(const Input& in) {
+Status check_input(const Input& in, InvalidInput& reason) {
+  const auto invalid = [&reason](InvalidInput why) {
+    reason = why;
+    return Status::kInvalidInput;
+  };
+  reason = InvalidInput::kNone;
   for (int s = 0; s < kNumStates; ++s) {
-    if (!std::isfinite(in.x0[s])) return Status::kInvalidInput;
+    if (!std::isfinite(in.x0[s])) return invalid(InvalidInput::kNonFiniteState);
   }
   for (int i = 0; i <= kHorizon; ++i) {
     for (int s = 0; s < kNumStates; ++s) {
-      if (!std::isfinite(in.zref[i][s])) return Status::kInvalidInput;
+      if (!std::isfinite(in.zref[i][s])) return invalid(InvalidInput::kNonFiniteReference);
     }
   }
   for (int i = 0; i < kHorizon; ++i) {
     for (int q = 0; q < kNumInputs; ++q) {
-      if (!std::isfinite(in.uref[i][q])) return Status::kInvalidInput;
+      if (!std::isfinite(in.uref[i][q])) return invalid(InvalidInput::kNonFiniteReference);
     }
     for (int p = 0; p < kNumParameters; ++p) {
-      if (!std::isfinite(in.param[i][p])) return Status::kInvalidInput;
+      if (!std::isfinite(in.param[i][p])) return invalid(InvalidInput::kNonFiniteParameter);
     }
   }
   for (int q = 0; q < kNumInputs; ++q) {
-    if (!std::isfinite(in.u_prev[q])) return Status::kInvalidInput;
+    if (!std::isfinite(in.u_prev[q])) return invalid(InvalidInput::kNonFinitePreviousInput);
   }
 
   return Status::kOptimal;
@@ -580,8 +605,11 @@ void recover(const Input& in, const Workspace& ws, Solution& sol, Info& info) {
 
 Status solve(const Input& in, const Settings& settings, Workspace& ws, Solution& sol, Info& info) {
   info = Info{};
-  Status status = check_input(in);
-  if (status == Status::kOptimal) status = linearize(in, ws);
+  Status status = check_input(in, info.invalid_input);
+  if (status == Status::kOptimal) {
+    status = linearize(in, ws);
+    if (status != Status::kOptimal) info.invalid_input = InvalidInput::kModelUndefined;
+  }
   if (status != Status::kOptimal) {
     // Nothing trustworthy to return: hold the previous input (or zero if that is not finite).
     for (int i = 0; i < kHorizon; ++i) {

@@ -165,6 +165,46 @@ enum class Status : int {
 };
 const char* to_string(Status status);
 
+// Why solve() returned kInvalidInput (Info::invalid_input); kNone for every other status.
+enum class InvalidInput : int {
+  kNone = 0,
+  kNonFiniteState = 1,             // x0 has a NaN or an infinity
+  kNonFiniteReference = 2,         // zref or uref does
+  kNonFiniteParameter = 3,         // param does
+  kNonFinitePreviousInput = 4,     // u_prev does
+  kNonFiniteModel = 5,             // A, B or c (linear models) does
+  kModelUndefined = 6,             // g or its Jacobian is not finite at the reference
+  kNonFiniteData = 7,              // a run-time weight, limit or penalty (Input::data) is not finite
+  kLowerAboveUpper = 8,            // a run-time bound has lower > upper
+  kNegativeLimit = 9,              // a run-time tube half-width or rate limit is negative
+  kWeightNotSymmetric = 10,        // a run-time full weight matrix is not symmetric
+  kWeightNotSemidefinite = 11,     // a run-time weight is not positive semidefinite (negative diagonal entry)
+  kInputWeightNotDefinite = 12,    // a run-time R is not positive definite: the solver was emitted for a definite R
+  kPenaltyNotPositive = 13,        // a run-time soft penalty has weight < 0 or quadratic_weight <= 0
+};
+const char* to_string(InvalidInput reason);
+
+// Every weight and limit of this solver is literal (folded into the code): no run-time data.
+struct RuntimeData {};
+// The description's values of the run-time data.
+inline void default_data(RuntimeData& data) {
+  (void)data;
+}
+
+// The run-time data as a flat array of Scalars (for bindings): field `name` starts `offset`
+// Scalars into RuntimeData and holds `stages` x `per_stage` values (members: their order).
+struct RuntimeField {
+  const char* name;
+  int offset;
+  int stages;
+  int per_stage;
+  const char* members;
+};
+constexpr int kNumRuntimeFields = 0;
+inline constexpr RuntimeField kRuntimeFields[kNumRuntimeFields > 0 ? kNumRuntimeFields : 1] = {
+    {"", 0, 0, 0, ""},
+};
+
 // Everything the caller provides for one solve.
 struct Input {
   Scalar x0[kNumStates];                    // measured state z(0)
@@ -194,6 +234,7 @@ struct Info {
   Scalar objective;        // the MPC cost at the solution (see the maths above)
   Scalar primal_residual;  // largest constraint violation
   Scalar dual_residual;    // largest stationarity error
+  InvalidInput invalid_input;  // why the status is kInvalidInput (kNone otherwise)
 };
 
 // The dense QP solver every emitted solver contains (templates/qp/dual_active_set.inc).
@@ -1246,7 +1287,11 @@ Status solve(const Input& input, const Settings& settings, Workspace& workspace,
              Solution& solution, Info& info);
 
 // The phases of solve(), public for tests and benchmarks.
-Status check_input(const Input& input);
+Status check_input(const Input& input, InvalidInput& reason);  // kInvalidInput, and why, or kOptimal
+inline Status check_input(const Input& input) {
+  InvalidInput reason = InvalidInput::kNone;
+  return check_input(input, reason);
+}
 Status linearize(const Input& input, Workspace& workspace);  // kInvalidInput if g is not finite
 void condense(const Input& input, Workspace& workspace);
 Status solve_qp(const Settings& settings, Workspace& workspace, Info& info);
@@ -1265,6 +1310,15 @@ struct Traits {
   using Info = dyn_coupled_robust::Info;
   using Workspace = dyn_coupled_robust::Workspace;
   using Status = dyn_coupled_robust::Status;
+  using InvalidInput = dyn_coupled_robust::InvalidInput;
+  using RuntimeData = dyn_coupled_robust::RuntimeData;
+  static constexpr bool kHasRuntimeData = false;
+  static constexpr int kNumRuntimeFields = dyn_coupled_robust::kNumRuntimeFields;
+  static const RuntimeField& runtime_field(int i) { return kRuntimeFields[i]; }
+  // Fills the run-time data of `in` with the description's values (nothing to do without any).
+  static void default_data(Input& in) {
+    (void)in;
+  }
   static constexpr const char* kName = dyn_coupled_robust::kName;
   static constexpr int kNumStates = dyn_coupled_robust::kNumStates;
   static constexpr int kNumInputs = dyn_coupled_robust::kNumInputs;
@@ -1302,6 +1356,7 @@ struct Traits {
     dyn_coupled_robust::discrete_dynamics(z, u, p, z_next);
   }
   static const char* to_string(Status s) { return dyn_coupled_robust::to_string(s); }
+  static const char* to_string(InvalidInput r) { return dyn_coupled_robust::to_string(r); }
 };
 
 }  // namespace dyn_coupled_robust

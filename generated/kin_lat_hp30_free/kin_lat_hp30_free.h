@@ -158,6 +158,46 @@ enum class Status : int {
 };
 const char* to_string(Status status);
 
+// Why solve() returned kInvalidInput (Info::invalid_input); kNone for every other status.
+enum class InvalidInput : int {
+  kNone = 0,
+  kNonFiniteState = 1,             // x0 has a NaN or an infinity
+  kNonFiniteReference = 2,         // zref or uref does
+  kNonFiniteParameter = 3,         // param does
+  kNonFinitePreviousInput = 4,     // u_prev does
+  kNonFiniteModel = 5,             // A, B or c (linear models) does
+  kModelUndefined = 6,             // g or its Jacobian is not finite at the reference
+  kNonFiniteData = 7,              // a run-time weight, limit or penalty (Input::data) is not finite
+  kLowerAboveUpper = 8,            // a run-time bound has lower > upper
+  kNegativeLimit = 9,              // a run-time tube half-width or rate limit is negative
+  kWeightNotSymmetric = 10,        // a run-time full weight matrix is not symmetric
+  kWeightNotSemidefinite = 11,     // a run-time weight is not positive semidefinite (negative diagonal entry)
+  kInputWeightNotDefinite = 12,    // a run-time R is not positive definite: the solver was emitted for a definite R
+  kPenaltyNotPositive = 13,        // a run-time soft penalty has weight < 0 or quadratic_weight <= 0
+};
+const char* to_string(InvalidInput reason);
+
+// Every weight and limit of this solver is literal (folded into the code): no run-time data.
+struct RuntimeData {};
+// The description's values of the run-time data.
+inline void default_data(RuntimeData& data) {
+  (void)data;
+}
+
+// The run-time data as a flat array of Scalars (for bindings): field `name` starts `offset`
+// Scalars into RuntimeData and holds `stages` x `per_stage` values (members: their order).
+struct RuntimeField {
+  const char* name;
+  int offset;
+  int stages;
+  int per_stage;
+  const char* members;
+};
+constexpr int kNumRuntimeFields = 0;
+inline constexpr RuntimeField kRuntimeFields[kNumRuntimeFields > 0 ? kNumRuntimeFields : 1] = {
+    {"", 0, 0, 0, ""},
+};
+
 // Everything the caller provides for one solve.
 struct Input {
   Scalar x0[kNumStates];                    // measured state z(0)
@@ -187,6 +227,7 @@ struct Info {
   Scalar objective;        // the MPC cost at the solution (see the maths above)
   Scalar primal_residual;  // largest constraint violation
   Scalar dual_residual;    // largest stationarity error
+  InvalidInput invalid_input;  // why the status is kInvalidInput (kNone otherwise)
 };
 
 // The dense QP solver every emitted solver contains (templates/qp/dual_active_set.inc).
@@ -1239,7 +1280,11 @@ Status solve(const Input& input, const Settings& settings, Workspace& workspace,
              Solution& solution, Info& info);
 
 // The phases of solve(), public for tests and benchmarks.
-Status check_input(const Input& input);
+Status check_input(const Input& input, InvalidInput& reason);  // kInvalidInput, and why, or kOptimal
+inline Status check_input(const Input& input) {
+  InvalidInput reason = InvalidInput::kNone;
+  return check_input(input, reason);
+}
 Status linearize(const Input& input, Workspace& workspace);  // kInvalidInput if g is not finite
 void condense(const Input& input, Workspace& workspace);
 Status solve_qp(const Settings& settings, Workspace& workspace, Info& info);
@@ -1258,6 +1303,15 @@ struct Traits {
   using Info = kin_lat_hp30_free::Info;
   using Workspace = kin_lat_hp30_free::Workspace;
   using Status = kin_lat_hp30_free::Status;
+  using InvalidInput = kin_lat_hp30_free::InvalidInput;
+  using RuntimeData = kin_lat_hp30_free::RuntimeData;
+  static constexpr bool kHasRuntimeData = false;
+  static constexpr int kNumRuntimeFields = kin_lat_hp30_free::kNumRuntimeFields;
+  static const RuntimeField& runtime_field(int i) { return kRuntimeFields[i]; }
+  // Fills the run-time data of `in` with the description's values (nothing to do without any).
+  static void default_data(Input& in) {
+    (void)in;
+  }
   static constexpr const char* kName = kin_lat_hp30_free::kName;
   static constexpr int kNumStates = kin_lat_hp30_free::kNumStates;
   static constexpr int kNumInputs = kin_lat_hp30_free::kNumInputs;
@@ -1295,6 +1349,7 @@ struct Traits {
     kin_lat_hp30_free::discrete_dynamics(z, u, p, z_next);
   }
   static const char* to_string(Status s) { return kin_lat_hp30_free::to_string(s); }
+  static const char* to_string(InvalidInput r) { return kin_lat_hp30_free::to_string(r); }
 };
 
 }  // namespace kin_lat_hp30_free
