@@ -56,7 +56,42 @@ struct Result {
   double objective = 0;
   double primal_residual = 0;
   double dual_residual = 0;
+  std::string invalid_input;  // why the status is invalid_input ("none" otherwise)
 };
+
+// The run-time data (Traits::kRuntimeFields) as a dict: field name -> array of shape
+// (per_stage,) for one value, (stages, per_stage) per stage.
+template <class Traits>
+py::dict runtime_data_dict(const typename Traits::RuntimeData& data) {
+  using Scalar = typename Traits::Scalar;
+  py::dict out;
+  const Scalar* flat = reinterpret_cast<const Scalar*>(&data);
+  for (int k = 0; k < Traits::kNumRuntimeFields; ++k) {
+    const auto& f = Traits::runtime_field(k);
+    const std::vector<py::ssize_t> shape =
+        f.stages == 1 ? std::vector<py::ssize_t>{f.per_stage} : std::vector<py::ssize_t>{f.stages, f.per_stage};
+    out[f.name] = copy_out<Scalar>(flat + f.offset, shape);
+  }
+  return out;
+}
+
+// Overwrites the fields named in `values` (unknown names and wrong shapes are errors).
+template <class Traits>
+void copy_runtime_data(const py::dict& values, typename Traits::RuntimeData& data) {
+  using Scalar = typename Traits::Scalar;
+  Scalar* flat = reinterpret_cast<Scalar*>(&data);
+  for (const auto& item : values) {
+    const std::string name = py::cast<std::string>(item.first);
+    int found = -1;
+    for (int k = 0; k < Traits::kNumRuntimeFields; ++k)
+      if (name == Traits::runtime_field(k).name) found = k;
+    if (found < 0) throw py::key_error("data: '" + name + "' is not a run-time field of this solver");
+    const auto& f = Traits::runtime_field(found);
+    const std::vector<py::ssize_t> shape =
+        f.stages == 1 ? std::vector<py::ssize_t>{f.per_stage} : std::vector<py::ssize_t>{f.stages, f.per_stage};
+    copy_in<Scalar>(item.second, ("data['" + name + "']").c_str(), shape, flat + f.offset);
+  }
+}
 
 template <class Traits>
 class Solver {
@@ -76,7 +111,8 @@ class Solver {
   }
 
   Result solve(const py::object& x0, const py::object& zref, const py::object& uref, const py::object& u_prev,
-               const py::object& param, const py::object& A, const py::object& B, const py::object& c) {
+               const py::object& param, const py::object& A, const py::object& B, const py::object& c,
+               const py::object& data) {
     constexpr py::ssize_t nx = Traits::kNumStates, nu = Traits::kNumInputs, hp = Traits::kHorizon;
     auto input = std::make_unique<Input>();  // zero-initialised: omitted fields are zero
     copy_in<Scalar>(x0, "x0", {nx}, &input->x0[0]);
@@ -90,6 +126,12 @@ class Solver {
       throw py::type_error("param: this solver's model has no parameters");
     }
     copy_linear_model(*input, A, B, c);
+    if constexpr (Traits::kHasRuntimeData) {
+      Traits::default_data(*input);  // fields not given keep the description's values
+      if (!data.is_none()) copy_runtime_data<Traits>(py::cast<py::dict>(data), input->data);
+    } else if (!data.is_none()) {
+      throw py::type_error("data: this solver has no run-time data (every weight and limit is literal)");
+    }
 
     auto solution = std::make_unique<typename Traits::Solution>();
     typename Traits::Info info{};
@@ -111,6 +153,7 @@ class Solver {
     result.objective = info.objective;
     result.primal_residual = info.primal_residual;
     result.dual_residual = info.dual_residual;
+    result.invalid_input = Traits::to_string(info.invalid_input);
     return result;
   }
 
@@ -190,6 +233,7 @@ void define_module(py::module_& m) {
       .def_readonly("objective", &Result::objective)
       .def_readonly("primal_residual", &Result::primal_residual)
       .def_readonly("dual_residual", &Result::dual_residual)
+      .def_readonly("invalid_input", &Result::invalid_input, "why the status is invalid_input ('none' otherwise)")
       .def("__repr__", [](const Result& r) {
         return "<Result " + r.status_text + ", " + std::to_string(r.iterations) + " iterations>";
       });
@@ -201,8 +245,25 @@ void define_module(py::module_& m) {
       .def("reset", &Solver<Traits>::reset, "forget the warm-start active set")
       .def("solve", &Solver<Traits>::solve, py::arg("x0"), py::arg("zref"), py::arg("uref") = py::none(),
            py::arg("u_prev") = py::none(), py::arg("param") = py::none(), py::arg("A") = py::none(),
-           py::arg("B") = py::none(), py::arg("c") = py::none(),
-           "solve one MPC problem; omitted uref, u_prev and c are zero");
+           py::arg("B") = py::none(), py::arg("c") = py::none(), py::arg("data") = py::none(),
+           "solve one MPC problem; omitted uref, u_prev and c are zero; data: {field: array} of run-time "
+           "weights and limits (default_data() shows the fields, omitted ones keep their defaults)");
+
+  // The run-time data's fields with the description's values (empty without run-time data).
+  m.def("default_data", [] {
+    if constexpr (Traits::kHasRuntimeData) {
+      auto input = std::make_unique<typename Traits::Input>();
+      Traits::default_data(*input);
+      return runtime_data_dict<Traits>(input->data);
+    } else {
+      return py::dict();
+    }
+  });
+  {
+    py::dict members;  // what each stage's values of a field are, in order
+    for (int k = 0; k < Traits::kNumRuntimeFields; ++k) members[Traits::runtime_field(k).name] = Traits::runtime_field(k).members;
+    m.attr("runtime_fields") = members;
+  }
 
   if constexpr (!Traits::kLinearModel) {  // a linear model's dynamics are the caller's A, B, c
   m.def(

@@ -4,7 +4,7 @@
 # Python is found by tests/CMakeLists.txt.
 
 set(MPCGEN_PYTHON_MODULE_DIR ${PROJECT_BINARY_DIR}/python)
-foreach(name double_integrator kin_lat_hp25)
+foreach(name double_integrator kin_lat_hp25 dyn_coupled_hp25 dyn_coupled_hp25_runtime)
   mpcgen_add_python_module(python_${name} SOLVER mpcgen_solver_${name} MODULE_NAME ${name})
   set_target_properties(python_${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${MPCGEN_PYTHON_MODULE_DIR})
 endforeach()
@@ -29,3 +29,10 @@ add_test(NAME python.closed_loop_example
           --output ${CMAKE_CURRENT_BINARY_DIR}/closed_loop.png)
 set_tests_properties(python.closed_loop_example PROPERTIES
   ENVIRONMENT "PYTHONPATH=${MPCGEN_PYTHON_MODULE_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+
+# Run-time weights and limits from Python: defaults, changes, bad data and the literal twin.
+add_test(NAME python.runtime_data
+  COMMAND ${Python_EXECUTABLE} -m unittest -v test_runtime_data
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(python.runtime_data PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${MPCGEN_PYTHON_MODULE_DIR};PYTHONDONTWRITEBYTECODE=1")
