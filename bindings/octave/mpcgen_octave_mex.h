@@ -2,11 +2,13 @@
 // CVXGEN's csolve:  [u, info] = <name>(params [, settings])
 //   params    struct with the Input fields: x0 (nx), zref ((Hp+1) x nx), uref (Hp x nu), u_prev (nu),
 //             param (Hp x np, models with parameters), and for linear models A (nx x nx x Hp),
-//             B (nx x nu x Hp), c (Hp x nx); omitted uref, u_prev and c are zero.
+//             B (nx x nu x Hp), c (Hp x nx); omitted uref, u_prev and c are zero; for solvers
+//             with run-time data, data: a struct of RuntimeData fields (docs/emitted-api.md), each
+//             stages x per_stage (a vector for one value), omitted ones the description's.
 //   settings  optional struct: tolerance, max_iterations, warm_start (omitted: the description's).
 //   u         Hp x nu, apply u(1, :).
 //   info      struct: status ('optimal', ...), status_code, iterations, active_constraints,
-//             objective, primal_residual, dual_residual, z ((Hp+1) x nx), slack.
+//             objective, primal_residual, dual_residual, z ((Hp+1) x nx), slack, invalid_input.
 // The Workspace is static: it keeps the warm start between calls until `clear <name>`.
 // mpcgen_add_octave_mex() (cmake/mpcgen_octave.cmake) compiles it with mkoctfile --mex.
 #pragma once
@@ -14,6 +16,7 @@
 #include <mex.h>
 
 #include <cstdio>
+#include <cstring>
 
 namespace mpcgen_octave {
 
@@ -93,6 +96,35 @@ struct Storage {
   }
 };
 
+// params.data: the run-time weights and limits by field name (Traits::kRuntimeFields), over the
+// description's defaults.
+template <class Traits>
+void copy_runtime_data(const mxArray* params, typename Traits::Input& input) {
+  using Scalar = typename Traits::Scalar;
+  const mxArray* data = field_of(params, "data");
+  if constexpr (Traits::kHasRuntimeData) {
+    Traits::default_data(input);
+    if (data == nullptr) return;
+    if (!mxIsStruct(data)) fail("mpcgen:type", "params.%s: expected a struct of run-time fields", "data");
+    for (int f = 0; f < mxGetNumberOfFields(data); ++f) {
+      const char* name = mxGetFieldNameByNumber(data, f);
+      bool known = false;
+      for (int k = 0; k < Traits::kNumRuntimeFields; ++k) known = known || std::strcmp(name, Traits::runtime_field(k).name) == 0;
+      if (!known) fail("mpcgen:field", "params.data.%s: not a run-time field of this solver", name);
+    }
+    Scalar* flat = reinterpret_cast<Scalar*>(&input.data);
+    for (int k = 0; k < Traits::kNumRuntimeFields; ++k) {
+      const auto& field = Traits::runtime_field(k);
+      const bool one = field.stages == 1;
+      copy_in<Scalar>(data, field.name, one ? field.per_stage : field.stages, one ? 1 : field.per_stage, 1, flat + field.offset,
+                      false);
+    }
+  } else {
+    (void)input;
+    if (data != nullptr) fail("mpcgen:field", "params.%s: this solver has no run-time data", "data");
+  }
+}
+
 template <class Traits>
 void mex_function(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   using Scalar = typename Traits::Scalar;
@@ -125,6 +157,8 @@ void mex_function(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
     copy_in<Scalar>(params, "c", hp, nx, 1, &input.c[0][0], false);
   }
 
+  copy_runtime_data<Traits>(params, input);
+
   typename Traits::Settings settings = Traits::default_settings();
   if (nrhs == 2) {
     settings.tolerance = static_cast<Scalar>(scalar_setting(prhs[1], "tolerance", settings.tolerance));
@@ -137,7 +171,7 @@ void mex_function(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   plhs[0] = matrix_out<Scalar>(&solution.u[0][0], hp, nu);
   if (nlhs > 1) {
     const char* names[] = {"status", "status_code", "iterations", "active_constraints", "objective",
-                           "primal_residual", "dual_residual", "z", "slack"};
+                           "primal_residual", "dual_residual", "z", "slack", "invalid_input"};
     mxArray* s = mxCreateStructMatrix(1, 1, sizeof names / sizeof names[0], names);
     mxSetField(s, 0, "status", mxCreateString(Traits::to_string(status)));
     mxSetField(s, 0, "status_code", mxCreateDoubleScalar(static_cast<double>(status)));
@@ -149,6 +183,7 @@ void mex_function(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
     mxSetField(s, 0, "z", matrix_out<Scalar>(&solution.z[0][0], hp + 1, nx));
     constexpr long slacks = sizeof(solution.slack) / sizeof(solution.slack[0]);
     mxSetField(s, 0, "slack", matrix_out<Scalar>(&solution.slack[0], slacks, 1));
+    mxSetField(s, 0, "invalid_input", mxCreateString(Traits::to_string(info.invalid_input)));
     plhs[1] = s;
   }
 }

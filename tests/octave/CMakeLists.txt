@@ -10,3 +10,11 @@ add_test(NAME octave.mex
           ${CMAKE_CURRENT_SOURCE_DIR}/test_mex.m)
 set_tests_properties(octave.mex PROPERTIES FIXTURES_REQUIRED python_recording
   ENVIRONMENT "MPCGEN_RECORDING=${PROJECT_BINARY_DIR}/tests/python/recorded_solves.json")
+
+# Run-time weights and limits through params.data: dyn_coupled_hp25_runtime against its literal twin.
+foreach(name dyn_coupled_hp25 dyn_coupled_hp25_runtime)
+  mpcgen_add_octave_mex(octave_${name} SOLVER mpcgen_solver_${name})
+endforeach()
+add_test(NAME octave.runtime_data
+  COMMAND ${OCTAVE_CLI} --no-init-file --no-window-system --path ${CMAKE_CURRENT_BINARY_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR}/test_runtime_data.m)
