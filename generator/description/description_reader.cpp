@@ -292,7 +292,9 @@ class Reader {
     if (value == "stage" && stage_allowed) return RuntimeKind::kStage;
     throw DescriptionError(text_location_of(file, node), "expected '" + what + "' to be 'horizon'" +
                                                              std::string(stage_allowed ? " or 'stage'" : "") + ", got '" + value + "'" +
-                                                             (value == "stage" ? " (it has a single stage)" : ""));
+                                                             (value == "stage" ? (what.rfind("cost.P", 0) == 0 ? " (there is one terminal stage)"
+                                                                                                                : " (one penalty per set)")
+                                                                               : ""));
   }
 
   // A weight as written (a list of diagonal entries or a matrix), or { default: <that>, runtime:
