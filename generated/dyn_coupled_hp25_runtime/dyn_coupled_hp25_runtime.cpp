@@ -75,7 +75,9 @@ InvalidInput check_matrix(const Scalar (&w)[N][N], bool definite) {
   return InvalidInput::kNone;
 }
 
-[[maybe_unused]] InvalidInput check_interval(const Interval& b) {
+// Templates, so that a solver without intervals or penalties needs no Interval or SoftPenalty.
+template <class Bounds>
+InvalidInput check_interval(const Bounds& b) {
   if (!std::isfinite(b.lower) || !std::isfinite(b.upper)) return InvalidInput::kNonFiniteData;
   return b.lower <= b.upper ? InvalidInput::kNone : InvalidInput::kLowerAboveUpper;
 }
@@ -85,7 +87,8 @@ InvalidInput check_matrix(const Scalar (&w)[N][N], bool definite) {
   return limit >= Scalar(0) ? InvalidInput::kNone : InvalidInput::kNegativeLimit;
 }
 
-[[maybe_unused]] InvalidInput check_penalty(const SoftPenalty& p) {
+template <class Penalty>
+InvalidInput check_penalty(const Penalty& p) {
   if (!std::isfinite(p.weight) || !std::isfinite(p.quadratic_weight)) return InvalidInput::kNonFiniteData;
   return p.weight >= Scalar(0) && p.quadratic_weight > Scalar(0) ? InvalidInput::kNone : InvalidInput::kPenaltyNotPositive;
 }
@@ -443,12 +446,14 @@ using Qp = qp::DenseQp<kNumVariables, kNumConstraints, kNumRowValues>;
 // y = P_Hp x, the description's terminal weight.
 inline void apply_terminal(const Input& in, const Workspace& ws, const Scalar* x, Scalar* y) {
   (void)ws;
+  (void)in;
   apply_P(P_at(in, 0), x, y);
 }
 
 // The state cost-to-go W_Hp = P, W_i = Q + A_i' W_{i+1} A_i (i >= 1), as the gains
 // G_j = B_j' W_{j+1} of every stage (W is symmetric: its rows are its columns).
 [[maybe_unused]] void cost_to_go_gains(const Input& in, Workspace& ws) {
+  (void)in;  // used only by run-time weights
   Scalar W[kNumStates][kNumStates];
   for (int r = 0; r < kNumStates; ++r) {
     Scalar unit[kNumStates] = {};

@@ -49,7 +49,7 @@ foreach(problem change_cost_applied change_cost_free rate_first_soft tracker_r0 
 endforeach()
 
 # Run-time problem data: runtime_data.yaml against its literal twin, Ipopt and bad data.
-foreach(problem runtime_data runtime_literal)
+foreach(problem runtime_data runtime_literal runtime_limits_only)
   mpcgen_add_solver(test_solver_${problem} DESCRIPTION ${CMAKE_CURRENT_SOURCE_DIR}/problems/${problem}.yaml)
   add_test(NAME strict_compile.${problem}
            COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
