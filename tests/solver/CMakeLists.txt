@@ -49,13 +49,14 @@ foreach(problem change_cost_applied change_cost_free rate_first_soft tracker_r0 
 endforeach()
 
 # Run-time problem data: runtime_data.yaml against its literal twin, Ipopt and bad data.
-foreach(problem runtime_data runtime_literal runtime_limits_only)
+foreach(problem runtime_data runtime_literal runtime_limits_only runtime_riccati runtime_riccati_literal)
   mpcgen_add_solver(test_solver_${problem} DESCRIPTION ${CMAKE_CURRENT_SOURCE_DIR}/problems/${problem}.yaml)
   add_test(NAME strict_compile.${problem}
            COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
                    -c ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem}/${problem}.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_${problem}.o)
 endforeach()
 add_executable(runtime_data_test runtime_data_test.cpp)
-target_link_libraries(runtime_data_test PRIVATE test_solver_runtime_data test_solver_runtime_literal mpcgen_ipopt_reference
+target_link_libraries(runtime_data_test PRIVATE test_solver_runtime_data test_solver_runtime_literal
+                                                test_solver_runtime_riccati test_solver_runtime_riccati_literal mpcgen_ipopt_reference
                                                 GTest::gtest_main)
 gtest_discover_tests(runtime_data_test DISCOVERY_TIMEOUT 60)

@@ -14,6 +14,8 @@
 #include "ipopt_qp.h"
 #include "runtime_data.h"
 #include "runtime_literal.h"
+#include "runtime_riccati.h"
+#include "runtime_riccati_literal.h"
 
 namespace {
 
@@ -181,8 +183,8 @@ Dense dense_problem(const runtime_data::Input& in) {
   return out;
 }
 
-template <class In>
-void copy_common(const runtime_data::Input& from, In& to) {
+template <class From, class In>
+void copy_common(const From& from, In& to) {
   std::copy(&from.x0[0], &from.x0[0] + kNx, &to.x0[0]);
   std::copy(&from.u_prev[0], &from.u_prev[0] + kNu, &to.u_prev[0]);
   std::copy(&from.zref[0][0], &from.zref[0][0] + (kHp + 1) * kNx, &to.zref[0][0]);
@@ -192,34 +194,44 @@ void copy_common(const runtime_data::Input& from, In& to) {
   std::copy(&from.c[0][0], &from.c[0][0] + kHp * kNx, &to.c[0][0]);
 }
 
-TEST(RuntimeData, DefaultsGiveTheLiteralSolverTo1e12) {
-  std::mt19937 rng(3);
-  static R::Workspace ws_r{};
-  static L::Workspace ws_l{};
-  static R::Input in_r{};
-  static L::Input in_l{};
-  R::Solution sol_r{};
-  L::Solution sol_l{};
-  R::Info info_r{};
-  L::Info info_l{};
-  R::default_data(in_r);
+// A run-time solver with its defaults against its literal twin, on 200 instances.
+template <class Runtime, class Literal>
+void expect_same_as_literal(unsigned seed) {
+  std::mt19937 rng(seed);
+  static typename Runtime::Workspace ws_r{};
+  static typename Literal::Workspace ws_l{};
+  static typename Runtime::Input in_r{};
+  static typename Literal::Input in_l{};
+  typename Runtime::Solution sol_r{};
+  typename Literal::Solution sol_l{};
+  typename Runtime::Info info_r{};
+  typename Literal::Info info_l{};
+  Runtime::default_data(in_r);
   int active = 0;
   for (int trial = 0; trial < 200; ++trial) {
     random_model(rng, in_r);
     copy_common(in_r, in_l);
-    const auto status_r = R::solve(in_r, R::default_settings(), ws_r, sol_r, info_r);
-    const auto status_l = L::solve(in_l, L::default_settings(), ws_l, sol_l, info_l);
+    const auto status_r = Runtime::solve(in_r, Runtime::default_settings(), ws_r, sol_r, info_r);
+    const auto status_l = Literal::solve(in_l, Literal::default_settings(), ws_l, sol_l, info_l);
     ASSERT_EQ(static_cast<int>(status_r), static_cast<int>(status_l)) << "trial " << trial;
-    ASSERT_EQ(status_r, R::Status::kOptimal) << "trial " << trial;
+    ASSERT_EQ(static_cast<int>(status_r), 0) << "trial " << trial << ": " << Runtime::to_string(status_r);
     EXPECT_EQ(info_r.iterations, info_l.iterations) << "trial " << trial;
     EXPECT_EQ(info_r.active_constraints, info_l.active_constraints) << "trial " << trial;
     active += info_r.active_constraints > 0;
     for (int i = 0; i < kHp; ++i)
       for (int q = 0; q < kNu; ++q) ASSERT_NEAR(sol_r.u[i][q], sol_l.u[i][q], 1e-12) << "u_" << i << ", trial " << trial;
-    for (int k = 0; k < R::kNumVariables - kHc * kNu; ++k) EXPECT_NEAR(sol_r.slack[k], sol_l.slack[k], 1e-12);
+    for (int k = 0; k < Runtime::kNumVariables - kHc * kNu; ++k) EXPECT_NEAR(sol_r.slack[k], sol_l.slack[k], 1e-12);
     EXPECT_NEAR(info_r.objective, info_l.objective, 1e-12 * (1 + std::fabs(info_l.objective))) << "trial " << trial;
   }
   EXPECT_GE(active, 150);
+}
+
+TEST(RuntimeData, DefaultsGiveTheLiteralSolverTo1e12) { expect_same_as_literal<R, L>(3); }
+
+// Every weight run-time (each shape) under a Riccati terminal weight, with soft input bounds.
+TEST(RuntimeData, DefaultsGiveTheLiteralRiccatiSolverTo1e12) {
+  static_assert(runtime_riccati::kHorizon == kHp && runtime_riccati::kControlHorizon == kHc);
+  expect_same_as_literal<runtime_riccati::Traits, runtime_riccati_literal::Traits>(4);
 }
 
 TEST(RuntimeData, RandomDataMatchesIpoptOn200Instances) {
