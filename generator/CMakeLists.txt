@@ -25,6 +25,7 @@ add_library(mpcgen_core STATIC
   ir/lowering.cpp
   emit/ir_json.cpp
   emit/kernel_emitter.cpp
+  emit/general_rows_emitter.cpp
   emit/maths_comment.cpp
   emit/number_format.cpp
   emit/output_sink.cpp

@@ -65,6 +65,30 @@ struct ConstraintSet {
   bool empty() const { return limits.empty(); }
 };
 
+// One row of a general linear constraint lower <= C z + D u <= upper: the states (columns of C)
+// and inputs (columns of D) whose coefficients may be nonzero, and its default bounds. The
+// coefficients themselves are given per stage at solve time.
+struct GeneralRow {
+  std::string name;                  // identifier: general_row::<name> / terminal_row::<name>
+  std::vector<int> states, inputs;   // structurally nonzero columns, ascending
+  double lower = -1e20, upper = 1e20;  // default bounds [SI]; +-1e20 = none
+  SourceLocation where;
+};
+
+struct GeneralConstraints {
+  std::vector<GeneralRow> rows;
+  std::optional<SoftPenalty> soft;
+  bool empty() const { return rows.empty(); }
+};
+
+// z_Hp[s] = target[s] for the listed states: the reference zref_Hp or Input::terminal_target.
+struct TerminalEquality {
+  std::vector<int> states;
+  bool to_reference = true;
+  std::optional<SoftPenalty> soft;
+  bool empty() const { return states.empty(); }
+};
+
 struct Constraints {
   ConstraintSet<InputBound> input_bounds;
   ConstraintSet<InputRate> input_rates;
@@ -72,6 +96,10 @@ struct Constraints {
   std::optional<SoftPenalty> rate_first_step_soft;  // their penalty when kSoft
   ConstraintSet<TubeLimit> tube;
   ConstraintSet<StateBound> state_bounds;
+  GeneralConstraints general;                 // stages i = 0..Hp-1 (stage 0 only for rows with inputs)
+  ConstraintSet<StateBound> terminal_bounds;  // lower <= z_Hp <= upper
+  GeneralConstraints terminal_general;        // lower <= C z_Hp <= upper (no inputs)
+  TerminalEquality terminal_equality;
 };
 
 struct SolverOptions {

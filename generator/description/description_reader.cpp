@@ -420,7 +420,9 @@ class Reader {
   }
 
   void read_constraints(const YAML::Node& node, Description& d) {
-    const Mapping constraints(file_, node, "constraints", {"input_bounds", "input_rates", "tube", "state_bounds"});
+    const Mapping constraints(file_, node, "constraints",
+                              {"input_bounds", "input_rates", "tube", "state_bounds", "general", "terminal_bounds",
+                               "terminal_general", "terminal_equality"});
     const Model& m = d.model;
     Constraints& c = d.constraints;
     if (constraints.has("input_bounds")) {
@@ -471,16 +473,99 @@ class Reader {
       }
       c.tube.soft = read_soft(set, what);
     }
-    if (constraints.has("state_bounds")) {
-      const std::string what = "constraints.state_bounds";
-      const Mapping set(file_, constraints.get("state_bounds"), what, {"limits", "soft"});
-      for (const auto& e : entries(file_, set.require("limits"), what + ".limits")) {
-        const int state = index_of(m.states, e, "a state", what + ".limits");
-        const auto [lower, upper] = read_interval(e.value, what + ".limits." + e.key);
-        c.state_bounds.limits.push_back({state, lower, upper});
-      }
-      c.state_bounds.soft = read_soft(set, what);
+    if (constraints.has("state_bounds")) c.state_bounds = read_state_bounds(constraints.get("state_bounds"), "constraints.state_bounds", m);
+    if (constraints.has("general")) c.general = read_general(constraints.get("general"), "constraints.general", m, true);
+    if (constraints.has("terminal_bounds")) {
+      c.terminal_bounds = read_state_bounds(constraints.get("terminal_bounds"), "constraints.terminal_bounds", m);
     }
+    if (constraints.has("terminal_general")) {
+      c.terminal_general = read_general(constraints.get("terminal_general"), "constraints.terminal_general", m, false);
+    }
+    if (constraints.has("terminal_equality")) read_terminal_equality(constraints.get("terminal_equality"), m, c.terminal_equality);
+  }
+
+  ConstraintSet<StateBound> read_state_bounds(const YAML::Node& node, const std::string& what, const Model& m) {
+    ConstraintSet<StateBound> bounds;
+    const Mapping set(file_, node, what, {"limits", "soft"});
+    for (const auto& e : entries(file_, set.require("limits"), what + ".limits")) {
+      const int state = index_of(m.states, e, "a state", what + ".limits");
+      const auto [lower, upper] = read_interval(e.value, what + ".limits." + e.key);
+      bounds.limits.push_back({state, lower, upper});
+    }
+    bounds.soft = read_soft(set, what);
+    return bounds;
+  }
+
+  // A list of distinct state or input names, as ascending indices.
+  std::vector<int> read_index_list(const YAML::Node& node, const std::vector<std::string>& names, const std::string& kind,
+                                   const std::string& what) {
+    std::vector<int> indices;
+    for (const auto& item : sequence(file_, node, what)) {
+      const KeyValue entry{scalar(file_, item, what), text_location_of(file_, item), item};
+      const int index = index_of(names, entry, kind, what);
+      if (std::find(indices.begin(), indices.end(), index) != indices.end()) {
+        throw DescriptionError(entry.key_where, "'" + entry.key + "' appears twice in '" + what + "'");
+      }
+      indices.push_back(index);
+    }
+    std::sort(indices.begin(), indices.end());
+    return indices;
+  }
+
+  // rows: { <row name>: { states: [...], inputs: [...], lower: q, upper: q } }, soft: {...}
+  GeneralConstraints read_general(const YAML::Node& node, const std::string& what, const Model& m, bool inputs_allowed) {
+    GeneralConstraints g;
+    const Mapping set(file_, node, what, {"rows", "soft"});
+    const YAML::Node rows = set.require("rows");
+    for (const auto& e : entries(file_, rows, what + ".rows")) {
+      check_identifier(e.key, e.key_where, "a row name in '" + what + ".rows'");
+      const std::string row_what = what + ".rows." + e.key;
+      const Mapping row(file_, e.value, row_what, {"states", "inputs", "lower", "upper"});
+      GeneralRow r;
+      r.name = e.key;
+      r.where = e.key_where;
+      if (row.has("states")) r.states = read_index_list(row.get("states"), m.states, "a state", row_what + ".states");
+      if (row.has("inputs")) {
+        if (!inputs_allowed) {
+          throw DescriptionError(row.key_location("inputs"), "'" + row_what + ".inputs': a terminal row constrains z_Hp only "
+                                                             "(there is no input u_Hp); use 'constraints.general' for rows with inputs");
+        }
+        r.inputs = read_index_list(row.get("inputs"), m.inputs, "an input", row_what + ".inputs");
+      }
+      if (r.states.empty() && r.inputs.empty()) {
+        throw DescriptionError(e.key_where, "row '" + e.key + "' in '" + what + ".rows' has no coefficient that may be nonzero; list "
+                                            "the states" + std::string(inputs_allowed ? " and inputs" : "") +
+                                            " it involves in 'states'" + (inputs_allowed ? " and 'inputs'" : ""));
+      }
+      if (row.has("lower")) r.lower = quantity(file_, row.get("lower"), row_what + ".lower");
+      if (row.has("upper")) r.upper = quantity(file_, row.get("upper"), row_what + ".upper");
+      if (r.lower > r.upper) {
+        throw DescriptionError(row.key_location("lower"), "lower bound above upper bound in '" + row_what + "' (" +
+                                                              row.get("lower").Scalar() + " > " + row.get("upper").Scalar() + ")");
+      }
+      g.rows.push_back(r);
+    }
+    if (g.rows.empty()) throw DescriptionError(location_of(file_, rows), "'" + what + ".rows' must have at least one row");
+    g.soft = read_soft(set, what);
+    return g;
+  }
+
+  void read_terminal_equality(const YAML::Node& node, const Model& m, TerminalEquality& eq) {
+    const std::string what = "constraints.terminal_equality";
+    const Mapping set(file_, node, what, {"states", "target", "soft"});
+    const YAML::Node states = set.require("states");
+    eq.states = read_index_list(states, m.states, "a state", what + ".states");
+    if (eq.states.empty()) throw DescriptionError(location_of(file_, states), "'" + what + ".states' must name at least one state");
+    if (set.has("target")) {
+      const YAML::Node target = set.get("target");
+      const std::string value = scalar(file_, target, what + ".target");
+      if (value == "input") eq.to_reference = false;
+      else if (value != "reference") {
+        throw DescriptionError(text_location_of(file_, target), "expected '" + what + ".target' to be 'reference' (z_Hp = zref_Hp) or "
+                                                                "'input' (z_Hp = Input::terminal_target), got '" + value + "'");
+      }
+    }
+    eq.soft = read_soft(set, what);
   }
 
   void read_solver(const YAML::Node& node, SolverOptions& s) {

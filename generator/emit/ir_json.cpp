@@ -116,6 +116,44 @@ Json ir_to_json(const ProblemIR& ir) {
     j["qp_layout"]["first_step_rows"] = input_row_list(ir.first_step_rows);
     j["qp_layout"]["first_step_rows_count"] = ir.first_step_rows_count;
   }
+  if (ir.has_general() || ir.has_terminal()) {  // only when present, so that other manifests keep their hash
+    auto names = [](const std::vector<int>& indices, const std::vector<std::string>& all) {
+      Json list = Json::array();
+      for (int k : indices) list.push_back(all[static_cast<std::size_t>(k)]);
+      return list;
+    };
+    auto general_set = [&](const GeneralConstraints& g) {
+      Json rows = Json::array();
+      for (const auto& r : g.rows) {
+        rows.push_back({{"name", r.name}, {"states", names(r.states, d.model.states)}, {"inputs", names(r.inputs, d.model.inputs)},
+                        {"default_lower", r.lower}, {"default_upper", r.upper}});
+      }
+      return rows;
+    };
+    j["qp_layout"]["general_rows"] = general_set(d.constraints.general);
+    j["qp_layout"]["general_rows_offset"] = ir.general_rows_offset;
+    j["qp_layout"]["general_first_rows_count"] = ir.general_first_rows_count;
+    j["qp_layout"]["general_rows_per_stage"] = ir.general_rows_per_stage;
+    Json terminal = Json::array();
+    for (const auto& r : ir.terminal_rows) {
+      Json row = {{"kind", r.kind == TerminalKind::kBound ? "bound" : r.kind == TerminalKind::kGeneral ? "general" : "equality"},
+                  {"slack", r.slack}, {"local_row", r.local_row}};
+      if (r.kind == TerminalKind::kBound) {
+        row["state"] = d.model.states[static_cast<std::size_t>(r.state)];
+        row["lower"] = r.lower;
+        row["upper"] = r.upper;
+      } else if (r.kind == TerminalKind::kEquality) {
+        row["state"] = d.model.states[static_cast<std::size_t>(r.state)];
+        row["target"] = d.constraints.terminal_equality.to_reference ? "reference" : "input";
+      } else {
+        row["row"] = d.constraints.terminal_general.rows[static_cast<std::size_t>(r.general)].name;
+      }
+      terminal.push_back(row);
+    }
+    j["qp_layout"]["terminal_general_rows"] = general_set(d.constraints.terminal_general);
+    j["qp_layout"]["terminal_rows"] = terminal;
+    j["qp_layout"]["terminal_rows_offset"] = ir.terminal_rows_offset;
+  }
   j["solver"] = {{"tolerance", d.solver.tolerance}, {"max_iterations", d.solver.max_iterations},
                  {"warm_start", d.solver.warm_start},
                  {"precision", d.solver.precision == Precision::kDouble ? "double" : "float"}};

@@ -101,6 +101,28 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
     add("    " + round_trip(b.lower) + " <= " + m.states[static_cast<std::size_t>(b.state)] + "_i <= " + round_trip(b.upper) +
         ", i = 1..Hp" + (c.state_bounds.soft ? "  (soft)" : ""));
   }
+  const auto row_text = [&](const GeneralRow& r, const std::string& stage) {
+    std::string text;
+    for (int s : r.states) text += (text.empty() ? "" : " + ") + ("C[" + r.name + "][" + m.states[static_cast<std::size_t>(s)] + "] " + m.states[static_cast<std::size_t>(s)] + "_" + stage);
+    for (int q : r.inputs) text += (text.empty() ? "" : " + ") + ("D[" + r.name + "][" + m.inputs[static_cast<std::size_t>(q)] + "] " + m.inputs[static_cast<std::size_t>(q)] + "_" + stage);
+    return text;
+  };
+  for (const auto& r : c.general.rows) {
+    add("    lower_i <= " + row_text(r, "i") + " <= upper_i, i = " + (r.inputs.empty() ? "1" : "0") +
+        "..Hp-1, coefficients and bounds from Input::general_*" + (c.general.soft ? "  (soft)" : ""));
+  }
+  for (const auto& b : c.terminal_bounds.limits) {
+    add("    " + round_trip(b.lower) + " <= " + m.states[static_cast<std::size_t>(b.state)] + "_Hp <= " + round_trip(b.upper) +
+        (c.terminal_bounds.soft ? "  (soft)" : ""));
+  }
+  for (const auto& r : c.terminal_general.rows) {
+    add("    lower <= " + row_text(r, "Hp") + " <= upper, from Input::terminal_*" + (c.terminal_general.soft ? "  (soft)" : ""));
+  }
+  for (int s : c.terminal_equality.states) {
+    add("    " + m.states[static_cast<std::size_t>(s)] + "_Hp = " +
+        (c.terminal_equality.to_reference ? "zref_Hp" : "Input::terminal_target") + "[" + m.states[static_cast<std::size_t>(s)] + "]" +
+        (c.terminal_equality.soft ? "  (soft)" : ""));
+  }
   for (std::size_t k = 0; k < ir.slacks.size(); ++k) {
     add("    soft set " + ir.slacks[k].constraint_set + ": every row relaxed by s_" + std::to_string(k) + " >= 0, rho = " +
         round_trip(ir.slacks[k].linear_weight) + ", q = " + round_trip(ir.slacks[k].quadratic_weight));

@@ -51,6 +51,18 @@ SolverStorage solver_storage(const ProblemIR& ir) {
     for (const auto& spec : ir.input_rows) s.row_values += input_row_values(ir, spec, j);
   for (int i = 1; i <= hp; ++i)
     for (const auto& spec : ir.state_rows) s.row_values += state_row_values(ir, spec, i);
+  const auto span_values = [](int begin, int end, int slack) { return (slack >= 0 ? 2 : 1) * (end - (slack >= 0 ? slack : begin)); };
+  for (const auto& spec : ir.general_first_rows) s.row_values += span_values(variable_of(ir, 0, 0), variable_of(ir, 0, 0) + ir.nu, spec.slack);
+  for (int i = 1; i < hp; ++i) {
+    for (const auto& spec : ir.general_rows) {
+      const int begin = spec.states.empty() ? variable_of(ir, control_step_of(ir, i), 0) : static_cast<int>(ir.slacks.size());
+      const int end = variable_of(ir, control_step_of(ir, spec.inputs.empty() ? i - 1 : i), 0) + ir.nu;
+      s.row_values += span_values(begin, end, spec.slack);
+    }
+  }
+  for (const auto& spec : ir.terminal_rows) {
+    s.row_values += span_values(static_cast<int>(ir.slacks.size()), variable_of(ir, control_step_of(ir, hp - 1), 0) + ir.nu, spec.slack);
+  }
   s.row_values = std::max(s.row_values, 1);
   s.hessian_values = n * (n + 1) / 2;
   s.j_values = n * n;

@@ -169,6 +169,10 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
       c.rate_first_step == FirstStep::kSoft && !c.input_rates.empty() ? add_slack(ir, c.rate_first_step_soft, "input_rates_first_step") : -1;
   const int tube_slack = add_slack(ir, c.tube.soft, "tube");
   const int state_bound_slack = add_slack(ir, c.state_bounds.soft, "state_bounds");
+  const int general_slack = add_slack(ir, c.general.soft, "general");
+  const int terminal_bound_slack = add_slack(ir, c.terminal_bounds.soft, "terminal_bounds");
+  const int terminal_general_slack = add_slack(ir, c.terminal_general.soft, "terminal_general");
+  const int terminal_equality_slack = add_slack(ir, c.terminal_equality.soft, "terminal_equality");
   ir.num_variables = static_cast<int>(ir.slacks.size()) + ir.control_horizon * ir.nu;
 
   ir.input_lower.assign(static_cast<std::size_t>(ir.nu), -kInfinity);
@@ -218,6 +222,42 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
                              ? ir.first_step_rows_count + ir.input_rows_per_stage * (ir.control_horizon - 1)
                              : ir.input_rows_per_stage * ir.control_horizon;
   ir.num_constraints = ir.state_rows_offset + ir.state_rows_per_stage * ir.horizon;
+
+  ir.general_rows_offset = ir.num_constraints;
+  int first_row = 0;
+  row = 0;
+  for (std::size_t k = 0; k < c.general.rows.size(); ++k) {
+    const GeneralRow& g = c.general.rows[k];
+    GeneralRowSpec spec{static_cast<int>(k), g.states, g.inputs, general_slack, row};
+    ir.general_rows.push_back(spec);
+    row += rows_of(general_slack);
+    if (!g.inputs.empty()) {
+      spec.local_row = first_row;
+      ir.general_first_rows.push_back(spec);
+      first_row += rows_of(general_slack);
+    }
+  }
+  ir.general_first_rows_count = first_row;
+  ir.general_rows_per_stage = row;
+  ir.terminal_rows_offset = ir.general_rows_offset + first_row + row * (ir.horizon - 1);
+
+  row = 0;
+  for (const auto& b : c.terminal_bounds.limits) {
+    ir.terminal_rows.push_back({TerminalKind::kBound, b.state, -1, b.lower, b.upper, terminal_bound_slack, row});
+    row += rows_of(terminal_bound_slack);
+  }
+  for (std::size_t k = 0; k < c.terminal_general.rows.size(); ++k) {
+    const GeneralRow& g = c.terminal_general.rows[k];
+    ir.terminal_general_rows.push_back({static_cast<int>(k), g.states, {}, terminal_general_slack, 0});
+    ir.terminal_rows.push_back({TerminalKind::kGeneral, -1, static_cast<int>(k), 0, 0, terminal_general_slack, row});
+    row += rows_of(terminal_general_slack);
+  }
+  for (int s : c.terminal_equality.states) {
+    ir.terminal_rows.push_back({TerminalKind::kEquality, s, -1, 0, 0, terminal_equality_slack, row});
+    row += rows_of(terminal_equality_slack);
+  }
+  ir.terminal_rows_count = row;
+  ir.num_constraints = ir.terminal_rows_offset + ir.terminal_rows_count;
 }
 
 }  // namespace

@@ -56,6 +56,28 @@ struct StateRowSpec {
   int local_row = 0;
 };
 
+// A general linear row lower <= C_i z_i + D_i u_i <= upper of constraints.general at one stage,
+// or lower <= C z_Hp <= upper of constraints.terminal_general; the coefficients and bounds are
+// Input data, only the structurally nonzero columns are multiplied.
+struct GeneralRowSpec {
+  int row = 0;                      // index of the row in its set (the Input arrays' index)
+  std::vector<int> states, inputs;  // structurally nonzero columns of C and D
+  int slack = -1;
+  int local_row = 0;
+};
+
+// A row on z_Hp: an absolute bound (terminal_bounds), a general row (terminal_general) or an
+// equality to zref_Hp or Input::terminal_target (terminal_equality, lbA = ubA).
+enum class TerminalKind { kBound, kGeneral, kEquality };
+struct TerminalRowSpec {
+  TerminalKind kind = TerminalKind::kBound;
+  int state = -1;                // kBound, kEquality
+  int general = -1;              // kGeneral: index into terminal_general_rows
+  double lower = 0, upper = 0;   // kBound
+  int slack = -1;
+  int local_row = 0;
+};
+
 struct ProblemIR {
   Description description;
 
@@ -90,7 +112,17 @@ struct ProblemIR {
   std::vector<StateRowSpec> state_rows;  // per stage i = 1..Hp
   int state_rows_per_stage = 0;
   int input_rows_offset = 0, state_rows_offset = 0;
+  // General rows: stage 0 holds only the rows with input columns (z_0 is the measurement, so a
+  // row on states alone would be a constant), stages 1..Hp-1 hold every row.
+  std::vector<GeneralRowSpec> general_first_rows, general_rows;
+  int general_first_rows_count = 0, general_rows_per_stage = 0, general_rows_offset = 0;
+  std::vector<GeneralRowSpec> terminal_general_rows;  // the rows of terminal_general (local_row unused)
+  std::vector<TerminalRowSpec> terminal_rows;         // on z_Hp, after the general rows
+  int terminal_rows_count = 0, terminal_rows_offset = 0;
   int num_constraints = 0;
+
+  bool has_general() const { return !general_rows.empty() || !general_first_rows.empty(); }
+  bool has_terminal() const { return !terminal_rows.empty(); }
 
   bool is_linear() const { return description.model.type == ModelType::kLinear; }
 };

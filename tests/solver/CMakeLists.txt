@@ -47,3 +47,17 @@ foreach(problem change_cost_applied change_cost_free rate_first_soft tracker_r0 
            COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
                    -c ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem}/${problem}.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_${problem}.o)
 endforeach()
+
+# General stage rows and rows on z_Hp (constraints.general, constraints.terminal_*), against Ipopt.
+set(constraint_row_problems general_rows terminal_rows soft_rows)
+set(constraint_row_solvers "")
+foreach(problem IN LISTS constraint_row_problems)
+  mpcgen_add_solver(test_solver_${problem} DESCRIPTION ${CMAKE_CURRENT_SOURCE_DIR}/problems/${problem}.yaml)
+  list(APPEND constraint_row_solvers test_solver_${problem})
+  add_test(NAME strict_compile.${problem}
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
+                   -c ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem}/${problem}.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_${problem}.o)
+endforeach()
+add_executable(constraint_rows_test constraint_rows_test.cpp)
+target_link_libraries(constraint_rows_test PRIVATE ${constraint_row_solvers} mpcgen_ipopt_reference GTest::gtest_main)
+gtest_discover_tests(constraint_rows_test DISCOVERY_TIMEOUT 60)

@@ -33,6 +33,22 @@ struct Problem {
   VectorXd rate;                           // |u_j - u_{j-1}| <= rate (empty: none)
   FirstStep rate_first_step = FirstStep::kApplied;
   Penalty first_step_penalty;              // its own slack when kSoft
+  // General rows lower_i <= C_i z_i + D_i u_i <= upper_i (constraints.general), i = 0..Hp-1;
+  // at i = 0 only the rows with inputs (row_has_inputs). One shared slack when soft.
+  std::vector<bool> row_has_inputs;  // one per general row (empty: none)
+  bool general_soft = false;
+  Penalty general_penalty;
+  // On z_Hp: box bounds on chosen states, general rows C z_Hp, equalities z_Hp[s] = target[s].
+  std::vector<int> terminal_box_states;
+  VectorXd terminal_box_lower, terminal_box_upper;
+  bool terminal_box_soft = false;
+  Penalty terminal_box_penalty;
+  int terminal_rows = 0;
+  bool terminal_rows_soft = false;
+  Penalty terminal_rows_penalty;
+  std::vector<int> terminal_equal_states;
+  bool terminal_equal_soft = false;
+  Penalty terminal_equal_penalty;
 };
 
 struct Data {
@@ -41,7 +57,27 @@ struct Data {
   VectorXd x0, u_prev;
   std::vector<VectorXd> zref;  // hp + 1
   std::vector<VectorXd> uref;  // hp
+  std::vector<MatrixXd> C, D;              // general rows per stage (hp)
+  std::vector<VectorXd> lower, upper;      // their bounds per stage
+  MatrixXd terminal_C;                     // terminal general rows
+  VectorXd terminal_lower, terminal_upper;
+  VectorXd terminal_target;                // empty: zref_Hp
 };
+
+// The slacks after the input-bound and first-step ones, in the emitted order.
+struct ExtraSlacks {
+  int general = -1, terminal_box = -1, terminal_rows = -1, terminal_equal = -1, count = 0;
+};
+inline ExtraSlacks extra_slacks(const Problem& p, int first) {
+  ExtraSlacks e;
+  int next = first;
+  if (!p.row_has_inputs.empty() && p.general_soft) e.general = next++;
+  if (!p.terminal_box_states.empty() && p.terminal_box_soft) e.terminal_box = next++;
+  if (p.terminal_rows > 0 && p.terminal_rows_soft) e.terminal_rows = next++;
+  if (!p.terminal_equal_states.empty() && p.terminal_equal_soft) e.terminal_equal = next++;
+  e.count = next - first;
+  return e;
+}
 
 struct Reference {
   mpcgen::reference::DenseQp qp;
@@ -61,7 +97,9 @@ inline MatrixXd selector(const Problem& p, int nu, int n, int i) {
 inline Reference build(const Problem& p, const Data& d) {
   const int nx = static_cast<int>(d.x0.size()), nu = static_cast<int>(d.u_prev.size());
   const bool first_soft = p.rate.size() > 0 && p.rate_first_step == FirstStep::kSoft;
-  const int ns = (p.bounds_soft ? 1 : 0) + (first_soft ? 1 : 0);
+  const int ns_inputs = (p.bounds_soft ? 1 : 0) + (first_soft ? 1 : 0);
+  const ExtraSlacks extra = extra_slacks(p, p.hc * nu + ns_inputs);
+  const int ns = ns_inputs + extra.count;
   const int bound_slack = p.bounds_soft ? p.hc * nu : -1;
   const int first_slack = first_soft ? p.hc * nu + (p.bounds_soft ? 1 : 0) : -1;
   const int n = p.hc * nu + ns;
@@ -74,7 +112,11 @@ inline Reference build(const Problem& p, const Data& d) {
   // z_i = Z x + z_const, simulated forward.
   MatrixXd Z = MatrixXd::Zero(nx, n);
   VectorXd z_const = d.x0;
+  std::vector<MatrixXd> Zs;
+  std::vector<VectorXd> z_consts;
   for (int i = 0; i < p.hp; ++i) {
+    Zs.push_back(Z);
+    z_consts.push_back(z_const);
     const MatrixXd E = selector(p, nu, n, i);
     add_square(E, -d.uref[static_cast<std::size_t>(i)], p.R);
     Z = (d.A[static_cast<std::size_t>(i)] * Z + d.B[static_cast<std::size_t>(i)] * E).eval();
@@ -136,8 +178,38 @@ inline Reference build(const Problem& p, const Data& d) {
     f(slack) += penalty.linear;
     lb(slack) = 0;
   };
+  // General rows on (z_i, u_i): (C Z_i + D E_i) x within the bounds less C z_const_i.
+  for (int i = 0; i < p.hp; ++i) {
+    for (std::size_t r = 0; r < p.row_has_inputs.size(); ++r) {
+      if (i == 0 && !p.row_has_inputs[r]) continue;
+      const auto row = static_cast<Eigen::Index>(r);
+      const MatrixXd& C = d.C[static_cast<std::size_t>(i)];
+      const MatrixXd& D = d.D[static_cast<std::size_t>(i)];
+      const VectorXd a = (C.row(row) * Zs[static_cast<std::size_t>(i)] + D.row(row) * selector(p, nu, n, i)).transpose();
+      const double shift = C.row(row).dot(z_consts[static_cast<std::size_t>(i)]);
+      add_row(a, d.lower[static_cast<std::size_t>(i)](row) - shift, d.upper[static_cast<std::size_t>(i)](row) - shift, extra.general);
+    }
+  }
+  // z_Hp = Z x + z_const after the loop.
+  for (std::size_t k = 0; k < p.terminal_box_states.size(); ++k) {
+    const int s = p.terminal_box_states[k];
+    add_row(Z.row(s).transpose(), p.terminal_box_lower(static_cast<Eigen::Index>(k)) - z_const(s),
+            p.terminal_box_upper(static_cast<Eigen::Index>(k)) - z_const(s), extra.terminal_box);
+  }
+  for (int r = 0; r < p.terminal_rows; ++r) {
+    const double shift = d.terminal_C.row(r).dot(z_const);
+    add_row((d.terminal_C.row(r) * Z).transpose(), d.terminal_lower(r) - shift, d.terminal_upper(r) - shift, extra.terminal_rows);
+  }
+  for (int s : p.terminal_equal_states) {
+    const double target = d.terminal_target.size() > 0 ? d.terminal_target(s) : d.zref[static_cast<std::size_t>(p.hp)](s);
+    add_row(Z.row(s).transpose(), target - z_const(s), target - z_const(s), extra.terminal_equal);
+  }
   penalise(bound_slack, p.bounds_penalty);
   penalise(first_slack, p.first_step_penalty);
+  penalise(extra.general, p.general_penalty);
+  penalise(extra.terminal_box, p.terminal_box_penalty);
+  penalise(extra.terminal_rows, p.terminal_rows_penalty);
+  penalise(extra.terminal_equal, p.terminal_equal_penalty);
 
   Reference out;
   out.num_inputs = p.hc * nu;
@@ -177,7 +249,12 @@ inline double mpc_cost(const Problem& p, const Data& d, const VectorXd& x) {
   }
   if (p.rate.size() > 0 && p.rate_first_step == FirstStep::kSoft) {
     cost += p.first_step_penalty.linear * x(slack) + p.first_step_penalty.quadratic * x(slack) * x(slack);
+    ++slack;
   }
+  const ExtraSlacks extra = extra_slacks(p, slack);
+  const auto penalty = [&](int k, const Penalty& w) { return k < 0 ? 0.0 : w.linear * x(k) + w.quadratic * x(k) * x(k); };
+  cost += penalty(extra.general, p.general_penalty) + penalty(extra.terminal_box, p.terminal_box_penalty) +
+          penalty(extra.terminal_rows, p.terminal_rows_penalty) + penalty(extra.terminal_equal, p.terminal_equal_penalty);
   return cost;
 }
 
