@@ -61,3 +61,10 @@ endforeach()
 add_executable(constraint_rows_test constraint_rows_test.cpp)
 target_link_libraries(constraint_rows_test PRIVATE ${constraint_row_solvers} mpcgen_ipopt_reference GTest::gtest_main)
 gtest_discover_tests(constraint_rows_test DISCOVERY_TIMEOUT 60)
+
+# The racing example in closed loop on a track-coordinate plant with curves.
+if(TARGET mpcgen_solver_racing_ltv)
+  add_executable(racing_closed_loop_test racing_closed_loop_test.cpp)
+  target_link_libraries(racing_closed_loop_test PRIVATE mpcgen_solver_racing_ltv GTest::gtest_main)
+  gtest_discover_tests(racing_closed_loop_test DISCOVERY_TIMEOUT 60)
+endif()
