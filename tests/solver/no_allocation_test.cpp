@@ -5,6 +5,7 @@
 #include <new>
 #include <random>
 
+#include "racing_ltv.h"
 #include "scenario.h"
 #include "variants.h"
 
@@ -59,6 +60,37 @@ TYPED_TEST(NoAllocationTest, SolveAllocatesNothing) {
   for (const auto& b : inputs) T::solve(b.input, settings, ws, sol, info);
   counting = false;
   EXPECT_EQ(allocations, 0);
+}
+
+// A solver with general stage rows and rows on z_Hp (examples/racing/racing_ltv.yaml), with
+// its run-time coefficients and bounds set.
+TEST(NoAllocationGeneralRows, RacingSolveAllocatesNothing) {
+  using T = racing_ltv::Traits;
+  static T::Workspace ws{};
+  static T::Solution sol{};
+  T::Info info{};
+  std::mt19937 rng(5);
+  std::vector<scenario::Builder<T>> inputs(20);
+  for (auto& b : inputs) {
+    b.build(rng);
+    T::fill_constraint_defaults(b.input);
+    for (int i = 0; i < T::kHorizon; ++i) {
+      b.input.general_C[i][racing_ltv::general_row::left_boundary][racing_ltv::state::n] = 1;
+      b.input.general_upper[i][racing_ltv::general_row::left_boundary] = 0.5;
+      b.input.general_C[i][racing_ltv::general_row::right_boundary][racing_ltv::state::n] = 1;
+      b.input.general_lower[i][racing_ltv::general_row::right_boundary] = -0.5;
+    }
+    b.input.terminal_C[racing_ltv::terminal_row::left_boundary][racing_ltv::state::n] = 1;
+    b.input.terminal_upper[racing_ltv::terminal_row::left_boundary] = 0.5;
+  }
+  const auto settings = T::default_settings();
+  counting = true;
+  allocations = 0;
+  int optimal = 0;
+  for (const auto& b : inputs) optimal += T::solve(b.input, settings, ws, sol, info) == T::Status::kOptimal;
+  counting = false;
+  EXPECT_EQ(allocations, 0);
+  EXPECT_GT(optimal, 0);  // the solves ran through the QP, not only the input check
 }
 
 }  // namespace
