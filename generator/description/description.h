@@ -17,6 +17,9 @@ enum class Precision { kDouble, kFloat };
 // What the first input change u_0 - u_{-1} is taken against: the applied input u_prev, nothing
 // (u_0 free of u_prev), or, for rate rows only, u_prev with its own slack.
 enum class FirstStep { kApplied, kFree, kSoft };
+// Where the model is linearised: at the reference (zref_i, uref_i), or at the previous
+// solution shifted by one stage (real-time iteration), falling back to the reference.
+enum class Linearization { kReference, kShifted };
 
 struct NamedConstant {
   std::string name;
@@ -79,6 +82,11 @@ struct SolverOptions {
   int max_iterations = 200;
   bool warm_start = true;
   Precision precision = Precision::kDouble;
+  Linearization linearization = Linearization::kReference;
+  // QP solves per call of solve(): each one after the first re-linearises at the last solution.
+  int sqp_iterations = 1;
+  // Whether linearize() takes its point from the workspace (not always the reference).
+  bool linearizes_at_point() const { return linearization == Linearization::kShifted || sqp_iterations > 1; }
 };
 
 struct Description {

@@ -116,7 +116,7 @@ class Reader {
     read_horizon(top.require("horizon"), d);
     read_cost(top.require("cost"), d);
     if (top.has("constraints")) read_constraints(top.get("constraints"), d);
-    if (top.has("solver")) read_solver(top.get("solver"), d.solver);
+    if (top.has("solver")) read_solver(top.get("solver"), d);
     return d;
   }
 
@@ -483,8 +483,10 @@ class Reader {
     }
   }
 
-  void read_solver(const YAML::Node& node, SolverOptions& s) {
-    const Mapping solver(file_, node, "solver", {"tolerance", "max_iterations", "warm_start", "precision"});
+  void read_solver(const YAML::Node& node, Description& d) {
+    SolverOptions& s = d.solver;
+    const Mapping solver(file_, node, "solver",
+                         {"tolerance", "max_iterations", "warm_start", "precision", "linearization", "sqp_iterations"});
     if (solver.has("tolerance")) {
       const YAML::Node n = solver.get("tolerance");
       s.tolerance = number(file_, n, "solver.tolerance");
@@ -503,6 +505,31 @@ class Reader {
       if (p == "double") s.precision = Precision::kDouble;
       else if (p == "float") s.precision = Precision::kFloat;
       else throw DescriptionError(text_location_of(file_, n), "expected 'solver.precision' to be 'double' or 'float', got '" + p + "'");
+    }
+    read_linearization(solver, d);
+  }
+
+  // solver.linearization and solver.sqp_iterations. A linear model's A_i, B_i, c_i come from the
+  // caller and do not depend on the point, so neither key means anything for it.
+  void read_linearization(const Mapping& solver, Description& d) {
+    SolverOptions& s = d.solver;
+    const bool linear = d.model.type == ModelType::kLinear;
+    if (solver.has("linearization")) {
+      const YAML::Node n = solver.get("linearization");
+      const std::string l = scalar(file_, n, "solver.linearization");
+      if (l == "reference") s.linearization = Linearization::kReference;
+      else if (l == "shifted") s.linearization = Linearization::kShifted;
+      else throw DescriptionError(text_location_of(file_, n), "expected 'solver.linearization' to be 'reference' or 'shifted', got '" + l + "'");
+      if (linear && s.linearization == Linearization::kShifted)
+        throw DescriptionError(text_location_of(file_, n), "'solver.linearization: shifted' needs a nonlinear model; a linear model's A_i, B_i, c_i are given at solve time");
+    }
+    if (solver.has("sqp_iterations")) {
+      const YAML::Node n = solver.get("sqp_iterations");
+      const long iterations = integer(file_, n, "solver.sqp_iterations");
+      if (iterations < 1 || iterations > 100) throw DescriptionError(text_location_of(file_, n), "expected 'solver.sqp_iterations' between 1 and 100, got '" + n.Scalar() + "'");
+      if (linear && iterations > 1)
+        throw DescriptionError(text_location_of(file_, n), "'solver.sqp_iterations' above 1 needs a nonlinear model; a linear model's QP is solved exactly in one");
+      s.sqp_iterations = static_cast<int>(iterations);
     }
   }
 };

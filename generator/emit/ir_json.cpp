@@ -119,6 +119,11 @@ Json ir_to_json(const ProblemIR& ir) {
   j["solver"] = {{"tolerance", d.solver.tolerance}, {"max_iterations", d.solver.max_iterations},
                  {"warm_start", d.solver.warm_start},
                  {"precision", d.solver.precision == Precision::kDouble ? "double" : "float"}};
+  // Only when not the default, so the IR (and its hash) of a reference-linearised solver is unchanged.
+  if (d.solver.linearizes_at_point()) {
+    j["solver"]["linearization"] = d.solver.linearization == Linearization::kShifted ? "shifted" : "reference";
+    j["solver"]["sqp_iterations"] = d.solver.sqp_iterations;
+  }
   // The static part of the footprint follows from the description; the stack of solve(), the
   // .text bytes and the compile time depend on the compiler and are measured by mpcbench.
   const SolverStorage storage = solver_storage(ir);

@@ -70,9 +70,15 @@ class KernelWriter {
     return k;
   }
 
+  // At the reference, or (solver.linearization: shifted, sqp_iterations > 1) at a point the
+  // caller passes: linearize() chooses it.
   Kernel nonlinear_stage() const {
-    Kernel k{"g and its non-structural Jacobian entries at (zref_i, uref_i, p_i), sharing subexpressions",
-             "void evaluate_stage(const Input& in, int i, Scalar* g, Scalar* a, Scalar* b)", {}};
+    const bool at_point = ir_.description.solver.linearizes_at_point();
+    Kernel k{at_point ? "g and its non-structural Jacobian entries at (z, u, p_i) for stage i, sharing subexpressions"
+                      : "g and its non-structural Jacobian entries at (zref_i, uref_i, p_i), sharing subexpressions",
+             at_point ? "void evaluate_stage(const Scalar* z, const Scalar* u, const Scalar* p, int i, Scalar* g, Scalar* a, Scalar* b)"
+                      : "void evaluate_stage(const Input& in, int i, Scalar* g, Scalar* a, Scalar* b)",
+             {}};
     std::vector<symbolic::Assignment> out;
     for (int s = 0; s < ir_.nx; ++s) out.push_back({idx("g", s), ir_.discrete_rhs[static_cast<std::size_t>(s)]});
     for (const auto& e : ir_.A.entries) {
@@ -81,8 +87,12 @@ class KernelWriter {
     for (const auto& e : ir_.B.entries) {
       if (e.kind == EntryKind::kVariable) out.push_back({idx("b", e.value_index), e.expression});
     }
-    k.lines = {"const Scalar* z = in.zref[i];", "const Scalar* u = in.uref[i];", "const Scalar* p = in.param[i];",
-               "(void)z; (void)u; (void)p; (void)a; (void)b;"};
+    if (at_point) {
+      k.lines = {"(void)z; (void)u; (void)p; (void)i; (void)a; (void)b;"};
+    } else {
+      k.lines = {"const Scalar* z = in.zref[i];", "const Scalar* u = in.uref[i];", "const Scalar* p = in.param[i];",
+                 "(void)z; (void)u; (void)p; (void)a; (void)b;"};
+    }
     for (auto& line : print(out, access("z", "u", "p", ir_.uniform_stages ? "kSamplingTime" : "kStageDuration[i]")))
       k.lines.push_back(line);
     return k;

@@ -67,9 +67,22 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
                                                    : "Discretised by classic Runge-Kutta 4: g(z, u, p) = z + Ts/6 (k1 + 2 k2 + 2 k3 + k4)");
   }
   add("");
-  add("Linearised at the references, with dz_i = z_i - zref_i and du_i = u_i - uref_i:");
-  add("  dz_{i+1} = A_i dz_i + B_i du_i + c_i,   A_i = dg/dz, B_i = dg/du at (zref_i, uref_i, p_i),");
-  add("  c_i = g(zref_i, uref_i, p_i) - zref_{i+1}  (exact for references that are not dynamically consistent)");
+  if (d.solver.linearizes_at_point()) {
+    const bool shifted = d.solver.linearization == Linearization::kShifted;
+    add(std::string("Linearised at a point (zbar_i, ubar_i): ") +
+        (shifted ? "the previous solution shifted by one stage (real-time iteration; the last stage"
+                 : "the references (zref_i, uref_i) first,"));
+    if (shifted) add("repeated), or the references on the first solve, after reset() and after a solve that was not optimal;");
+    if (d.solver.sqp_iterations > 1)
+      add("then " + std::to_string(d.solver.sqp_iterations - 1) + " more time(s) at the last QP solution within the same solve (SQP iterations);");
+    add("with dz_i = z_i - zref_i and du_i = u_i - uref_i:");
+    add("  dz_{i+1} = A_i dz_i + B_i du_i + c_i,   A_i = dg/dz, B_i = dg/du at (zbar_i, ubar_i, p_i),");
+    add("  c_i = g(zbar_i, ubar_i, p_i) - zref_{i+1} - A_i (zbar_i - zref_i) - B_i (ubar_i - uref_i)");
+  } else {
+    add("Linearised at the references, with dz_i = z_i - zref_i and du_i = u_i - uref_i:");
+    add("  dz_{i+1} = A_i dz_i + B_i du_i + c_i,   A_i = dg/dz, B_i = dg/du at (zref_i, uref_i, p_i),");
+    add("  c_i = g(zref_i, uref_i, p_i) - zref_{i+1}  (exact for references that are not dynamically consistent)");
+  }
   add("");
   add("MPC problem solved every sampling period:");
   std::string cost = "  minimise  sum_{i=1}^{Hp-1} dz_i' Q dz_i + dz_Hp' P dz_Hp + sum_{i=0}^{Hp-1} du_i' R du_i";

@@ -91,6 +91,7 @@ class Emitter {
     t.set("terminal_riccati", section(d_.terminal_riccati_stages > 0));
     t.set("semidefinite", d_.R_singular ? data(data::type::bool_true) : data(data::type::bool_false));
     add_rows(t);
+    add_linearization(t);
     return t;
   }
 
@@ -145,6 +146,7 @@ class Emitter {
     t.set("tolerance", literal(d_.solver.tolerance));
     t.set("max_iterations", std::to_string(d_.solver.max_iterations));
     t.set("warm_start", flag(d_.solver.warm_start));
+    add_linearization(t);
     return t;
   }
 
@@ -196,6 +198,13 @@ class Emitter {
       input_rows.push_back(item);
     }
     return input_rows;
+  }
+
+  // solver.linearization / solver.sqp_iterations: the reference with one QP emits no point at all.
+  void add_linearization(data& t) const {
+    t.set("linearize_at_point", section(d_.solver.linearizes_at_point()));
+    t.set("shifted", flag(d_.solver.linearization == Linearization::kShifted));
+    t.set("sqp_iterations", std::to_string(d_.solver.sqp_iterations));
   }
 
   void add_rows(data& t) const {

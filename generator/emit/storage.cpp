@@ -75,6 +75,10 @@ SolverStorage solver_storage(const ProblemIR& ir) {
                     H * z + H * u + 3 * (H + 1) * z + H * u * z + 1 +
                     (ir.description.terminal_riccati_stages > 0 ? z * z : 0),  // terminal_weight
                 f);
+  if (ir.description.solver.linearizes_at_point()) {  // linearization_z, linearization_u, has_linearization_point
+    workspace.add(H * (z + u), f);
+    workspace.add(1, 1);
+  }
   workspace.add_struct(qp);
   workspace.add_struct(qp_workspace);
   workspace.add_struct(qp_result);
