@@ -47,3 +47,15 @@ foreach(problem change_cost_applied change_cost_free rate_first_soft tracker_r0 
            COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
                    -c ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem}/${problem}.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_${problem}.o)
 endforeach()
+
+# solver.linearization / solver.sqp_iterations: the unicycle parking of examples/shifted_linearization/
+# (both modes, checked in) and an SQP test problem generated at build time, against Ipopt on the
+# dense formulation and in closed loop.
+mpcgen_add_solver(test_solver_unicycle_park_sqp DESCRIPTION ${CMAKE_CURRENT_SOURCE_DIR}/problems/unicycle_park_sqp.yaml)
+add_executable(shifted_linearization_test shifted_linearization_test.cpp)
+target_link_libraries(shifted_linearization_test PRIVATE mpcgen_solver_unicycle_park_shifted mpcgen_solver_unicycle_park_reference
+                      test_solver_unicycle_park_sqp mpcgen_ipopt_reference GTest::gtest_main)
+gtest_discover_tests(shifted_linearization_test DISCOVERY_TIMEOUT 60)
+add_test(NAME strict_compile.unicycle_park_sqp
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
+                 -c ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/unicycle_park_sqp/unicycle_park_sqp.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_unicycle_park_sqp.o)
