@@ -54,6 +54,7 @@ set(MPCGEN_SIM_VARIANTS
   kin_coupled_hp25_free
   dyn_lat_hp25_free
   dyn_coupled_hp25_free
+  dyn_coupled_hp25_shifted
 )
 
 set(MPCGEN_SIM_VARIANT_INCLUDES "")
