@@ -42,6 +42,12 @@ const mpcgen::sim::ThesisRun* corner_run(const std::string& variant) {
         if (run.variant.find("hp25") != std::string::npos) return &run;
         if (!first) first = &run;
       }
+  // A thesis variant linearised at its shifted plan (examples/shifted_linearization/) drives the
+  // run of the variant it is a copy of.
+  const std::string shifted = "_shifted";
+  if (!first && variant.size() > shifted.size() &&
+      variant.compare(variant.size() - shifted.size(), shifted.size(), shifted) == 0)
+    return corner_run(variant.substr(0, variant.size() - shifted.size()));
   return first;
 }
 

@@ -16,6 +16,7 @@
 #include "kin_coupled_robust.h"
 #include "dyn_lat_robust.h"
 #include "unicycle.h"
+#include "unicycle_park_shifted.h"
 
 // The thesis's vehicle models (their dynamics are checked against hand-written references).
 using ThesisVariants = ::testing::Types<kin_lat_hp10::Traits, kin_lat_hp25::Traits, kin_lat_hp30::Traits,
@@ -29,11 +30,12 @@ using RobustVariants = ::testing::Types<kin_lat_robust::Traits, kin_coupled_robu
                                         dyn_coupled_robust::Traits>;
 // Every checked-in solver, including the linear model whose A_i, B_i, c_i come at solve time
 // (of the robust variants, the two whose models differ most, and the one with a Riccati
-// terminal weight over unequal stages).
+// terminal weight over unequal stages, and a solver linearised at its shifted previous plan).
 using AllVariants = ::testing::Types<kin_lat_hp10::Traits, kin_lat_hp25::Traits, kin_lat_hp30::Traits,
                                      kin_coupled_hp25::Traits, dyn_lat_hp25::Traits, dyn_coupled_hp25::Traits,
                                      unicycle::Traits, double_integrator::Traits, kin_lat_robust::Traits,
-                                     dyn_coupled_robust::Traits, kin_lat_robust_riccati::Traits>;
+                                     dyn_coupled_robust::Traits, kin_lat_robust_riccati::Traits,
+                                     unicycle_park_shifted::Traits>;
 
 struct VariantName {
   template <class T>

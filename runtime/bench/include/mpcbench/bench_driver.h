@@ -14,6 +14,7 @@
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "ipopt_qp.h"
@@ -28,6 +29,13 @@
 #include "mpcgen/sim/thesis_runs.h"
 
 namespace mpcbench {
+
+// Whether a solver's Workspace holds a linearisation point (solver.linearization: shifted or
+// solver.sqp_iterations > 1 in its description).
+template <class Workspace, class = void>
+struct linearizes_at_plan : std::false_type {};
+template <class Workspace>
+struct linearizes_at_plan<Workspace, std::void_t<decltype(Workspace::has_linearization_point)>> : std::true_type {};
 
 using Clock = std::chrono::steady_clock;
 inline double micros(Clock::time_point a, Clock::time_point b) {
@@ -259,6 +267,13 @@ VariantReport analyse_inputs(const std::vector<typename Traits::Input>& inputs, 
       const double d[6] = {micros(t0, t1), micros(t1, t2), micros(t2, t3), micros(t3, t4), micros(t4, t5),
                            micros(t0, t5)};
       for (int k = 0; k < 6; ++k) best[k] = std::min(best[k], d[k]);
+    }
+    // A solver linearised at its previous plan (solver.linearization: shifted) keeps that plan in
+    // the workspace from solve() itself, not from the phases: advance it the way the closed loop
+    // did, so the next QP is linearised where it was recorded.
+    if constexpr (linearizes_at_plan<Workspace>::value) {
+      *ws = *snapshot;
+      Traits::solve(in, settings, *ws, sol, info);
     }
     if (!valid) {
       ++rep.nonoptimal_warm;
