@@ -55,6 +55,7 @@ set(MPCGEN_SIM_VARIANTS
   dyn_lat_hp25_free
   dyn_coupled_hp25_free
   dyn_coupled_hp25_runtime
+  dyn_coupled_hp25_shifted
 )
 
 set(MPCGEN_SIM_VARIANT_INCLUDES "")

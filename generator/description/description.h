@@ -20,6 +20,9 @@ enum class FirstStep { kApplied, kFree, kSoft };
 // Whether a weight or a set's limits are folded into the emitted code (kLiteral) or given at
 // solve time in Input::data: one value for the whole horizon, or one per stage.
 enum class RuntimeKind { kLiteral, kHorizon, kStage };
+// Where the model is linearised: at the reference (zref_i, uref_i), or at the previous
+// solution shifted by one stage (real-time iteration), falling back to the reference.
+enum class Linearization { kReference, kShifted };
 
 struct NamedConstant {
   std::string name;
@@ -114,6 +117,11 @@ struct SolverOptions {
   int max_iterations = 200;
   bool warm_start = true;
   Precision precision = Precision::kDouble;
+  Linearization linearization = Linearization::kReference;
+  // QP solves per call of solve(): each one after the first re-linearises at the last solution.
+  int sqp_iterations = 1;
+  // Whether linearize() takes its point from the workspace (not always the reference).
+  bool linearizes_at_point() const { return linearization == Linearization::kShifted || sqp_iterations > 1; }
 };
 
 struct Description {

@@ -109,6 +109,7 @@ class Emitter {
     t.set("general_layout", section(ir_.has_general()));
     t.set("general_visits", lines_list(general_.layout_visits));
     t.set("general_fields", lines_list(general_.input_fields));
+    add_linearization(t);
     return t;
   }
 
@@ -173,6 +174,7 @@ class Emitter {
     t.set("general_bounds", lines_list(general_.bounds));
     t.set("general_checks", lines_list(general_.checks));
     t.set("constraint_defaults", lines_list(general_.defaults));
+    add_linearization(t);
     return t;
   }
 
@@ -240,6 +242,13 @@ class Emitter {
       input_rows.push_back(item);
     }
     return input_rows;
+  }
+
+  // solver.linearization / solver.sqp_iterations: the reference with one QP emits no point at all.
+  void add_linearization(data& t) const {
+    t.set("linearize_at_point", section(d_.solver.linearizes_at_point()));
+    t.set("shifted", flag(d_.solver.linearization == Linearization::kShifted));
+    t.set("sqp_iterations", std::to_string(d_.solver.sqp_iterations));
   }
 
   void add_rows(data& t) const {
