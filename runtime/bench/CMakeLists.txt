@@ -34,7 +34,11 @@ foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
 #include \"mpcbench/bench_driver.h\"
 namespace mpcbench {
 std::unique_ptr<VariantBench> make_bench_${name}() {
-  return std::make_unique<VariantBenchImpl<${name}::Traits>>(${closed_loop});
+  std::vector<RowSpan> spans;  // a soft row's second side has the same span
+  ${name}::layout::for_each_row([&spans](int, ${name}::layout::Span span, bool soft) {
+    for (int side = 0; side < (soft ? 2 : 1); ++side) spans.push_back({span.begin, span.end});
+  });
+  return std::make_unique<VariantBenchImpl<${name}::Traits>>(${closed_loop}, std::move(spans));
 }
 }  // namespace mpcbench
 ")
@@ -78,6 +82,8 @@ add_library(mpcgen_bench STATIC
   src/report.cpp
   src/bench_support.cpp
   src/nmpc_solver.cpp
+  src/stress.cpp
+  src/stress_run.cpp
   ${MPCBENCH_VARIANT_SOURCES}
   ${CMAKE_CURRENT_BINARY_DIR}/bench_registry.cpp
 )

@@ -5,6 +5,9 @@
 //   mpcbench --json FILE              ... and the report as JSON
 //   mpcbench --dump-qp DIR            ... and every QP as DIR/<variant>/qp_NNNNNN{.txt,.stages.txt,.sol.txt}
 //   mpcbench --solve-qp FILE [--variant NAME]   one QP file through the generated solver of its size
+//   mpcbench --stress N [--seed S]    N random QPs of every solver's size with known answers (docs/stress.md)
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "mpcbench/bench_driver.h"
+#include "mpcbench/stress_run.h"
 #include "mpcgen/sim/thesis_corner.h"
 #include "mpcgen/sim/thesis_report.h"
 
@@ -139,6 +143,15 @@ int main(int argc, char** argv) {
   app.add_flag("--no-footprint", no_footprint, "skip the footprint table");
   app.add_flag("--no-compile-time", no_compile_time, "footprint without timing the compiler");
   app.add_flag("--list", list, "list the solvers this build has and exit");
+  long long stress = 0;
+  std::uint64_t seed = 1;
+  std::string stress_failures;
+  auto* stress_option = app.add_option("--stress", stress, "solve N random QPs with known answers of every solver's size "
+                                       "(docs/stress.md); exit 1 on a wrong answer")
+                            ->check(CLI::PositiveNumber);
+  app.add_option("--seed", seed, "with --stress: the seed of the instances")->needs(stress_option);
+  app.add_option("--stress-failures", stress_failures, "with --stress: write every wrongly answered QP to DIR")
+      ->needs(stress_option);
   CLI11_PARSE(app, argc, argv);
 
   auto benches = make_variant_benches();
@@ -149,6 +162,36 @@ int main(int argc, char** argv) {
                   b->closed_loop() && run ? ("table " + run->table + " " + run->label).c_str() : "(no closed loop)");
     }
     return 0;
+  }
+  if (stress > 0) {
+    if (!solve_qp.empty()) {
+      std::cerr << "mpcbench: --stress and --solve-qp exclude each other\n";
+      return 2;
+    }
+    std::vector<VariantBench*> chosen;
+    for (const auto& v : variants) {
+      bool known = false;
+      for (const auto& b : benches) known = known || b->name() == v;
+      if (!known) {
+        std::cerr << "mpcbench: --variant: unknown solver '" << v << "' (see --list)\n";
+        return 2;
+      }
+    }
+    for (const auto& b : benches)
+      if (variants.empty() || std::find(variants.begin(), variants.end(), b->name()) != variants.end())
+        chosen.push_back(b.get());
+    StressOptions so;
+    so.count = stress;
+    so.seed = seed;
+    so.failures_dir = stress_failures;
+    try {
+      const StressReport rep = run_stress(chosen, so);
+      std::cout << "# " << command_line(argc, argv) << "\n\n" << stress_markdown(rep);
+      return rep.wrong() == 0 ? 0 : 1;
+    } catch (const std::exception& e) {
+      std::cerr << "mpcbench: " << e.what() << "\n";
+      return 1;
+    }
   }
   if (!solve_qp.empty()) {
     if (variants.size() > 1) {

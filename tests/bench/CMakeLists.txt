@@ -5,9 +5,14 @@
 if(NOT TARGET mpcgen_bench)
   return()
 endif()
-add_executable(mpcbench_tests test_qp_file.cpp test_qp_roundtrip.cpp test_mpcbench_cli.cpp test_nmpc.cpp)
+add_executable(mpcbench_tests test_qp_file.cpp test_qp_roundtrip.cpp test_mpcbench_cli.cpp test_nmpc.cpp test_stress.cpp)
 target_link_libraries(mpcbench_tests PRIVATE mpcgen_bench GTest::gtest_main)
 target_compile_definitions(mpcbench_tests PRIVATE MPCBENCH_EXE="$<TARGET_FILE:mpcbench>")
 target_compile_options(mpcbench_tests PRIVATE -Wall -Wextra)
 add_dependencies(mpcbench_tests mpcbench)
 gtest_discover_tests(mpcbench_tests DISCOVERY_TIMEOUT 60)
+
+# The QP stress test (docs/stress.md) at a CI-sized N: fails on any wrong "optimal" or "infeasible"
+# (mpcbench exits 1), prints the table of counts either way.
+add_test(NAME mpcbench.Stress COMMAND mpcbench --stress 3000 --seed 11)
+set_tests_properties(mpcbench.Stress PROPERTIES TIMEOUT 600)

@@ -179,3 +179,28 @@ TEST(MpcbenchCli, AmbiguousSizeAsksForVariant) {
   EXPECT_EQ(ok.code, 0) << ok.out;
   fs::remove_all(dir);
 }
+
+TEST(MpcbenchCli, StressFlagsAreValidated) {
+  const Result zero = run("--stress 0");
+  EXPECT_NE(zero.code, 0);
+  EXPECT_NE(zero.out.find("--stress"), std::string::npos) << zero.out;
+  const Result text = run("--stress many");
+  EXPECT_NE(text.code, 0);
+  EXPECT_NE(text.out.find("--stress"), std::string::npos) << text.out;
+  const Result seed_alone = run("--seed 3");
+  EXPECT_NE(seed_alone.code, 0);
+  EXPECT_NE(seed_alone.out.find("--seed"), std::string::npos) << seed_alone.out;
+  const Result unknown = run("--stress 5 --variant no_such_solver");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.out.find("--variant: unknown solver 'no_such_solver'"), std::string::npos) << unknown.out;
+}
+
+TEST(MpcbenchCli, StressIsDeterministicInItsSeed) {
+  const Result a = run("--stress 25 --seed 5 --variant kin_lat_hp10");
+  const Result b = run("--stress 25 --seed 5 --variant kin_lat_hp10");
+  ASSERT_EQ(a.code, 0) << a.out;
+  EXPECT_NE(a.out.find("| well-conditioned |"), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("25 QPs, seed 5"), std::string::npos) << a.out;
+  // Identical tables (the run time in the last line differs).
+  EXPECT_EQ(a.out.substr(0, a.out.find("25 QPs")), b.out.substr(0, b.out.find("25 QPs")));
+}

@@ -19,6 +19,7 @@
 #include "ipopt_qp.h"
 #include "mpcbench/qp_file.h"
 #include "mpcbench/report.h"
+#include "mpcbench/stress.h"
 #include "mpcgen/sim/closed_loop.h"
 #include "mpcgen/sim/controller.h"
 #include "mpcgen/sim/generated_mpc.h"
@@ -422,12 +423,16 @@ class VariantBench {
                             const mpcgen::sim::VehicleParams& params, const RunOptions& options,
                             mpcgen::sim::RunResult* run_result) = 0;
   virtual SolveQpReport solve(const QpData& qp, int repeats) = 0;
+  // The structural span of each QP row (the solver's layout::for_each_row), for --stress.
+  virtual const std::vector<RowSpan>& row_spans() const = 0;
+  virtual bool single_precision() const = 0;
 };
 
 template <class Traits>
 class VariantBenchImpl : public VariantBench {
  public:
-  explicit VariantBenchImpl(bool closed_loop) : closed_loop_(closed_loop) {}
+  VariantBenchImpl(bool closed_loop, std::vector<RowSpan> row_spans)
+      : closed_loop_(closed_loop), row_spans_(std::move(row_spans)) {}
   std::string name() const override { return Traits::kName; }
   int num_variables() const override { return Traits::kNumVariables; }
   int num_constraints() const override { return Traits::kNumConstraints; }
@@ -448,9 +453,12 @@ class VariantBenchImpl : public VariantBench {
     return rep;
   }
   SolveQpReport solve(const QpData& qp, int repeats) override { return solve_qp_data<Traits>(qp, repeats); }
+  const std::vector<RowSpan>& row_spans() const override { return row_spans_; }
+  bool single_precision() const override { return sizeof(typename Traits::Scalar) < sizeof(double); }
 
  private:
   bool closed_loop_;
+  std::vector<RowSpan> row_spans_;
 };
 
 struct VariantFootprintPaths {

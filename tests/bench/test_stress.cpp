@@ -1,0 +1,70 @@
+// mpcbench --stress's instances (mpcbench/stress.h): their own certificates, the verdicts, and the
+// QPs it found answered wrongly by the solver, kept as regressions.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "mpcbench/bench_driver.h"
+#include "mpcbench/stress.h"
+
+namespace mpcbench {
+namespace {
+
+VariantBench* solver_named(const std::string& name) {
+  static const auto benches = make_variant_benches();
+  for (const auto& b : benches)
+    if (b->name() == name) return b.get();
+  return nullptr;
+}
+
+TEST(StressInstances, EveryConstructionCarriesAValidCertificate) {
+  VariantBench* s = solver_named("kin_coupled_hp25");
+  if (!s) GTEST_SKIP() << "kin_coupled_hp25 is not built";
+  for (int c = 0; c < kNumStressCategories; ++c)
+    for (std::uint64_t seed = 0; seed < 40; ++seed) {
+      const StressInstance inst =
+          make_stress_instance(static_cast<StressCategory>(c), s->num_variables(), s->row_spans(), seed);
+      EXPECT_EQ(check_certificate(inst), "") << category_name(static_cast<StressCategory>(c)) << " seed " << seed;
+      EXPECT_EQ(inst.feasible, c != static_cast<int>(StressCategory::kInfeasible));
+    }
+}
+
+TEST(StressInstances, VerdictsFollowTheConstruction) {
+  VariantBench* s = solver_named("kin_lat_hp10");
+  if (!s) GTEST_SKIP() << "kin_lat_hp10 is not built";
+  const StressInstance feasible = make_stress_instance(StressCategory::kWellConditioned, s->num_variables(), s->row_spans(), 3);
+  const StressInstance infeasible = make_stress_instance(StressCategory::kInfeasible, s->num_variables(), s->row_spans(), 3);
+  std::vector<double> star(feasible.x_star.begin(), feasible.x_star.end());  // unscaled: column scale 1
+  const StressTolerances tol = stress_tolerances(false);
+  EXPECT_EQ(judge(feasible, "optimal", star, tol).outcome, StressOutcome::kAgrees);
+  std::vector<double> moved = star;
+  moved[0] += 0.1;
+  EXPECT_EQ(judge(feasible, "optimal", moved, tol).outcome, StressOutcome::kWrongOptimal);
+  EXPECT_EQ(judge(feasible, "infeasible", star, tol).outcome, StressOutcome::kWrongInfeasible);
+  EXPECT_EQ(judge(feasible, "max_iterations", star, tol).outcome, StressOutcome::kMaxIterations);
+  EXPECT_EQ(judge(infeasible, "infeasible", star, tol).outcome, StressOutcome::kAgrees);
+  EXPECT_EQ(judge(infeasible, "optimal", star, tol).outcome, StressOutcome::kWrongOptimal);
+}
+
+// Badly scaled kin_lat_hp25-sized QPs the solver once called optimal: after refinement an active
+// side of a row scaled by ~1e-8 was violated 276 and 4e4 times its tolerance (seeds 1212, 2172), a
+// bound with a multiplier of 5.6e10 was left 2e-4 inside (complementarity, seed 9927), and an
+// inactive side was pushed past its tolerance (6722). The final check missed them: it measured
+// violations against the largest |bound| of the whole QP and had no complementarity test.
+TEST(StressRegressions, BadlyScaledQpsAreNeverWronglyOptimal) {
+  VariantBench* s = solver_named("kin_lat_hp25");
+  if (!s) GTEST_SKIP() << "kin_lat_hp25 is not built";
+  for (std::uint64_t seed : {1212u, 2172u, 6722u, 9927u}) {
+    const StressInstance inst =
+        make_stress_instance(StressCategory::kBadlyScaled, s->num_variables(), s->row_spans(), 1000 + seed);
+    ASSERT_EQ(check_certificate(inst), "");
+    const SolveQpReport r = s->solve(inst.qp, 1);
+    const StressVerdict v = judge(inst, r.status, r.x, stress_tolerances(false));
+    EXPECT_NE(v.outcome, StressOutcome::kWrongOptimal) << "seed " << seed << ": " << r.status << ", violation "
+                                                       << v.violation << ", objective error " << v.objective_error;
+  }
+}
+
+}  // namespace
+}  // namespace mpcbench
