@@ -3,7 +3,7 @@
 //   params    struct with the Input fields: x0 (nx), zref ((Hp+1) x nx), uref (Hp x nu), u_prev (nu),
 //             param (Hp x np, models with parameters), and for linear models A (nx x nx x Hp),
 //             B (nx x nu x Hp), c (Hp x nx); omitted uref, u_prev and c are zero.
-//   settings  optional struct: tolerance, max_iterations, warm_start (omitted: the description's).
+//   settings  optional struct: tolerance, max_iterations, warm_start, deadline_changes (omitted: the description's).
 //   u         Hp x nu, apply u(1, :).
 //   info      struct: status ('optimal', ...), status_code, iterations, active_constraints,
 //             objective, primal_residual, dual_residual, z ((Hp+1) x nx), slack.
@@ -130,6 +130,7 @@ void mex_function(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
     settings.tolerance = static_cast<Scalar>(scalar_setting(prhs[1], "tolerance", settings.tolerance));
     settings.max_iterations = static_cast<int>(scalar_setting(prhs[1], "max_iterations", settings.max_iterations));
     settings.warm_start = scalar_setting(prhs[1], "warm_start", settings.warm_start ? 1.0 : 0.0) != 0.0;
+    settings.deadline_changes = static_cast<int>(scalar_setting(prhs[1], "deadline_changes", settings.deadline_changes));
   }
   typename Traits::Info info{};
   const typename Traits::Status status = Traits::solve(input, settings, workspace, solution, info);

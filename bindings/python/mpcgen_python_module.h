@@ -171,13 +171,15 @@ void define_module(py::module_& m) {
       .value("max_iterations", Status::kMaxIterations)
       .value("infeasible", Status::kInfeasible)
       .value("invalid_input", Status::kInvalidInput)
-      .value("numerical_failure", Status::kNumericalFailure);
+      .value("numerical_failure", Status::kNumericalFailure)
+      .value("deadline", Status::kDeadline);
 
   py::class_<Settings>(m, "Settings")
       .def(py::init([] { return Traits::default_settings(); }), "the description's defaults")
       .def_readwrite("tolerance", &Settings::tolerance)
       .def_readwrite("max_iterations", &Settings::max_iterations)
-      .def_readwrite("warm_start", &Settings::warm_start);
+      .def_readwrite("warm_start", &Settings::warm_start)
+      .def_readwrite("deadline_changes", &Settings::deadline_changes);
 
   py::class_<Result>(m, "Result", py::module_local())  // one C++ type shared by every solver module
       .def_readonly("status", &Result::status)

@@ -164,6 +164,12 @@ int main(int argc, char** argv) {
   app.add_option("--offset", offset, "initial lateral offset, left positive [m]")->check(finite_within(-100.0, 100.0));
   app.add_option("--max-time", max_time, "give up after this simulated time [s]")
       ->check(finite_within(0.0, 1e5, true));
+  int deadline_changes = 0;
+  auto* deadline_option =
+      app.add_option("--deadline-changes", deadline_changes,
+                     "deadline mode: at most this many active-set changes per solve; a solve that hits it "
+                     "applies the solver's fallback input (counted as deadline=N in the result)")
+          ->check(CLI::Range(1, 1000000));
   app.add_option("--log", log_file, "write the per-step CSV log here");
   app.add_option("--plots", plots_prefix,
                  "write PREFIX_path.png, PREFIX_speed.png, PREFIX_steering.png (with --thesis: PREFIX<run>_*.png "
@@ -191,6 +197,8 @@ int main(int argc, char** argv) {
       for (const std::string& name : registry.names()) std::cout << name << "\n";
       return 0;
     }
+    if (deadline_option->count() > 0 && (robustness || thesis))
+      throw std::invalid_argument("--deadline-changes applies to a single run, not to --thesis or --robustness");
     if (robustness) {
       if (thesis) throw std::invalid_argument("--robustness and --thesis are two different reports: choose one");
       return run_robustness(registry, markdown_file, command_line(argc, argv));
@@ -209,6 +217,8 @@ int main(int argc, char** argv) {
       return run_thesis(registry, setup, markdown_file, plots_prefix, command_line(argc, argv));
     }
     std::unique_ptr<Controller> controller = registry.create(variant);
+    if (deadline_option->count() > 0 && !controller->set_deadline_changes(deadline_changes))
+      throw std::invalid_argument("--deadline-changes: " + variant + " has no deadline mode (regenerate it)");
     const Path path = path_name == "corner" ? make_thesis_corner(corner) : load_centre_line_csv(path_name);
     std::unique_ptr<Plant> plant = make_plant(parse_plant_kind(plant_name), params);
 

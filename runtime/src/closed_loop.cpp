@@ -163,7 +163,7 @@ RunResult run_closed_loop(const Path& path, Plant& plant, Controller& controller
     const bool optimal = out.status == 0;
     indicators.add_steering_rate((u.delta - u_prev.delta) / ts);
     indicators.add_step(nearest, offset, 0.5 * path[nearest].width, step_us, u.delta - refs[0].delta,
-                        u.a - refs[0].a, x.vx - refs[0].v, out.iterations, optimal);
+                        u.a - refs[0].a, x.vx - refs[0].v, out.iterations, optimal, out.deadline);
     if (scenario.record_log)
       result.log.push_back({t, selection.s[0], nearest, x.X, x.Y, x.psi, x.vx, x.vy, x.r, u.delta, u.a,
                             refs[0].delta, refs[0].v, refs[0].a, offset, step_us, out.iterations,

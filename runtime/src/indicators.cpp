@@ -23,7 +23,7 @@ IndicatorAccumulator::IndicatorAccumulator(std::size_t n) : offset_sum_(n, 0.0),
 
 void IndicatorAccumulator::add_step(std::size_t waypoint, double offset, double half_width,
                                     double step_us, double delta_error, double a_error, double speed_error,
-                                    int iterations, bool optimal) {
+                                    int iterations, bool optimal, bool deadline) {
   const double dev = std::fabs(offset);
   offset_sum_[waypoint] += dev;
   ++offset_count_[waypoint];
@@ -36,6 +36,7 @@ void IndicatorAccumulator::add_step(std::size_t waypoint, double offset, double 
   iterations_sum_ += iterations;
   iterations_max_ = std::max(iterations_max_, iterations);
   if (!optimal) ++nonoptimal_;
+  if (deadline) ++deadline_;
   ++steps_;
 }
 
@@ -65,6 +66,7 @@ Indicators IndicatorAccumulator::finish(bool completed, double final_offset, dou
   }
   out.iterations_max = iterations_max_;
   out.nonoptimal_steps = nonoptimal_;
+  out.deadline_steps = deadline_;
   out.max_steering_rate_deg_s = max_steering_rate_ * 180.0 / M_PI;
   out.time = time;
   out.distance = distance;

@@ -44,6 +44,7 @@ std::string indicator_verdict(const Indicators& k) {
     status.back() = ')';
   }
   if (k.nonoptimal_steps > 0) status += " nonoptimal=" + std::to_string(k.nonoptimal_steps);
+  if (k.deadline_steps > 0) status += " deadline=" + std::to_string(k.deadline_steps);
   return status;
 }
 

@@ -2,6 +2,8 @@
 // variant is not part of this build (its mpcgen_solver_<name> target does not exist).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "mpcgen/sim/closed_loop.h"
 #include "mpcgen/sim/run_log_csv.h"
 #include "mpcgen/sim/thesis_corner.h"
@@ -50,6 +52,34 @@ TEST(GeneratedVariants, EveryStrategyCompletesTheCornerOnTheLinearTyrePlant) {
     EXPECT_FALSE(run.indicators.failure()) << indicator_table_row(run);
   }
   if (ran == 0) GTEST_SKIP() << "no generated variant is built";
+}
+
+// Deadline mode in the closed loop: with one active-set change per solve most solves hit the
+// deadline; the loop applies their fallback input, counts them (Indicators::deadline_steps, the
+// "deadline=N" of the result) and the applied steering stays within kin_lat_hp25's hard limits
+// (|delta| <= 50 deg, |d delta| <= 0.4 deg per 0.01 s step, examples/thesis/kin_lat_hp25.yaml).
+TEST(GeneratedVariants, DeadlineSolvesAreCountedAndTheirInputIsApplied) {
+  REQUIRE_VARIANT("kin_lat_hp25");
+  const Path path = make_thesis_corner();
+  auto controller = generated_variants().create("kin_lat_hp25");
+  ASSERT_TRUE(controller->set_deadline_changes(1));
+  auto plant = make_plant(PlantKind::kKinematic, VehicleParams{});
+  Scenario scenario;
+  scenario.strategy = Strategy::kCruise;
+  scenario.profile_settings.constant_speed = 10.0;
+  scenario.initial_offset = 0.5;
+  scenario.record_log = true;
+  const RunResult run = run_closed_loop(path, *plant, *controller, scenario);
+  int logged = 0;
+  for (const auto& step : run.log) {
+    logged += step.status == 5;  // Status::kDeadline
+    EXPECT_LE(std::fabs(step.delta), 50.0 * M_PI / 180.0 + 1e-12);
+  }
+  EXPECT_GT(run.indicators.deadline_steps, 0) << indicator_table_row(run);
+  EXPECT_EQ(run.indicators.deadline_steps, logged);
+  EXPECT_GE(run.indicators.nonoptimal_steps, run.indicators.deadline_steps);
+  EXPECT_LE(run.indicators.max_steering_rate_deg_s, 0.4 / 0.01 * (1 + 1e-9)) << indicator_table_row(run);
+  EXPECT_NE(indicator_table_row(run).find("deadline=" + std::to_string(logged)), std::string::npos);
 }
 
 }  // namespace

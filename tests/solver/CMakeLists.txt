@@ -7,7 +7,7 @@ foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
 endforeach()
 
 add_executable(solver_test condensing_test.cpp jacobian_test.cpp behaviour_test.cpp footprint_test.cpp
-                           stage_duration_test.cpp terminal_riccati_test.cpp)
+                           stage_duration_test.cpp terminal_riccati_test.cpp deadline_test.cpp)
 target_link_libraries(solver_test PRIVATE ${thesis_solvers} Eigen3::Eigen nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(solver_test PRIVATE MPCGEN_GENERATED_DIR="${MPCGEN_GENERATED_DIR}")
 gtest_discover_tests(solver_test DISCOVERY_TIMEOUT 60)

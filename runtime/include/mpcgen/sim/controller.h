@@ -22,6 +22,7 @@ struct ControllerOutput {
   int iterations = 0;      // solver iterations
   int status = 0;          // solver status code, 0 = optimal
   const char* status_text = "optimal";
+  bool deadline = false;   // the solve hit its work bound (deadline mode): u is the solver's admissible fallback
 };
 
 class Controller {
@@ -40,6 +41,12 @@ class Controller {
   virtual bool commands_acceleration() const = 0;  // has input "a": the coupled strategy
   virtual ReferenceModel reference_model() const = 0;  // how find_input should build references
   virtual void reset() = 0;                    // forget warm starts
+  // Deadline mode: at most `changes` active-set changes per solve (Settings::deadline_changes,
+  // docs/emitted-api.md). False if the controller has no such setting.
+  virtual bool set_deadline_changes(int changes) {
+    (void)changes;
+    return false;
+  }
   virtual ControllerOutput compute(const ControllerInput& input) = 0;
 };
 

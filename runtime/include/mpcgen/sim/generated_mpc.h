@@ -75,6 +75,13 @@ void reset_workspace(typename Traits::Workspace& ws) {
     reset(ws);  // NAME::reset, by argument-dependent lookup
 }
 
+// Solvers emitted before deadline mode (and the test doubles) have no Settings::deadline_changes.
+template <class Settings, class = void>
+struct has_deadline_changes : std::false_type {};
+template <class Settings>
+struct has_deadline_changes<Settings, std::void_t<decltype(std::declval<Settings&>().deadline_changes)>>
+    : std::true_type {};
+
 template <class Traits>
 const char* status_text(typename Traits::Status s) {
   if constexpr (has_static_to_string<Traits>::value)
@@ -127,6 +134,15 @@ class GeneratedMpc : public Controller {
   ReferenceModel reference_model() const override {
     return dynamic_ ? ReferenceModel::kSteadyState : ReferenceModel::kKinematic;
   }
+  bool set_deadline_changes(int changes) override {
+    if constexpr (generated_mpc_detail::has_deadline_changes<typename Traits::Settings>::value) {
+      storage_->settings.deadline_changes = changes;
+      return true;
+    } else {
+      (void)changes;
+      return false;
+    }
+  }
   void reset() override {
     generated_mpc_detail::reset_workspace<Traits>(storage_->workspace);
     storage_->input = {};
@@ -150,9 +166,12 @@ class GeneratedMpc : public Controller {
                                       storage_->info);
     ControllerOutput out;
     out.u = in.u_prev;
-    // Statuses 0 (optimal) and 1 (iteration limit) come with a usable u; after the others, or a
-    // non-finite u, the stage-0 reference input is applied so one bad solve does not crash the car.
-    bool usable = static_cast<int>(status) <= 1;
+    // Statuses 0 (optimal), 1 (iteration limit) and "deadline" (the fallback within the hard input
+    // limits) come with a usable u; after the others, or a non-finite u, the stage-0 reference input
+    // is applied so one bad solve does not crash the car.
+    out.status_text = generated_mpc_detail::status_text<Traits>(status);
+    out.deadline = std::string(out.status_text) == "deadline";
+    bool usable = static_cast<int>(status) <= 1 || out.deadline;
     for (int j = 0; j < Traits::kNumInputs; ++j) {
       const double u = static_cast<double>(storage_->solution.u[0][j]);
       usable = usable && std::isfinite(u);
@@ -162,7 +181,6 @@ class GeneratedMpc : public Controller {
       for (int j = 0; j < Traits::kNumInputs; ++j) out.u.*input_cmd_[j] = in.stages[0].*input_ref_[j];
     out.iterations = storage_->info.iterations;
     out.status = static_cast<int>(status);
-    out.status_text = generated_mpc_detail::status_text<Traits>(status);
     return out;
   }
 

@@ -22,6 +22,7 @@ struct Indicators {
   double iterations_mean = 0.0;
   int iterations_max = 0;
   int nonoptimal_steps = 0;  // solver returned a status other than optimal
+  int deadline_steps = 0;    // of those, solves that hit the deadline (their fallback input was applied)
   double max_steering_rate_deg_s = 0.0;  // fastest change of the applied steering, the first step included
   int steps = 0;
   double time = 0.0;      // simulated [s]
@@ -40,7 +41,8 @@ class IndicatorAccumulator {
   explicit IndicatorAccumulator(std::size_t num_waypoints);
 
   void add_step(std::size_t waypoint, double lateral_offset, double half_width, double step_us,
-                double delta_error, double a_error, double speed_error, int iterations, bool optimal);
+                double delta_error, double a_error, double speed_error, int iterations, bool optimal,
+                bool deadline = false);
   // |delta_k - delta_{k-1}| / Ts of the steering applied at one step (delta_{-1}: what the car
   // started with).
   void add_steering_rate(double rad_per_s);
@@ -54,7 +56,7 @@ class IndicatorAccumulator {
   std::vector<double> step_us_;
   double max_steering_rate_ = 0.0;
   double zmax_ = 0.0, udev_sum_ = 0.0, adev_sum_ = 0.0, vdev_sum_ = 0.0, iterations_sum_ = 0.0;
-  int iterations_max_ = 0, nonoptimal_ = 0, steps_ = 0;
+  int iterations_max_ = 0, nonoptimal_ = 0, deadline_ = 0, steps_ = 0;
   bool left_road_ = false;
 };
 
