@@ -23,6 +23,10 @@ struct Builder {
   std::vector<Real> H, A, lbA, ubA, lb, ub, x, y_rows, y_bounds;
   std::vector<char> row_fixed;  // the row's coefficients are final (a duplicate or a combination)
   std::mt19937_64 rng;
+  // The smallest infeasibility gap (relative, as a power of ten) and the largest row and column
+  // scalings: a float solver's 24-bit mantissa cannot tell a gap of 1e-5 from rounding, nor
+  // resolve rows scaled 1e16 apart, so its instances stay within what float can decide.
+  Real smallest_gap = -5, row_scaling = 8, column_scaling = 3;
 
   Real uniform(Real lo, Real hi) { return lo + (hi - lo) * std::uniform_real_distribution<double>(0.0, 1.0)(rng); }
   Real gauss() { return std::normal_distribution<double>(0.0, 1.0)(rng); }
@@ -328,7 +332,7 @@ void build_infeasible(Builder& b, StressInstance& inst) {
   if (kind == 0) {  // lb_i > ub_i
     const int i = b.pick(n);
     b.ub[i] = b.x[i];
-    b.lb[i] = b.x[i] + b.power_of_ten(-5, 0) * (1 + std::fabs(b.x[i]));
+    b.lb[i] = b.x[i] + b.power_of_ten(b.smallest_gap, 0) * (1 + std::fabs(b.x[i]));
     inst.farkas_lower[i] = inst.farkas_upper[i] = 1;
     return;
   }
@@ -343,7 +347,7 @@ void build_infeasible(Builder& b, StressInstance& inst) {
       if (c > 0) inst.farkas_upper[j] = c;
       if (c < 0) inst.farkas_lower[j] = -c;
     }
-    b.lbA[r] = top + b.power_of_ten(-5, 0) * (1 + std::fabs(top));
+    b.lbA[r] = top + b.power_of_ten(b.smallest_gap, 0) * (1 + std::fabs(top));
     b.ubA[r] = b.chance(0.5) ? kInfinity : b.lbA[r] + b.uniform(0.1L, 2.0L);
     inst.farkas_rows_lower[r] = 1;
     return;
@@ -356,7 +360,7 @@ void build_infeasible(Builder& b, StressInstance& inst) {
   const Real top = b.row_value(r, b.x) + b.uniform(0, 1);
   b.ubA[r] = top;
   if (b.lbA[r] > top) b.lbA[r] = -kInfinity;
-  const Real beyond = top + b.power_of_ten(-5, 0) * (1 + std::fabs(top));  // a'x >= beyond from row s
+  const Real beyond = top + b.power_of_ten(b.smallest_gap, 0) * (1 + std::fabs(top));  // a'x >= beyond from row s
   if (alpha > 0) {
     b.lbA[s] = alpha * beyond;
     b.ubA[s] = b.chance(0.5) ? kInfinity : b.lbA[s] + b.uniform(0.1L, 2.0L);
@@ -401,8 +405,13 @@ StressTolerances stress_tolerances(bool single_precision) {
 }
 
 StressInstance make_stress_instance(StressCategory category, int n, const std::vector<RowSpan>& spans,
-                                    std::uint64_t seed) {
+                                    std::uint64_t seed, bool single_precision) {
   Builder b;
+  if (single_precision) {
+    b.smallest_gap = -2;
+    b.row_scaling = 2;
+    b.column_scaling = 1;
+  }
   b.n = n;
   b.m = static_cast<int>(spans.size());
   b.spans = spans;
@@ -445,8 +454,8 @@ StressInstance make_stress_instance(StressCategory category, int n, const std::v
   const bool scaled = category == StressCategory::kBadlyScaled || (category == StressCategory::kInfeasible && b.chance(0.5));
   if (scaled) {
     sigma = b.power_of_ten(-15, 15);
-    for (auto& v : d) v = b.power_of_ten(-3, 3);
-    for (auto& v : row_scale) v = b.power_of_ten(-8, 8);
+    for (auto& v : d) v = b.power_of_ten(-b.column_scaling, b.column_scaling);
+    for (auto& v : row_scale) v = b.power_of_ten(-b.row_scaling, b.row_scaling);
   }
   inst.qp = round_scaled(b, f, sigma, d, row_scale);
   if (!inst.feasible) {

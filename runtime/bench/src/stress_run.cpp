@@ -48,7 +48,8 @@ StressReport run_stress(const std::vector<VariantBench*>& solvers, const StressO
     StressVariantCounts& vc = rep.variants[static_cast<std::size_t>(i % V)];
     const auto category = static_cast<StressCategory>((i / V) % kNumStressCategories);
     const StressInstance inst =
-        make_stress_instance(category, solver.num_variables(), solver.row_spans(), instance_seed(options.seed, i));
+        make_stress_instance(category, solver.num_variables(), solver.row_spans(), instance_seed(options.seed, i),
+                             solver.single_precision());
     const std::string bad = check_certificate(inst);
     if (!bad.empty()) {
       ++rep.invalid_instances;

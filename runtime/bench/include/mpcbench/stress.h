@@ -56,9 +56,11 @@ struct StressInstance {
   std::vector<long double> farkas_rows_lower, farkas_rows_upper, farkas_lower, farkas_upper;
 };
 
-// One instance; deterministic in (seed, category, n, spans). m = spans.size().
+// One instance; deterministic in (seed, category, n, spans, precision). m = spans.size(). For a
+// float solver the infeasibility gaps are at least 1e-2 (relative) and the rows and columns are
+// scaled by at most 1e2 and 1e1: what single precision can decide (see docs/stress.md).
 StressInstance make_stress_instance(StressCategory category, int n, const std::vector<RowSpan>& spans,
-                                    std::uint64_t seed);
+                                    std::uint64_t seed, bool single_precision = false);
 
 // The certificate of the instance itself (a self-check of the construction): for a feasible
 // instance the KKT conditions of (x*, y*) on the unscaled long double data, for an infeasible one
