@@ -18,17 +18,27 @@ add_library(mpcgen_sim STATIC
   src/road/centre_line_csv.cpp
   src/road/curvature.cpp
   src/road/path.cpp
+  src/road/smoothing_spline.cpp
   src/road/thesis_corner.cpp
+  src/road/track.cpp
   src/thesis/robustness_sweep.cpp
   src/thesis/thesis_conclusions.cpp
   src/thesis/thesis_report.cpp
   src/thesis/thesis_runs.cpp
   src/vehicle/plant.cpp
   src/vehicle/tyre_model.cpp
+  src/vehicle/vehicle_file.cpp
 )
 find_package(Threads REQUIRED)
 target_include_directories(mpcgen_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mpcgen_sim PUBLIC Threads::Threads)  # the robustness sweep runs its closed loops in parallel
+# GSL's B-splines for the centre-line smoothing spline, Eigen's sparse Cholesky for its normal
+# equations, yaml-cpp for vehicle files.
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+if(NOT TARGET Eigen3::Eigen)
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+endif()
+target_link_libraries(mpcgen_sim PRIVATE PkgConfig::GSL Eigen3::Eigen yaml-cpp)
 target_compile_features(mpcgen_sim PUBLIC cxx_std_17)
 target_compile_options(mpcgen_sim PRIVATE -Wall -Wextra)
 

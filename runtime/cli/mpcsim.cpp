@@ -19,6 +19,8 @@
 #include "mpcgen/sim/thesis/robustness_sweep.h"
 #include "mpcgen/sim/report/run_plots.h"
 #include "mpcgen/sim/road/thesis_corner.h"
+#include "mpcgen/sim/road/track.h"
+#include "mpcgen/sim/vehicle/vehicle_file.h"
 #include "mpcgen/sim/thesis/thesis_report.h"
 #include "mpcgen/sim/control/variant_registry.h"
 
@@ -130,17 +132,61 @@ CLI::Validator finite_within(double lowest, double highest, bool lowest_excluded
       "finite, in " + range);
 }
 
+// The run's outcome beyond the indicator row: laps, speed tracking, where it left the road, and
+// why an unfinished run stopped.
+void print_run_summary(const RunResult& run, const Scenario& scenario, double road_length) {
+  const Indicators& k = run.indicators;
+  if (!run.lap_times.empty()) {
+    std::printf("lap times [s]:");
+    for (double t : run.lap_times) std::printf(" %.2f", t);
+    std::printf("\n");
+  }
+  std::printf("vdev: %.3f m/s (mean |vx - v_ref|), distance %.1f of %.1f m in %.2f s\n", k.vdev, k.distance, road_length,
+              k.time);
+  if (run.departure) {
+    const RoadDeparture& d = *run.departure;
+    std::printf("left the road at s = %.2f m, t = %.2f s, (x, y) = (%.2f, %.2f) m: %.2f m %s of the centre line, "
+                "the edge is at %.2f m%s\n",
+                d.s, d.t, d.x, d.y, std::fabs(d.offset), d.offset >= 0.0 ? "left" : "right", d.edge,
+                scenario.stop_on_leaving_road ? " (the run ends there; --keep-driving continues)" : "");
+  } else if (!k.completed && !k.no_steps() && k.time + 1e-9 >= scenario.max_time) {
+    std::printf("unfinished: --max-time %.6g s ended the run at s = %.1f of %.1f m; give a longer --max-time\n",
+                scenario.max_time, k.distance, road_length);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Closed-loop simulation of a generated MPC variant (thesis chapter 6)."};
+  app.option_defaults()->always_capture_default();  // --help shows every default
   std::string variant = "kin_lat_hp25", plant_name = "linear", path_name = "corner";
   std::string strategy_name = "auto", profile_name = "vmax", heading_name = "course", log_file, markdown_file, plots_prefix;
   double cruise_speed = 0.0, v_cap = 10.0, profile_mu = 0.0, transition = CornerGeometry{}.transition_length, offset = 0.0, max_time = 60.0;
   bool list = false, no_header = false, thesis = false, robustness = false, accelerated_stages = false;
+  std::string vehicle_name = "srx", closure_name = "auto";
+  double friction_margin = 0.85, spacing = TrackSettings{}.spacing, smoothing = 0.0;
+  int laps = 1;
+  bool keep_driving = false;
   app.add_option("-c,--variant", variant, "controller variant (see --list)");
   app.add_option("-p,--plant", plant_name, "plant: kinematic, linear (dynamic, linear tyres), pacejka");
-  app.add_option("-r,--path", path_name, "'corner' (thesis test corner) or a CSV centre line x,y[,width]");
+  app.add_option("-r,--path", path_name,
+                 "'corner' (thesis test corner) or a CSV centre line: x,y | x,y,width | x,y,w_right,w_left "
+                 "(the racetrack-database layout)");
+  app.add_option("--laps", laps, "laps of a closed track")->check(CLI::Range(1, 1000));
+  app.add_option("--closure", closure_name,
+                 "auto (closed when the last point is within 3 spacings of the first), open or closed");
+  app.add_option("--spacing", spacing, "waypoint spacing of the resampled centre line [m]")
+      ->check(finite_within(0.0, 100.0, true));
+  app.add_option("--smoothing", smoothing,
+                 "smoothing length of the centre-line spline [m]: wiggles this long keep half their amplitude; "
+                 "0 = max(2 wheelbases, 10 x the median spacing of the points), -1 = no smoothing penalty")
+      ->check(finite_within(-1.0, 1e4));
+  app.add_flag("--keep-driving", keep_driving, "keep simulating after the car leaves the road (default: the run ends)");
+  app.add_option("--vehicle", vehicle_name, "vehicle and tyre parameters: srx (the thesis car), f1tenth (1:10) or FILE.yaml");
+  app.add_option("--friction-margin", friction_margin,
+                 "fraction of mu g the speed profile plans as lateral acceleration in corners (--thesis keeps 1)")
+      ->check(finite_within(0.0, 1.0, true));
   app.add_option("-s,--strategy", strategy_name,
                  "decoupled, coupled or cruise; auto = coupled if the variant commands a, cruise if "
                  "--cruise-speed is given, else decoupled");
@@ -195,13 +241,15 @@ int main(int argc, char** argv) {
       if (thesis) throw std::invalid_argument("--robustness and --thesis are two different reports: choose one");
       return run_robustness(registry, markdown_file, command_line(argc, argv));
     }
-    const VehicleParams params;
+    const VehicleParams params = vehicle_from_option(vehicle_name);
     CornerGeometry corner;
     corner.transition_length = transition;
     if (thesis) {
       if (accelerated_stages)
         throw std::invalid_argument("--accelerated-stages does not apply to --thesis: the thesis's tables use "
                                     "Algorithm 1's spacing (supplementary runs S4 show the other)");
+      if (vehicle_name != "srx")
+        throw std::invalid_argument("--vehicle does not apply to --thesis: the thesis's variants are the Cadillac SRX's");
       ReproductionSetup setup;
       setup.params = params;
       setup.corner = corner;
@@ -209,8 +257,36 @@ int main(int argc, char** argv) {
       return run_thesis(registry, setup, markdown_file, plots_prefix, command_line(argc, argv));
     }
     std::unique_ptr<Controller> controller = registry.create(variant);
-    const Path path = path_name == "corner" ? make_thesis_corner(corner) : load_centre_line_csv(path_name);
-    std::unique_ptr<Plant> plant = make_plant(parse_plant_kind(plant_name), params);
+    Path path;
+    double lap_length = 0.0;
+    if (path_name == "corner") {
+      if (laps != 1) throw std::invalid_argument("--laps needs a closed track; the thesis corner is open");
+      path = make_thesis_corner(corner);
+    } else {
+      const CentreLineSamples samples = read_centre_line_samples(path_name, 2.0, parse_track_closure(closure_name));
+      TrackSettings track_settings;
+      track_settings.spacing = spacing;
+      track_settings.smoothing_length = smoothing;
+      track_settings.wheelbase = params.wheelbase();
+      const Track track = make_track(samples, track_settings);
+      for (const std::string& w : track.warnings) std::cerr << "mpcsim: " << w << std::endl;
+      if (!track.closed && laps != 1)
+        throw std::invalid_argument("--laps " + std::to_string(laps) + ": " + path_name +
+                                    " is an open road (its ends are apart; --closure closed if it is a track)");
+      if (track.closed) {
+        // Room past the finish for the longest horizon this harness drives (2 s at the cap speed).
+        path = repeat_laps(track, laps, std::min(track.length, 2.0 * v_cap + 10.0));
+        lap_length = track.length;
+      } else {
+        path = track.lap;
+      }
+      if (!no_header)
+        std::printf("road: %s, %s, %.1f m%s, %zu waypoints %.3g m apart; points %.3g m apart (median), smoothing length "
+                    "%.3g m, points %.2g mm RMS from the smoothed centre line\n",
+                    path_name.c_str(), track.closed ? "closed" : "open", track.length, track.closed ? " per lap" : "",
+                    track.lap.size(), track.length / static_cast<double>(track.closed ? track.lap.size() : track.lap.size() - 1),
+                    track.input_spacing_median, track.smoothing_length, 1e3 * track.residual_rms);
+    }    std::unique_ptr<Plant> plant = make_plant(parse_plant_kind(plant_name), params);
 
     Scenario scenario;
     if (strategy_name == "auto")
@@ -226,6 +302,10 @@ int main(int argc, char** argv) {
     scenario.profile_settings.v_cap = v_cap;
     scenario.profile_settings.constant_speed = cruise_speed;
     scenario.profile_settings.mu = profile_mu > 0.0 ? profile_mu : params.mu;
+    scenario.profile_settings.friction_margin = friction_margin;
+    scenario.stop_on_leaving_road = !keep_driving;
+    scenario.lap_length = lap_length;
+    scenario.finish_distance = lap_length * laps;
     scenario.profile_settings.gravity = params.gravity;
     scenario.initial_offset = offset;
     scenario.accelerated_stages = accelerated_stages;
@@ -237,6 +317,10 @@ int main(int argc, char** argv) {
       std::cerr << "mpcsim: the run made no control step: the road ends within the first horizon at this speed\n";
     if (!no_header) std::cout << indicator_table_header() << "\n";
     std::cout << indicator_table_row(run) << "\n";
+    if (!no_header) {
+      std::cout.flush();
+      print_run_summary(run, scenario, lap_length > 0.0 ? lap_length * laps : path.length());
+    }
     if (!log_file.empty()) write_run_log_csv(log_file, run);
     if (!plots_prefix.empty()) write_run_plots(plots_prefix, path, run);
     return run.indicators.failure() ? 2 : 0;

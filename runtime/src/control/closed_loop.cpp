@@ -107,7 +107,7 @@ RunResult run_closed_loop(const Path& path, Plant& plant, Controller& controller
                                     profile.speed[0]),
                  0.0};
   bool completed = false;
-  double final_offset = 0.0, t = 0.0, distance = 0.0;
+  double final_offset = 0.0, t = 0.0, distance = 0.0, lap_start = 0.0;
   for (std::size_t step = 0; step < max_steps; ++step) {
     const VehicleState x = plant.state();
 
@@ -122,7 +122,12 @@ RunResult run_closed_loop(const Path& path, Plant& plant, Controller& controller
       final_offset = lateral_offset(path, nearest, x.X, x.Y);
       distance = selection.s[0];
     };
-    if (selection.reached_end) {
+    if (scenario.lap_length > 0.0 &&
+        selection.s[0] >= static_cast<double>(result.lap_times.size() + 1) * scenario.lap_length) {
+      result.lap_times.push_back(t - lap_start);
+      lap_start = t;
+    }
+    if (selection.reached_end || (scenario.finish_distance > 0.0 && selection.s[0] >= scenario.finish_distance)) {
       end_of_drive();
       break;
     }
@@ -162,13 +167,17 @@ RunResult run_closed_loop(const Path& path, Plant& plant, Controller& controller
     const double step_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
     const bool optimal = out.status == 0;
     indicators.add_steering_rate((u.delta - u_prev.delta) / ts);
-    indicators.add_step(nearest, offset, 0.5 * path[nearest].width, step_us, u.delta - refs[0].delta,
+    const double edge = offset >= 0.0 ? path[nearest].width_left : path[nearest].width_right;
+    const bool off_road = std::fabs(offset) > edge;
+    if (off_road && !result.departure) result.departure = RoadDeparture{t, selection.s[0], x.X, x.Y, offset, edge};
+    indicators.add_step(nearest, offset, edge, step_us, u.delta - refs[0].delta,
                         u.a - refs[0].a, x.vx - refs[0].v, out.iterations, optimal);
     if (scenario.record_log)
       result.log.push_back({t, selection.s[0], nearest, x.X, x.Y, x.psi, x.vx, x.vy, x.r, u.delta, u.a,
                             refs[0].delta, refs[0].v, refs[0].a, offset, step_us, out.iterations,
                             out.status});
     if (!std::isfinite(offset) || std::fabs(offset) > scenario.abort_offset) break;
+    if (off_road && scenario.stop_on_leaving_road) break;
 
     plant.advance(u, ts);
     u_prev = u;

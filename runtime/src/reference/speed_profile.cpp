@@ -32,7 +32,7 @@ std::vector<double> curvature_speed_limit(const Path& path, const SpeedProfileSe
   std::vector<double> v(n);
   for (std::size_t i = 0; i < n; ++i) {
     // sqrt(mu g / rho) diverges on straights: the cap applies there (thesis 5.7).
-    const double limit = rho[i] > 0.0 ? std::sqrt(settings.mu * settings.gravity / rho[i]) : settings.v_cap;
+    const double limit = rho[i] > 0.0 ? std::sqrt(settings.friction_margin * settings.mu * settings.gravity / rho[i]) : settings.v_cap;
     v[i] = std::min(limit, settings.v_cap);
   }
   return v;

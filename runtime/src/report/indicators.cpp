@@ -21,14 +21,14 @@ TimingStats timing_stats(std::vector<double> s) {
 
 IndicatorAccumulator::IndicatorAccumulator(std::size_t n) : offset_sum_(n, 0.0), offset_count_(n, 0) {}
 
-void IndicatorAccumulator::add_step(std::size_t waypoint, double offset, double half_width,
+void IndicatorAccumulator::add_step(std::size_t waypoint, double offset, double edge_distance,
                                     double step_us, double delta_error, double a_error, double speed_error,
                                     int iterations, bool optimal) {
   const double dev = std::fabs(offset);
   offset_sum_[waypoint] += dev;
   ++offset_count_[waypoint];
   zmax_ = std::max(zmax_, dev);
-  if (dev > half_width) left_road_ = true;
+  if (dev > edge_distance) left_road_ = true;
   step_us_.push_back(step_us);
   udev_sum_ += std::fabs(delta_error);
   adev_sum_ += std::fabs(a_error);

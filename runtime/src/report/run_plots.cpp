@@ -25,13 +25,13 @@ LinePlot path_plot(const Path& path, const RunResult& run) {
   PlotSeries centre{"centre line", {}, {}, kCentre, 1, 8};
   PlotSeries left{"road edge", {}, {}, kRoad, 2, 0}, right{"", {}, {}, kRoad, 2, 0};
   for (const Waypoint& w : path.waypoints()) {
-    const double nx = -std::sin(w.heading), ny = std::cos(w.heading), half = 0.5 * w.width;
+    const double nx = -std::sin(w.heading), ny = std::cos(w.heading);
     centre.x.push_back(w.x);
     centre.y.push_back(w.y);
-    left.x.push_back(w.x + half * nx);
-    left.y.push_back(w.y + half * ny);
-    right.x.push_back(w.x - half * nx);
-    right.y.push_back(w.y - half * ny);
+    left.x.push_back(w.x + w.width_left * nx);
+    left.y.push_back(w.y + w.width_left * ny);
+    right.x.push_back(w.x - w.width_right * nx);
+    right.y.push_back(w.y - w.width_right * ny);
   }
   LinePlot plot;
   plot.title = "Path: " + subtitle(run);

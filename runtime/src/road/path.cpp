@@ -17,14 +17,23 @@ Path::Path(std::string name, std::vector<Waypoint> waypoints)
 
 Path Path::from_points(std::string name, const std::vector<double>& x, const std::vector<double>& y,
                        const std::vector<double>& width) {
+  std::vector<double> half(width.size());
+  for (std::size_t i = 0; i < width.size(); ++i) half[i] = 0.5 * width[i];
+  return from_points(std::move(name), x, y, half, half);
+}
+
+Path Path::from_points(std::string name, const std::vector<double>& x, const std::vector<double>& y,
+                       const std::vector<double>& width_right, const std::vector<double>& width_left) {
   const std::size_t n = x.size();
-  if (y.size() != n || width.size() != n) throw std::invalid_argument("x, y, width sizes differ");
+  if (y.size() != n || width_right.size() != n || width_left.size() != n)
+    throw std::invalid_argument("x, y, width sizes differ");
   if (n < 3) throw std::invalid_argument("a path needs at least 3 points");
   std::vector<Waypoint> w(n);
   for (std::size_t i = 0; i < n; ++i) {
     w[i].x = x[i];
     w[i].y = y[i];
-    w[i].width = width[i];
+    w[i].width_right = width_right[i];
+    w[i].width_left = width_left[i];
     if (i > 0) {
       const double ds = std::hypot(x[i] - x[i - 1], y[i] - y[i - 1]);
       if (ds == 0.0) throw std::invalid_argument("points " + std::to_string(i - 1) + " and " +
@@ -101,7 +110,8 @@ PathPoint interpolate_at(const Path& path, double s, std::size_t hint) {
   p.y = a.y + t * (b.y - a.y);
   p.heading = a.heading + t * std::remainder(b.heading - a.heading, 2.0 * M_PI);
   p.curvature = a.curvature + t * (b.curvature - a.curvature);
-  p.width = a.width + t * (b.width - a.width);
+  p.width_left = a.width_left + t * (b.width_left - a.width_left);
+  p.width_right = a.width_right + t * (b.width_right - a.width_right);
   p.s = s;
   p.segment = k;
   p.t = t;

@@ -31,7 +31,7 @@ Path corner_with_transitions(const CornerGeometry& g) {
   constexpr int kSubsteps = 16;  // midpoint rule on the heading, RK-style on the position
   for (int i = 0; i < n; ++i) {
     const double s = i * ds;
-    w[i] = {x, y, heading, corner_curvature(g, corner_length, s), s, g.width};
+    w[i] = {x, y, heading, corner_curvature(g, corner_length, s), s, 0.5 * g.width, 0.5 * g.width};
     if (i + 1 == n) break;
     const double h = ds / kSubsteps;
     for (int j = 0; j < kSubsteps; ++j) {
@@ -68,7 +68,7 @@ Path make_thesis_corner(const CornerGeometry& g) {
     const double s = i * ds;
     Waypoint& p = w[i];
     p.s = s;
-    p.width = g.width;
+    p.width_left = p.width_right = 0.5 * g.width;
     if (s < g.straight_in) {
       p.x = s;
     } else if (s <= g.straight_in + arc) {

@@ -32,8 +32,8 @@ TyreModel TyreModel::pacejka(const VehicleParams& p) {
   t.kind_ = Kind::kPacejka;
   t.cf_ = p.cf;
   t.cr_ = p.cr;
-  t.front_ = pacejka_for_axle(p.cf, p.front_axle_load(), p.mu);
-  t.rear_ = pacejka_for_axle(p.cr, p.rear_axle_load(), p.mu);
+  t.front_ = pacejka_for_axle(p.cf, p.front_axle_load(), p.mu, p.pacejka_c, p.pacejka_e);
+  t.rear_ = pacejka_for_axle(p.cr, p.rear_axle_load(), p.mu, p.pacejka_c, p.pacejka_e);
   return t;
 }
 

@@ -2,6 +2,7 @@
 // (PI) -> controller -> apply u0 -> plant for Ts.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,9 @@ struct Scenario {
   double initial_offset = 0.0;       // start this far left of the centre line [m]
   double max_time = 60.0;            // [s]; not finishing by then counts as failure
   double abort_offset = 5.0;         // stop simulating once this far from the centre line [m]
+  bool stop_on_leaving_road = false;  // end the run at the first step beyond a road edge
+  double finish_distance = 0.0;      // [m] > 0: the drive is complete at this arc length (laps)
+  double lap_length = 0.0;           // [m] > 0: record the time of every lap of this length
   double reentry_tolerance = 0.25;   // [m] at the end of the run
   bool record_log = true;
 };
@@ -69,10 +73,19 @@ struct StepRecord {
   int iterations, status;
 };
 
+// Where the vehicle first was beyond a road edge.
+struct RoadDeparture {
+  double t = 0.0, s = 0.0, x = 0.0, y = 0.0;
+  double offset = 0.0;  // signed lateral deviation, left positive [m]
+  double edge = 0.0;    // distance from the centre line to the edge crossed [m]
+};
+
 struct RunResult {
   std::string controller, plant, path, strategy, profile;
   SpeedProfile speed_profile;
   Indicators indicators;
+  std::optional<RoadDeparture> departure;
+  std::vector<double> lap_times;  // [s], with Scenario::lap_length; a lap counts from s = k lap_length
   std::vector<StepRecord> log;
 };
 

@@ -9,7 +9,7 @@
 namespace mpcgen::sim {
 
 enum class ProfileKind {
-  kVmax,      // v = min(sqrt(mu g / rho), v_cap) per waypoint (5.7.1, 5.7.2): the thesis's "vmax"
+  kVmax,      // v = min(sqrt(margin mu g / rho), v_cap) per waypoint (5.7.1, 5.7.2): the thesis's "vmax"
   kBraking,   // the improved profile (5.7.3): brake before the corner, hold, accelerate gently
   kConstant,  // one speed everywhere (cruise)
 };
@@ -19,6 +19,10 @@ ProfileKind parse_profile_kind(const std::string& text);  // "vmax", "braking"/"
 struct SpeedProfileSettings {
   double mu = 0.7;
   double gravity = 9.81;
+  // The fraction of mu g the profile plans as lateral acceleration in corners: v = sqrt(margin mu g
+  // / rho). 1 plans at the limit of adhesion, as the thesis does (its reproduction keeps 1); a car
+  // that is a little off its line or late with the steering then has nothing left.
+  double friction_margin = 1.0;
   double v_cap = 10.0;         // straight-road maximum [m/s]
   double brake_decel = 1.0;    // |a| limit of the braking profile, the thesis's safe 1 m/s^2
   double exit_accel = 0.5;     // acceleration out of a corner [m/s^2]: "gently", below the PI's 1

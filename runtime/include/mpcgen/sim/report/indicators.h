@@ -27,7 +27,7 @@ struct Indicators {
   double time = 0.0;      // simulated [s]
   double distance = 0.0;  // arc length reached [m]
   bool completed = false;  // reached the end of the path within the time limit
-  bool left_road = false;  // |lateral deviation| > road width / 2 at some step
+  bool left_road = false;  // beyond the road edge (left or right of the centre line) at some step
   bool reentered = true;   // back within the tolerance of the centre line at the end
   // A run without a single control step (the road ends inside the first horizon) measured
   // nothing: the closed loop reports it as not completed.
@@ -39,7 +39,8 @@ class IndicatorAccumulator {
  public:
   explicit IndicatorAccumulator(std::size_t num_waypoints);
 
-  void add_step(std::size_t waypoint, double lateral_offset, double half_width, double step_us,
+  // `edge_distance`: from the centre line to the road edge on the side the vehicle is.
+  void add_step(std::size_t waypoint, double lateral_offset, double edge_distance, double step_us,
                 double delta_error, double a_error, double speed_error, int iterations, bool optimal);
   // |delta_k - delta_{k-1}| / Ts of the steering applied at one step (delta_{-1}: what the car
   // started with).

@@ -14,7 +14,9 @@ struct Waypoint {
   double heading = 0.0;    // [rad], direction of travel
   double curvature = 0.0;  // [1/m], positive turning left
   double s = 0.0;          // arc length from the first waypoint [m]
-  double width = 2.0;      // road width [m]; the road edges are width / 2 either side
+  double width_left = 1.0;   // distance from the centre line to the left edge [m]
+  double width_right = 1.0;  // ... and to the right edge [m]
+  double width() const { return width_left + width_right; }
 };
 
 class Path {
@@ -26,6 +28,9 @@ class Path {
   // curvature by the three-point formula (thesis 5.7.2) with the turn's sign.
   static Path from_points(std::string name, const std::vector<double>& x,
                           const std::vector<double>& y, const std::vector<double>& width);
+  // The same with the distances to the right and left edges given separately.
+  static Path from_points(std::string name, const std::vector<double>& x, const std::vector<double>& y,
+                          const std::vector<double>& width_right, const std::vector<double>& width_left);
 
   const std::string& name() const { return name_; }
   const std::vector<Waypoint>& waypoints() const { return waypoints_; }
@@ -50,7 +55,7 @@ double project_arc_length(const Path& path, std::size_t nearest, double x, doubl
 // along the shorter way round). `segment` is the waypoint starting the segment, `t` in [0, 1]
 // the fraction along it. `hint` (a waypoint at or before s) makes the search local.
 struct PathPoint {
-  double x = 0.0, y = 0.0, heading = 0.0, curvature = 0.0, width = 0.0, s = 0.0;
+  double x = 0.0, y = 0.0, heading = 0.0, curvature = 0.0, width_left = 0.0, width_right = 0.0, s = 0.0;
   std::size_t segment = 0;
   double t = 0.0;
 };

@@ -14,6 +14,8 @@ struct VehicleParams {
   double cr = 1.08e5;           // rear axle cornering stiffness [N/rad]
   double gravity = 9.81;        // g [m/s^2]
   double mu = 0.7;              // road friction coefficient
+  double pacejka_c = 1.9;       // Pacejka shape factor C (tyre_model.h)
+  double pacejka_e = 0.97;      // Pacejka curvature factor E
 
   double wheelbase() const { return lf + lr; }
   // Static axle loads: the Pacejka tyre saturates at mu times these.
