@@ -13,6 +13,7 @@ add_executable(mpcgen_sim_tests
   test_robust_variants.cpp
   test_speed_profile.cpp
   test_thesis_runs.cpp
+  test_tracks.cpp
   test_waypoint_finder.cpp
 )
 if(NOT TARGET Eigen3::Eigen)
@@ -20,6 +21,7 @@ if(NOT TARGET Eigen3::Eigen)
 endif()
 target_link_libraries(mpcgen_sim_tests PRIVATE mpcgen_sim_variants Eigen3::Eigen GTest::gtest_main)
 target_compile_options(mpcgen_sim_tests PRIVATE -Wall -Wextra)
+target_compile_definitions(mpcgen_sim_tests PRIVATE MPCGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(mpcgen_sim_tests)
 
 # The README's commands: one closed loop on the thesis corner, and the whole thesis reproduction
@@ -51,3 +53,18 @@ mpcsim_expect(RunWithoutControlStepFails 2 "FAIL\\(unfinished no control step\\)
               -c kin_lat_hp25 -p kinematic --cruise-speed 10 -r ${CMAKE_CURRENT_SOURCE_DIR}/data/road_2m.csv)
 mpcsim_expect(BacktrackingRoadIsRejected 1 "road_backtracking.csv:4: error: the centre line turns back on itself"
               -c kin_lat_hp25 -p kinematic --cruise-speed 10 -r ${CMAKE_CURRENT_SOURCE_DIR}/data/road_backtracking.csv)
+
+# Roads from files: the racetrack-database ellipse for two laps, and the road departure it ends at
+# with the friction margin switched off on the Pacejka plant.
+add_test(NAME mpcsim.EllipseTrackTwoLaps
+         COMMAND mpcsim -r ${CMAKE_CURRENT_SOURCE_DIR}/data/ellipse_track.csv -p linear --laps 2 --max-time 100)
+set_tests_properties(mpcsim.EllipseTrackTwoLaps PROPERTIES
+                     PASS_REGULAR_EXPRESSION "decoupled vmax .* ok\nlap times \\[s\\]: [0-9.]+ [0-9.]+\nvdev: ")
+mpcsim_expect(LeavingTheRoadEndsTheRun 2 "left the road at s = [0-9.]+ m"
+              -r ${CMAKE_CURRENT_SOURCE_DIR}/data/ellipse_track.csv -p pacejka --friction-margin 1)
+mpcsim_expect(RacetrackLayoutErrorNamesItsLine 1 "track_bad_fields.csv:3: error: expected 4 fields"
+              -r ${CMAKE_CURRENT_SOURCE_DIR}/data/track_bad_fields.csv)
+mpcsim_expect(LapsOnAnOpenRoadAreRejected 1 "--laps 2: .* is an open road"
+              --laps 2 -r ${CMAKE_CURRENT_SOURCE_DIR}/data/road_2m.csv --closure open)
+mpcsim_expect(UnknownVehicleIsRejected 1 "unknown vehicle preset 'beetle'" --vehicle beetle)
+mpcsim_expect(HelpShowsDefaults 0 "--friction-margin FLOAT[^\n]*=0.85\n.*--max-time FLOAT[^\n]*=60" --help)

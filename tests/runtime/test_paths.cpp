@@ -46,7 +46,7 @@ TEST(ThesisCorner, PlainArcHasTheDocumentedGeometry) {
   for (std::size_t i = 1; i < path.size(); ++i) {
     const double chord = std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
     ASSERT_NEAR(chord, path[i].s - path[i - 1].s, 1e-5) << i;  // arc vs chord on R = 7 m
-    ASSERT_NEAR(path[i].width, 2.0, 0.0);
+    ASSERT_NEAR(path[i].width(), 2.0, 0.0);
   }
 }
 
@@ -108,8 +108,8 @@ TEST(Path, LateralOffsetIsSignedLeftPositive) {
 TEST(CentreLineCsv, ParsesHeaderCommentsAndOptionalWidth) {
   const Path path = parse_centre_line_csv("x,y,width\n# a comment\n0,0\n1,0,3.5\n\n2,0.1\n3,0.3\n", "road.csv");
   ASSERT_EQ(path.size(), 4u);
-  EXPECT_EQ(path[0].width, 2.0);
-  EXPECT_EQ(path[1].width, 3.5);
+  EXPECT_EQ(path[0].width(), 2.0);
+  EXPECT_EQ(path[1].width(), 3.5);
   EXPECT_NEAR(path[3].s, 1.0 + std::hypot(1, 0.1) + std::hypot(1, 0.2), 1e-12);
   EXPECT_GT(path[2].curvature, 0.0);
 }
@@ -126,8 +126,8 @@ std::string error_of(const std::string& text) {
 TEST(CentreLineCsv, ErrorsNameFileAndLine) {
   EXPECT_EQ(error_of("0,0\n1,0\n2,zero\n3,0\n").rfind("road.csv:3: error: not a finite number", 0), 0u)
       << error_of("0,0\n1,0\n2,zero\n3,0\n");
-  EXPECT_EQ(error_of("x,y\n0,0\n1\n").rfind("road.csv:3: error: expected 2 or 3", 0), 0u);
-  EXPECT_EQ(error_of("0,0\n1,0,1,2\n").rfind("road.csv:2: error: expected 2 or 3", 0), 0u);
+  EXPECT_EQ(error_of("x,y\n0,0\n1\n").rfind("road.csv:3: error: expected 2, 3 or 4", 0), 0u);
+  EXPECT_EQ(error_of("0,0\n1,0,1,2\n").rfind("road.csv:2: error: expected 2 fields (x,y, as on line 1), got 4", 0), 0u);
   EXPECT_EQ(error_of("0,0\n1,0\n1,0\n").rfind("road.csv:3: error: point repeats", 0), 0u);
   EXPECT_EQ(error_of("0,0\n1,0,-2\n").rfind("road.csv:2: error: road width must be positive", 0), 0u);
   // A centre line that folds back (here 0 -> 1 -> 0.975 along x) once gave a curvature of 40 1/m.

@@ -69,6 +69,12 @@ double median_spacing(const CentreLineSamples& c) {
   return d[d.size() / 2];
 }
 
+double chord_length(const CentreLineSamples& c) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < c.size(); ++i) length += std::hypot(c.x[i] - c.x[i - 1], c.y[i] - c.y[i - 1]);
+  return length;
+}
+
 }  // namespace
 
 CentreLineSamples parse_centre_line_samples(const std::string& text, const std::string& file, double default_width,
@@ -146,7 +152,7 @@ CentreLineSamples parse_centre_line_samples(const std::string& text, const std::
   }
   const double gap = std::hypot(c.x.back() - c.x.front(), c.y.back() - c.y.front());
   c.closed = closure == TrackClosure::kClosed ||
-             (closure == TrackClosure::kAuto && (repeats_first || gap <= 3.0 * median_spacing(c)));
+             (closure == TrackClosure::kAuto && (repeats_first || (gap <= 3.0 * median_spacing(c) && gap <= 0.2 * chord_length(c))));
   if (c.closed && gap == 0.0)
     throw PathFileError(file, c.line.back(), "the track's last point repeats its first");
   return c;

@@ -40,10 +40,29 @@ double interpolate_column(const std::vector<double>& t, const std::vector<double
   return v[k] + f * (v[std::min(k + 1, n - 1)] - v[k]);
 }
 
+// A road of very few points (a cubic needs four) gets the midpoints of its segments added.
+CentreLineSamples with_midpoints(const CentreLineSamples& c) {
+  CentreLineSamples d = c;
+  d.x.clear(), d.y.clear(), d.width_right.clear(), d.width_left.clear(), d.line.clear();
+  const std::size_t n = c.size(), segments = c.closed ? n : n - 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    d.x.push_back(c.x[i]), d.y.push_back(c.y[i]), d.line.push_back(c.line[i]);
+    d.width_right.push_back(c.width_right[i]), d.width_left.push_back(c.width_left[i]);
+    if (i >= segments) continue;
+    const std::size_t j = (i + 1) % n;
+    d.x.push_back(0.5 * (c.x[i] + c.x[j])), d.y.push_back(0.5 * (c.y[i] + c.y[j])), d.line.push_back(c.line[j]);
+    d.width_right.push_back(0.5 * (c.width_right[i] + c.width_right[j]));
+    d.width_left.push_back(0.5 * (c.width_left[i] + c.width_left[j]));
+  }
+  return d;
+}
+
 }  // namespace
 
-Track make_track(const CentreLineSamples& c, const TrackSettings& settings) {
+Track make_track(const CentreLineSamples& samples, const TrackSettings& settings) {
   if (!(settings.spacing > 0.0)) throw std::invalid_argument("the waypoint spacing must be positive");
+  CentreLineSamples c = samples;
+  while (c.size() < 8) c = with_midpoints(c);
   const std::size_t n = c.size();
   Track track;
   track.closed = c.closed;

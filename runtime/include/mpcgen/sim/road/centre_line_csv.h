@@ -8,8 +8,8 @@
 // are skipped. Every data line must have the same number of fields.
 //
 // Closed tracks: a last point equal to the first is dropped and closes the track; a last point
-// within three median spacings of the first (the racetrack database does not repeat it) closes it
-// too, unless `closed` says otherwise.
+// within three median spacings of the first and a fifth of the line's length (the racetrack
+// database does not repeat it) closes it too, unless `closure` says otherwise.
 #pragma once
 
 #include <stdexcept>
