@@ -23,6 +23,7 @@
 #include "mpcgen/sim/vehicle/vehicle_file.h"
 #include "mpcgen/sim/thesis/thesis_report.h"
 #include "mpcgen/sim/control/variant_registry.h"
+#include "sweep_commands.h"
 
 using namespace mpcgen::sim;
 
@@ -158,6 +159,8 @@ void print_run_summary(const RunResult& run, const Scenario& scenario, double ro
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "sweep") return sweep_command(argc - 1, argv + 1, command_line(argc, argv));
+  if (argc > 1 && std::string(argv[1]) == "merge") return merge_command(argc - 1, argv + 1, command_line(argc, argv));
   CLI::App app{"Closed-loop simulation of a generated MPC variant (thesis chapter 6)."};
   app.option_defaults()->always_capture_default();  // --help shows every default
   std::string variant = "kin_lat_hp25", plant_name = "linear", path_name = "corner";
@@ -224,6 +227,8 @@ int main(int argc, char** argv) {
                  "with --thesis: write the report (tables, plots, verdicts, assumptions) here, e.g. "
                  "docs/thesis-reproduction.md; with --robustness: the sweep's tables, e.g. docs/robustness.md");
   app.add_flag("--list", list, "list the controller variants in this build and exit");
+  app.footer("Sweeps of many runs: mpcsim sweep SPEC.yaml ... and mpcsim merge LINES... (see their --help and "
+             "docs/simulator.md \"Sweeps\")");
   app.add_flag("--no-header", no_header, "print the indicator row only");
   try {
     app.parse(argc, argv);
