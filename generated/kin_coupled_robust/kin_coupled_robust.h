@@ -173,6 +173,8 @@ enum class InvalidInput : int {
   kWeightNotSemidefinite = 11,     // a run-time weight is not positive semidefinite (negative diagonal entry)
   kInputWeightNotDefinite = 12,    // a run-time R is not positive definite: the solver was emitted for a definite R
   kPenaltyNotPositive = 13,        // a run-time soft penalty has weight < 0 or quadratic_weight <= 0
+  kNonFiniteConstraint = 14,       // a general or terminal row's coefficient, bound or target is NaN (or a coefficient infinite)
+  kCoefficientOutsidePattern = 15, // a general or terminal row has a nonzero coefficient outside its declared pattern
 };
 const char* to_string(InvalidInput reason);
 
@@ -206,6 +208,7 @@ struct Input {
   Scalar param[kHorizon][kParameterSlots];  // per-stage parameters p_i
 
 };
+
 
 struct Settings {
   Scalar tolerance;    // on constraint violation and multiplier signs
@@ -1322,7 +1325,7 @@ struct Workspace {
   Scalar previous_plan[kHorizon][kNumInputs];  // u of the last optimal or deadline solve (the deadline fallback)
   bool has_previous_plan;
 };
-void reset(Workspace& workspace);  // forget the warm-start active set and the previous plan
+void reset(Workspace& workspace);  // forget the warm-start active set, the previous plan
 
 Status solve(const Input& input, const Settings& settings, Workspace& workspace,
              Solution& solution, Info& info);

@@ -197,8 +197,51 @@ enum class Status : int {
   kInfeasible = 2,        // the constraints cannot all hold (soften them to avoid this)
   kInvalidInput = 3,      // NaN/Inf in the input, or the model is undefined at the reference
   kNumericalFailure = 4,  // the QP lost positive definiteness or produced NaN
+  kDeadline = 5,          // Settings::deadline_changes reached: u is the fallback plan (within the hard input limits)
 };
 const char* to_string(Status status);
+
+// Why solve() returned kInvalidInput (Info::invalid_input); kNone for every other status.
+enum class InvalidInput : int {
+  kNone = 0,
+  kNonFiniteState = 1,             // x0 has a NaN or an infinity
+  kNonFiniteReference = 2,         // zref or uref does
+  kNonFiniteParameter = 3,         // param does
+  kNonFinitePreviousInput = 4,     // u_prev does
+  kNonFiniteModel = 5,             // A, B or c (linear models) does
+  kModelUndefined = 6,             // g or its Jacobian is not finite at the reference
+  kNonFiniteData = 7,              // a run-time weight, limit or penalty (Input::data) is not finite
+  kLowerAboveUpper = 8,            // a run-time bound has lower > upper
+  kNegativeLimit = 9,              // a run-time tube half-width or rate limit is negative
+  kWeightNotSymmetric = 10,        // a run-time full weight matrix is not symmetric
+  kWeightNotSemidefinite = 11,     // a run-time weight is not positive semidefinite (negative diagonal entry)
+  kInputWeightNotDefinite = 12,    // a run-time R is not positive definite: the solver was emitted for a definite R
+  kPenaltyNotPositive = 13,        // a run-time soft penalty has weight < 0 or quadratic_weight <= 0
+  kNonFiniteConstraint = 14,       // a general or terminal row's coefficient, bound or target is NaN (or a coefficient infinite)
+  kCoefficientOutsidePattern = 15, // a general or terminal row has a nonzero coefficient outside its declared pattern
+};
+const char* to_string(InvalidInput reason);
+
+// Every weight and limit of this solver is literal (folded into the code): no run-time data.
+struct RuntimeData {};
+// The description's values of the run-time data.
+inline void default_data(RuntimeData& data) {
+  (void)data;
+}
+
+// The run-time data as a flat array of Scalars (for bindings): field `name` starts `offset`
+// Scalars into RuntimeData and holds `stages` x `per_stage` values (members: their order).
+struct RuntimeField {
+  const char* name;
+  int offset;
+  int stages;
+  int per_stage;
+  const char* members;
+};
+constexpr int kNumRuntimeFields = 0;
+inline constexpr RuntimeField kRuntimeFields[kNumRuntimeFields > 0 ? kNumRuntimeFields : 1] = {
+    {"", 0, 0, 0, ""},
+};
 
 // Everything the caller provides for one solve.
 struct Input {
@@ -225,10 +268,12 @@ struct Input {
 };
 // The description's default bounds of the general and terminal rows, into `input`.
 void fill_constraint_defaults(Input& input);
+
 struct Settings {
   Scalar tolerance;    // on constraint violation and multiplier signs
   int max_iterations;  // active-set changes per solve
   bool warm_start;     // start from the previous solve's active set
+  int deadline_changes;  // > 0: deadline mode, at most this many active-set changes, then kDeadline
 };
 Settings default_settings();
 
@@ -244,6 +289,7 @@ struct Info {
   Scalar objective;        // the MPC cost at the solution (see the maths above)
   Scalar primal_residual;  // largest constraint violation
   Scalar dual_residual;    // largest stationarity error
+  InvalidInput invalid_input;  // why the status is kInvalidInput (kNone otherwise)
 };
 
 // The dense QP solver every emitted solver contains (templates/qp/dual_active_set.inc).
@@ -351,7 +397,9 @@ namespace qp {
 //
 // STATUS
 //   kOptimal          all violations ≤ tol·(‖nₖ‖ + |bₖ|) at x, u ≥ 0, and the final KKT check
-//                     (kkt_met: stationarity relative to ‖H‖ and ‖x‖) holds.
+//                     (kkt_met: every side within its own tolerance after refinement, the active
+//                     ones with equality, stationarity
+//                     relative to ‖H‖ and ‖x‖, and per variable after a Jacobi scaling) holds.
 //   kMaxIterations    add + drop steps reached max_iterations; the result is the last iterate.
 //   kInfeasible       a violated constraint can be neither reached (t₂ = ∞) nor traded (t₁ = ∞),
 //                     or some lower bound exceeds its upper bound.
@@ -1196,7 +1244,18 @@ struct QpDualActiveSet {
   // Divided by ‖H‖ (≤ maxᵢ Hᵢᵢ for H ≻ 0) the residual bounds the error of x, so the test does not
   // depend on how H, f and the rows are scaled; a gradient whose rounding alone exceeds it (an
   // entry of 1e18 cancelled by multipliers of 1e18 against H ~ 1e4) is not certified.
-  static bool kkt_met(const Qp& qp, const Result& result, Scalar tol) {
+  static bool kkt_met(const Qp& qp, const QpSettings& settings, const Workspace& ws, const Result& result,
+                      Scalar tol) {
+    // Every side within its own tolerance, the stopping test of choose() (a bound on the largest
+    // |bound| alone would let a row scaled by 1e-8 be violated by all it is worth).
+    const QpSettings scan{settings.tolerance, settings.max_iterations, false};
+    if (choose(qp, scan, ws, tol) >= 0) return false;
+    // choose() skips the active sides; they must hold with equality (complementarity: a side
+    // that carries a multiplier of 1e10 a little inside its bound is as wrong as a violated one).
+    for (int a = 0; a < ws.active_count; ++a) {
+      const int id = ws.active[a];
+      if (violated_beyond_tolerance(qp, id >> 1, abs(slack(qp, id, result.x)), rhs(qp, id), tol)) return false;
+    }
     Scalar h_max = Scalar(0), x_max = Scalar(0), bound_max = Scalar(0);
     for (int i = 0; i < N; ++i) {
       h_max = max(h_max, qp.h(i, i));
@@ -1209,7 +1268,33 @@ struct QpDualActiveSet {
       if (finite_bound(qp.ubA[j])) bound_max = max(bound_max, abs(qp.ubA[j]));
     }
     const Scalar dual_tolerance = max(tol, kSqrtEpsilon) * h_max * (Scalar(1) + x_max);
-    return result.primal_residual <= tolerance_at(tol, bound_max) && result.dual_residual <= dual_tolerance;
+    if (!(result.primal_residual <= tolerance_at(tol, bound_max) && result.dual_residual <= dual_tolerance)) return false;
+    return jacobi_stationarity_met(qp, result, tol);
+  }
+
+  // The same stationarity test per variable in the variables z = diag(√Hᵢᵢ) x, where H has a unit
+  // diagonal: |ρᵢ| / √Hᵢᵢ ≤ max(tol, √ε) · (maxₖ √Hₖₖ|xₖ| + maxₖ |fₖ| / √Hₖₖ). Unchanged by a
+  // diagonal rescaling of the variables, which the test above is not: with variables scaled by
+  // 1e±3 its maxᵢ Hᵢᵢ hides the residual of every variable but the largest.
+  static bool jacobi_stationarity_met(const Qp& qp, const Result& result, Scalar tol) {
+    Scalar grad[N];
+    multiply_h<false>(qp, result.x, grad);
+    for (int i = 0; i < N; ++i) grad[i] += qp.f[i] + result.y_bounds[i];
+    for (int j = 0; j < M; ++j) {
+      const Scalar y = result.y_rows[j];
+      if (!(abs(y) > Scalar(0))) continue;
+      const Row row = row_of(qp, j);
+      for (int t = 0; t < row.length; ++t) grad[row.begin + t] += row.values[t] * y;
+    }
+    Scalar size = Scalar(0);
+    for (int i = 0; i < N; ++i) {
+      const Scalar root = std::sqrt(qp.h(i, i));
+      size = max(size, max(root * abs(result.x[i]), abs(qp.f[i]) / root));
+    }
+    const Scalar limit = max(tol, kSqrtEpsilon) * size;
+    for (int i = 0; i < N; ++i)
+      if (!(abs(grad[i]) <= limit * std::sqrt(qp.h(i, i)))) return false;
+    return true;
   }
 
   static bool x_is_finite(const Workspace& ws) {
@@ -1243,14 +1328,21 @@ struct QpDualActiveSet {
     }
 
     QpStatus status = iterate(qp, settings, ws, tol, iterations);
-    if (status == QpStatus::kOptimal) refine(qp, ws);
+    // Refinement reduces the active set's residual, which mixes the scales of all rows and of
+    // stationarity: it may push an inactive side past its tolerance. Such a side is then added as
+    // by any GI step (x, u and the factors stay consistent), at most twice.
+    for (int round = 0; status == QpStatus::kOptimal; ++round) {
+      refine(qp, ws);
+      if (round == 2 || choose(qp, settings, ws, tol) < 0) break;
+      status = iterate(qp, settings, ws, tol, iterations);
+    }
     if (!x_is_finite(ws)) {
       fallback_point(qp, ws);
       report(qp, ws, iterations, false, result);
       return QpStatus::kNumericalFailure;
     }
     report(qp, ws, iterations, status != QpStatus::kNumericalFailure, result);
-    if (status == QpStatus::kOptimal && !kkt_met(qp, result, tol)) status = QpStatus::kNumericalFailure;
+    if (status == QpStatus::kOptimal && !kkt_met(qp, settings, ws, result, tol)) status = QpStatus::kNumericalFailure;
     if (status == QpStatus::kOptimal || status == QpStatus::kMaxIterations) remember_active_set(ws);
     return status;
   }
@@ -1289,14 +1381,20 @@ struct Workspace {
   qp::DenseQp<kNumVariables, kNumConstraints, kNumRowValues> qp;
   qp::QpWorkspace<kNumVariables, kNumConstraints> qp_workspace;
   qp::QpResult<kNumVariables, kNumConstraints> qp_result;
+  Scalar previous_plan[kHorizon][kNumInputs];  // u of the last optimal or deadline solve (the deadline fallback)
+  bool has_previous_plan;
 };
-void reset(Workspace& workspace);  // forget the warm-start active set
+void reset(Workspace& workspace);  // forget the warm-start active set, the previous plan
 
 Status solve(const Input& input, const Settings& settings, Workspace& workspace,
              Solution& solution, Info& info);
 
 // The phases of solve(), public for tests and benchmarks.
-Status check_input(const Input& input);
+Status check_input(const Input& input, InvalidInput& reason);  // kInvalidInput, and why, or kOptimal
+inline Status check_input(const Input& input) {
+  InvalidInput reason = InvalidInput::kNone;
+  return check_input(input, reason);
+}
 Status linearize(const Input& input, Workspace& workspace);  // kInvalidInput if g is not finite
 void condense(const Input& input, Workspace& workspace);
 Status solve_qp(const Settings& settings, Workspace& workspace, Info& info);
@@ -1314,6 +1412,15 @@ struct Traits {
   using Info = racing_ltv::Info;
   using Workspace = racing_ltv::Workspace;
   using Status = racing_ltv::Status;
+  using InvalidInput = racing_ltv::InvalidInput;
+  using RuntimeData = racing_ltv::RuntimeData;
+  static constexpr bool kHasRuntimeData = false;
+  static constexpr int kNumRuntimeFields = racing_ltv::kNumRuntimeFields;
+  static const RuntimeField& runtime_field(int i) { return kRuntimeFields[i]; }
+  // Fills the run-time data of `in` with the description's values (nothing to do without any).
+  static void default_data(Input& in) {
+    (void)in;
+  }
   static constexpr const char* kName = racing_ltv::kName;
   static constexpr int kNumStates = racing_ltv::kNumStates;
   static constexpr int kNumInputs = racing_ltv::kNumInputs;
@@ -1350,6 +1457,7 @@ struct Traits {
   }
 
   static const char* to_string(Status s) { return racing_ltv::to_string(s); }
+  static const char* to_string(InvalidInput r) { return racing_ltv::to_string(r); }
 };
 
 }  // namespace racing_ltv

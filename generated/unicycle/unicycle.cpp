@@ -284,6 +284,55 @@ inline void apply_terminal(const Workspace& ws, const Scalar* x, Scalar* y) {
   }
 }
 
+// Deadline mode (Settings::deadline_changes reached): instead of the unfinished QP iterate, the
+// previous plan shifted one stage (u_prev held when there is none), projected control step by
+// step onto the hard input bounds and every hard row whose last nonzero is that input (the rate
+// rows, against u_prev at step 0), the bounds winning a conflict; each slack just covers its soft
+// rows. State rows are not enforced: only the QP could.
+void deadline_fallback(const Input& in, Workspace& ws, Info& info) {
+  const Qp& q = ws.qp;
+  Scalar* x = ws.qp_workspace.x;
+  for (int k = 0; k < kNumVariables; ++k) x[k] = Scalar(0);
+  for (int j = 0; j < kControlHorizon; ++j) {
+    for (int u = 0; u < kNumInputs; ++u) {
+      const int col = variable_of(j, u);
+      const int next = j + 1 < kHorizon ? j + 1 : kHorizon - 1;
+      Scalar w = (ws.has_previous_plan ? ws.previous_plan[next][u] : in.u_prev[u]) - in.uref[j][u];
+      for (int r = 0; r < 32; ++r) {
+        if (q.row_begin[r] < kNumSlacks || col < q.row_begin[r] || col >= q.row_end[r]) continue;  // soft, or not on col
+        const Scalar c = q.coefficient(r, col);
+        bool last = c != Scalar(0);
+        Scalar rest = Scalar(0);  // the row's value from the columns already fixed
+        for (int k = q.row_begin[r]; k < q.row_end[r]; ++k) {
+          if (k < col) rest += q.coefficient(r, k) * x[k];
+          if (k > col && q.coefficient(r, k) != Scalar(0)) last = false;
+        }
+        if (!last) continue;
+        const Scalar lower = c > Scalar(0) ? q.lbA[r] : q.ubA[r], upper = c > Scalar(0) ? q.ubA[r] : q.lbA[r];
+        if (lower > -kNoBound && lower < kNoBound && c * w + rest < lower) w = (lower - rest) / c;
+        if (upper > -kNoBound && upper < kNoBound && c * w + rest > upper) w = (upper - rest) / c;
+      }
+      if (q.lb[col] > -kNoBound && w < q.lb[col]) w = q.lb[col];
+      if (q.ub[col] < kNoBound && w > q.ub[col]) w = q.ub[col];
+      x[col] = w;
+    }
+  }
+  for (int r = 0; r < kNumConstraints; ++r) {
+    const int s = q.row_begin[r];
+    if (s >= kNumSlacks || s >= q.row_end[r]) continue;  // a hard row
+    const Scalar c = q.coefficient(r, s);
+    Scalar value = Scalar(0);
+    for (int k = s + 1; k < q.row_end[r]; ++k) value += q.coefficient(r, k) * x[k];
+    if (c < Scalar(0) && q.ubA[r] < kNoBound) x[s] = std::fmax(x[s], (value - q.ubA[r]) / -c);
+    if (c > Scalar(0) && q.lbA[r] > -kNoBound) x[s] = std::fmax(x[s], (q.lbA[r] - value) / c);
+  }
+  qp::QpDualActiveSet<kNumVariables, kNumConstraints, kNumRowValues>::report(q, ws.qp_workspace, ws.qp_result.iterations,
+                                                                             false, ws.qp_result);
+  info.active_constraints = 0;
+  info.primal_residual = ws.qp_result.primal_residual;
+  info.dual_residual = ws.qp_result.dual_residual;
+}
+
 }  // namespace
 
 const char* to_string(Status status) {
@@ -293,6 +342,7 @@ const char* to_string(Status status) {
     case Status::kInfeasible: return "infeasible";
     case Status::kInvalidInput: return "invalid_input";
     case Status::kNumericalFailure: return "numerical_failure";
+    case Status::kDeadline: return "deadline";
   }
   return "unknown";
 }
@@ -313,13 +363,18 @@ const char* to_string(InvalidInput reason) {
     case InvalidInput::kWeightNotSemidefinite: return "weight_not_semidefinite";
     case InvalidInput::kInputWeightNotDefinite: return "input_weight_not_definite";
     case InvalidInput::kPenaltyNotPositive: return "penalty_not_positive";
+    case InvalidInput::kNonFiniteConstraint: return "non_finite_constraint";
+    case InvalidInput::kCoefficientOutsidePattern: return "coefficient_outside_pattern";
   }
   return "unknown";
 }
 
-Settings default_settings() { return { 1e-09, 300, true }; }
+Settings default_settings() { return { 1e-09, 300, true, 0 }; }
 
-void reset(Workspace& ws) { qp::qp_reset(ws.qp_workspace); }
+void reset(Workspace& ws) {
+  qp::qp_reset(ws.qp_workspace);
+  ws.has_previous_plan = false;
+}
 
 Status check_input(const Input& in, InvalidInput& reason) {
   const auto invalid = [&reason](InvalidInput why) {
@@ -349,6 +404,7 @@ Status check_input(const Input& in, InvalidInput& reason) {
 
   return Status::kOptimal;
 }
+
 
 Status linearize(const Input& in, Workspace& ws) {
   for (int i = 0; i < kHorizon; ++i) {
@@ -507,7 +563,9 @@ void condense(const Input& in, Workspace& ws) {
 }
 
 Status solve_qp(const Settings& settings, Workspace& ws, Info& info) {
-  const qp::QpSettings qs{settings.tolerance, settings.max_iterations, settings.warm_start};
+  qp::QpSettings qs{settings.tolerance, settings.max_iterations, settings.warm_start};
+  const bool deadline = settings.deadline_changes > 0;
+  if (deadline && settings.deadline_changes < qs.max_iterations) qs.max_iterations = settings.deadline_changes;
   const qp::QpStatus status = qp::qp_solve(ws.qp, qs, ws.qp_workspace, ws.qp_result);
   info.iterations = ws.qp_result.iterations;
   info.active_constraints = ws.qp_result.active_count;
@@ -516,7 +574,7 @@ Status solve_qp(const Settings& settings, Workspace& ws, Info& info) {
   info.objective = ws.qp_result.objective + ws.objective_constant;
   switch (status) {
     case qp::QpStatus::kOptimal: return Status::kOptimal;
-    case qp::QpStatus::kMaxIterations: return Status::kMaxIterations;
+    case qp::QpStatus::kMaxIterations: return deadline ? Status::kDeadline : Status::kMaxIterations;
     case qp::QpStatus::kInfeasible: return Status::kInfeasible;
     case qp::QpStatus::kNumericalFailure: return Status::kNumericalFailure;
   }
@@ -565,11 +623,17 @@ Status solve(const Input& in, const Settings& settings, Workspace& ws, Solution&
       for (int s = 0; s < kNumStates; ++s) sol.z[i][s] = Scalar(0);
     }
     for (int k = 0; k < (kNumSlacks > 0 ? kNumSlacks : 1); ++k) sol.slack[k] = Scalar(0);
+    ws.has_previous_plan = false;
     return status;
   }
   condense(in, ws);
   status = solve_qp(settings, ws, info);
+  if (status == Status::kDeadline) deadline_fallback(in, ws, info);
   recover(in, ws, sol, info);
+  ws.has_previous_plan = status == Status::kOptimal || status == Status::kDeadline;
+  for (int i = 0; i < kHorizon; ++i) {
+    for (int u = 0; u < kNumInputs; ++u) ws.previous_plan[i][u] = sol.u[i][u];
+  }
   return status;
 }
 
