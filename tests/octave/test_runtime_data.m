@@ -15,8 +15,10 @@ params.zref = zref;
 assert(strcmp(info_runtime.status, 'optimal'));
 assert(strcmp(info_runtime.invalid_input, 'none'));
 assert(max(abs(u_runtime(:) - u_literal(:))) <= 1e-12);
-assert(u_runtime(1, 2) > 0.2 + 1e-3);
 
+params.data.R = [10; 0.01];  % a lighter acceleration weight: the car accelerates hard
+u = dyn_coupled_hp25_runtime(params);
+assert(abs(u(1, 2) - 1) < 1e-9);  % the default a.upper
 bounds = repmat([-pi / 4, pi / 4, -5, 1], hp, 1);
 bounds(:, 4) = 0.2;  % a.upper [m/s^2] at every step
 params.data.input_bounds = bounds;

@@ -45,10 +45,11 @@ class RuntimeDataTest(unittest.TestCase):
         x0, zref = straight_road(0.0)
         zref[:, 3] = 12.0  # faster than the car: it accelerates
         bounds = rt.default_data()["input_bounds"]
-        free = rt.Solver().solve(x0, zref)
+        light = [10.0, 0.01]  # a lighter acceleration weight: the car accelerates hard
+        free = rt.Solver().solve(x0, zref, data={"R": light})
         bounds[:, 3] = 0.2  # a.upper [m/s^2] at every step
-        limited = rt.Solver().solve(x0, zref, data={"input_bounds": bounds})
-        self.assertGreater(free.u[0][1], 0.2 + 1e-3)
+        limited = rt.Solver().solve(x0, zref, data={"R": light, "input_bounds": bounds})
+        self.assertAlmostEqual(free.u[0][1], 1.0, places=9)  # the default a.upper
         self.assertAlmostEqual(limited.u[0][1], 0.2, places=9)
 
     def test_bad_data_gives_the_reason(self):
