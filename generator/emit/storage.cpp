@@ -94,6 +94,8 @@ SolverStorage solver_storage(const ProblemIR& ir) {
   workspace.add_struct(qp);
   workspace.add_struct(qp_workspace);
   workspace.add_struct(qp_result);
+  workspace.add(H * u, f);  // previous_plan (deadline mode's fallback)
+  workspace.add(1, 1);      // has_previous_plan
   s.workspace_bytes = workspace.size();
   return s;
 }
