@@ -25,9 +25,11 @@ add_library(mpcgen_core STATIC
   ir/lowering.cpp
   emit/ir_json.cpp
   emit/kernel_emitter.cpp
+  emit/general_rows_emitter.cpp
   emit/maths_comment.cpp
   emit/number_format.cpp
   emit/output_sink.cpp
+  emit/runtime_data.cpp
   emit/solver_emitter.cpp
   emit/storage.cpp
   emit/template_renderer.cpp

@@ -17,6 +17,12 @@ enum class Precision { kDouble, kFloat };
 // What the first input change u_0 - u_{-1} is taken against: the applied input u_prev, nothing
 // (u_0 free of u_prev), or, for rate rows only, u_prev with its own slack.
 enum class FirstStep { kApplied, kFree, kSoft };
+// Whether a weight or a set's limits are folded into the emitted code (kLiteral) or given at
+// solve time in Input::data: one value for the whole horizon, or one per stage.
+enum class RuntimeKind { kLiteral, kHorizon, kStage };
+// Where the model is linearised: at the reference (zref_i, uref_i), or at the previous
+// solution shifted by one stage (real-time iteration), falling back to the reference.
+enum class Linearization { kReference, kShifted };
 
 struct NamedConstant {
   std::string name;
@@ -44,7 +50,8 @@ struct Model {
 struct WeightMatrix {
   int size = 0;
   bool diagonal = true;
-  std::vector<double> values;  // size*size entries
+  std::vector<double> values;  // size*size entries (the default when run-time)
+  RuntimeKind runtime = RuntimeKind::kLiteral;
   double at(int r, int c) const { return values[static_cast<std::size_t>(r * size + c)]; }
 };
 
@@ -58,7 +65,7 @@ struct SoftPenalty {
 };
 
 struct InputBound { int input; double lower, upper; };  // SI, absolute
-struct InputRate { int input; double per_step; };       // |u_{i+1} - u_i| <= per_step
+struct InputRate { int input; double per_step; double as_written; };  // |u_{i+1} - u_i| <= per_step = as_written * rate_unit
 struct TubeLimit { int state; double epsilon; };        // |z_i - zref_i| <= epsilon
 struct StateBound { int state; double lower, upper; };  // lower <= z_i <= upper
 
@@ -66,16 +73,47 @@ template <class Limit>
 struct ConstraintSet {
   std::vector<Limit> limits;
   std::optional<SoftPenalty> soft;
+  RuntimeKind runtime = RuntimeKind::kLiteral;  // the limits (their literals are the defaults)
+  bool soft_runtime = false;                    // the soft penalties, one value for the horizon
   bool empty() const { return limits.empty(); }
+};
+
+// One row of a general linear constraint lower <= C z + D u <= upper: the states (columns of C)
+// and inputs (columns of D) whose coefficients may be nonzero, and its default bounds. The
+// coefficients themselves are given per stage at solve time.
+struct GeneralRow {
+  std::string name;                  // identifier: general_row::<name> / terminal_row::<name>
+  std::vector<int> states, inputs;   // structurally nonzero columns, ascending
+  double lower = -1e20, upper = 1e20;  // default bounds [SI]; +-1e20 = none
+  SourceLocation where;
+};
+
+struct GeneralConstraints {
+  std::vector<GeneralRow> rows;
+  std::optional<SoftPenalty> soft;
+  bool empty() const { return rows.empty(); }
+};
+
+// z_Hp[s] = target[s] for the listed states: the reference zref_Hp or Input::terminal_target.
+struct TerminalEquality {
+  std::vector<int> states;
+  bool to_reference = true;
+  std::optional<SoftPenalty> soft;
+  bool empty() const { return states.empty(); }
 };
 
 struct Constraints {
   ConstraintSet<InputBound> input_bounds;
   ConstraintSet<InputRate> input_rates;
+  double rate_unit = 1;  // per_step = (limit as written, SI) * rate_unit: Ts for 'per: second', 1 for 'per: step'
   FirstStep rate_first_step = FirstStep::kApplied;  // the rate rows on u_0 - u_prev
   std::optional<SoftPenalty> rate_first_step_soft;  // their penalty when kSoft
   ConstraintSet<TubeLimit> tube;
   ConstraintSet<StateBound> state_bounds;
+  GeneralConstraints general;                 // stages i = 0..Hp-1 (stage 0 only for rows with inputs)
+  ConstraintSet<StateBound> terminal_bounds;  // lower <= z_Hp <= upper
+  GeneralConstraints terminal_general;        // lower <= C z_Hp <= upper (no inputs)
+  TerminalEquality terminal_equality;
 };
 
 struct SolverOptions {
@@ -83,6 +121,11 @@ struct SolverOptions {
   int max_iterations = 200;
   bool warm_start = true;
   Precision precision = Precision::kDouble;
+  Linearization linearization = Linearization::kReference;
+  // QP solves per call of solve(): each one after the first re-linearises at the last solution.
+  int sqp_iterations = 1;
+  // Whether linearize() takes its point from the workspace (not always the reference).
+  bool linearizes_at_point() const { return linearization == Linearization::kShifted || sqp_iterations > 1; }
 };
 
 struct Description {
@@ -103,6 +146,15 @@ struct Description {
   FirstStep S_first_step = FirstStep::kApplied;  // u_{-1} = u_prev, or no term on u_0 (kFree)
   Constraints constraints;
   SolverOptions solver;
+
+  // Any weight, limit or penalty given at solve time (Input::data).
+  bool has_runtime_data() const {
+    const Constraints& c = constraints;
+    const auto set = [](const auto& s) { return s.runtime != RuntimeKind::kLiteral || s.soft_runtime; };
+    return Q.runtime != RuntimeKind::kLiteral || R.runtime != RuntimeKind::kLiteral || P.runtime != RuntimeKind::kLiteral ||
+           S.runtime != RuntimeKind::kLiteral || set(c.input_bounds) || set(c.input_rates) || set(c.tube) ||
+           set(c.state_bounds);
+  }
 };
 
 }  // namespace mpcgen

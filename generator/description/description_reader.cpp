@@ -32,6 +32,8 @@ const std::set<std::string>& reserved_words() {
       "decltype", "dynamic_cast", "not_eq", "or_eq", "reinterpret_cast", "requires",
       "static_assert", "static_cast", "thread_local", "typeid", "wchar_t", "xor_eq", "std",
       "Scalar", "Input", "Settings", "Solution", "Info", "Workspace", "Status", "Traits", "state",
+      "RuntimeData", "RuntimeField", "Interval", "InputBoundLimits", "InputRateLimits", "TubeLimits",
+      "StateBoundLimits", "SoftPenalty", "InvalidInput",
       "input", "parameter", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh",
       "tanh", "exp", "log", "sqrt", "abs", "pow", "pi"};
   return words;
@@ -116,7 +118,7 @@ class Reader {
     read_horizon(top.require("horizon"), d);
     read_cost(top.require("cost"), d);
     if (top.has("constraints")) read_constraints(top.get("constraints"), d);
-    if (top.has("solver")) read_solver(top.get("solver"), d.solver);
+    if (top.has("solver")) read_solver(top.get("solver"), d);
     return d;
   }
 
@@ -284,7 +286,26 @@ class Reader {
     d.stage_durations = durations;
   }
 
-  WeightMatrix read_weight(const YAML::Node& node, const std::string& what, int size, bool definite) {
+  static RuntimeKind runtime_kind(const std::string& file, const YAML::Node& node, const std::string& what, bool stage_allowed) {
+    const std::string value = scalar(file, node, what);
+    if (value == "horizon") return RuntimeKind::kHorizon;
+    if (value == "stage" && stage_allowed) return RuntimeKind::kStage;
+    throw DescriptionError(text_location_of(file, node), "expected '" + what + "' to be 'horizon'" +
+                                                             std::string(stage_allowed ? " or 'stage'" : "") + ", got '" + value + "'" +
+                                                             (value == "stage" ? (what.rfind("cost.P", 0) == 0 ? " (there is one terminal stage)"
+                                                                                                                : " (one penalty per set)")
+                                                                               : ""));
+  }
+
+  // A weight as written (a list of diagonal entries or a matrix), or { default: <that>, runtime:
+  // horizon | stage } for a weight given at solve time with that default.
+  WeightMatrix read_weight(const YAML::Node& node, const std::string& what, int size, bool definite, bool stage_allowed = true) {
+    if (node.IsMap()) {
+      const Mapping runtime(file_, node, what, {"default", "runtime"});
+      WeightMatrix w = read_weight(runtime.require("default"), what + ".default", size, definite);
+      w.runtime = runtime_kind(file_, runtime.require("runtime"), what + ".runtime", stage_allowed);
+      return w;
+    }
     WeightMatrix w;
     w.size = size;
     w.values.assign(static_cast<std::size_t>(size * size), 0.0);
@@ -293,7 +314,7 @@ class Reader {
       throw DescriptionError(location_of(file_, node),
                              "expected '" + what + "' to have " + std::to_string(size) +
                                  (size == 1 ? " entry" : " entries") + " (one per " +
-                                 (what == "cost.R" ? "input" : "state") +
+                                 (what.rfind("cost.R", 0) == 0 || what.rfind("cost.S", 0) == 0 ? "input" : "state") +
                                  "), got " + std::to_string(rows.size()));
     }
     w.diagonal = !rows.empty() && rows[0].IsScalar();
@@ -348,7 +369,12 @@ class Reader {
     // regularises the QP (docs/problem-format.md, "A semidefinite R").
     d.R = read_weight(cost.require("R"), "cost.R", static_cast<int>(d.model.inputs.size()), false);
     d.R_singular = is_singular(d.R);
-    d.P = cost.has("P") ? read_weight(cost.get("P"), "cost.P", nx, false) : d.Q;
+    if (cost.has("P")) {
+      d.P = read_weight(cost.get("P"), "cost.P", nx, false, false);  // one terminal stage: 'runtime: stage' means nothing
+    } else {
+      d.P = d.Q;
+      d.P.runtime = RuntimeKind::kLiteral;  // a run-time Q does not make the terminal weight run-time
+    }
     if (cost.has("terminal_riccati")) {
       const Mapping riccati(file_, cost.get("terminal_riccati"), "cost.terminal_riccati", {"stages"});
       const YAML::Node stages = riccati.require("stages");
@@ -402,11 +428,18 @@ class Reader {
     return {lower, upper};
   }
 
-  std::optional<SoftPenalty> read_soft(const Mapping& set, const std::string& what, const std::string& key = "soft") {
+  std::optional<SoftPenalty> read_soft(const Mapping& set, const std::string& what, const std::string& key = "soft",
+                                       bool* soft_runtime = nullptr) {
+    bool ignored = false;
+    if (soft_runtime == nullptr) soft_runtime = &ignored;
     if (!set.has(key)) return std::nullopt;
     const std::string soft_what = what + "." + key;
-    const Mapping soft(file_, set.get(key), soft_what, {"weight", "quadratic_weight", "slack"});
+    const Mapping soft(file_, set.get(key), soft_what, {"weight", "quadratic_weight", "slack", "runtime"});
     SoftPenalty penalty;
+    if (soft.has("runtime")) {
+      if (key != "soft") throw DescriptionError(soft.key_location("runtime"), "'" + soft_what + "' takes no 'runtime' (its penalty stays literal)");
+      *soft_runtime = runtime_kind(file_, soft.get("runtime"), soft_what + ".runtime", false) != RuntimeKind::kLiteral;
+    }
     const YAML::Node weight = soft.require("weight");
     penalty.linear_weight = number(file_, weight, soft_what + ".weight");
     if (!(penalty.linear_weight > 0)) throw DescriptionError(text_location_of(file_, weight), "expected '" + soft_what + ".weight' to be positive");
@@ -433,22 +466,25 @@ class Reader {
   }
 
   void read_constraints(const YAML::Node& node, Description& d) {
-    const Mapping constraints(file_, node, "constraints", {"input_bounds", "input_rates", "tube", "state_bounds"});
+    const Mapping constraints(file_, node, "constraints",
+                              {"input_bounds", "input_rates", "tube", "state_bounds", "general", "terminal_bounds",
+                               "terminal_general", "terminal_equality"});
     const Model& m = d.model;
     Constraints& c = d.constraints;
     if (constraints.has("input_bounds")) {
       const std::string what = "constraints.input_bounds";
-      const Mapping set(file_, constraints.get("input_bounds"), what, {"limits", "soft"});
+      const Mapping set(file_, constraints.get("input_bounds"), what, {"limits", "soft", "runtime"});
       for (const auto& e : entries(file_, set.require("limits"), what + ".limits")) {
         const int input = index_of(m.inputs, e, "an input", what + ".limits");
         const auto [lower, upper] = read_interval(e.value, what + ".limits." + e.key);
         c.input_bounds.limits.push_back({input, lower, upper});
       }
-      c.input_bounds.soft = read_soft(set, what);
+      c.input_bounds.soft = read_soft(set, what, "soft", &c.input_bounds.soft_runtime);
+      if (set.has("runtime")) c.input_bounds.runtime = runtime_kind(file_, set.get("runtime"), what + ".runtime", true);
     }
     if (constraints.has("input_rates")) {
       const std::string what = "constraints.input_rates";
-      const Mapping set(file_, constraints.get("input_rates"), what, {"limits", "per", "soft", "first_step", "first_step_soft"});
+      const Mapping set(file_, constraints.get("input_rates"), what, {"limits", "per", "soft", "first_step", "first_step_soft", "runtime"});
       double scale = m.sampling_time;  // limits are per second unless said otherwise
       if (set.has("per")) {
         const std::string per = scalar(file_, set.get("per"), what + ".per");
@@ -459,9 +495,11 @@ class Reader {
         const int input = index_of(m.inputs, e, "an input", what + ".limits");
         const double limit = quantity(file_, e.value, what + ".limits." + e.key);
         if (!(limit > 0)) throw DescriptionError(text_location_of(file_, e.value), "expected the rate limit of '" + e.key + "' to be positive, got '" + e.value.Scalar() + "'");
-        c.input_rates.limits.push_back({input, limit * scale});
+        c.input_rates.limits.push_back({input, limit * scale, limit});
+        c.rate_unit = scale;
       }
-      c.input_rates.soft = read_soft(set, what);
+      c.input_rates.soft = read_soft(set, what, "soft", &c.input_rates.soft_runtime);
+      if (set.has("runtime")) c.input_rates.runtime = runtime_kind(file_, set.get("runtime"), what + ".runtime", true);
       if (set.has("first_step")) c.rate_first_step = read_first_step(set.get("first_step"), what + ".first_step", true);
       c.rate_first_step_soft = read_soft(set, what, "first_step_soft");
       if (c.rate_first_step == FirstStep::kSoft && !c.rate_first_step_soft) {
@@ -475,29 +513,125 @@ class Reader {
     }
     if (constraints.has("tube")) {
       const std::string what = "constraints.tube";
-      const Mapping set(file_, constraints.get("tube"), what, {"limits", "soft"});
+      const Mapping set(file_, constraints.get("tube"), what, {"limits", "soft", "runtime"});
       for (const auto& e : entries(file_, set.require("limits"), what + ".limits")) {
         const int state = index_of(m.states, e, "a state", what + ".limits");
         const double epsilon = quantity(file_, e.value, what + ".limits." + e.key);
         if (!(epsilon > 0)) throw DescriptionError(text_location_of(file_, e.value), "expected the tube half-width of '" + e.key + "' to be positive, got '" + e.value.Scalar() + "'");
         c.tube.limits.push_back({state, epsilon});
       }
-      c.tube.soft = read_soft(set, what);
+      c.tube.soft = read_soft(set, what, "soft", &c.tube.soft_runtime);
+      if (set.has("runtime")) c.tube.runtime = runtime_kind(file_, set.get("runtime"), what + ".runtime", true);
     }
     if (constraints.has("state_bounds")) {
-      const std::string what = "constraints.state_bounds";
-      const Mapping set(file_, constraints.get("state_bounds"), what, {"limits", "soft"});
-      for (const auto& e : entries(file_, set.require("limits"), what + ".limits")) {
-        const int state = index_of(m.states, e, "a state", what + ".limits");
-        const auto [lower, upper] = read_interval(e.value, what + ".limits." + e.key);
-        c.state_bounds.limits.push_back({state, lower, upper});
-      }
-      c.state_bounds.soft = read_soft(set, what);
+      c.state_bounds = read_state_bounds(constraints.get("state_bounds"), "constraints.state_bounds", m, true);
     }
+    if (constraints.has("general")) c.general = read_general(constraints.get("general"), "constraints.general", m, true);
+    if (constraints.has("terminal_bounds")) {
+      c.terminal_bounds = read_state_bounds(constraints.get("terminal_bounds"), "constraints.terminal_bounds", m, false);
+    }
+    if (constraints.has("terminal_general")) {
+      c.terminal_general = read_general(constraints.get("terminal_general"), "constraints.terminal_general", m, false);
+    }
+    if (constraints.has("terminal_equality")) read_terminal_equality(constraints.get("terminal_equality"), m, c.terminal_equality);
   }
 
-  void read_solver(const YAML::Node& node, SolverOptions& s) {
-    const Mapping solver(file_, node, "solver", {"tolerance", "max_iterations", "warm_start", "precision"});
+  // State bounds on z_1 .. z_Hp (with_runtime: the set may be declared run-time) or on z_Hp alone.
+  ConstraintSet<StateBound> read_state_bounds(const YAML::Node& node, const std::string& what, const Model& m,
+                                              bool with_runtime) {
+    ConstraintSet<StateBound> bounds;
+    const Mapping set(file_, node, what,
+                      with_runtime ? std::vector<std::string>{"limits", "soft", "runtime"} : std::vector<std::string>{"limits", "soft"});
+    for (const auto& e : entries(file_, set.require("limits"), what + ".limits")) {
+      const int state = index_of(m.states, e, "a state", what + ".limits");
+      const auto [lower, upper] = read_interval(e.value, what + ".limits." + e.key);
+      bounds.limits.push_back({state, lower, upper});
+    }
+    if (with_runtime) {
+      bounds.soft = read_soft(set, what, "soft", &bounds.soft_runtime);
+      if (set.has("runtime")) bounds.runtime = runtime_kind(file_, set.get("runtime"), what + ".runtime", true);
+    } else {
+      bounds.soft = read_soft(set, what);
+    }
+    return bounds;
+  }
+
+  // A list of distinct state or input names, as ascending indices.
+  std::vector<int> read_index_list(const YAML::Node& node, const std::vector<std::string>& names, const std::string& kind,
+                                   const std::string& what) {
+    std::vector<int> indices;
+    for (const auto& item : sequence(file_, node, what)) {
+      const KeyValue entry{scalar(file_, item, what), text_location_of(file_, item), item};
+      const int index = index_of(names, entry, kind, what);
+      if (std::find(indices.begin(), indices.end(), index) != indices.end()) {
+        throw DescriptionError(entry.key_where, "'" + entry.key + "' appears twice in '" + what + "'");
+      }
+      indices.push_back(index);
+    }
+    std::sort(indices.begin(), indices.end());
+    return indices;
+  }
+
+  // rows: { <row name>: { states: [...], inputs: [...], lower: q, upper: q } }, soft: {...}
+  GeneralConstraints read_general(const YAML::Node& node, const std::string& what, const Model& m, bool inputs_allowed) {
+    GeneralConstraints g;
+    const Mapping set(file_, node, what, {"rows", "soft"});
+    const YAML::Node rows = set.require("rows");
+    for (const auto& e : entries(file_, rows, what + ".rows")) {
+      check_identifier(e.key, e.key_where, "a row name in '" + what + ".rows'");
+      const std::string row_what = what + ".rows." + e.key;
+      const Mapping row(file_, e.value, row_what, {"states", "inputs", "lower", "upper"});
+      GeneralRow r;
+      r.name = e.key;
+      r.where = e.key_where;
+      if (row.has("states")) r.states = read_index_list(row.get("states"), m.states, "a state", row_what + ".states");
+      if (row.has("inputs")) {
+        if (!inputs_allowed) {
+          throw DescriptionError(row.key_location("inputs"), "'" + row_what + ".inputs': a terminal row constrains z_Hp only "
+                                                             "(there is no input u_Hp); use 'constraints.general' for rows with inputs");
+        }
+        r.inputs = read_index_list(row.get("inputs"), m.inputs, "an input", row_what + ".inputs");
+      }
+      if (r.states.empty() && r.inputs.empty()) {
+        throw DescriptionError(e.key_where, "row '" + e.key + "' in '" + what + ".rows' has no coefficient that may be nonzero; list "
+                                            "the states" + std::string(inputs_allowed ? " and inputs" : "") +
+                                            " it involves in 'states'" + (inputs_allowed ? " and 'inputs'" : ""));
+      }
+      if (row.has("lower")) r.lower = quantity(file_, row.get("lower"), row_what + ".lower");
+      if (row.has("upper")) r.upper = quantity(file_, row.get("upper"), row_what + ".upper");
+      if (r.lower > r.upper) {
+        throw DescriptionError(row.key_location("lower"), "lower bound above upper bound in '" + row_what + "' (" +
+                                                              row.get("lower").Scalar() + " > " + row.get("upper").Scalar() + ")");
+      }
+      g.rows.push_back(r);
+    }
+    if (g.rows.empty()) throw DescriptionError(location_of(file_, rows), "'" + what + ".rows' must have at least one row");
+    g.soft = read_soft(set, what);
+    return g;
+  }
+
+  void read_terminal_equality(const YAML::Node& node, const Model& m, TerminalEquality& eq) {
+    const std::string what = "constraints.terminal_equality";
+    const Mapping set(file_, node, what, {"states", "target", "soft"});
+    const YAML::Node states = set.require("states");
+    eq.states = read_index_list(states, m.states, "a state", what + ".states");
+    if (eq.states.empty()) throw DescriptionError(location_of(file_, states), "'" + what + ".states' must name at least one state");
+    if (set.has("target")) {
+      const YAML::Node target = set.get("target");
+      const std::string value = scalar(file_, target, what + ".target");
+      if (value == "input") eq.to_reference = false;
+      else if (value != "reference") {
+        throw DescriptionError(text_location_of(file_, target), "expected '" + what + ".target' to be 'reference' (z_Hp = zref_Hp) or "
+                                                                "'input' (z_Hp = Input::terminal_target), got '" + value + "'");
+      }
+    }
+    eq.soft = read_soft(set, what);
+  }
+
+  void read_solver(const YAML::Node& node, Description& d) {
+    SolverOptions& s = d.solver;
+    const Mapping solver(file_, node, "solver",
+                         {"tolerance", "max_iterations", "warm_start", "precision", "linearization", "sqp_iterations"});
     if (solver.has("tolerance")) {
       const YAML::Node n = solver.get("tolerance");
       s.tolerance = number(file_, n, "solver.tolerance");
@@ -516,6 +650,31 @@ class Reader {
       if (p == "double") s.precision = Precision::kDouble;
       else if (p == "float") s.precision = Precision::kFloat;
       else throw DescriptionError(text_location_of(file_, n), "expected 'solver.precision' to be 'double' or 'float', got '" + p + "'");
+    }
+    read_linearization(solver, d);
+  }
+
+  // solver.linearization and solver.sqp_iterations. A linear model's A_i, B_i, c_i come from the
+  // caller and do not depend on the point, so neither key means anything for it.
+  void read_linearization(const Mapping& solver, Description& d) {
+    SolverOptions& s = d.solver;
+    const bool linear = d.model.type == ModelType::kLinear;
+    if (solver.has("linearization")) {
+      const YAML::Node n = solver.get("linearization");
+      const std::string l = scalar(file_, n, "solver.linearization");
+      if (l == "reference") s.linearization = Linearization::kReference;
+      else if (l == "shifted") s.linearization = Linearization::kShifted;
+      else throw DescriptionError(text_location_of(file_, n), "expected 'solver.linearization' to be 'reference' or 'shifted', got '" + l + "'");
+      if (linear && s.linearization == Linearization::kShifted)
+        throw DescriptionError(text_location_of(file_, n), "'solver.linearization: shifted' needs a nonlinear model; a linear model's A_i, B_i, c_i are given at solve time");
+    }
+    if (solver.has("sqp_iterations")) {
+      const YAML::Node n = solver.get("sqp_iterations");
+      const long iterations = integer(file_, n, "solver.sqp_iterations");
+      if (iterations < 1 || iterations > 100) throw DescriptionError(text_location_of(file_, n), "expected 'solver.sqp_iterations' between 1 and 100, got '" + n.Scalar() + "'");
+      if (linear && iterations > 1)
+        throw DescriptionError(text_location_of(file_, n), "'solver.sqp_iterations' above 1 needs a nonlinear model; a linear model's QP is solved exactly in one");
+      s.sqp_iterations = static_cast<int>(iterations);
     }
   }
 };

@@ -67,9 +67,22 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
                                                    : "Discretised by classic Runge-Kutta 4: g(z, u, p) = z + Ts/6 (k1 + 2 k2 + 2 k3 + k4)");
   }
   add("");
-  add("Linearised at the references, with dz_i = z_i - zref_i and du_i = u_i - uref_i:");
-  add("  dz_{i+1} = A_i dz_i + B_i du_i + c_i,   A_i = dg/dz, B_i = dg/du at (zref_i, uref_i, p_i),");
-  add("  c_i = g(zref_i, uref_i, p_i) - zref_{i+1}  (exact for references that are not dynamically consistent)");
+  if (d.solver.linearizes_at_point()) {
+    const bool shifted = d.solver.linearization == Linearization::kShifted;
+    add(std::string("Linearised at a point (zbar_i, ubar_i): ") +
+        (shifted ? "the previous solution shifted by one stage (real-time iteration; the last stage"
+                 : "the references (zref_i, uref_i) first,"));
+    if (shifted) add("repeated), or the references on the first solve, after reset() and after a solve that was not optimal;");
+    if (d.solver.sqp_iterations > 1)
+      add("then " + std::to_string(d.solver.sqp_iterations - 1) + " more time(s) at the last QP solution within the same solve (SQP iterations);");
+    add("with dz_i = z_i - zref_i and du_i = u_i - uref_i:");
+    add("  dz_{i+1} = A_i dz_i + B_i du_i + c_i,   A_i = dg/dz, B_i = dg/du at (zbar_i, ubar_i, p_i),");
+    add("  c_i = g(zbar_i, ubar_i, p_i) - zref_{i+1} - A_i (zbar_i - zref_i) - B_i (ubar_i - uref_i)");
+  } else {
+    add("Linearised at the references, with dz_i = z_i - zref_i and du_i = u_i - uref_i:");
+    add("  dz_{i+1} = A_i dz_i + B_i du_i + c_i,   A_i = dg/dz, B_i = dg/du at (zref_i, uref_i, p_i),");
+    add("  c_i = g(zref_i, uref_i, p_i) - zref_{i+1}  (exact for references that are not dynamically consistent)");
+  }
   add("");
   add("MPC problem solved every sampling period:");
   std::string cost = "  minimise  sum_{i=1}^{Hp-1} dz_i' Q dz_i + dz_Hp' P dz_Hp + sum_{i=0}^{Hp-1} du_i' R du_i";
@@ -102,6 +115,28 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
     add("    " + round_trip(b.lower) + " <= " + m.states[static_cast<std::size_t>(b.state)] + "_i <= " + round_trip(b.upper) +
         ", i = 1..Hp" + (c.state_bounds.soft ? "  (soft)" : ""));
   }
+  const auto row_text = [&](const GeneralRow& r, const std::string& stage) {
+    std::string text;
+    for (int s : r.states) text += (text.empty() ? "" : " + ") + ("C[" + r.name + "][" + m.states[static_cast<std::size_t>(s)] + "] " + m.states[static_cast<std::size_t>(s)] + "_" + stage);
+    for (int q : r.inputs) text += (text.empty() ? "" : " + ") + ("D[" + r.name + "][" + m.inputs[static_cast<std::size_t>(q)] + "] " + m.inputs[static_cast<std::size_t>(q)] + "_" + stage);
+    return text;
+  };
+  for (const auto& r : c.general.rows) {
+    add("    lower_i <= " + row_text(r, "i") + " <= upper_i, i = " + (r.inputs.empty() ? "1" : "0") +
+        "..Hp-1, coefficients and bounds from Input::general_*" + (c.general.soft ? "  (soft)" : ""));
+  }
+  for (const auto& b : c.terminal_bounds.limits) {
+    add("    " + round_trip(b.lower) + " <= " + m.states[static_cast<std::size_t>(b.state)] + "_Hp <= " + round_trip(b.upper) +
+        (c.terminal_bounds.soft ? "  (soft)" : ""));
+  }
+  for (const auto& r : c.terminal_general.rows) {
+    add("    lower <= " + row_text(r, "Hp") + " <= upper, from Input::terminal_*" + (c.terminal_general.soft ? "  (soft)" : ""));
+  }
+  for (int s : c.terminal_equality.states) {
+    add("    " + m.states[static_cast<std::size_t>(s)] + "_Hp = " +
+        (c.terminal_equality.to_reference ? "zref_Hp" : "Input::terminal_target") + "[" + m.states[static_cast<std::size_t>(s)] + "]" +
+        (c.terminal_equality.soft ? "  (soft)" : ""));
+  }
   for (std::size_t k = 0; k < ir.slacks.size(); ++k) {
     add("    soft set " + ir.slacks[k].constraint_set + ": every row relaxed by s_" + std::to_string(k) + " >= 0, rho = " +
         round_trip(ir.slacks[k].linear_weight) + ", q = " + round_trip(ir.slacks[k].quadratic_weight));
@@ -113,6 +148,23 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
   }
   add("  Q = " + weight_text(d.Q) + ", R = " + weight_text(d.R) + ", P = " + weight_text(d.P) +
       (d.S.size > 0 ? ", S = " + weight_text(d.S) : ""));
+  if (d.has_runtime_data()) {
+    add("  Given at solve time in Input::data (RuntimeData; the values above are its defaults, default_data()):");
+    std::string fields;
+    const auto kind = [](RuntimeKind k) { return k == RuntimeKind::kStage ? " (per stage)" : " (one for the horizon)"; };
+    for (const auto& [name, w] : {std::pair<const char*, const WeightMatrix*>{"Q", &d.Q}, {"R", &d.R}, {"P", &d.P}, {"S", &d.S}}) {
+      if (w->size > 0 && w->runtime != RuntimeKind::kLiteral) fields += std::string(fields.empty() ? "" : ", ") + name + kind(w->runtime);
+    }
+    const auto set = [&](const char* name, const auto& s) {
+      if (!s.empty() && s.runtime != RuntimeKind::kLiteral) fields += std::string(fields.empty() ? "" : ", ") + name + kind(s.runtime);
+      if (s.soft && s.soft_runtime) fields += std::string(fields.empty() ? "" : ", ") + name + "_soft";
+    };
+    set("input_bounds", c.input_bounds);
+    set("input_rates", c.input_rates);
+    set("tube", c.tube);
+    set("state_bounds", c.state_bounds);
+    add("    " + fields);
+  }
   if (d.terminal_riccati_stages > 0) {
     add("  The terminal weight is not P itself but P_Hp, the cost-to-go of " + std::to_string(d.terminal_riccati_stages) +
         " further stages of the last stage's");

@@ -51,6 +51,18 @@ SolverStorage solver_storage(const ProblemIR& ir) {
     for (const auto& spec : ir.input_rows) s.row_values += input_row_values(ir, spec, j);
   for (int i = 1; i <= hp; ++i)
     for (const auto& spec : ir.state_rows) s.row_values += state_row_values(ir, spec, i);
+  const auto span_values = [](int begin, int end, int slack) { return (slack >= 0 ? 2 : 1) * (end - (slack >= 0 ? slack : begin)); };
+  for (const auto& spec : ir.general_first_rows) s.row_values += span_values(variable_of(ir, 0, 0), variable_of(ir, 0, 0) + ir.nu, spec.slack);
+  for (int i = 1; i < hp; ++i) {
+    for (const auto& spec : ir.general_rows) {
+      const int begin = spec.states.empty() ? variable_of(ir, control_step_of(ir, i), 0) : static_cast<int>(ir.slacks.size());
+      const int end = variable_of(ir, control_step_of(ir, spec.inputs.empty() ? i - 1 : i), 0) + ir.nu;
+      s.row_values += span_values(begin, end, spec.slack);
+    }
+  }
+  for (const auto& spec : ir.terminal_rows) {
+    s.row_values += span_values(static_cast<int>(ir.slacks.size()), variable_of(ir, control_step_of(ir, hp - 1), 0) + ir.nu, spec.slack);
+  }
   s.row_values = std::max(s.row_values, 1);
   s.hessian_values = n * (n + 1) / 2;
   s.j_values = n * n;
@@ -81,9 +93,15 @@ SolverStorage solver_storage(const ProblemIR& ir) {
                     H * z + H * u + 3 * (H + 1) * z + H * u * z + 1 +
                     (ir.description.terminal_riccati_stages > 0 ? z * z : 0),  // terminal_weight
                 f);
+  if (ir.description.solver.linearizes_at_point()) {  // linearization_z, linearization_u, has_linearization_point
+    workspace.add(H * (z + u), f);
+    workspace.add(1, 1);
+  }
   workspace.add_struct(qp);
   workspace.add_struct(qp_workspace);
   workspace.add_struct(qp_result);
+  workspace.add(H * u, f);  // previous_plan (deadline mode's fallback)
+  workspace.add(1, 1);      // has_previous_plan
   s.workspace_bytes = workspace.size();
   return s;
 }

@@ -1,6 +1,7 @@
 #include "ir/lowering.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "ir/discretization.h"
 #include "symbolic/expression_parser.h"
@@ -168,6 +169,31 @@ int add_soft_set(ProblemIR& ir, const std::optional<SoftPenalty>& soft, const st
   return static_cast<int>(ir.soft_sets.size()) - 1;
 }
 
+// ir.row_soft_set from the row offsets laid out above: the QP rows a per-row soft set penalises.
+void assign_row_soft_sets(ProblemIR& ir) {
+  ir.row_soft_set.assign(static_cast<std::size_t>(ir.num_constraints), -1);
+  auto mark = [&ir](int first_row, const auto& spec) {
+    if (!spec.per_row()) return;
+    const std::size_t r = static_cast<std::size_t>(first_row + spec.local_row);
+    if (r >= ir.row_soft_set.size()) throw std::logic_error("soft row outside the QP rows");
+    ir.row_soft_set[r] = spec.soft_set;
+  };
+  for (int j = 0; j < ir.control_horizon; ++j) {
+    const bool first = ir.distinct_first_step && j == 0;
+    const int base = !ir.distinct_first_step ? j * ir.input_rows_per_stage
+                     : first                 ? 0
+                                             : ir.first_step_rows_count + (j - 1) * ir.input_rows_per_stage;
+    for (const auto& s : first ? ir.first_step_rows : ir.input_rows) mark(base, s);
+  }
+  for (int i = 1; i <= ir.horizon; ++i)
+    for (const auto& s : ir.state_rows) mark(ir.state_rows_offset + (i - 1) * ir.state_rows_per_stage, s);
+  for (const auto& s : ir.general_first_rows) mark(ir.general_rows_offset, s);
+  for (int i = 1; i < ir.horizon; ++i)
+    for (const auto& s : ir.general_rows)
+      mark(ir.general_rows_offset + ir.general_first_rows_count + (i - 1) * ir.general_rows_per_stage, s);
+  for (const auto& s : ir.terminal_rows) mark(ir.terminal_rows_offset, s);
+}
+
 void lay_out_qp(const Description& d, ProblemIR& ir) {
   const Constraints& c = d.constraints;
   // Slacks come first in x, so that every row's nonzero columns form one contiguous span.
@@ -178,10 +204,17 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
                                  : -1;
   const int tube_set = add_soft_set(ir, c.tube.soft, "tube");
   const int state_bound_set = add_soft_set(ir, c.state_bounds.soft, "state_bounds");
+  const int general_set = add_soft_set(ir, c.general.soft, "general");
+  const int terminal_bound_set = add_soft_set(ir, c.terminal_bounds.soft, "terminal_bounds");
+  const int terminal_general_set = add_soft_set(ir, c.terminal_general.soft, "terminal_general");
+  const int terminal_equality_set = add_soft_set(ir, c.terminal_equality.soft, "terminal_equality");
   auto slack_of = [&ir](int set) { return set < 0 ? -1 : ir.soft_sets[static_cast<std::size_t>(set)].slack; };
   const int input_bound_slack = slack_of(input_bound_set), rate_slack = slack_of(rate_set);
   const int first_rate_slack = slack_of(first_rate_set), tube_slack = slack_of(tube_set);
-  const int state_bound_slack = slack_of(state_bound_set);
+  const int state_bound_slack = slack_of(state_bound_set), general_slack = slack_of(general_set);
+  const int terminal_bound_slack = slack_of(terminal_bound_set);
+  const int terminal_general_slack = slack_of(terminal_general_set);
+  const int terminal_equality_slack = slack_of(terminal_equality_set);
   ir.num_variables = static_cast<int>(ir.slacks.size()) + ir.control_horizon * ir.nu;
 
   ir.input_lower.assign(static_cast<std::size_t>(ir.nu), -kInfinity);
@@ -234,6 +267,44 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
                              ? ir.first_step_rows_count + ir.input_rows_per_stage * (ir.control_horizon - 1)
                              : ir.input_rows_per_stage * ir.control_horizon;
   ir.num_constraints = ir.state_rows_offset + ir.state_rows_per_stage * ir.horizon;
+
+  ir.general_rows_offset = ir.num_constraints;
+  int first_row = 0;
+  row = 0;
+  for (std::size_t k = 0; k < c.general.rows.size(); ++k) {
+    const GeneralRow& g = c.general.rows[k];
+    GeneralRowSpec spec{static_cast<int>(k), g.states, g.inputs, general_slack, row, general_set};
+    ir.general_rows.push_back(spec);
+    row += rows_of(general_slack);
+    if (!g.inputs.empty()) {
+      spec.local_row = first_row;
+      ir.general_first_rows.push_back(spec);
+      first_row += rows_of(general_slack);
+    }
+  }
+  ir.general_first_rows_count = first_row;
+  ir.general_rows_per_stage = row;
+  ir.terminal_rows_offset = ir.general_rows_offset + first_row + row * (ir.horizon - 1);
+
+  row = 0;
+  for (const auto& b : c.terminal_bounds.limits) {
+    ir.terminal_rows.push_back({TerminalKind::kBound, b.state, -1, b.lower, b.upper, terminal_bound_slack, row, terminal_bound_set});
+    row += rows_of(terminal_bound_slack);
+  }
+  for (std::size_t k = 0; k < c.terminal_general.rows.size(); ++k) {
+    const GeneralRow& g = c.terminal_general.rows[k];
+    ir.terminal_general_rows.push_back({static_cast<int>(k), g.states, {}, terminal_general_slack, 0, terminal_general_set});
+    ir.terminal_rows.push_back({TerminalKind::kGeneral, -1, static_cast<int>(k), 0, 0, terminal_general_slack, row,
+                                terminal_general_set});
+    row += rows_of(terminal_general_slack);
+  }
+  for (int s : c.terminal_equality.states) {
+    ir.terminal_rows.push_back({TerminalKind::kEquality, s, -1, 0, 0, terminal_equality_slack, row, terminal_equality_set});
+    row += rows_of(terminal_equality_slack);
+  }
+  ir.terminal_rows_count = row;
+  ir.num_constraints = ir.terminal_rows_offset + ir.terminal_rows_count;
+  assign_row_soft_sets(ir);
 }
 
 }  // namespace

@@ -1,15 +1,21 @@
 // The cart-pole of issue #9 in closed loop: the plant is the model itself, integrated with RK4
 // at Ts/4 here (independently of the solver's own discretisation), started at x = 0.5 m,
-// theta = 0.3 rad. With one exact penalty per row (examples/cartpole/cartpole.yaml) the
-// controller catches the pole and brings the cart back inside its soft limit |x| <= 1 m; with
-// one slack shared by the set (cartpole_shared.yaml, the issue's reproducer) it does not.
+// theta = 0.3 rad, for 10 s. Two choices decide whether the cart comes back inside its soft
+// limit |x| <= 1 m, and all four combinations run here:
+//   - the soft set: one exact penalty per row (examples/cartpole/cartpole.yaml) or one slack
+//     shared by the set (cartpole_shared.yaml, the issue's reproducer);
+//   - the terminal weight: P as given, or the cost-to-go of 500 further stages (terminal_riccati).
+// The cart is non-minimum phase from F to x (to move in, it first moves out); over the 0.8 s
+// horizon with P alone, the per-row penalty of that excursion outweighs coming back.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "cartpole.h"
+#include "cartpole_row_short.h"
 #include "cartpole_shared.h"
+#include "cartpole_shared_tail.h"
 
 namespace {
 
@@ -71,28 +77,45 @@ LoopResult run_closed_loop(double seconds) {
   return r;
 }
 
-// NOT MET YET (disabled so that ctest stays green): with the per-row L1 penalty the cart comes
-// back from 1.27 m (the shared slack's resting point) to 1.103 m within 3 s and then rests there
-// (F = 0, every solve optimal, the QP agreeing with Ipopt); |x| <= 1.02 m is not reached. Run it
-// with --gtest_also_run_disabled_tests.
-TEST(CartPole, DISABLED_PerRowSoftBoundRecovers) {
-  const LoopResult r = run_closed_loop<cartpole::Traits>(10.0);
-  EXPECT_EQ(r.non_optimal, 0);
-  EXPECT_LE(std::abs(r.x), 1.02);
-  EXPECT_LT(std::abs(r.theta), 0.05);
-  RecordProperty("max_abs_x", std::to_string(r.max_x));
-  std::printf("per-row: x(10 s) = %.4f m, theta(10 s) = %.5f rad, max |x| = %.4f m, slack = %.3g\n", r.x, r.theta,
+void report(const char* what, const LoopResult& r) {
+  std::printf("%s: x(10 s) = %.4f m, theta(10 s) = %.5f rad, max |x| = %.4f m, slack = %.3g\n", what, r.x, r.theta,
               r.max_x, r.last_slack);
 }
 
+// The issue's target: |x| <= 1.02 m and |theta| < 0.05 rad after 10 s, every solve optimal.
+TEST(CartPole, PerRowSoftBoundRecovers) {
+  const LoopResult r = run_closed_loop<cartpole::Traits>(10.0);
+  report("per row, cost-to-go", r);
+  EXPECT_EQ(r.non_optimal, 0);
+  EXPECT_LE(std::abs(r.x), 1.02);
+  EXPECT_LT(std::abs(r.theta), 0.05);
+}
+
 // The reproducer of issue #9: with one slack for the whole set, once the set is violated every
-// further violation up to the slack is free, and the cart stays outside.
+// further violation up to the slack is free, and with P alone the cart stays outside.
 TEST(CartPole, SharedSlackDoesNotRecover) {
   const LoopResult r = run_closed_loop<cartpole_shared::Traits>(10.0);
+  report("shared, P alone", r);
   EXPECT_EQ(r.non_optimal, 0);
   EXPECT_GT(std::abs(r.x), 1.02);
-  std::printf("shared: x(10 s) = %.4f m, theta(10 s) = %.5f rad, max |x| = %.4f m, slack = %.3g\n", r.x, r.theta,
-              r.max_x, r.last_slack);
+}
+
+// Why the example has a cost-to-go: per row with P alone the loop rests outside the bound
+// (the MPC's own optimum: the excursion outwards costs more penalty than the return saves).
+TEST(CartPole, PerRowWithoutCostToGoRestsOutside) {
+  const LoopResult r = run_closed_loop<cartpole_row_short::Traits>(10.0);
+  report("per row, P alone", r);
+  EXPECT_EQ(r.non_optimal, 0);
+  EXPECT_GT(std::abs(r.x), 1.02);
+  EXPECT_LT(std::abs(r.x), 1.27);  // but closer than the shared slack's resting point
+}
+
+// With the cost-to-go the shared slack comes back as well (its Q term is no longer outweighed).
+TEST(CartPole, SharedSlackWithCostToGoRecovers) {
+  const LoopResult r = run_closed_loop<cartpole_shared_tail::Traits>(10.0);
+  report("shared, cost-to-go", r);
+  EXPECT_EQ(r.non_optimal, 0);
+  EXPECT_LE(std::abs(r.x), 1.02);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@ foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
 endforeach()
 
 add_executable(solver_test condensing_test.cpp jacobian_test.cpp behaviour_test.cpp footprint_test.cpp
-                           stage_duration_test.cpp terminal_riccati_test.cpp)
+                           stage_duration_test.cpp terminal_riccati_test.cpp deadline_test.cpp)
 target_link_libraries(solver_test PRIVATE ${thesis_solvers} Eigen3::Eigen nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(solver_test PRIVATE MPCGEN_GENERATED_DIR="${MPCGEN_GENERATED_DIR}")
 gtest_discover_tests(solver_test DISCOVERY_TIMEOUT 60)
@@ -47,3 +47,50 @@ foreach(problem change_cost_applied change_cost_free rate_first_soft tracker_r0 
            COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
                    -c ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem}/${problem}.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_${problem}.o)
 endforeach()
+
+# Run-time problem data: runtime_data.yaml against its literal twin, Ipopt and bad data.
+foreach(problem runtime_data runtime_literal runtime_limits_only runtime_riccati runtime_riccati_literal runtime_per_row
+                runtime_per_row_literal)
+  mpcgen_add_solver(test_solver_${problem} DESCRIPTION ${CMAKE_CURRENT_SOURCE_DIR}/problems/${problem}.yaml)
+  add_test(NAME strict_compile.${problem}
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
+                   -c ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem}/${problem}.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_${problem}.o)
+endforeach()
+add_executable(runtime_data_test runtime_data_test.cpp)
+target_link_libraries(runtime_data_test PRIVATE test_solver_runtime_data test_solver_runtime_literal
+                                                test_solver_runtime_riccati test_solver_runtime_riccati_literal
+                                                test_solver_runtime_per_row test_solver_runtime_per_row_literal mpcgen_ipopt_reference
+                                                GTest::gtest_main)
+gtest_discover_tests(runtime_data_test DISCOVERY_TIMEOUT 60)
+
+# General stage rows and rows on z_Hp (constraints.general, constraints.terminal_*), against Ipopt.
+set(constraint_row_problems general_rows terminal_rows soft_rows soft_rows_per_row)
+set(constraint_row_solvers "")
+foreach(problem IN LISTS constraint_row_problems)
+  mpcgen_add_solver(test_solver_${problem} DESCRIPTION ${CMAKE_CURRENT_SOURCE_DIR}/problems/${problem}.yaml)
+  list(APPEND constraint_row_solvers test_solver_${problem})
+  add_test(NAME strict_compile.${problem}
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
+                   -c ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem}/${problem}.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_${problem}.o)
+endforeach()
+add_executable(constraint_rows_test constraint_rows_test.cpp)
+target_link_libraries(constraint_rows_test PRIVATE ${constraint_row_solvers} mpcgen_ipopt_reference GTest::gtest_main)
+gtest_discover_tests(constraint_rows_test DISCOVERY_TIMEOUT 60)
+
+# The racing example in closed loop on a track-coordinate plant with curves.
+if(TARGET mpcgen_solver_racing_ltv)
+  add_executable(racing_closed_loop_test racing_closed_loop_test.cpp)
+  target_link_libraries(racing_closed_loop_test PRIVATE mpcgen_solver_racing_ltv GTest::gtest_main)
+  gtest_discover_tests(racing_closed_loop_test DISCOVERY_TIMEOUT 60)
+endif()
+# solver.linearization / solver.sqp_iterations: the unicycle parking of examples/shifted_linearization/
+# (both modes, checked in) and an SQP test problem generated at build time, against Ipopt on the
+# dense formulation and in closed loop.
+mpcgen_add_solver(test_solver_unicycle_park_sqp DESCRIPTION ${CMAKE_CURRENT_SOURCE_DIR}/problems/unicycle_park_sqp.yaml)
+add_executable(shifted_linearization_test shifted_linearization_test.cpp)
+target_link_libraries(shifted_linearization_test PRIVATE mpcgen_solver_unicycle_park_shifted mpcgen_solver_unicycle_park_reference
+                      test_solver_unicycle_park_sqp mpcgen_ipopt_reference GTest::gtest_main)
+gtest_discover_tests(shifted_linearization_test DISCOVERY_TIMEOUT 60)
+add_test(NAME strict_compile.unicycle_park_sqp
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
+                 -c ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/unicycle_park_sqp/unicycle_park_sqp.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_unicycle_park_sqp.o)

@@ -14,11 +14,13 @@
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "ipopt_qp.h"
 #include "mpcbench/qp_file.h"
 #include "mpcbench/report.h"
+#include "mpcbench/stress.h"
 #include "mpcgen/sim/control/closed_loop.h"
 #include "mpcgen/sim/control/controller.h"
 #include "mpcgen/sim/control/generated_mpc.h"
@@ -28,6 +30,13 @@
 #include "mpcgen/sim/thesis/thesis_runs.h"
 
 namespace mpcbench {
+
+// Whether a solver's Workspace holds a linearisation point (solver.linearization: shifted or
+// solver.sqp_iterations > 1 in its description).
+template <class Workspace, class = void>
+struct linearizes_at_plan : std::false_type {};
+template <class Workspace>
+struct linearizes_at_plan<Workspace, std::void_t<decltype(Workspace::has_linearization_point)>> : std::true_type {};
 
 using Clock = std::chrono::steady_clock;
 inline double micros(Clock::time_point a, Clock::time_point b) {
@@ -260,6 +269,13 @@ VariantReport analyse_inputs(const std::vector<typename Traits::Input>& inputs, 
                            micros(t0, t5)};
       for (int k = 0; k < 6; ++k) best[k] = std::min(best[k], d[k]);
     }
+    // A solver linearised at its previous plan (solver.linearization: shifted) keeps that plan in
+    // the workspace from solve() itself, not from the phases: advance it the way the closed loop
+    // did, so the next QP is linearised where it was recorded.
+    if constexpr (linearizes_at_plan<Workspace>::value) {
+      *ws = *snapshot;
+      Traits::solve(in, settings, *ws, sol, info);
+    }
     if (!valid) {
       ++rep.nonoptimal_warm;
       ++rep.nonoptimal_cold;
@@ -422,12 +438,16 @@ class VariantBench {
                             const mpcgen::sim::VehicleParams& params, const RunOptions& options,
                             mpcgen::sim::RunResult* run_result) = 0;
   virtual SolveQpReport solve(const QpData& qp, int repeats) = 0;
+  // The structural span of each QP row (the solver's layout::for_each_row), for --stress.
+  virtual const std::vector<RowSpan>& row_spans() const = 0;
+  virtual bool single_precision() const = 0;
 };
 
 template <class Traits>
 class VariantBenchImpl : public VariantBench {
  public:
-  explicit VariantBenchImpl(bool closed_loop) : closed_loop_(closed_loop) {}
+  VariantBenchImpl(bool closed_loop, std::vector<RowSpan> row_spans)
+      : closed_loop_(closed_loop), row_spans_(std::move(row_spans)) {}
   std::string name() const override { return Traits::kName; }
   int num_variables() const override { return Traits::kNumVariables; }
   int num_constraints() const override { return Traits::kNumConstraints; }
@@ -448,9 +468,12 @@ class VariantBenchImpl : public VariantBench {
     return rep;
   }
   SolveQpReport solve(const QpData& qp, int repeats) override { return solve_qp_data<Traits>(qp, repeats); }
+  const std::vector<RowSpan>& row_spans() const override { return row_spans_; }
+  bool single_precision() const override { return sizeof(typename Traits::Scalar) < sizeof(double); }
 
  private:
   bool closed_loop_;
+  std::vector<RowSpan> row_spans_;
 };
 
 struct VariantFootprintPaths {
