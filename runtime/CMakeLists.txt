@@ -11,8 +11,7 @@ add_library(mpcgen_sim STATIC
   src/reference/waypoint_finder.cpp
   src/report/indicators.cpp
   src/report/line_plot.cpp
-  src/report/png_writer.cpp
-  src/report/raster_canvas.cpp
+  src/report/plot_file.cpp
   src/report/run_log_csv.cpp
   src/report/run_plots.cpp
   src/road/centre_line_csv.cpp
@@ -35,10 +34,11 @@ target_link_libraries(mpcgen_sim PUBLIC Threads::Threads)  # the robustness swee
 # GSL's B-splines for the centre-line smoothing spline, Eigen's sparse Cholesky for its normal
 # equations, yaml-cpp for vehicle files.
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # the plots: PNG, SVG, PDF surfaces and text
 if(NOT TARGET Eigen3::Eigen)
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 endif()
-target_link_libraries(mpcgen_sim PRIVATE PkgConfig::GSL Eigen3::Eigen yaml-cpp)
+target_link_libraries(mpcgen_sim PRIVATE PkgConfig::GSL PkgConfig::CAIRO Eigen3::Eigen yaml-cpp)
 target_compile_features(mpcgen_sim PUBLIC cxx_std_17)
 target_compile_options(mpcgen_sim PRIVATE -Wall -Wextra)
 

@@ -19,7 +19,8 @@ add_executable(mpcgen_sim_tests
 if(NOT TARGET Eigen3::Eigen)
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 endif()
-target_link_libraries(mpcgen_sim_tests PRIVATE mpcgen_sim_variants Eigen3::Eigen GTest::gtest_main)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # test_plots.cpp reads the PNGs back
+target_link_libraries(mpcgen_sim_tests PRIVATE mpcgen_sim_variants Eigen3::Eigen PkgConfig::CAIRO GTest::gtest_main)
 target_compile_options(mpcgen_sim_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(mpcgen_sim_tests PRIVATE MPCGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(mpcgen_sim_tests)

@@ -1,11 +1,9 @@
-#include "mpcgen/sim/report/line_plot.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
-#include "mpcgen/sim/report/png_writer.h"
+#include "line_plot_drawing.h"
 
 namespace mpcgen::sim {
 
@@ -27,7 +25,8 @@ std::vector<double> nice_ticks(double lo, double hi, int target_count) {
 
 namespace {
 
-constexpr Colour kBlack{0, 0, 0}, kGrid{225, 225, 225}, kGreyText{60, 60, 60};
+constexpr Colour kBlack{0, 0, 0}, kGrid{225, 225, 225}, kGreyText{60, 60, 60}, kWhite{255, 255, 255};
+constexpr double kTickFont = 12, kLabelFont = 14, kTitleFont = 16, kLegendFont = 12;
 
 std::string format_tick(double v, double step) {
   const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
@@ -50,12 +49,63 @@ struct Range {
   double span() const { return hi - lo; }
 };
 
+void set_colour(cairo_t* cr, Colour c) { cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0); }
+
+void set_font(cairo_t* cr, double size, bool bold = false) {
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+}
+
+double text_width(cairo_t* cr, const std::string& s) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  return e.x_advance;
+}
+
+// Text anchored at (x, y): `align_x` 0 left, 0.5 centre, 1 right; `y` is the middle of the
+// font's capital letters, so numbers line up with their ticks.
+void text(cairo_t* cr, double x, double y, const std::string& s, double align_x, Colour c) {
+  cairo_text_extents_t cap;
+  cairo_text_extents(cr, "0", &cap);
+  cairo_move_to(cr, x - align_x * text_width(cr, s), y - 0.5 * cap.y_bearing);
+  set_colour(cr, c);
+  cairo_show_text(cr, s.c_str());
+}
+
+// A crisp 1-pixel line between pixel centres.
+void hairline(cairo_t* cr, double x0, double y0, double x1, double y1, Colour c) {
+  set_colour(cr, c);
+  cairo_set_line_width(cr, 1.0);
+  cairo_move_to(cr, x0 + 0.5, y0 + 0.5);
+  cairo_line_to(cr, x1 + 0.5, y1 + 0.5);
+  cairo_stroke(cr);
+}
+
+void set_stroke(cairo_t* cr, const PlotSeries& s, int dash) {
+  set_colour(cr, s.colour);
+  cairo_set_line_width(cr, std::max(1, s.thickness));
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  const double on_off[2] = {static_cast<double>(dash), static_cast<double>(dash)};
+  cairo_set_dash(cr, on_off, dash > 0 ? 2 : 0, 0.0);
+}
+
 }  // namespace
 
-RasterCanvas render(const LinePlot& plot) {
-  RasterCanvas canvas(plot.width, plot.height);
+void draw_line_plot(cairo_t* cr, const LinePlot& plot) {
   const int left = 90, right = plot.width - 25, top = 50, bottom = plot.height - 65;
   const int w = right - left, h = bottom - top;
+
+  // Fixed font options: the result does not depend on the desktop's font configuration.
+  cairo_font_options_t* options = cairo_font_options_create();
+  cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
+  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
+  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
+  cairo_set_font_options(cr, options);
+  cairo_font_options_destroy(options);
+
+  set_colour(cr, kWhite);
+  cairo_paint(cr);
 
   Range xr, yr;
   for (const PlotSeries& s : plot.series) {
@@ -75,64 +125,95 @@ RasterCanvas render(const LinePlot& plot) {
 
   const std::vector<double> xt = nice_ticks(xr.lo, xr.hi, 8), yt = nice_ticks(yr.lo, yr.hi, 6);
   const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
+  set_font(cr, kTickFont);
   for (double t : xt) {
-    const int x = static_cast<int>(std::lround(px(t)));
-    canvas.line(x, top, x, bottom, kGrid);
-    canvas.line(x, bottom, x, bottom + 5, kBlack);
-    const std::string label = format_tick(t, xstep);
-    canvas.text(x - RasterCanvas::text_width(label) / 2, bottom + 10, label, kGreyText);
+    const double x = std::round(px(t));
+    hairline(cr, x, top, x, bottom, kGrid);
+    hairline(cr, x, bottom, x, bottom + 5, kBlack);
+    text(cr, x + 0.5, bottom + 16, format_tick(t, xstep), 0.5, kGreyText);
   }
   for (double t : yt) {
-    const int y = static_cast<int>(std::lround(py(t)));
-    canvas.line(left, y, right, y, kGrid);
-    canvas.line(left - 5, y, left, y, kBlack);
-    const std::string label = format_tick(t, ystep);
-    canvas.text(left - 10 - RasterCanvas::text_width(label), y - 3, label, kGreyText);
+    const double y = std::round(py(t));
+    hairline(cr, left, y, right, y, kGrid);
+    hairline(cr, left - 5, y, left, y, kBlack);
+    text(cr, left - 9, y + 0.5, format_tick(t, ystep), 1.0, kGreyText);
   }
 
+  // The series, clipped to the plot area; a non-finite point breaks the line.
+  cairo_save(cr);
+  cairo_rectangle(cr, left + 1, top + 1, w - 1, h - 1);
+  cairo_clip(cr);
   for (const PlotSeries& s : plot.series) {
-    for (std::size_t i = 1; i < std::min(s.x.size(), s.y.size()); ++i) {
-      if (!std::isfinite(s.x[i - 1] + s.y[i - 1] + s.x[i] + s.y[i])) continue;
-      canvas.line(px(s.x[i - 1]), py(s.y[i - 1]), px(s.x[i]), py(s.y[i]), s.colour, s.thickness, s.dash);
+    const std::size_t n = std::min(s.x.size(), s.y.size());
+    set_stroke(cr, s, s.dash);
+    bool open = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+        open = false;
+        continue;
+      }
+      if (open) cairo_line_to(cr, px(s.x[i]), py(s.y[i]));
+      else cairo_move_to(cr, px(s.x[i]), py(s.y[i]));
+      open = true;
+    }
+    cairo_stroke(cr);
+    if (s.marker > 0) {
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, px(s.x[i]), py(s.y[i]), 0.5 * s.marker, 0.0, 2.0 * M_PI);
+      }
+      cairo_fill(cr);
     }
   }
+  cairo_restore(cr);
 
   // Frame, title, axis labels.
-  canvas.line(left, top, right, top, kBlack);
-  canvas.line(left, bottom, right, bottom, kBlack);
-  canvas.line(left, top, left, bottom, kBlack);
-  canvas.line(right, top, right, bottom, kBlack);
-  canvas.text((left + right - RasterCanvas::text_width(plot.title, 2)) / 2, 15, plot.title, kBlack, 2);
-  canvas.text((left + right - RasterCanvas::text_width(plot.x_label, 2)) / 2, bottom + 32, plot.x_label, kBlack, 2);
-  canvas.text_vertical(12, (top + bottom + RasterCanvas::text_width(plot.y_label, 2)) / 2, plot.y_label, kBlack, 2);
+  set_colour(cr, kBlack);
+  cairo_set_line_width(cr, 1.0);
+  cairo_rectangle(cr, left + 0.5, top + 0.5, w, h);
+  cairo_stroke(cr);
+  set_font(cr, kTitleFont, true);
+  text(cr, 0.5 * (left + right), 25, plot.title, 0.5, kBlack);
+  set_font(cr, kLabelFont);
+  text(cr, 0.5 * (left + right), bottom + 42, plot.x_label, 0.5, kBlack);
+  cairo_save(cr);
+  cairo_translate(cr, 22, 0.5 * (top + bottom));
+  cairo_rotate(cr, -0.5 * M_PI);  // reads upwards
+  text(cr, 0, 0, plot.y_label, 0.5, kBlack);
+  cairo_restore(cr);
 
   // Legend in the top-right corner of the plot area.
+  set_font(cr, kLegendFont);
   int rows = 0;
-  std::size_t longest = 0;
+  double longest = 0.0;
   for (const PlotSeries& s : plot.series)
-    if (!s.label.empty()) ++rows, longest = std::max(longest, s.label.size());
+    if (!s.label.empty()) ++rows, longest = std::max(longest, text_width(cr, s.label));
   if (rows > 0) {
-    const int box_w = 50 + RasterCanvas::text_width(std::string(longest, 'X')), box_h = 10 + 16 * rows;
-    const int x0 = right - box_w - 10, y0 = top + 10;
-    canvas.fill_rect(x0, y0, x0 + box_w, y0 + box_h, {255, 255, 255});
-    canvas.line(x0, y0, x0 + box_w, y0, kBlack);
-    canvas.line(x0, y0 + box_h, x0 + box_w, y0 + box_h, kBlack);
-    canvas.line(x0, y0, x0, y0 + box_h, kBlack);
-    canvas.line(x0 + box_w, y0, x0 + box_w, y0 + box_h, kBlack);
+    const double row_height = 18, box_w = std::ceil(55 + longest), box_h = 8 + row_height * rows;
+    const double x0 = right - box_w - 10, y0 = top + 10;
+    cairo_rectangle(cr, x0 + 0.5, y0 + 0.5, box_w, box_h);
+    set_colour(cr, kWhite);
+    cairo_fill_preserve(cr);
+    set_colour(cr, kBlack);
+    cairo_set_line_width(cr, 1.0);
+    cairo_stroke(cr);
     int row = 0;
     for (const PlotSeries& s : plot.series) {
       if (s.label.empty()) continue;
-      const int y = y0 + 12 + 16 * row++;
-      canvas.line(x0 + 8, y, x0 + 38, y, s.colour, s.thickness, s.dash > 0 ? std::min(s.dash, 6) : 0);
-      canvas.text(x0 + 45, y - 3, s.label, kBlack);
+      const double y = y0 + 4 + row_height * (row++ + 0.5);
+      set_stroke(cr, s, s.dash > 0 ? std::min(s.dash, 6) : 0);
+      cairo_move_to(cr, x0 + 8, y);
+      cairo_line_to(cr, x0 + 40, y);
+      cairo_stroke(cr);
+      if (s.marker > 0) {
+        cairo_arc(cr, x0 + 24, y, 0.5 * s.marker, 0.0, 2.0 * M_PI);
+        cairo_fill(cr);
+      }
+      cairo_set_dash(cr, nullptr, 0, 0.0);
+      text(cr, x0 + 47, y, s.label, 0.0, kBlack);
     }
   }
-  return canvas;
-}
-
-void write_plot_png(const std::string& file, const LinePlot& plot) {
-  const RasterCanvas canvas = render(plot);
-  write_png(file, canvas.width(), canvas.height(), canvas.rgb());
 }
 
 }  // namespace mpcgen::sim
