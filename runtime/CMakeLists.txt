@@ -93,6 +93,7 @@ endforeach()
 add_library(mpcgen_sweep STATIC
   src/sweep/sweep_job.cpp
   src/sweep/sweep_merge.cpp
+  src/sweep/sweep_plot.cpp
   src/sweep/sweep_scripts.cpp
   src/sweep/sweep_spec.cpp
 )

@@ -15,6 +15,7 @@
 
 #include "mpcgen/sim/sweep/sweep_job.h"
 #include "mpcgen/sim/sweep/sweep_merge.h"
+#include "mpcgen/sim/sweep/sweep_plot.h"
 #include "mpcgen/sim/sweep/sweep_scripts.h"
 #include "mpcgen/sim/sweep/sweep_spec.h"
 #include "mpcgen/sim/control/variant_registry.h"
@@ -159,24 +160,39 @@ int sweep_command(int argc, char** argv, const std::string& command) {
 
 int merge_command(int argc, char** argv, const std::string& command) {
   CLI::App app{"Gather the job lines of mpcsim sweep into one table grouped by chosen keys (completion counts, "
-               "medians of zmax, dz, udev and solve time).",
+               "medians of zmax, dz, udev and solve time), and optionally plot one indicator against a swept key.",
                "mpcsim merge"};
   std::vector<std::string> files, by;
-  std::string markdown, csv;
+  std::string markdown, csv, plot_file;
+  SweepPlotRequest plot_request;
   bool allow_missing = false;
   app.add_option("lines", files, "files of job lines (the --output of a local sweep, or the job-K.json files)")
       ->required()
       ->check(CLI::ExistingFile);
   app.add_option("--by", by,
-                 "group by these fields, comma-separated (default: the run keys that differ between the lines)")
+                 "group by these fields, comma-separated (default: the run keys that differ between the lines); "
+                 "with --plot: one series per combination of their values, --x left out")
       ->delimiter(',');
   app.add_option("--markdown", markdown, "write the table as Markdown here");
   app.add_option("--csv", csv, "write the table as CSV here");
+  auto* plot_opt = app.add_option("--plot", plot_file,
+                                  "plot --y against --x here: PNG, or SVG/PDF when the name ends in .svg/.pdf");
+  auto* x_opt = app.add_option("--x", plot_request.x, "with --plot: the field on the x axis (a number on every line: speed, offset, ...)");
+  auto* y_opt = app.add_option("--y", plot_request.y,
+                               "with --plot: the indicator on the y axis: a number field (zmax_cm, dz_cm, udev_deg, "
+                               "tsol_median_us, ...; median of the runs) or a true/false one (failure, completed, "
+                               "left_road; fraction of the runs)");
+  plot_opt->needs(x_opt)->needs(y_opt);
+  x_opt->needs(plot_opt);
+  y_opt->needs(plot_opt);
   app.add_flag("--allow-missing", allow_missing, "merge even if some jobs of a sweep wrote no line (they are counted)");
   try {
     app.parse(argc, argv);
     for (const std::string& k : by)
       if (k.empty()) throw CLI::ValidationError("--by", "an empty field name");
+    if (*plot_opt && plot_file.empty()) throw CLI::ValidationError("--plot", "an empty file name");
+    if (*x_opt && plot_request.x.empty()) throw CLI::ValidationError("--x", "an empty field name");
+    if (*y_opt && plot_request.y.empty()) throw CLI::ValidationError("--y", "an empty field name");
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 1;
   }
@@ -191,6 +207,11 @@ int merge_command(int argc, char** argv, const std::string& command) {
     }
     const MergedTable table = merge_lines(inputs, by, allow_missing);
     const std::string md = merged_markdown(table, command);
+    LinePlot plot;
+    if (*plot_opt) {  // before any file is written: a bad --x/--y writes nothing
+      plot_request.by = table.keys;  // the table's groups: --by, or the keys that vary
+      plot = sweep_plot(inputs, plot_request);
+    }
     if (!markdown.empty()) {
       make_parent_folder(markdown);
       write_file_atomically(markdown, md);
@@ -198,6 +219,14 @@ int merge_command(int argc, char** argv, const std::string& command) {
     if (!csv.empty()) {
       make_parent_folder(csv);
       write_file_atomically(csv, merged_csv(table));
+    }
+    if (*plot_opt) {
+      make_parent_folder(plot_file);
+      write_plot(plot_file, plot);
+      std::size_t points = 0;
+      for (const PlotSeries& s : plot.series) points += s.x.size();
+      std::cerr << "mpcsim merge: " << plot_request.y << " against " << plot_request.x << " (" << plot.series.size()
+                << " series, " << points << " points) in " << plot_file << "\n";
     }
     std::cout << md;
     return 0;

@@ -72,7 +72,7 @@ mpcsim_expect(HelpShowsDefaults 0 "--friction-margin FLOAT[^\n]*=0.85\n.*--max-t
 
 # Sweeps (runtime/src/sweep): spec expansion and errors, merge tables, and a small sweep through
 # mpcsim on local threads, GNU parallel and Slurm (test_sweep_runners.cpp says what runs where).
-add_executable(mpcgen_sweep_tests test_sweep_spec.cpp test_sweep_merge.cpp test_sweep_runners.cpp)
+add_executable(mpcgen_sweep_tests test_sweep_spec.cpp test_sweep_merge.cpp test_sweep_plot.cpp test_sweep_runners.cpp)
 target_link_libraries(mpcgen_sweep_tests PRIVATE mpcgen_sweep nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(mpcgen_sweep_tests PRIVATE MPCSIM_PROGRAM="$<TARGET_FILE:mpcsim>")
 target_compile_options(mpcgen_sweep_tests PRIVATE -Wall -Wextra)
