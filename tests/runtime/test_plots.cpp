@@ -122,6 +122,9 @@ TEST(LinePlot, TheSameDataGiveTheSameBytes) {
   LinePlot other = diagonal_plot();
   other.series[0].y[1] = 1.5;
   EXPECT_NE(encode_plot(other, PlotFormat::kPng), read_bytes(a));
+  EXPECT_EQ(encode_plot(diagonal_plot(), PlotFormat::kPdf), encode_plot(diagonal_plot(), PlotFormat::kPdf));
+  // Not SVG: cairo numbers its surfaces per process (<g id="surfaceN">), the drawing is the same.
+  EXPECT_EQ(encode_plot(diagonal_plot(), PlotFormat::kPdf).find("/CreationDate"), std::string::npos);
 }
 
 TEST(LinePlot, SvgAndPdfByExtension) {

@@ -66,6 +66,8 @@ std::string encode_plot(const LinePlot& plot, PlotFormat format) {
       break;
     case PlotFormat::kPdf:
       surface.reset(cairo_pdf_surface_create_for_stream(append_to_string, &bytes, plot.width, plot.height));
+      // No creation date: the same plot gives the same bytes.
+      cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, "");
       break;
   }
   check(cairo_surface_status(surface.get()), "creating the surface");

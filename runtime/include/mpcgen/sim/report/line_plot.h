@@ -34,7 +34,7 @@ enum class PlotFormat { kPng, kSvg, kPdf };
 // .svg and .pdf (any case) by their extension; every other name is a PNG.
 PlotFormat plot_format_of(const std::string& file);
 
-// The file's bytes. The same plot gives the same PNG bytes (SVG/PDF: the same drawing). Throws
+// The file's bytes. The same plot gives the same PNG and PDF bytes (SVG: the same drawing). Throws
 // std::invalid_argument for a size outside 64..8192 pixels, std::runtime_error when cairo fails.
 std::string encode_plot(const LinePlot& plot, PlotFormat format);
 
