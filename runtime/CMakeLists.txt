@@ -65,6 +65,7 @@ set(MPCGEN_SIM_VARIANTS
   dyn_lat_hp25_free
   dyn_coupled_hp25_free
   dyn_coupled_hp25_runtime
+  kin_lat_hp25_runtime
   dyn_coupled_hp25_shifted
 )
 
@@ -99,8 +100,18 @@ add_library(mpcgen_sweep STATIC
 target_link_libraries(mpcgen_sweep PUBLIC mpcgen_sim PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_options(mpcgen_sweep PRIVATE -Wall -Wextra)
 
-add_executable(mpcsim cli/mpcsim.cpp cli/sweep_commands.cpp)
-target_link_libraries(mpcsim PRIVATE mpcgen_sim_variants mpcgen_sweep CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Closed-loop tuning (docs/simulator.md "Tuning"): weights files, tuning specs, NLopt's search.
+find_package(NLopt CONFIG REQUIRED)
+add_library(mpcgen_tune STATIC
+  src/tune/tuner.cpp
+  src/tune/tune_spec.cpp
+  src/tune/weights_file.cpp
+)
+target_link_libraries(mpcgen_tune PUBLIC mpcgen_sweep PRIVATE yaml-cpp NLopt::nlopt)
+target_compile_options(mpcgen_tune PRIVATE -Wall -Wextra)
+
+add_executable(mpcsim cli/mpcsim.cpp cli/sweep_commands.cpp cli/tune_command.cpp)
+target_link_libraries(mpcsim PRIVATE mpcgen_sim_variants mpcgen_tune CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(mpcsim PRIVATE -Wall -Wextra)
 if(MPCGEN_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -23,7 +24,9 @@
 #include "mpcgen/sim/vehicle/vehicle_file.h"
 #include "mpcgen/sim/thesis/thesis_report.h"
 #include "mpcgen/sim/control/variant_registry.h"
+#include "mpcgen/sim/tune/weights_file.h"
 #include "sweep_commands.h"
+#include "tune_command.h"
 
 using namespace mpcgen::sim;
 
@@ -160,6 +163,7 @@ void print_run_summary(const RunResult& run, const Scenario& scenario, double ro
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "sweep") return sweep_command(argc - 1, argv + 1, command_line(argc, argv));
+  if (argc > 1 && std::string(argv[1]) == "tune") return tune_command(argc - 1, argv + 1, command_line(argc, argv));
   if (argc > 1 && std::string(argv[1]) == "merge") return merge_command(argc - 1, argv + 1, command_line(argc, argv));
   CLI::App app{"Closed-loop simulation of a generated MPC variant (thesis chapter 6)."};
   app.option_defaults()->always_capture_default();  // --help shows every default
@@ -171,7 +175,11 @@ int main(int argc, char** argv) {
   double friction_margin = 0.85, spacing = TrackSettings{}.spacing, smoothing = 0.0;
   int laps = 1;
   bool keep_driving = false;
-  app.add_option("-c,--variant", variant, "controller variant (see --list)");
+  auto* variant_option = app.add_option("-c,--variant", variant, "controller variant (see --list)");
+  std::string weights_file;
+  auto* weights_option = app.add_option(
+      "--weights", weights_file,
+      "run-time weights and PI gains from this file (what mpcsim tune writes); its variant unless -c is given");
   app.add_option("-p,--plant", plant_name, "plant: kinematic, linear (dynamic, linear tyres), pacejka");
   app.add_option("-r,--path", path_name,
                  "'corner' (thesis test corner) or a CSV centre line: x,y | x,y,width | x,y,w_right,w_left "
@@ -234,7 +242,7 @@ int main(int argc, char** argv) {
                  "docs/thesis-reproduction.md; with --robustness: the sweep's tables, e.g. docs/robustness.md");
   app.add_flag("--list", list, "list the controller variants in this build and exit");
   app.footer("Sweeps of many runs: mpcsim sweep SPEC.yaml ... and mpcsim merge LINES... (see their --help and "
-             "docs/simulator.md \"Sweeps\")");
+             "docs/simulator.md \"Sweeps\"); tuning: mpcsim tune SPEC.yaml (\"Tuning\")");
   app.add_flag("--no-header", no_header, "print the indicator row only");
   try {
     app.parse(argc, argv);
@@ -247,6 +255,16 @@ int main(int argc, char** argv) {
     if (list) {
       for (const std::string& name : registry.names()) std::cout << name << "\n";
       return 0;
+    }
+    if (weights_option->count() > 0 && (robustness || thesis))
+      throw std::invalid_argument("--weights applies to a single run, not to --thesis or --robustness");
+    std::optional<tune::WeightsFile> weights;
+    if (weights_option->count() > 0) {
+      weights = tune::load_weights_file(weights_file);
+      if (variant_option->count() == 0) variant = weights->variant;
+      else if (variant != weights->variant)
+        throw std::invalid_argument("--weights: " + weights_file + " holds weights of " + weights->variant +
+                                    ", not of --variant " + variant);
     }
     if (deadline_option->count() > 0 && (robustness || thesis))
       throw std::invalid_argument("--deadline-changes applies to a single run, not to --thesis or --robustness");
@@ -327,6 +345,7 @@ int main(int argc, char** argv) {
     scenario.accelerated_stages = accelerated_stages;
     scenario.max_time = max_time;
     scenario.record_log = !log_file.empty() || !plots_prefix.empty();
+    if (weights) tune::apply_weights(weights->weights, weights_file, *controller, scenario.pi);
 
     const RunResult run = run_closed_loop(path, *plant, *controller, scenario, params);
     if (run.indicators.no_steps())

@@ -20,19 +20,13 @@
 
 namespace mpcgen::sim::sweep {
 
-std::string run_job_line(const SweepSpec& spec, std::size_t job, const VariantRegistry& registry) {
-  if (job >= spec.jobs.size())
-    throw std::out_of_range("job " + std::to_string(job) + " does not exist: the sweep has " +
-                            std::to_string(spec.jobs.size()) + " jobs (0-" + std::to_string(spec.jobs.size() - 1) + ")");
-  const RunSettings& s = spec.jobs[job].settings;
-  const VehicleParams params;
+Path job_road(const RunSettings& s) {
   CornerGeometry corner;
   corner.transition_length = s.transition;
-  const Path path = s.road == "corner" ? make_thesis_corner(corner) : load_centre_line_csv(s.road_file);
-  std::unique_ptr<Controller> controller = registry.create(s.variant);
-  std::unique_ptr<Plant> plant = make_plant(parse_plant_kind(s.plant), params);
+  return s.road == "corner" ? make_thesis_corner(corner) : load_centre_line_csv(s.road_file);
+}
 
-  // The same scenario a single mpcsim command line with these flags drives.
+Scenario job_scenario(const RunSettings& s, const VehicleParams& params) {
   Scenario scenario;
   scenario.strategy = parse_strategy(s.strategy);
   scenario.profile = parse_profile_kind(s.profile);
@@ -44,7 +38,20 @@ std::string run_job_line(const SweepSpec& spec, std::size_t job, const VariantRe
   scenario.initial_offset = s.offset;
   scenario.accelerated_stages = s.accelerated_stages;
   scenario.max_time = s.max_time;
-  scenario.record_log = false;  // every figure of the line comes from the indicators
+  scenario.record_log = false;
+  return scenario;
+}
+
+std::string run_job_line(const SweepSpec& spec, std::size_t job, const VariantRegistry& registry) {
+  if (job >= spec.jobs.size())
+    throw std::out_of_range("job " + std::to_string(job) + " does not exist: the sweep has " +
+                            std::to_string(spec.jobs.size()) + " jobs (0-" + std::to_string(spec.jobs.size() - 1) + ")");
+  const RunSettings& s = spec.jobs[job].settings;
+  const VehicleParams params;
+  const Path path = job_road(s);
+  std::unique_ptr<Controller> controller = registry.create(s.variant);
+  std::unique_ptr<Plant> plant = make_plant(parse_plant_kind(s.plant), params);
+  const Scenario scenario = job_scenario(s, params);
   const RunResult run = run_closed_loop(path, *plant, *controller, scenario, params);
   const Indicators& i = run.indicators;
 

@@ -78,20 +78,31 @@ class SpecReader {
     } catch (const YAML::ParserException& e) {
       throw SpecError(file_, e.mark.line + 1, e.mark.column + 1, e.msg);
     }
+    return read_node(root, "the spec", {"name", "defaults", "grid", "runs"});
+  }
+
+  // A scenario set inside another spec: every run drives `variant`, which the set cannot change.
+  SweepSpec read_scenarios(const YAML::Node& node, const std::string& variant) {
+    fixed_variant_ = variant;
+    return read_node(node, "'scenarios'", {"defaults", "grid", "runs"});
+  }
+
+ private:
+  SweepSpec read_node(const YAML::Node& root, const std::string& what, const std::vector<std::string>& keys) {
     SweepSpec spec;
     spec.file = file_;
     spec.name = std::filesystem::path(file_).stem().string();
-    if (!root.IsMap()) fail(root, "a sweep spec is a mapping with keys name, defaults, grid and runs");
+    if (!root.IsMap()) fail(root, (what == "the spec" ? "a sweep spec" : what) + " is a mapping with keys " + joined(keys));
     std::vector<Value> defaults;
     std::optional<YAML::Node> grid, runs;  // (assigning a YAML::Node would write through it)
-    for (const auto& [key_node, value] : checked_map(root, "the spec", {"name", "defaults", "grid", "runs"})) {
+    for (const auto& [key_node, value] : checked_map(root, what, keys)) {
       const std::string key = key_node.Scalar();
       if (key == "name") {
         spec.name = scalar_text(value, "name");
         if (spec.name.empty() || spec.name.find_first_of("/ \t\n'\"$`\\") != std::string::npos)
           fail(value, "name must be a non-empty word without spaces, quotes or '/' (it names the output files)");
       } else if (key == "defaults") {
-        for (const auto& [k, v] : checked_map(value, "defaults", run_keys())) defaults.push_back(read_value(k, v));
+        for (const auto& [k, v] : checked_map(value, "defaults", allowed_run_keys())) defaults.push_back(read_value(k, v));
       } else if (key == "grid") {
         grid.emplace(value);
         grid_line_ = key_node.Mark().line + 1;
@@ -100,7 +111,7 @@ class SpecReader {
         runs.emplace(value);
       }
     }
-    if (!grid && !runs) fail(root, "the spec has neither 'grid' nor 'runs': nothing to run");
+    if (!grid && !runs) fail(root, what + " has neither 'grid' nor 'runs': nothing to run");
     if (grid) expand_grid(*grid, defaults, spec.jobs);
     if (runs) expand_runs(*runs, defaults, spec.jobs);
     for (std::size_t k = 0; k < spec.jobs.size(); ++k) {
@@ -110,7 +121,14 @@ class SpecReader {
     return spec;
   }
 
- private:
+  // The run keys, without 'variant' in a scenario set of one variant.
+  std::vector<std::string> allowed_run_keys() const {
+    std::vector<std::string> keys;
+    for (const std::string& k : run_keys())
+      if (fixed_variant_.empty() || k != "variant") keys.push_back(k);
+    return keys;
+  }
+
   [[noreturn]] void fail(const YAML::Node& node, const std::string& what) const {
     const YAML::Mark m = node.Mark();
     throw SpecError(file_, m.line + 1, m.column + 1, what);
@@ -221,6 +239,7 @@ class SpecReader {
 
   RunSettings with_defaults(const std::vector<Value>& defaults) const {
     RunSettings s;
+    if (!fixed_variant_.empty()) s.variant = fixed_variant_;
     for (const Value& v : defaults) apply(s, v);
     return s;
   }
@@ -228,7 +247,7 @@ class SpecReader {
   // Every combination of the grid's values; the first key varies slowest, the last fastest.
   void expand_grid(const YAML::Node& grid, const std::vector<Value>& defaults, std::vector<SweepJob>& jobs) const {
     std::vector<std::vector<Value>> axes;
-    for (const auto& [key, value] : checked_map(grid, "grid", run_keys())) {
+    for (const auto& [key, value] : checked_map(grid, "grid", allowed_run_keys())) {
       std::vector<Value> axis;
       if (value.IsSequence()) {
         if (value.size() == 0) fail(value, "'" + key.Scalar() + "' lists no values: the grid would be empty");
@@ -259,7 +278,7 @@ class SpecReader {
     for (const YAML::Node& entry : runs) {
       SweepJob job;
       job.settings = with_defaults(defaults);
-      for (const auto& [k, v] : checked_map(entry, "a run", run_keys())) {
+      for (const auto& [k, v] : checked_map(entry, "a run", allowed_run_keys())) {
         if (v.IsSequence()) fail(v, "a run sets one value per key: '" + k.Scalar() + "' lists several (lists go under 'grid')");
         apply(job.settings, read_value(k, v));
       }
@@ -298,6 +317,7 @@ class SpecReader {
 
   std::string file_;
   const VariantRegistry& registry_;
+  std::string fixed_variant_;  // set: a scenario set of this variant
   int grid_line_ = 0, grid_column_ = 0;  // where `grid:` is written: the place of its jobs' errors
   mutable std::set<std::string> checked_roads_;
   mutable std::map<std::string, std::string> resolved_roads_;
@@ -316,6 +336,11 @@ const std::vector<std::string>& run_keys() {
 
 SweepSpec parse_sweep_spec(const std::string& text, const std::string& file, const VariantRegistry& registry) {
   return SpecReader(file, registry).read(text);
+}
+
+SweepSpec scenario_set_from_yaml(const YAML::Node& node, const std::string& file, const std::string& variant,
+                                 const VariantRegistry& registry) {
+  return SpecReader(file, registry).read_scenarios(node, variant);
 }
 
 SweepSpec load_sweep_spec(const std::string& file, const VariantRegistry& registry) {

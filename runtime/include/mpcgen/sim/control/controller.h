@@ -17,6 +17,13 @@ struct ControllerInput {
   const Command& u_prev;                      // command applied during the previous period
 };
 
+// One scalar of a generated solver's run-time data (docs/emitted-api.md "Run-time data") that holds
+// a single value for the whole horizon: "Q.X", "R.delta", "P.psi", "tube_soft.weight".
+struct RuntimeValue {
+  std::string name;
+  double value = 0.0;
+};
+
 struct ControllerOutput {
   Command u;               // u*_0; `a` is only meaningful if commands_acceleration()
   int iterations = 0;      // solver iterations
@@ -45,6 +52,16 @@ class Controller {
   // docs/emitted-api.md). False if the controller has no such setting.
   virtual bool set_deadline_changes(int changes) {
     (void)changes;
+    return false;
+  }
+  // The run-time values the controller solves with now (empty: none), in the order of the
+  // solver's RuntimeData.
+  virtual std::vector<RuntimeValue> runtime_values() const { return {}; }
+  // Solves with `value` for the run-time value `name` from now on (reset() keeps it). False if
+  // the controller has no such value.
+  virtual bool set_runtime_value(const std::string& name, double value) {
+    (void)name;
+    (void)value;
     return false;
   }
   virtual ControllerOutput compute(const ControllerInput& input) = 0;

@@ -12,6 +12,7 @@
 //   when it has them, else from the solver's namespace (found through the argument's type).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -43,6 +44,14 @@ template <class T, class = void>
 struct has_default_data : std::false_type {};
 template <class T>
 struct has_default_data<T, std::void_t<decltype(T::default_data(std::declval<typename T::Input&>()))>>
+    : std::true_type {};
+
+// Solvers with a flat description of their run-time data (Traits::runtime_field, kRuntimeFields).
+template <class T, class = void>
+struct has_runtime_fields : std::false_type {};
+template <class T>
+struct has_runtime_fields<T, std::void_t<decltype(T::runtime_field(0)), decltype(T::kNumRuntimeFields),
+                                         decltype(std::declval<typename T::Input&>().data)>>
     : std::true_type {};
 
 template <class T, class = void>
@@ -121,6 +130,7 @@ class GeneratedMpc : public Controller {
     for (int i = 0; i < Traits::kNumParameters; ++i)
       param_[i] = bind_parameter(generated_mpc_detail::parameter_name<Traits>(i), name_);
     storage_->settings = Traits::default_settings();
+    bind_runtime_values();
     reset();
   }
 
@@ -154,6 +164,25 @@ class GeneratedMpc : public Controller {
     generated_mpc_detail::reset_workspace<Traits>(storage_->workspace);
     storage_->input = {};
     if constexpr (generated_mpc_detail::has_default_data<Traits>::value) Traits::default_data(storage_->input);
+    for (const RuntimeSlot& slot : runtime_slots_)
+      if (slot.overridden) runtime_scalars()[slot.offset] = static_cast<Scalar>(slot.value);
+  }
+
+  std::vector<RuntimeValue> runtime_values() const override {
+    std::vector<RuntimeValue> out;
+    for (const RuntimeSlot& slot : runtime_slots_)
+      out.push_back({slot.name, static_cast<double>(runtime_scalars()[slot.offset])});
+    return out;
+  }
+  bool set_runtime_value(const std::string& name, double value) override {
+    for (RuntimeSlot& slot : runtime_slots_)
+      if (slot.name == name) {
+        slot.overridden = true;
+        slot.value = value;
+        runtime_scalars()[slot.offset] = static_cast<Scalar>(value);
+        return true;
+      }
+    return false;
   }
 
   ControllerOutput compute(const ControllerInput& in) override {
@@ -199,6 +228,55 @@ class GeneratedMpc : public Controller {
   virtual void observe_input(const typename Traits::Input& input) { (void)input; }
 
  private:
+  // A horizon-wide scalar of the run-time data: where it sits among RuntimeData's Scalars and
+  // the value that replaces the description's (default_data) after every reset.
+  struct RuntimeSlot {
+    std::string name;
+    int offset = 0;
+    bool overridden = false;
+    double value = 0.0;
+  };
+
+  // RuntimeData as the flat Scalars kRuntimeFields describes (empty without run-time data).
+  Scalar* runtime_scalars() {
+    if constexpr (generated_mpc_detail::has_runtime_fields<Traits>::value)
+      return reinterpret_cast<Scalar*>(&storage_->input.data);
+    else
+      return nullptr;
+  }
+  const Scalar* runtime_scalars() const { return const_cast<GeneratedMpc*>(this)->runtime_scalars(); }
+
+  // Names the fields with one value for the whole horizon (stages == 1): a diagonal weight's
+  // entries by state (Q, P) or input (R, S), a named field's by its members. Per-stage fields and
+  // full matrices are left out.
+  void bind_runtime_values() {
+    if constexpr (generated_mpc_detail::has_runtime_fields<Traits>::value) {
+      for (int f = 0; f < Traits::kNumRuntimeFields; ++f) {
+        const auto& field = Traits::runtime_field(f);
+        if (field.stages != 1) continue;
+        const std::string name = field.name, members = field.members;
+        std::vector<std::string> entries;
+        if (members == "diagonal") {
+          const bool by_state = field.per_stage == Traits::kNumStates && (name == "Q" || name == "P");
+          const bool by_input = field.per_stage == Traits::kNumInputs && (name == "R" || name == "S");
+          for (int i = 0; i < field.per_stage && (by_state || by_input); ++i)
+            entries.push_back(by_state ? generated_mpc_detail::state_name<Traits>(i)
+                                       : generated_mpc_detail::input_name<Traits>(i));
+        } else if (members != "row-major") {
+          std::size_t start = 0;
+          while (start < members.size()) {
+            const std::size_t end = std::min(members.find(' ', start), members.size());
+            entries.push_back(members.substr(start, end - start));
+            start = end + 1;
+          }
+        }
+        if (static_cast<int>(entries.size()) != field.per_stage) continue;
+        for (int i = 0; i < field.per_stage; ++i)
+          runtime_slots_.push_back({name + "." + entries[static_cast<std::size_t>(i)], field.offset + i});
+      }
+    }
+  }
+
   // Heap-allocated once: workspaces of long horizons are too big for the stack.
   struct Storage {
     typename Traits::Input input{};
@@ -215,6 +293,7 @@ class GeneratedMpc : public Controller {
   StateField input_ref_[Traits::kNumInputs]{};
   CommandField input_cmd_[Traits::kNumInputs]{};
   StateField param_[Traits::kParameterSlots]{};
+  std::vector<RuntimeSlot> runtime_slots_;
   bool dynamic_ = false;
   bool commands_a_ = false;
 };

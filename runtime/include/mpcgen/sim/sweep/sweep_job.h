@@ -8,10 +8,16 @@
 #include <string>
 #include <vector>
 
+#include "mpcgen/sim/control/closed_loop.h"
 #include "mpcgen/sim/sweep/sweep_spec.h"
 #include "mpcgen/sim/control/variant_registry.h"
 
 namespace mpcgen::sim::sweep {
+
+// The road, and the scenario a single mpcsim command line with these settings drives (without
+// the log: every figure of a job comes from its indicators). Shared with the tuner.
+Path job_road(const RunSettings& settings);
+Scenario job_scenario(const RunSettings& settings, const VehicleParams& params);
 
 // The job's line, without the trailing newline. Throws what the closed loop throws.
 std::string run_job_line(const SweepSpec& spec, std::size_t job, const VariantRegistry& registry);

@@ -11,6 +11,10 @@
 
 #include "mpcgen/sim/control/variant_registry.h"
 
+namespace YAML {
+class Node;
+}
+
 namespace mpcgen::sim::sweep {
 
 // "FILE:LINE:COLUMN: error: WHAT" (1-based line and column).
@@ -57,5 +61,11 @@ const std::vector<std::string>& run_keys();
 SweepSpec load_sweep_spec(const std::string& file, const VariantRegistry& registry);
 // The same on text; `file` names the source in errors and is the base of relative road paths.
 SweepSpec parse_sweep_spec(const std::string& text, const std::string& file, const VariantRegistry& registry);
+
+// A scenario set inside another YAML file (the `scenarios:` of a tuning spec): the keys
+// defaults, grid and runs of a sweep spec, every run driving `variant` (the key 'variant' is
+// not allowed there). Errors name `file` and the node's line and column.
+SweepSpec scenario_set_from_yaml(const YAML::Node& node, const std::string& file, const std::string& variant,
+                                 const VariantRegistry& registry);
 
 }  // namespace mpcgen::sim::sweep
