@@ -7,7 +7,7 @@ find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
 # A sanitizer or fuzz build leaves out embed/ (it cross-compiles for Cortex-M and aarch64 and runs
 # under qemu, where none of the host code the sanitizers instrument runs) and the parts that load
 # our code into Python or Octave processes, which do not carry the sanitizer runtimes.
-foreach(part symbolic reference qp generator solver runtime bench embed package python octave fuzz)
+foreach(part symbolic reference qp generator solver runtime tune bench embed package python octave fuzz)
   if((MPCGEN_SANITIZE OR MPCGEN_FUZZ) AND part MATCHES "^(embed|package|python|octave)$")
     continue()
   endif()
