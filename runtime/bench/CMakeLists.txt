@@ -46,15 +46,13 @@ std::unique_ptr<VariantBench> make_bench_${name}() {
   string(APPEND registry_declarations "std::unique_ptr<VariantBench> make_bench_${name}();\n")
   string(APPEND registry_entries "  v.push_back(make_bench_${name}());\n")
 
-  # The solver compiled once more with -fstack-usage, for the .su file next to its object. Not in
-  # the sanitizer and fuzz builds: instrumented frames say nothing about the real stack.
+  # The .su file GCC writes next to the solver library's object (-fstack-usage, set in
+  # cmake/generated_solvers.cmake). None in the sanitizer and fuzz builds: instrumented frames say
+  # nothing about the real stack.
   if(MPCGEN_SANITIZE OR MPCGEN_FUZZ)
     set(stack_usage_file "")
   else()
-    add_library(mpcbench_stack_usage_${name} OBJECT ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp)
-    target_include_directories(mpcbench_stack_usage_${name} PRIVATE ${MPCGEN_GENERATED_DIR}/${name})
-    target_compile_options(mpcbench_stack_usage_${name} PRIVATE -fno-exceptions -fno-rtti -fstack-usage)
-    set(stack_usage_file "$<TARGET_OBJECTS:mpcbench_stack_usage_${name}>")
+    set(stack_usage_file "$<TARGET_OBJECTS:mpcgen_solver_${name}>")
   endif()
   string(APPEND registry_paths
     "  if (variant == \"${name}\")\n"
@@ -100,9 +98,6 @@ target_link_libraries(mpcgen_bench PUBLIC mpcgen_sim ${MPCBENCH_IPOPT_REFERENCE}
 foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
   if(TARGET mpcgen_solver_${name})
     target_link_libraries(mpcgen_bench PUBLIC mpcgen_solver_${name})
-    if(TARGET mpcbench_stack_usage_${name})
-      add_dependencies(mpcgen_bench mpcbench_stack_usage_${name})
-    endif()
   endif()
 endforeach()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
