@@ -120,8 +120,9 @@ if(TARGET mpcgen_solver_kin_lat_hp25 AND TARGET mpcgen_solver_dyn_lat_hp25)
   target_compile_options(mpcnmpc PRIVATE -Wall -Wextra)
 endif()
 
+# Not in a sanitizer build: instrumented timings measure nothing.
 find_package(benchmark QUIET)
-if(benchmark_FOUND)
+if(benchmark_FOUND AND NOT MPCGEN_SANITIZE)
   add_executable(mpcgen_micro_bench micro_bench.cpp)
   target_link_libraries(mpcgen_micro_bench PRIVATE mpcgen_bench benchmark::benchmark)
 else()

@@ -15,8 +15,9 @@ target_link_libraries(qp_test PRIVATE mpcgen_ipopt_reference GTest::gtest_main)
 target_include_directories(qp_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(qp_test DISCOVERY_TIMEOUT 60)
 
+# Not in a sanitizer build: instrumented timings measure nothing.
 find_package(benchmark QUIET)
-if(benchmark_FOUND)
+if(benchmark_FOUND AND NOT MPCGEN_SANITIZE)
   add_executable(qp_bench dual_active_set_bench.cpp)
   target_link_libraries(qp_bench PRIVATE mpcgen_ipopt_reference benchmark::benchmark)
   target_include_directories(qp_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

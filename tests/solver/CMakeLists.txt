@@ -12,10 +12,14 @@ target_link_libraries(solver_test PRIVATE ${thesis_solvers} Eigen3::Eigen nlohma
 target_compile_definitions(solver_test PRIVATE MPCGEN_GENERATED_DIR="${MPCGEN_GENERATED_DIR}")
 gtest_discover_tests(solver_test DISCOVERY_TIMEOUT 60)
 
-add_executable(solver_ipopt_test qp_ipopt_test.cpp)
-target_link_libraries(solver_ipopt_test PRIVATE ${thesis_solvers} mpcgen_ipopt_reference nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(solver_ipopt_test PRIVATE MPCGEN_GENERATED_DIR="${MPCGEN_GENERATED_DIR}")
-gtest_discover_tests(solver_ipopt_test DISCOVERY_TIMEOUT 60)
+# Not in a sanitizer build: it spends its time in Ipopt on thousands of reference QPs, and the
+# solver code it runs is exercised under the sanitizers by the other solver tests.
+if(NOT MPCGEN_SANITIZE)
+  add_executable(solver_ipopt_test qp_ipopt_test.cpp)
+  target_link_libraries(solver_ipopt_test PRIVATE ${thesis_solvers} mpcgen_ipopt_reference nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_definitions(solver_ipopt_test PRIVATE MPCGEN_GENERATED_DIR="${MPCGEN_GENERATED_DIR}")
+  gtest_discover_tests(solver_ipopt_test DISCOVERY_TIMEOUT 60)
+endif()
 
 # Its own executable: it replaces the global operator new and malloc. Not in a sanitizer build:
 # AddressSanitizer must own malloc itself (its runtime aborts at start-up when replaced).
