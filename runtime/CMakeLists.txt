@@ -11,8 +11,7 @@ add_library(mpcgen_sim STATIC
   src/reference/waypoint_finder.cpp
   src/report/indicators.cpp
   src/report/line_plot.cpp
-  src/report/png_writer.cpp
-  src/report/raster_canvas.cpp
+  src/report/plot_file.cpp
   src/report/run_log_csv.cpp
   src/report/run_plots.cpp
   src/road/centre_line_csv.cpp
@@ -35,10 +34,11 @@ target_link_libraries(mpcgen_sim PUBLIC Threads::Threads)  # the robustness swee
 # GSL's B-splines for the centre-line smoothing spline, Eigen's sparse Cholesky for its normal
 # equations, yaml-cpp for vehicle files.
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # the plots: PNG, SVG, PDF surfaces and text
 if(NOT TARGET Eigen3::Eigen)
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 endif()
-target_link_libraries(mpcgen_sim PRIVATE PkgConfig::GSL Eigen3::Eigen yaml-cpp)
+target_link_libraries(mpcgen_sim PRIVATE PkgConfig::GSL PkgConfig::CAIRO Eigen3::Eigen yaml-cpp)
 target_compile_features(mpcgen_sim PUBLIC cxx_std_17)
 target_compile_options(mpcgen_sim PRIVATE -Wall -Wextra)
 
@@ -66,6 +66,7 @@ set(MPCGEN_SIM_VARIANTS
   dyn_coupled_hp25_free
   dyn_coupled_hp25_row_soft
   dyn_coupled_hp25_runtime
+  kin_lat_hp25_runtime
   dyn_coupled_hp25_shifted
 )
 
@@ -94,14 +95,25 @@ endforeach()
 add_library(mpcgen_sweep STATIC
   src/sweep/sweep_job.cpp
   src/sweep/sweep_merge.cpp
+  src/sweep/sweep_plot.cpp
   src/sweep/sweep_scripts.cpp
   src/sweep/sweep_spec.cpp
 )
 target_link_libraries(mpcgen_sweep PUBLIC mpcgen_sim PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_options(mpcgen_sweep PRIVATE -Wall -Wextra)
 
-add_executable(mpcsim cli/mpcsim.cpp cli/sweep_commands.cpp)
-target_link_libraries(mpcsim PRIVATE mpcgen_sim_variants mpcgen_sweep CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Closed-loop tuning (docs/simulator.md "Tuning"): weights files, tuning specs, NLopt's search.
+find_package(NLopt CONFIG REQUIRED)
+add_library(mpcgen_tune STATIC
+  src/tune/tuner.cpp
+  src/tune/tune_spec.cpp
+  src/tune/weights_file.cpp
+)
+target_link_libraries(mpcgen_tune PUBLIC mpcgen_sweep PRIVATE yaml-cpp NLopt::nlopt)
+target_compile_options(mpcgen_tune PRIVATE -Wall -Wextra)
+
+add_executable(mpcsim cli/mpcsim.cpp cli/sweep_commands.cpp cli/tune_command.cpp)
+target_link_libraries(mpcsim PRIVATE mpcgen_sim_variants mpcgen_tune CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(mpcsim PRIVATE -Wall -Wextra)
 if(MPCGEN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
