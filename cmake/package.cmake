@@ -5,6 +5,12 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
+# `cmake --install` and cpack install what `cmake --build` built (the generator and its name
+# reader) without first bringing all targets up to date: "all" holds the cross-compiled and
+# qemu-run embedded checks, whose commands rerun every time (package.debian took 258 s of the
+# test suite with the dependency, most of it rebuilding them).
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
+
 set(MPCGEN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/mpcgen)
 set(MPCGEN_INSTALL_BINDINGSDIR ${CMAKE_INSTALL_DATADIR}/mpcgen/bindings)
 install(TARGETS mpcgen mpcgen-solver-name RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
