@@ -110,6 +110,7 @@ Json ir_to_json(const ProblemIR& ir) {
     for (const auto& r : rows) {
       list.push_back({{"kind", r.is_rate ? "rate" : "bound"}, {"input", d.model.inputs[static_cast<std::size_t>(r.input)]},
                       {"lower", r.lower}, {"upper", r.upper}, {"slack", r.slack}, {"local_row", r.local_row}});
+      if (ir.soft_rows) list.back()["soft_set"] = r.soft_set;  // only then, so other manifests keep their hash
     }
     return list;
   };
@@ -118,6 +119,7 @@ Json ir_to_json(const ProblemIR& ir) {
   for (const auto& r : ir.state_rows) {
     state_rows.push_back({{"kind", r.relative_to_reference ? "tube" : "bound"}, {"state", d.model.states[static_cast<std::size_t>(r.state)]},
                           {"lower", r.lower}, {"upper", r.upper}, {"slack", r.slack}, {"local_row", r.local_row}});
+    if (ir.soft_rows) state_rows.back()["soft_set"] = r.soft_set;
   }
   j["qp_layout"] = {{"slacks", slacks},
                     {"input_box_lower", ir.input_lower},
@@ -128,6 +130,14 @@ Json ir_to_json(const ProblemIR& ir) {
                     {"state_rows", state_rows},
                     {"state_rows_per_stage", ir.state_rows_per_stage},
                     {"state_rows_offset", ir.state_rows_offset}};
+  if (ir.soft_rows) {  // Solution::slack's sets; each shared (its slack variable) or per row
+    Json sets = Json::array();
+    for (const auto& s : ir.soft_sets) {
+      sets.push_back({{"set", s.constraint_set}, {"per_row", s.slack < 0}, {"slack", s.slack}, {"linear_weight", s.linear_weight},
+                      {"quadratic_weight", s.quadratic_weight}});
+    }
+    j["qp_layout"]["soft_sets"] = sets;
+  }
   if (ir.distinct_first_step) {  // step 0's rows, then steps 1..Hc-1 at input_rows_offset + first_step_rows_count
     j["qp_layout"]["first_step"] = d.constraints.rate_first_step == FirstStep::kFree ? "free" : "soft";
     j["qp_layout"]["first_step_rows"] = input_row_list(ir.first_step_rows);
@@ -155,6 +165,7 @@ Json ir_to_json(const ProblemIR& ir) {
     for (const auto& r : ir.terminal_rows) {
       Json row = {{"kind", r.kind == TerminalKind::kBound ? "bound" : r.kind == TerminalKind::kGeneral ? "general" : "equality"},
                   {"slack", r.slack}, {"local_row", r.local_row}};
+      if (ir.soft_rows) row["soft_set"] = r.soft_set;
       if (r.kind == TerminalKind::kBound) {
         row["state"] = d.model.states[static_cast<std::size_t>(r.state)];
         row["lower"] = r.lower;

@@ -56,7 +56,7 @@ TYPED_TEST(BehaviourTest, HardBoundsUnreachableWithinRateIsInfeasible) {
   bool hard_rate_row = false;
   for (const auto& spec : ir["qp_layout"]["input_rows"]) {
     if (spec["kind"] == "rate" && spec["input"].template get<std::string>() == T::input_name(0)) {
-      if (spec["slack"].template get<int>() >= 0) GTEST_SKIP() << "soft rates keep this QP feasible";
+      if (spec["slack"].template get<int>() >= 0 || spec.value("soft_set", -1) >= 0) GTEST_SKIP() << "soft rates keep this QP feasible";
       hard_rate_row = true;
     }
   }

@@ -46,7 +46,7 @@ HardLimits hard_limits(const nlohmann::json& ir, const std::vector<std::string>&
   h.rate_upper.assign(nu, 1e20);
   auto rates = [&](const nlohmann::json& rows, std::vector<double>& lo, std::vector<double>& hi) {
     for (const auto& row : rows) {
-      if (row["kind"] != "rate" || row["slack"].get<int>() >= 0) continue;
+      if (row["kind"] != "rate" || row["slack"].get<int>() >= 0 || row.value("soft_set", -1) >= 0) continue;  // soft
       for (std::size_t q = 0; q < nu; ++q)
         if (row["input"].get<std::string>() == inputs[q]) {
           lo[q] = std::max(lo[q], row["lower"].get<double>());

@@ -2,7 +2,9 @@
 // variant), with instances in which input bounds, input rates and the tube are active.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <vector>
 
 #include "ipopt_qp.h"
 #include "scenario.h"
@@ -18,11 +20,30 @@ template <class T>
 class QpIpoptTest : public ::testing::Test {};
 TYPED_TEST_SUITE(QpIpoptTest, AllVariants, VariantName);
 
+// The rows of T's QP that are soft per row (row_penalty > 0: each side costs rho v + q v^2 for
+// its violation v, held in the QP solver's dual).
+template <class T>
+std::vector<int> soft_rows(const typename T::Workspace& ws) {
+  std::vector<int> rows;
+  if constexpr (T::kSoftRows) {
+    for (int r = 0; r < T::kNumConstraints; ++r)
+      if (ws.qp.row_penalty[r] > 0 && ws.qp.row_penalty[r] < 1e20) rows.push_back(r);
+  } else {
+    (void)ws;
+  }
+  return rows;
+}
+
+// T's QP as Ipopt gets it. A row soft per row is written out the textbook way, with two elastic
+// variables v_lo, v_hi >= 0 after T's variables: lbA <= a.x + v_lo - v_hi <= ubA, each costing
+// rho v + q v^2.
 template <class T>
 ref::DenseQp to_reference(const typename T::Workspace& ws) {
   const auto& q = ws.qp;
-  const int n = T::kNumVariables, m = T::kNumConstraints;
-  ref::DenseQp out{Eigen::MatrixXd(n, n), VectorXd(n), Eigen::MatrixXd(m, n), VectorXd(m), VectorXd(m), VectorXd(n), VectorXd(n)};
+  const std::vector<int> soft = soft_rows<T>(ws);
+  const int n = T::kNumVariables, m = T::kNumConstraints, n_all = n + 2 * static_cast<int>(soft.size());
+  ref::DenseQp out{Eigen::MatrixXd::Zero(n_all, n_all), VectorXd::Zero(n_all), Eigen::MatrixXd::Zero(m, n_all), VectorXd(m), VectorXd(m),
+                   VectorXd::Zero(n_all), VectorXd::Constant(n_all, ref::kNoBound)};
   for (int r = 0; r < n; ++r) {
     out.f(r) = q.f[r];
     out.lb(r) = q.lb[r];
@@ -34,7 +55,39 @@ ref::DenseQp to_reference(const typename T::Workspace& ws) {
     out.ubA(r) = q.ubA[r];
     for (int c = 0; c < n; ++c) out.A(r, c) = q.a_at(r, c);
   }
+  if constexpr (T::kSoftRows) {
+    for (std::size_t k = 0; k < soft.size(); ++k) {
+      const int r = soft[k];
+      for (int side = 0; side < 2; ++side) {
+        const int v = n + 2 * static_cast<int>(k) + side;
+        out.A(r, v) = side == 0 ? 1.0 : -1.0;
+        out.f(v) = q.row_penalty[r];
+        out.H(v, v) = 2 * q.row_quadratic[r];
+      }
+    }
+  }
   return out;
+}
+
+// Our solution in the reference's variables: each elastic variable at its row side's violation,
+// and the multiplier of its bound v >= 0 from its stationarity (rho + 2q v + c y_row + y_v = 0,
+// c = +-1): complementarity and sign then test that a violated side carries exactly rho + 2q v.
+struct Extended {
+  VectorXd x, y_bounds;
+};
+Extended extend(const ref::DenseQp& qp, int n, const VectorXd& x, const VectorXd& y_rows, const VectorXd& y_bounds) {
+  const int n_all = static_cast<int>(qp.f.size());
+  Extended e{VectorXd::Zero(n_all), VectorXd::Zero(n_all)};
+  e.x.head(n) = x;
+  e.y_bounds.head(n) = y_bounds;
+  for (int v = n; v < n_all; ++v) {
+    int r = 0;
+    while (qp.A(r, v) == 0) ++r;
+    const double c = qp.A(r, v), value = qp.A.row(r).head(n).dot(x);
+    e.x(v) = c > 0 ? std::max(0.0, qp.lbA(r) - value) : std::max(0.0, value - qp.ubA(r));
+    e.y_bounds(v) = -(qp.f(v) + qp.H(v, v) * e.x(v) + c * y_rows(r));
+  }
+  return e;
 }
 
 // Which constraint kinds are active at x (within 1e-7 of a bound).
@@ -110,17 +163,18 @@ TYPED_TEST(QpIpoptTest, SolutionsMatchIpoptOn200Instances) {
     }
     for (int r = 0; r < T::kNumConstraints; ++r) y_rows(r) = result.y_rows[r];
 
+    const Extended ours = extend(qp, T::kNumVariables, x, y_rows, y_bounds);
     const int ns = static_cast<int>(ir["qp_layout"]["slacks"].size());
     const ref::KktResiduals expected_kkt = expected.kkt;
     for (int v = ns; v < T::kNumVariables; ++v) {
       ASSERT_NEAR(x(v), expected.x(v), 1e-6) << "input variable " << v << ", trial " << trial << ", iterations "
                                              << result.iterations << ", Ipopt polished " << expected.polished
-                                             << ", KKT ours " << ref::kkt_residuals(qp, x, y_rows, y_bounds).max()
+                                             << ", KKT ours " << ref::kkt_residuals(qp, ours.x, y_rows, ours.y_bounds).max()
                                              << ", Ipopt's " << expected_kkt.max();
     }
-    const double objective = ref::objective(qp, x);
+    const double objective = ref::objective(qp, ours.x);
     ASSERT_NEAR(objective, expected.objective, 1e-8 * std::max(1.0, std::fabs(expected.objective))) << "trial " << trial;
-    const ref::KktResiduals kkt = ref::kkt_residuals(qp, x, y_rows, y_bounds);
+    const ref::KktResiduals kkt = ref::kkt_residuals(qp, ours.x, y_rows, ours.y_bounds);
     const double scale = 1 + qp.H.cwiseAbs().maxCoeff();
     EXPECT_LT(kkt.stationarity, 1e-7 * scale) << "trial " << trial;
     EXPECT_LT(kkt.primal, 1e-8) << "trial " << trial;
