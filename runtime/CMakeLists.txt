@@ -64,6 +64,7 @@ set(MPCGEN_SIM_VARIANTS
   kin_coupled_hp25_free
   dyn_lat_hp25_free
   dyn_coupled_hp25_free
+  dyn_coupled_hp25_row_soft
   dyn_coupled_hp25_runtime
   kin_lat_hp25_runtime
   dyn_coupled_hp25_shifted

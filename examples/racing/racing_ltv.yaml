@@ -30,6 +30,7 @@ constraints:
     soft:
       weight: 1000
       quadratic_weight: 100
+      slack: shared
   general:
     rows:
       left_boundary:           # the front axle stays right of the left edge: upper = edge offset
@@ -43,6 +44,7 @@ constraints:
     soft:
       weight: 10000
       quadratic_weight: 1000
+      slack: shared
   terminal_general:
     rows:
       left_boundary:
@@ -52,5 +54,6 @@ constraints:
     soft:
       weight: 10000
       quadratic_weight: 1000
+      slack: shared
 solver:
   max_iterations: 1000

@@ -150,7 +150,9 @@ RuntimeDataCode runtime_data_code(const ProblemIR& ir) {
     code.types.push_back("struct " + std::string(s.type) + " {" + members + " };  // " + s.meaning);
   }
   if (!penalties.empty()) {
-    code.types.push_back("struct SoftPenalty { Scalar weight; Scalar quadratic_weight; };  // rho s + q s^2, rho >= 0, q > 0");
+    code.types.push_back("// rho s + q s^2 on a shared slack s (rho >= 0, q > 0), or rho v on each row side's violation v of a");
+    code.types.push_back("// set soft per row (rho > 0, q = 0: exact L1).");
+    code.types.push_back("struct SoftPenalty { Scalar weight; Scalar quadratic_weight; };");
   }
   code.types.push_back("// The problem data given at solve time (the description's 'runtime' keys), in SI units;");
   code.types.push_back("// default_data() fills the description's values. Weights are indexed by state:: / input::");
@@ -206,7 +208,7 @@ RuntimeDataCode runtime_data_code(const ProblemIR& ir) {
                           std::to_string(members.size()) + ", \"" + join_words(members) + "\"},");
   }
   for (const auto& p : penalties) {
-    code.types.push_back("  SoftPenalty " + p.field + ";  // of the set's slack");
+    code.types.push_back("  SoftPenalty " + p.field + (p.defaults.shared ? ";  // of the set's shared slack" : ";  // of each row of the set (per row)"));
     code.defaults.push_back("data." + p.field + " = {" + literal(p.defaults.linear_weight) + ", " +
                             literal(p.defaults.quadratic_weight) + "};");
     code.fields.push_back("{\"" + p.field + "\", static_cast<int>(offsetof(RuntimeData, " + p.field +
@@ -265,7 +267,7 @@ std::vector<Kernel> runtime_data_kernels(const ProblemIR& ir) {
     for (const auto& t : tests) check.lines.push_back(std::string(per_stage(s.runtime) ? "  " : "") + "note(reason, " + t + ");");
     if (per_stage(s.runtime)) check.lines.push_back("}");
   }
-  for (const auto& p : penalties) check.lines.push_back("note(reason, check_penalty(data." + p.field + "));");
+  for (const auto& p : penalties) check.lines.push_back("note(reason, check_penalty(data." + p.field + ", " + (p.defaults.shared ? "false" : "true") + "));");
   check.lines.push_back("return reason;");
   kernels.push_back(check);
   return kernels;
@@ -309,15 +311,19 @@ std::string state_row_limit(const ProblemIR& ir, const StateRowSpec& spec, bool 
   return field_access("state_bounds", set, "i") + "." + name + (upper ? ".upper" : ".lower");
 }
 
-std::string slack_penalty(const ProblemIR& ir, int slack, bool quadratic) {
+std::string soft_penalty(const ProblemIR& ir, const std::string& constraint_set, double value, bool quadratic) {
   const Constraints& c = ir.description.constraints;
+  const bool runtime = (constraint_set == "input_bounds" && c.input_bounds.soft_runtime) ||
+                       (constraint_set == "input_rates" && c.input_rates.soft_runtime) ||
+                       (constraint_set == "tube" && c.tube.soft_runtime) ||
+                       (constraint_set == "state_bounds" && c.state_bounds.soft_runtime);
+  if (!runtime) return cpp_literal(value, ir.description.solver.precision);
+  return "in.data." + constraint_set + "_soft." + (quadratic ? "quadratic_weight" : "weight");
+}
+
+std::string slack_penalty(const ProblemIR& ir, int slack, bool quadratic) {
   const SlackVariable& s = ir.slacks[static_cast<std::size_t>(slack)];
-  const bool runtime = (s.constraint_set == "input_bounds" && c.input_bounds.soft_runtime) ||
-                       (s.constraint_set == "input_rates" && c.input_rates.soft_runtime) ||
-                       (s.constraint_set == "tube" && c.tube.soft_runtime) ||
-                       (s.constraint_set == "state_bounds" && c.state_bounds.soft_runtime);
-  if (!runtime) return cpp_literal(quadratic ? s.quadratic_weight : s.linear_weight, ir.description.solver.precision);
-  return "in.data." + s.constraint_set + "_soft." + (quadratic ? "quadratic_weight" : "weight");
+  return soft_penalty(ir, s.constraint_set, quadratic ? s.quadratic_weight : s.linear_weight, quadratic);
 }
 
 }  // namespace mpcgen

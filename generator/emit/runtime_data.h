@@ -27,6 +27,8 @@ std::vector<Kernel> runtime_data_kernels(const ProblemIR& ir);
 std::string box_limit(const ProblemIR& ir, int input, bool upper);
 std::string input_row_limit(const ProblemIR& ir, const InputRowSpec& spec, bool upper);
 std::string state_row_limit(const ProblemIR& ir, const StateRowSpec& spec, bool upper);
+// The penalty of a soft set (a literal, or its Input::data field when declared run-time).
+std::string soft_penalty(const ProblemIR& ir, const std::string& constraint_set, double value, bool quadratic);
 std::string slack_penalty(const ProblemIR& ir, int slack, bool quadratic);
 
 }  // namespace mpcgen

@@ -1,6 +1,7 @@
 #include "emit/solver_emitter.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "emit/ir_json.h"
 #include "emit/general_rows_emitter.h"
@@ -79,6 +80,8 @@ class Emitter {
     t.set("horizon", std::to_string(ir_.horizon));
     t.set("control_horizon", std::to_string(ir_.control_horizon));
     t.set("num_slacks", std::to_string(ir_.slacks.size()));
+    t.set("num_soft_sets", std::to_string(ir_.soft_sets.size()));
+    t.set("soft_rows_flag", flag(ir_.soft_rows));
     t.set("num_variables", std::to_string(ir_.num_variables));
     t.set("num_constraints", std::to_string(ir_.num_constraints));
     t.set("a_values", std::to_string(ir_.A.num_variable));
@@ -149,6 +152,7 @@ class Emitter {
       slacks.push_back(item);
     }
     t.set("slacks", slacks);
+    add_soft_sets(t);
     data box{data::type::list};
     for (int u = 0; u < ir_.nu; ++u) {
       if (ir_.input_lower[static_cast<std::size_t>(u)] <= -1e20 && ir_.input_upper[static_cast<std::size_t>(u)] >= 1e20) continue;
@@ -209,6 +213,32 @@ class Emitter {
     t.set("stage_weights", literal_list(stage_weights));
     t.set("control_step_weights", literal_list(control_step_weights));
     t.set("rate_scales", literal_list(rate_scales));
+  }
+
+  // Soft sets: Solution::slack[set] is a shared slack variable, or (per row) the largest
+  // violation of the set's rows, whose penalties the QP carries (kRowSoftSet maps rows to sets;
+  // a run-time penalty is read from Input::data when condense() fills the rows' penalties).
+  void add_soft_sets(data& t) const {
+    t.set("soft_rows", section(ir_.soft_rows));
+    data shared{data::type::list};
+    std::string penalties, quadratics;
+    for (std::size_t k = 0; k < ir_.soft_sets.size(); ++k) {
+      const SoftSet& s = ir_.soft_sets[k];
+      const bool per_row = s.slack < 0;
+      penalties += (k ? ", " : "") + (per_row ? soft_penalty(ir_, s.constraint_set, s.linear_weight, false) : literal(0.0));
+      quadratics += (k ? ", " : "") + literal(per_row ? s.quadratic_weight : 0.0);  // per row: 0 (check_data)
+      if (per_row) continue;
+      data item;
+      item.set("set", std::to_string(k));
+      item.set("slack", std::to_string(s.slack));
+      shared.push_back(item);
+    }
+    t.set("shared_slacks", shared);
+    t.set("soft_set_penalties", penalties);
+    t.set("soft_set_quadratics", quadratics);
+    std::string rows;
+    for (std::size_t r = 0; r < ir_.row_soft_set.size(); ++r) rows += (r ? ", " : "") + std::to_string(ir_.row_soft_set[r]);
+    t.set("row_soft_sets", rows);
   }
 
   // Run-time weights: the condensing passes the weight of the stage (W_at) to apply_W, and

@@ -1,6 +1,7 @@
 #include "ir/lowering.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "ir/discretization.h"
 #include "symbolic/expression_parser.h"
@@ -154,25 +155,66 @@ void lower_dynamics(const Description& d, ProblemIR& ir) {
   check_emitted_numbers(d, ir, constant_values);
 }
 
-int add_slack(ProblemIR& ir, const std::optional<SoftPenalty>& soft, const std::string& set) {
+// The soft set's index in ir.soft_sets (-1: hard); a shared one also gets its slack variable.
+int add_soft_set(ProblemIR& ir, const std::optional<SoftPenalty>& soft, const std::string& set) {
   if (!soft) return -1;
-  ir.slacks.push_back({set, soft->linear_weight, soft->quadratic_weight});
-  return static_cast<int>(ir.slacks.size()) - 1;
+  SoftSet s{set, soft->linear_weight, soft->quadratic_weight, -1};
+  if (soft->shared) {
+    s.slack = static_cast<int>(ir.slacks.size());
+    ir.slacks.push_back({set, soft->linear_weight, soft->quadratic_weight});
+  } else {
+    ir.soft_rows = true;
+  }
+  ir.soft_sets.push_back(s);
+  return static_cast<int>(ir.soft_sets.size()) - 1;
+}
+
+// ir.row_soft_set from the row offsets laid out above: the QP rows a per-row soft set penalises.
+void assign_row_soft_sets(ProblemIR& ir) {
+  ir.row_soft_set.assign(static_cast<std::size_t>(ir.num_constraints), -1);
+  auto mark = [&ir](int first_row, const auto& spec) {
+    if (!spec.per_row()) return;
+    const std::size_t r = static_cast<std::size_t>(first_row + spec.local_row);
+    if (r >= ir.row_soft_set.size()) throw std::logic_error("soft row outside the QP rows");
+    ir.row_soft_set[r] = spec.soft_set;
+  };
+  for (int j = 0; j < ir.control_horizon; ++j) {
+    const bool first = ir.distinct_first_step && j == 0;
+    const int base = !ir.distinct_first_step ? j * ir.input_rows_per_stage
+                     : first                 ? 0
+                                             : ir.first_step_rows_count + (j - 1) * ir.input_rows_per_stage;
+    for (const auto& s : first ? ir.first_step_rows : ir.input_rows) mark(base, s);
+  }
+  for (int i = 1; i <= ir.horizon; ++i)
+    for (const auto& s : ir.state_rows) mark(ir.state_rows_offset + (i - 1) * ir.state_rows_per_stage, s);
+  for (const auto& s : ir.general_first_rows) mark(ir.general_rows_offset, s);
+  for (int i = 1; i < ir.horizon; ++i)
+    for (const auto& s : ir.general_rows)
+      mark(ir.general_rows_offset + ir.general_first_rows_count + (i - 1) * ir.general_rows_per_stage, s);
+  for (const auto& s : ir.terminal_rows) mark(ir.terminal_rows_offset, s);
 }
 
 void lay_out_qp(const Description& d, ProblemIR& ir) {
   const Constraints& c = d.constraints;
   // Slacks come first in x, so that every row's nonzero columns form one contiguous span.
-  const int input_bound_slack = add_slack(ir, c.input_bounds.soft, "input_bounds");
-  const int rate_slack = add_slack(ir, c.input_rates.soft, "input_rates");
-  const int first_rate_slack =
-      c.rate_first_step == FirstStep::kSoft && !c.input_rates.empty() ? add_slack(ir, c.rate_first_step_soft, "input_rates_first_step") : -1;
-  const int tube_slack = add_slack(ir, c.tube.soft, "tube");
-  const int state_bound_slack = add_slack(ir, c.state_bounds.soft, "state_bounds");
-  const int general_slack = add_slack(ir, c.general.soft, "general");
-  const int terminal_bound_slack = add_slack(ir, c.terminal_bounds.soft, "terminal_bounds");
-  const int terminal_general_slack = add_slack(ir, c.terminal_general.soft, "terminal_general");
-  const int terminal_equality_slack = add_slack(ir, c.terminal_equality.soft, "terminal_equality");
+  const int input_bound_set = add_soft_set(ir, c.input_bounds.soft, "input_bounds");
+  const int rate_set = add_soft_set(ir, c.input_rates.soft, "input_rates");
+  const int first_rate_set = c.rate_first_step == FirstStep::kSoft && !c.input_rates.empty()
+                                 ? add_soft_set(ir, c.rate_first_step_soft, "input_rates_first_step")
+                                 : -1;
+  const int tube_set = add_soft_set(ir, c.tube.soft, "tube");
+  const int state_bound_set = add_soft_set(ir, c.state_bounds.soft, "state_bounds");
+  const int general_set = add_soft_set(ir, c.general.soft, "general");
+  const int terminal_bound_set = add_soft_set(ir, c.terminal_bounds.soft, "terminal_bounds");
+  const int terminal_general_set = add_soft_set(ir, c.terminal_general.soft, "terminal_general");
+  const int terminal_equality_set = add_soft_set(ir, c.terminal_equality.soft, "terminal_equality");
+  auto slack_of = [&ir](int set) { return set < 0 ? -1 : ir.soft_sets[static_cast<std::size_t>(set)].slack; };
+  const int input_bound_slack = slack_of(input_bound_set), rate_slack = slack_of(rate_set);
+  const int first_rate_slack = slack_of(first_rate_set), tube_slack = slack_of(tube_set);
+  const int state_bound_slack = slack_of(state_bound_set), general_slack = slack_of(general_set);
+  const int terminal_bound_slack = slack_of(terminal_bound_set);
+  const int terminal_general_slack = slack_of(terminal_general_set);
+  const int terminal_equality_slack = slack_of(terminal_equality_set);
   ir.num_variables = static_cast<int>(ir.slacks.size()) + ir.control_horizon * ir.nu;
 
   ir.input_lower.assign(static_cast<std::size_t>(ir.nu), -kInfinity);
@@ -180,16 +222,16 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
   int row = 0;
   auto rows_of = [](int slack) { return slack < 0 ? 1 : 2; };  // a soft two-sided row splits in two
   for (const auto& b : c.input_bounds.limits) {
-    if (input_bound_slack < 0) {
+    if (input_bound_set < 0) {
       ir.input_lower[static_cast<std::size_t>(b.input)] = b.lower;
       ir.input_upper[static_cast<std::size_t>(b.input)] = b.upper;
     } else {
-      ir.input_rows.push_back({false, b.input, b.lower, b.upper, input_bound_slack, row});
+      ir.input_rows.push_back({false, b.input, b.lower, b.upper, input_bound_slack, row, input_bound_set});
       row += rows_of(input_bound_slack);
     }
   }
   for (const auto& r : c.input_rates.limits) {
-    ir.input_rows.push_back({true, r.input, -r.per_step, r.per_step, rate_slack, row});
+    ir.input_rows.push_back({true, r.input, -r.per_step, r.per_step, rate_slack, row, rate_set});
     row += rows_of(rate_slack);
   }
   ir.input_rows_per_stage = row;
@@ -200,7 +242,10 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
     row = 0;
     for (InputRowSpec spec : ir.input_rows) {
       if (spec.is_rate && c.rate_first_step == FirstStep::kFree) continue;
-      if (spec.is_rate) spec.slack = first_rate_slack;
+      if (spec.is_rate) {
+        spec.slack = first_rate_slack;
+        spec.soft_set = first_rate_set;
+      }
       spec.local_row = row;
       row += rows_of(spec.slack);
       ir.first_step_rows.push_back(spec);
@@ -210,11 +255,11 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
 
   row = 0;
   for (const auto& t : c.tube.limits) {
-    ir.state_rows.push_back({t.state, true, -t.epsilon, t.epsilon, tube_slack, row});
+    ir.state_rows.push_back({t.state, true, -t.epsilon, t.epsilon, tube_slack, row, tube_set});
     row += rows_of(tube_slack);
   }
   for (const auto& b : c.state_bounds.limits) {
-    ir.state_rows.push_back({b.state, false, b.lower, b.upper, state_bound_slack, row});
+    ir.state_rows.push_back({b.state, false, b.lower, b.upper, state_bound_slack, row, state_bound_set});
     row += rows_of(state_bound_slack);
   }
   ir.state_rows_per_stage = row;
@@ -228,7 +273,7 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
   row = 0;
   for (std::size_t k = 0; k < c.general.rows.size(); ++k) {
     const GeneralRow& g = c.general.rows[k];
-    GeneralRowSpec spec{static_cast<int>(k), g.states, g.inputs, general_slack, row};
+    GeneralRowSpec spec{static_cast<int>(k), g.states, g.inputs, general_slack, row, general_set};
     ir.general_rows.push_back(spec);
     row += rows_of(general_slack);
     if (!g.inputs.empty()) {
@@ -243,21 +288,23 @@ void lay_out_qp(const Description& d, ProblemIR& ir) {
 
   row = 0;
   for (const auto& b : c.terminal_bounds.limits) {
-    ir.terminal_rows.push_back({TerminalKind::kBound, b.state, -1, b.lower, b.upper, terminal_bound_slack, row});
+    ir.terminal_rows.push_back({TerminalKind::kBound, b.state, -1, b.lower, b.upper, terminal_bound_slack, row, terminal_bound_set});
     row += rows_of(terminal_bound_slack);
   }
   for (std::size_t k = 0; k < c.terminal_general.rows.size(); ++k) {
     const GeneralRow& g = c.terminal_general.rows[k];
-    ir.terminal_general_rows.push_back({static_cast<int>(k), g.states, {}, terminal_general_slack, 0});
-    ir.terminal_rows.push_back({TerminalKind::kGeneral, -1, static_cast<int>(k), 0, 0, terminal_general_slack, row});
+    ir.terminal_general_rows.push_back({static_cast<int>(k), g.states, {}, terminal_general_slack, 0, terminal_general_set});
+    ir.terminal_rows.push_back({TerminalKind::kGeneral, -1, static_cast<int>(k), 0, 0, terminal_general_slack, row,
+                                terminal_general_set});
     row += rows_of(terminal_general_slack);
   }
   for (int s : c.terminal_equality.states) {
-    ir.terminal_rows.push_back({TerminalKind::kEquality, s, -1, 0, 0, terminal_equality_slack, row});
+    ir.terminal_rows.push_back({TerminalKind::kEquality, s, -1, 0, 0, terminal_equality_slack, row, terminal_equality_set});
     row += rows_of(terminal_equality_slack);
   }
   ir.terminal_rows_count = row;
   ir.num_constraints = ir.terminal_rows_offset + ir.terminal_rows_count;
+  assign_row_soft_sets(ir);
 }
 
 }  // namespace

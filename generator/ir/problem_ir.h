@@ -36,14 +36,25 @@ struct SlackVariable {
   double quadratic_weight = 0;
 };
 
+// Every soft constraint set, in the order of Solution::slack: a shared slack variable (slack >= 0)
+// or one exact penalty per row in the QP's dual (slack = -1, soft.shared false).
+struct SoftSet {
+  std::string constraint_set;
+  double linear_weight = 0;
+  double quadratic_weight = 0;
+  int slack = -1;  // QP variable of a shared slack
+};
+
 // A constraint on the input change u_j - u_{j-1} (u_{-1} = u_prev) or, for soft input
 // bounds, on u_j itself; instantiated for every j < Hc.
 struct InputRowSpec {
   bool is_rate = true;
   int input = 0;
   double lower = 0, upper = 0;  // absolute (bounds) or on the change (rates)
-  int slack = -1;               // QP variable index of the slack, -1 = hard
+  int slack = -1;               // QP variable index of a shared slack, -1 = none
   int local_row = 0;            // first row of this spec within one stage's block
+  int soft_set = -1;            // index into ProblemIR::soft_sets, -1 = hard
+  bool per_row() const { return soft_set >= 0 && slack < 0; }
 };
 
 // A constraint on one predicted state z_i, i = 1..Hp: either on the deviation from the
@@ -54,6 +65,8 @@ struct StateRowSpec {
   double lower = 0, upper = 0;
   int slack = -1;
   int local_row = 0;
+  int soft_set = -1;
+  bool per_row() const { return soft_set >= 0 && slack < 0; }
 };
 
 // A general linear row lower <= C_i z_i + D_i u_i <= upper of constraints.general at one stage,
@@ -64,6 +77,8 @@ struct GeneralRowSpec {
   std::vector<int> states, inputs;  // structurally nonzero columns of C and D
   int slack = -1;
   int local_row = 0;
+  int soft_set = -1;
+  bool per_row() const { return soft_set >= 0 && slack < 0; }
 };
 
 // A row on z_Hp: an absolute bound (terminal_bounds), a general row (terminal_general) or an
@@ -76,6 +91,8 @@ struct TerminalRowSpec {
   double lower = 0, upper = 0;   // kBound
   int slack = -1;
   int local_row = 0;
+  int soft_set = -1;
+  bool per_row() const { return soft_set >= 0 && slack < 0; }
 };
 
 struct ProblemIR {
@@ -100,6 +117,9 @@ struct ProblemIR {
 
   // QP layout: x = [slacks..., w_0, ..., w_{Hc-1}], w_j = u_j - uref_j.
   std::vector<SlackVariable> slacks;
+  std::vector<SoftSet> soft_sets;
+  bool soft_rows = false;  // some set is soft per row: the QP carries row penalties
+  std::vector<int> row_soft_set;  // per QP row: its per-row soft set, -1 if hard or split (shared slack)
   int num_variables = 0;
   std::vector<double> input_lower, input_upper;  // hard input bounds (box on w); +-inf if none
   std::vector<InputRowSpec> input_rows;  // per stage j < Hc

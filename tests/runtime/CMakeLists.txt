@@ -70,6 +70,19 @@ mpcsim_expect(LapsOnAnOpenRoadAreRejected 1 "--laps 2: .* is an open road"
 mpcsim_expect(UnknownVehicleIsRejected 1 "unknown vehicle preset 'beetle'" --vehicle beetle)
 mpcsim_expect(HelpShowsDefaults 0 "--friction-margin FLOAT[^\n]*=0.85\n.*--max-time FLOAT[^\n]*=60" --help)
 
+# The cart-pole of issue #9 in closed loop: per row and shared, each with P alone and with a
+# cost-to-go (the two test problems under problems/).
+if(TARGET mpcgen_solver_cartpole AND TARGET mpcgen_solver_cartpole_shared)
+  foreach(problem cartpole_row_short cartpole_shared_tail)
+    mpcgen_add_solver(test_solver_${problem} DESCRIPTION ${CMAKE_CURRENT_SOURCE_DIR}/problems/${problem}.yaml)
+  endforeach()
+  add_executable(mpcgen_cartpole_test test_cartpole.cpp)
+  target_link_libraries(mpcgen_cartpole_test PRIVATE mpcgen_solver_cartpole mpcgen_solver_cartpole_shared test_solver_cartpole_row_short
+                                                     test_solver_cartpole_shared_tail GTest::gtest_main)
+  target_compile_options(mpcgen_cartpole_test PRIVATE -Wall -Wextra)
+  gtest_discover_tests(mpcgen_cartpole_test)
+endif()
+
 # Sweeps (runtime/src/sweep): spec expansion and errors, merge tables, and a small sweep through
 # mpcsim on local threads, GNU parallel and Slurm (test_sweep_runners.cpp says what runs where).
 add_executable(mpcgen_sweep_tests test_sweep_spec.cpp test_sweep_merge.cpp test_sweep_plot.cpp test_sweep_runners.cpp)

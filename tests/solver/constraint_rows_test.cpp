@@ -13,6 +13,7 @@
 #include "general_rows.h"
 #include "mpc_reference.h"
 #include "soft_rows.h"
+#include "soft_rows_per_row.h"
 #include "terminal_rows.h"
 
 namespace {
@@ -28,7 +29,8 @@ MatrixXd diagonal(std::initializer_list<double> values) {
   return v.asDiagonal();
 }
 
-// The problems of tests/solver/problems/{general_rows,terminal_rows,soft_rows}.yaml, written again.
+// The problems of tests/solver/problems/{general_rows,terminal_rows,soft_rows,soft_rows_per_row}.yaml,
+// written again.
 mpc_reference::Problem base_problem(int hp, int hc, double u_limit) {
   mpc_reference::Problem p;
   p.hp = hp;
@@ -77,6 +79,19 @@ mpc_reference::Problem problem_of<soft_rows::Traits>() {
   p.terminal_equal_penalty = {40, 10};
   return p;
 }
+
+// soft_rows.yaml with each set soft per row (exact L1, no quadratic term).
+template <>
+mpc_reference::Problem problem_of<soft_rows_per_row::Traits>() {
+  auto p = problem_of<soft_rows::Traits>();
+  p.general_penalty = {50, 0, true};
+  p.terminal_rows_penalty = {30, 0, true};
+  p.terminal_equal_penalty = {40, 0, true};
+  return p;
+}
+
+template <class T>
+constexpr bool kSoftProblem = std::is_same_v<T, soft_rows::Traits> || std::is_same_v<T, soft_rows_per_row::Traits>;
 
 constexpr double kNone = 1e20;
 
@@ -222,7 +237,7 @@ mpc_reference::Data random_instance(std::mt19937& rng, typename T::Input& in, co
     in.terminal_lower[0] = d.terminal_lower(0);
     in.terminal_upper[0] = d.terminal_upper(0);
   }
-  if constexpr (std::is_same_v<T, soft_rows::Traits>) {
+  if constexpr (kSoftProblem<T>) {
     for (int s = 0; s < nx; ++s) in.terminal_target[s] = d.terminal_target(s);
   }
   return d;
@@ -240,7 +255,8 @@ int binding_rows(const ref::DenseQp& qp, const VectorXd& x, int first_row) {
 
 template <class T>
 class ConstraintRowsTest : public ::testing::Test {};
-using ConstraintRowsSolvers = ::testing::Types<general_rows::Traits, terminal_rows::Traits, soft_rows::Traits>;
+using ConstraintRowsSolvers =
+    ::testing::Types<general_rows::Traits, terminal_rows::Traits, soft_rows::Traits, soft_rows_per_row::Traits>;
 struct SolverName {
   template <class T>
   static std::string GetName(int) { return T::kName; }
@@ -276,7 +292,21 @@ TYPED_TEST(ConstraintRowsTest, SolutionsMatchIpoptOnTheDenseFormulation) {
       EXPECT_NEAR(sol.slack[k], expected.x(reference.num_inputs + k), 1e-6) << "slack " << k << ", trial " << trial;
       slack_positive += sol.slack[k] > 1e-6;
     }
-    const double cost = mpc_reference::mpc_cost(problem, data, expected.x);
+    // Per row: Solution::slack[set] is the largest violation of the set's rows.
+    double elastic_cost = 0;
+    std::vector<double> largest(static_cast<std::size_t>(T::kNumSoftSets > 0 ? T::kNumSoftSets : 1), 0.0);
+    for (const auto& e : reference.elastic) {
+      const double v = std::max(0.0, expected.x(e.variable));
+      elastic_cost += e.penalty * v;
+      largest[static_cast<std::size_t>(e.soft_set)] = std::max(largest[static_cast<std::size_t>(e.soft_set)], v);
+    }
+    if (!reference.elastic.empty()) {
+      for (int k = 0; k < T::kNumSoftSets; ++k) {
+        EXPECT_NEAR(sol.slack[k], largest[static_cast<std::size_t>(k)], 1e-6) << "set " << k << ", trial " << trial;
+        slack_positive += sol.slack[k] > 1e-6;
+      }
+    }
+    const double cost = mpc_reference::mpc_cost(problem, data, expected.x) + elastic_cost;
     EXPECT_NEAR(info.objective, cost, 1e-7 * (1 + std::fabs(cost))) << "trial " << trial;
     // Rows of the new sets that bind at the optimum (the rate rows come first in the reference).
     const int rate_rows = problem.rate.size() > 0 ? problem.hc * T::kNumInputs : 0;
@@ -285,7 +315,7 @@ TYPED_TEST(ConstraintRowsTest, SolutionsMatchIpoptOnTheDenseFormulation) {
     most_binding = std::max(most_binding, count);
   }
   EXPECT_GE(binding, kInstances / 2) << "the new rows must bind in most instances";
-  if (std::is_same_v<T, soft_rows::Traits>) EXPECT_GE(slack_positive, 20);
+  if (kSoftProblem<T>) EXPECT_GE(slack_positive, 20);
   std::printf("[ %s ] new rows binding in %d of %d instances (at most %d rows), positive slacks %d\n", T::kName, binding,
               kInstances, most_binding, slack_positive);
 }

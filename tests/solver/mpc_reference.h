@@ -18,7 +18,8 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 struct Penalty {
-  double linear = 0, quadratic = 0;  // rho s + q s^2
+  double linear = 0, quadratic = 0;  // rho s + q s^2 on one shared slack s
+  bool per_row = false;              // instead rho v on each row side's own violation v (exact L1)
 };
 
 enum class FirstStep { kApplied, kFree, kSoft };
@@ -64,25 +65,51 @@ struct Data {
   VectorXd terminal_target;                // empty: zref_Hp
 };
 
-// The slacks after the input-bound and first-step ones, in the emitted order.
+// The shared slacks after the input-bound and first-step ones, in the emitted order (a set soft
+// per row has none).
 struct ExtraSlacks {
   int general = -1, terminal_box = -1, terminal_rows = -1, terminal_equal = -1, count = 0;
 };
 inline ExtraSlacks extra_slacks(const Problem& p, int first) {
   ExtraSlacks e;
   int next = first;
-  if (!p.row_has_inputs.empty() && p.general_soft) e.general = next++;
-  if (!p.terminal_box_states.empty() && p.terminal_box_soft) e.terminal_box = next++;
-  if (p.terminal_rows > 0 && p.terminal_rows_soft) e.terminal_rows = next++;
-  if (!p.terminal_equal_states.empty() && p.terminal_equal_soft) e.terminal_equal = next++;
+  if (!p.row_has_inputs.empty() && p.general_soft && !p.general_penalty.per_row) e.general = next++;
+  if (!p.terminal_box_states.empty() && p.terminal_box_soft && !p.terminal_box_penalty.per_row) e.terminal_box = next++;
+  if (p.terminal_rows > 0 && p.terminal_rows_soft && !p.terminal_rows_penalty.per_row) e.terminal_rows = next++;
+  if (!p.terminal_equal_states.empty() && p.terminal_equal_soft && !p.terminal_equal_penalty.per_row) e.terminal_equal = next++;
   e.count = next - first;
   return e;
 }
 
+// The index of each soft set in Solution::slack (description order: input bounds, the first
+// step's rates, general rows, terminal bounds, terminal rows, terminal equalities); -1 if hard.
+struct SoftSetIndices {
+  int bounds = -1, first_step = -1, general = -1, terminal_box = -1, terminal_rows = -1, terminal_equal = -1;
+};
+inline SoftSetIndices soft_set_indices(const Problem& p) {
+  SoftSetIndices s;
+  int next = 0;
+  if (p.u_lower.size() > 0 && p.bounds_soft) s.bounds = next++;
+  if (p.rate.size() > 0 && p.rate_first_step == FirstStep::kSoft) s.first_step = next++;
+  if (!p.row_has_inputs.empty() && p.general_soft) s.general = next++;
+  if (!p.terminal_box_states.empty() && p.terminal_box_soft) s.terminal_box = next++;
+  if (p.terminal_rows > 0 && p.terminal_rows_soft) s.terminal_rows = next++;
+  if (!p.terminal_equal_states.empty() && p.terminal_equal_soft) s.terminal_equal = next++;
+  return s;
+}
+
+// The elastic variable of one side of a row soft per row: v >= 0 relaxes the side, at rho v.
+struct ElasticVariable {
+  int variable = 0;  // index in x
+  int soft_set = 0;  // index in Solution::slack
+  double penalty = 0;
+};
+
 struct Reference {
   mpcgen::reference::DenseQp qp;
   int num_inputs = 0;   // the first hc * nu variables are U
-  int num_slacks = 0;   // then the slacks
+  int num_slacks = 0;   // then the shared slacks
+  std::vector<ElasticVariable> elastic;  // then one variable per side of every per-row soft row
 };
 
 inline int control_step(const Problem& p, int i) { return std::min(i, p.hc - 1); }
@@ -132,7 +159,19 @@ inline Reference build(const Problem& p, const Data& d) {
   VectorXd lb = VectorXd::Constant(n, -mpcgen::reference::kNoBound), ub = VectorXd::Constant(n, mpcgen::reference::kNoBound);
   std::vector<VectorXd> rows;
   std::vector<double> lower, upper;
-  auto add_row = [&](const VectorXd& a, double lo, double hi, int slack) {
+  struct ElasticRow {
+    VectorXd a;
+    double lower, upper;
+    int soft_set;
+    double penalty;
+  };
+  std::vector<ElasticRow> elastic_rows;  // given their variables once every row is known
+  const SoftSetIndices sets = soft_set_indices(p);
+  auto add_row = [&](const VectorXd& a, double lo, double hi, int slack, int per_row_set = -1, double penalty = 0) {
+    if (per_row_set >= 0) {
+      elastic_rows.push_back({a, lo, hi, per_row_set, penalty});
+      return;
+    }
     if (slack < 0) {
       rows.push_back(a);
       lower.push_back(lo);
@@ -187,22 +226,26 @@ inline Reference build(const Problem& p, const Data& d) {
       const MatrixXd& D = d.D[static_cast<std::size_t>(i)];
       const VectorXd a = (C.row(row) * Zs[static_cast<std::size_t>(i)] + D.row(row) * selector(p, nu, n, i)).transpose();
       const double shift = C.row(row).dot(z_consts[static_cast<std::size_t>(i)]);
-      add_row(a, d.lower[static_cast<std::size_t>(i)](row) - shift, d.upper[static_cast<std::size_t>(i)](row) - shift, extra.general);
+      add_row(a, d.lower[static_cast<std::size_t>(i)](row) - shift, d.upper[static_cast<std::size_t>(i)](row) - shift, extra.general,
+              p.general_penalty.per_row ? sets.general : -1, p.general_penalty.linear);
     }
   }
   // z_Hp = Z x + z_const after the loop.
   for (std::size_t k = 0; k < p.terminal_box_states.size(); ++k) {
     const int s = p.terminal_box_states[k];
     add_row(Z.row(s).transpose(), p.terminal_box_lower(static_cast<Eigen::Index>(k)) - z_const(s),
-            p.terminal_box_upper(static_cast<Eigen::Index>(k)) - z_const(s), extra.terminal_box);
+            p.terminal_box_upper(static_cast<Eigen::Index>(k)) - z_const(s), extra.terminal_box,
+            p.terminal_box_penalty.per_row ? sets.terminal_box : -1, p.terminal_box_penalty.linear);
   }
   for (int r = 0; r < p.terminal_rows; ++r) {
     const double shift = d.terminal_C.row(r).dot(z_const);
-    add_row((d.terminal_C.row(r) * Z).transpose(), d.terminal_lower(r) - shift, d.terminal_upper(r) - shift, extra.terminal_rows);
+    add_row((d.terminal_C.row(r) * Z).transpose(), d.terminal_lower(r) - shift, d.terminal_upper(r) - shift, extra.terminal_rows,
+            p.terminal_rows_penalty.per_row ? sets.terminal_rows : -1, p.terminal_rows_penalty.linear);
   }
   for (int s : p.terminal_equal_states) {
     const double target = d.terminal_target.size() > 0 ? d.terminal_target(s) : d.zref[static_cast<std::size_t>(p.hp)](s);
-    add_row(Z.row(s).transpose(), target - z_const(s), target - z_const(s), extra.terminal_equal);
+    add_row(Z.row(s).transpose(), target - z_const(s), target - z_const(s), extra.terminal_equal,
+            p.terminal_equal_penalty.per_row ? sets.terminal_equal : -1, p.terminal_equal_penalty.linear);
   }
   penalise(bound_slack, p.bounds_penalty);
   penalise(first_slack, p.first_step_penalty);
@@ -214,12 +257,39 @@ inline Reference build(const Problem& p, const Data& d) {
   Reference out;
   out.num_inputs = p.hc * nu;
   out.num_slacks = ns;
-  const int m = static_cast<int>(rows.size());
-  out.qp = {H, f, MatrixXd(m, n), VectorXd(m), VectorXd(m), lb, ub};
-  for (int r = 0; r < m; ++r) {
-    out.qp.A.row(r) = rows[static_cast<std::size_t>(r)].transpose();
+  // Per-row soft rows: one elastic variable v >= 0 per finite side, a x + v >= lower and
+  // a x - v <= upper, costing rho v (the textbook elastic form of the exact L1 penalty).
+  int n_all = n;
+  for (const ElasticRow& e : elastic_rows) n_all += (e.lower > -mpcgen::reference::kNoBound / 2) + (e.upper < mpcgen::reference::kNoBound / 2);
+  const int m = static_cast<int>(rows.size()) + static_cast<int>(2 * elastic_rows.size());
+  out.qp = {MatrixXd::Zero(n_all, n_all), VectorXd::Zero(n_all), MatrixXd::Zero(m, n_all), VectorXd(m), VectorXd(m),
+            VectorXd::Constant(n_all, -mpcgen::reference::kNoBound), VectorXd::Constant(n_all, mpcgen::reference::kNoBound)};
+  out.qp.H.topLeftCorner(n, n) = H;
+  out.qp.f.head(n) = f;
+  out.qp.lb.head(n) = lb;
+  out.qp.ub.head(n) = ub;
+  int r = 0;
+  for (; r < static_cast<int>(rows.size()); ++r) {
+    out.qp.A.row(r).head(n) = rows[static_cast<std::size_t>(r)].transpose();
     out.qp.lbA(r) = lower[static_cast<std::size_t>(r)];
     out.qp.ubA(r) = upper[static_cast<std::size_t>(r)];
+  }
+  int v = n;
+  for (const ElasticRow& e : elastic_rows) {
+    for (int side = 0; side < 2; ++side) {
+      const bool finite = side == 0 ? e.lower > -mpcgen::reference::kNoBound / 2 : e.upper < mpcgen::reference::kNoBound / 2;
+      out.qp.A.row(r).head(n) = e.a.transpose();
+      out.qp.lbA(r) = side == 0 ? e.lower : -mpcgen::reference::kNoBound;
+      out.qp.ubA(r) = side == 0 ? mpcgen::reference::kNoBound : e.upper;
+      if (finite) {
+        out.qp.A(r, v) = side == 0 ? 1.0 : -1.0;
+        out.qp.lb(v) = 0;
+        out.qp.f(v) = e.penalty;
+        out.elastic.push_back({v, e.soft_set, e.penalty});
+        ++v;
+      }
+      ++r;
+    }
   }
   return out;
 }

@@ -14,6 +14,8 @@
 #include "ipopt_qp.h"
 #include "runtime_data.h"
 #include "runtime_literal.h"
+#include "runtime_per_row.h"
+#include "runtime_per_row_literal.h"
 #include "runtime_riccati.h"
 #include "runtime_riccati_literal.h"
 
@@ -220,7 +222,7 @@ void expect_same_as_literal(unsigned seed) {
     active += info_r.active_constraints > 0;
     for (int i = 0; i < kHp; ++i)
       for (int q = 0; q < kNu; ++q) ASSERT_NEAR(sol_r.u[i][q], sol_l.u[i][q], 1e-12) << "u_" << i << ", trial " << trial;
-    for (int k = 0; k < Runtime::kNumVariables - kHc * kNu; ++k) EXPECT_NEAR(sol_r.slack[k], sol_l.slack[k], 1e-12);
+    for (int k = 0; k < Runtime::kNumSoftSets; ++k) EXPECT_NEAR(sol_r.slack[k], sol_l.slack[k], 1e-12);
     EXPECT_NEAR(info_r.objective, info_l.objective, 1e-12 * (1 + std::fabs(info_l.objective))) << "trial " << trial;
   }
   EXPECT_GE(active, 150);
@@ -232,6 +234,34 @@ TEST(RuntimeData, DefaultsGiveTheLiteralSolverTo1e12) { expect_same_as_literal<R
 TEST(RuntimeData, DefaultsGiveTheLiteralRiccatiSolverTo1e12) {
   static_assert(runtime_riccati::kHorizon == kHp && runtime_riccati::kControlHorizon == kHc);
   expect_same_as_literal<runtime_riccati::Traits, runtime_riccati_literal::Traits>(4);
+}
+
+// The soft sets per row, the tube's penalty run-time.
+TEST(RuntimeData, PerRowPenaltiesGiveTheLiteralSolverTo1e12) {
+  static_assert(runtime_per_row::kHorizon == kHp && runtime_per_row::kControlHorizon == kHc);
+  static_assert(runtime_per_row::kNumSlacks == 0 && runtime_per_row::kSoftRows, "both sets soft per row");
+  expect_same_as_literal<runtime_per_row::Traits, runtime_per_row_literal::Traits>(6);
+}
+
+// A per-row penalty must be positive (0 would make its rows hard) and have no quadratic term.
+TEST(RuntimeData, BadPerRowPenaltyGivesItsReason) {
+  using P = runtime_per_row::Traits;
+  std::mt19937 rng(8);
+  static P::Workspace ws{};
+  static P::Input in{};
+  P::Solution sol{};
+  P::Info info{};
+  random_model(rng, in);
+  P::default_data(in);
+  ASSERT_EQ(P::solve(in, P::default_settings(), ws, sol, info), P::Status::kOptimal);
+  in.data.tube_soft.weight = 0;
+  EXPECT_EQ(P::solve(in, P::default_settings(), ws, sol, info), P::Status::kInvalidInput);
+  EXPECT_EQ(info.invalid_input, P::InvalidInput::kPenaltyNotPositive);
+  in.data.tube_soft.weight = 100;
+  in.data.tube_soft.quadratic_weight = 1;
+  EXPECT_EQ(P::solve(in, P::default_settings(), ws, sol, info), P::Status::kInvalidInput);
+  EXPECT_EQ(info.invalid_input, P::InvalidInput::kQuadraticPenaltyPerRow);
+  EXPECT_STREQ(P::to_string(P::InvalidInput::kQuadraticPenaltyPerRow), "quadratic_penalty_per_row");
 }
 
 TEST(RuntimeData, RandomDataMatchesIpoptOn200Instances) {

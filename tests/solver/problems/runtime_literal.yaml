@@ -27,10 +27,10 @@ constraints:
     limits:
       x: 0.5
       y: 0.5
-    soft: { weight: 100, quadratic_weight: 10 }
+    soft: { weight: 100, quadratic_weight: 10, slack: shared }
   state_bounds:
     limits:
       vx: [-1.5, 1.5]
-    soft: { weight: 200, quadratic_weight: 5 }
+    soft: { weight: 200, quadratic_weight: 5, slack: shared }
 solver:
   max_iterations: 1000

@@ -20,7 +20,7 @@ constraints:
   input_bounds:
     runtime: horizon
     limits: { ax: [-1, 1], ay: [-1, 1] }
-    soft: { weight: 500, quadratic_weight: 10, runtime: horizon }
+    soft: { weight: 500, quadratic_weight: 10, slack: shared, runtime: horizon }
   input_rates:
     runtime: stage
     per: step

@@ -17,7 +17,7 @@ cost:
 constraints:
   input_bounds:
     limits: { ax: [-1, 1], ay: [-1, 1] }
-    soft: { weight: 500, quadratic_weight: 10 }
+    soft: { weight: 500, quadratic_weight: 10, slack: shared }
   input_rates:
     per: step
     limits: { ax: 0.3, ay: 0.3 }

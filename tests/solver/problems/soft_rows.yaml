@@ -30,6 +30,7 @@ constraints:
     soft:
       weight: 50
       quadratic_weight: 5
+      slack: shared
   terminal_general:
     rows:
       heading:
@@ -39,11 +40,13 @@ constraints:
     soft:
       weight: 30
       quadratic_weight: 3
+      slack: shared
   terminal_equality:
     states: [x, y]
     target: input
     soft:
       weight: 40
       quadratic_weight: 10
+      slack: shared
 solver:
   max_iterations: 1000
