@@ -66,6 +66,7 @@ set(MPCGEN_SIM_VARIANTS
   dyn_coupled_hp25_free
   dyn_coupled_hp25_runtime
   kin_lat_hp25_runtime
+  dyn_lat_hp25_runtime
   dyn_coupled_hp25_shifted
 )
 
