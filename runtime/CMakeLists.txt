@@ -106,6 +106,7 @@ find_package(NLopt CONFIG REQUIRED)
 add_library(mpcgen_tune STATIC
   src/tune/tuner.cpp
   src/tune/tune_spec.cpp
+  src/tune/thesis_retune.cpp
   src/tune/weights_file.cpp
 )
 target_link_libraries(mpcgen_tune PUBLIC mpcgen_sweep PRIVATE yaml-cpp NLopt::nlopt)
@@ -114,6 +115,7 @@ target_compile_options(mpcgen_tune PRIVATE -Wall -Wextra)
 add_executable(mpcsim cli/mpcsim.cpp cli/sweep_commands.cpp cli/tune_command.cpp)
 target_link_libraries(mpcsim PRIVATE mpcgen_sim_variants mpcgen_tune CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(mpcsim PRIVATE -Wall -Wextra)
+target_compile_definitions(mpcsim PRIVATE MPCGEN_RETUNED_WEIGHTS_DIR="${PROJECT_SOURCE_DIR}/runtime/thesis/retuned")
 if(MPCGEN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -24,6 +24,7 @@
 #include "mpcgen/sim/vehicle/vehicle_file.h"
 #include "mpcgen/sim/thesis/thesis_report.h"
 #include "mpcgen/sim/control/variant_registry.h"
+#include "mpcgen/sim/tune/thesis_retune.h"
 #include "mpcgen/sim/tune/weights_file.h"
 #include "sweep_commands.h"
 #include "tune_command.h"
@@ -69,9 +70,11 @@ std::string link_from(const std::string& markdown, const std::string& file) {
 }
 
 int run_thesis(const VariantRegistry& registry, const ReproductionSetup& setup, const std::string& markdown_file,
-               const std::string& plots_prefix, const std::string& command) {
+               const std::string& plots_prefix, const std::string& retuned_dir, const std::string& shown_retuned_dir,
+               const std::string& command) {
   const auto start = std::chrono::steady_clock::now();
-  const ThesisReproduction rep = run_thesis_reproduction(registry, setup);
+  ThesisReproduction rep = run_thesis_reproduction(registry, setup);
+  if (!retuned_dir.empty()) mpcgen::sim::tune::run_retuned_table(rep, registry, retuned_dir, shown_retuned_dir);
   const std::vector<ConclusionResult> conclusions = evaluate_thesis_conclusions(rep);
   ReportContext context;
   context.command = command;
@@ -240,6 +243,12 @@ int main(int argc, char** argv) {
   app.add_option("--markdown", markdown_file,
                  "with --thesis: write the report (tables, plots, verdicts, assumptions) here, e.g. "
                  "docs/thesis-reproduction.md; with --robustness: the sweep's tables, e.g. docs/robustness.md");
+  // The checked-in weights of the source tree, so the report finds them from any directory.
+  std::string retuned_dir = MPCGEN_RETUNED_WEIGHTS_DIR;
+  auto* retuned_option = app.add_option(
+      "--retuned-weights", retuned_dir,
+      "with --thesis: Table 7.3.1's weights retuned per speed (DIR/<run>.weights.yaml, written by "
+      "runtime/thesis/retune.sh); 'none' reports one tuning only");
   app.add_flag("--list", list, "list the controller variants in this build and exit");
   app.footer("Sweeps of many runs: mpcsim sweep SPEC.yaml ... and mpcsim merge LINES... (see their --help and "
              "docs/simulator.md \"Sweeps\"); tuning: mpcsim tune SPEC.yaml (\"Tuning\")");
@@ -266,6 +275,10 @@ int main(int argc, char** argv) {
         throw std::invalid_argument("--weights: " + weights_file + " holds weights of " + weights->variant +
                                     ", not of --variant " + variant);
     }
+    if (retuned_option->count() > 0 && !thesis)
+      throw std::invalid_argument("--retuned-weights applies to --thesis only");
+    if (retuned_option->count() > 0 && retuned_dir != "none" && !std::filesystem::is_directory(retuned_dir))
+      throw std::invalid_argument("--retuned-weights: '" + retuned_dir + "' is not a directory");
     if (deadline_option->count() > 0 && (robustness || thesis))
       throw std::invalid_argument("--deadline-changes applies to a single run, not to --thesis or --robustness");
     if (robustness) {
@@ -285,7 +298,9 @@ int main(int argc, char** argv) {
       setup.params = params;
       setup.corner = corner;
       setup.heading = parse_kinematic_heading(heading_name);
-      return run_thesis(registry, setup, markdown_file, plots_prefix, command_line(argc, argv));
+      const bool no_retuning = retuned_dir == "none";
+      return run_thesis(registry, setup, markdown_file, plots_prefix, no_retuning ? "" : retuned_dir,
+                        retuned_option->count() > 0 ? retuned_dir : "runtime/thesis/retuned", command_line(argc, argv));
     }
     std::unique_ptr<Controller> controller = registry.create(variant);
     if (deadline_option->count() > 0 && !controller->set_deadline_changes(deadline_changes))

@@ -4,7 +4,7 @@
 if(NOT TARGET mpcgen_tune)
   return()
 endif()
-add_executable(mpcgen_tune_tests test_tune_spec.cpp test_runtime_weights.cpp test_tuner.cpp)
+add_executable(mpcgen_tune_tests test_tune_spec.cpp test_runtime_weights.cpp test_tuner.cpp test_thesis_retune.cpp)
 target_link_libraries(mpcgen_tune_tests PRIVATE mpcgen_tune mpcgen_sim_variants GTest::gtest_main)
 target_compile_options(mpcgen_tune_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(mpcgen_tune_tests PRIVATE MPCGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -31,3 +31,9 @@ add_test(NAME mpcsim_tune.ReadmeCommand
          COMMAND mpcsim tune ${PROJECT_SOURCE_DIR}/runtime/tunes/kin_lat_corner.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/tuned)
 set_tests_properties(mpcsim_tune.ReadmeCommand PROPERTIES
                      PASS_REGULAR_EXPRESSION "mpcsim tune: tuned .*: 0/2 failed" TIMEOUT 120)
+
+# mpcsim --thesis --retuned-weights: checked by name.
+mpctune_expect(RetunedWeightsNeedThesis 1 "--retuned-weights applies to --thesis only"
+               --retuned-weights ${PROJECT_SOURCE_DIR}/runtime/thesis/retuned)
+mpctune_expect(RetunedWeightsMustBeADirectory 1 "--retuned-weights: 'no_such_dir' is not a directory"
+               --thesis --retuned-weights no_such_dir)

@@ -379,6 +379,15 @@ std::vector<Conclusion> make_conclusions() {
            w += " The thesis retuned its controllers for each speed for this test, \"without penalizing e.g. "
                 "jerking in steering angles or tyre slip\"; ours keep the tunings of Tables 7.1.1 and 7.1.4, the "
                 "40°/s limit included, at every speed.";
+           if (!rep.retuned.empty()) {
+             const int k = highest_completed_speed(rep, "kinematic", true), d = highest_completed_speed(rep, "dynamic", true);
+             auto text = [](int v) { return v < 0 ? std::string("not built") : v == 0 ? std::string("none")
+                                                                   : "up to " + std::to_string(v) + " m/s"; };
+             w += " Retuned per speed (the second Table 7.3.1, the same limits), the kinematic MPC completes " +
+                  text(k) + ", the dynamic MPC " + text(d) +
+                  (k >= 0 && d >= 0 && d > k ? ": the dynamic MPC copes with higher speeds, as in the thesis."
+                                             : ".");
+           }
            return w;
          }});
     out.push_back(std::move(c));

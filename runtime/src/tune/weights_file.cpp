@@ -78,6 +78,8 @@ WeightsFile load_weights_file(const std::string& file) {
     if (key == "variant") {
       if (!entry.second.IsScalar() || entry.second.Scalar().empty()) fail(file, entry.second, "'variant' names one variant");
       out.variant = entry.second.Scalar();
+      out.variant_line = entry.second.Mark().line + 1;
+      out.variant_column = entry.second.Mark().column + 1;
     } else if (key == "weights") {
       if (!entry.second.IsMap()) fail(file, entry.second, "'weights' is a mapping of name: value, e.g. {Q.X: 100}");
       std::set<std::string> seen;

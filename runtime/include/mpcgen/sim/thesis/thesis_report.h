@@ -70,11 +70,23 @@ struct AlternativeComparison {
 std::string alternative_variant(const std::string& thesis_variant, const std::string& formulation);
 const std::vector<std::string>& alternative_formulations();
 
+// A run of Table 7.3.1 under the thesis's protocol: its controller retuned for its speed, driven by
+// the run-time counterpart of its variant with checked-in weights (tune::run_retuned_table).
+struct RetunedComparison {
+  const ThesisRun* run = nullptr;
+  std::string variant;       // the counterpart, e.g. kin_lat_hp25_runtime
+  std::string weights_file;  // its file name in ThesisReproduction::retuned_dir
+  bool built = false;        // the counterpart is in this build
+  RunResult result;          // with its per-step log
+};
+
 struct ThesisReproduction {
   ReproductionSetup setup;
   std::vector<ThesisComparison> runs;                   // thesis_runs() order
   std::vector<SupplementaryComparison> supplementary;  // supplementary_runs() order
   std::vector<AlternativeComparison> alternatives;     // per formulation, thesis_runs() order
+  std::vector<RetunedComparison> retuned;              // Table 7.3.1 retuned per speed; empty: not run
+  std::string retuned_dir;                             // where their weights are, as the report names it
 };
 
 // `progress`, if given, receives one line per finished run.
@@ -93,6 +105,17 @@ struct CompletionCount {
   int built = 0, total = 0, ours = 0, thesis = 0;
 };
 CompletionCount count_completed(const ThesisReproduction& rep);
+// The same count with every retuned run (rep.retuned) in place of its one-tuning run; `retuned`
+// and `retuned_ours` count the retuned runs alone.
+struct RetunedCount {
+  int built = 0, ours = 0, thesis = 0;
+  int retuned = 0, retuned_ours = 0, retuned_thesis = 0;
+};
+RetunedCount count_completed_retuned(const ThesisReproduction& rep);
+const RetunedComparison* find_retuned(const ThesisReproduction& rep, const ThesisRun* run);
+// Highest speed of Table 7.3.1 up to which every speed from 10 m/s completes for `model`
+// ("kinematic" or "dynamic"), one tuning or retuned; 0: not even 10 m/s; -1: a run is not built.
+int highest_completed_speed(const ThesisReproduction& rep, const std::string& model, bool retuned);
 // The same count for one alternative formulation (`thesis` stays the thesis's count over the
 // runs whose counterpart is built), with the fastest applied steering over its runs.
 struct AlternativeCount {
@@ -144,7 +167,8 @@ std::string thesis_reproduction_markdown(const ThesisReproduction& rep,
 // The same tables and verdicts as fixed-width text (the terminal output of `mpcsim --thesis`).
 std::string thesis_reproduction_text(const ThesisReproduction& rep, const std::vector<ConclusionResult>& conclusions);
 
-// "20 of 30 thesis configurations completed the corner (thesis: 27 of 30); conclusions: ...".
+// "20 of 30 thesis configurations completed the corner (thesis: 27 of 30); with Table 7.3.1
+// retuned per speed: 25 of 30 ...; conclusions: ...".
 std::string thesis_summary_line(const ThesisReproduction& rep, const std::vector<ConclusionResult>& conclusions);
 
 }  // namespace mpcgen::sim

@@ -20,6 +20,7 @@ struct NamedWeight {
 struct WeightsFile {
   std::string file;
   std::string variant;
+  int variant_line = 0, variant_column = 0;  // where the file writes it (0: not from a file)
   std::vector<NamedWeight> weights;
 };
 
