@@ -98,6 +98,16 @@ ThesisReproduction with_thesis_figures_as_ours(
     if (tweak) tweak(run, k);
     rep.runs.push_back(std::move(c));
   }
+  // The thesis's Table 7.3.1 is its retuned one: the same figures in the retuned column.
+  for (const ThesisComparison& c : rep.runs) {
+    if (c.run->table != "7.3.1") continue;
+    RetunedComparison r;
+    r.run = c.run;
+    r.variant = c.run->variant + "_runtime";
+    r.built = true;
+    r.result = c.result;
+    rep.retuned.push_back(std::move(r));
+  }
   return rep;
 }
 
@@ -157,6 +167,46 @@ TEST(ThesisRuns, FiguresAreAFewRepresentativeRuns) {
   EXPECT_EQ(thesis_figure_text(2.52), "2.52");
   EXPECT_EQ(thesis_figure_text(0.0), "0");
   EXPECT_EQ(thesis_table_caption("7.3.1"), "Stability test during constant cornering speed");
+}
+
+}  // namespace
+}  // namespace mpcgen::sim
+
+namespace mpcgen::sim {
+namespace {
+
+TEST(ThesisReport, RetunedTableIsCountedBesideOneTuning) {
+  // One tuning: every constant-speed run fails; retuned: the thesis's own figures.
+  ThesisReproduction rep = with_thesis_figures_as_ours([](const ThesisRun& run, Indicators& k) {
+    if (run.table == "7.3.1") k.left_road = true;
+  });
+  for (RetunedComparison& r : rep.retuned) r.result.indicators.left_road = r.run->thesis.fails;
+  rep.retuned_dir = "runtime/thesis/retuned";
+  const RetunedCount n = count_completed_retuned(rep);
+  EXPECT_EQ(n.built, 30);
+  EXPECT_EQ(n.ours, 27);
+  EXPECT_EQ(n.retuned, 14);
+  EXPECT_EQ(n.retuned_ours, 11);
+  EXPECT_EQ(count_completed(rep).ours, 16);
+  EXPECT_EQ(highest_completed_speed(rep, "kinematic", true), 14);
+  EXPECT_EQ(highest_completed_speed(rep, "dynamic", true), 15);
+  EXPECT_EQ(highest_completed_speed(rep, "dynamic", false), 0);
+  const auto conclusions = evaluate_thesis_conclusions(rep);
+  const std::string line = thesis_summary_line(rep, conclusions);
+  EXPECT_NE(line.find("16 of 30 thesis configurations completed the corner (thesis: 27 of 30); with Table 7.3.1 "
+                      "retuned per speed: 27 of 30 (7.3.1: 11 of 14, thesis 11; kinematic up to 14 m/s, dynamic up "
+                      "to 15 m/s"),
+            std::string::npos)
+      << line;
+  const std::string md = thesis_reproduction_markdown(rep, conclusions, ReportContext{"mpcsim --thesis", "", {}});
+  EXPECT_NE(md.find("### Table 7.3.1 retuned per speed"), std::string::npos);
+  EXPECT_NE(md.find("| dynamic, 15 m/s | `dyn_lat_hp25_runtime` | `` | 22.3 (22.3) | 85.6 (85.6)"), std::string::npos);
+  for (const ConclusionResult& c : conclusions)
+    if (c.id == "7.3.1") {
+      EXPECT_FALSE(c.criteria[0].holds);  // one tuning
+      EXPECT_TRUE(c.criteria[2].holds);   // retuned
+      EXPECT_TRUE(c.criteria[3].holds);
+    }
 }
 
 }  // namespace

@@ -55,6 +55,13 @@ class Source {
  public:
   explicit Source(const ThesisReproduction* ours) : ours_(ours) {}
   bool thesis() const { return ours_ == nullptr; }
+  // Table 7.3.1 with each controller retuned for its speed: ours from rep.retuned (not available
+  // when they were not run), the thesis's its own figures (the thesis retuned them).
+  Source retuned() const {
+    Source r = *this;
+    r.retuned_ = true;
+    return r;
+  }
 
   Fig get(const std::string& table, const std::string& label) const {
     Fig f;
@@ -70,8 +77,12 @@ class Source {
       return f;
     }
     const ThesisComparison* c = find_comparison(*ours_, table, label);
-    if (!c || !c->built) return f;
-    const Indicators& k = c->result.indicators;
+    if (!c) return f;
+    const RetunedComparison* t = retuned_ && table == "7.3.1" ? find_retuned(*ours_, c->run) : nullptr;
+    if (retuned_ && table == "7.3.1" && !(t && t->built)) return f;
+    if (!t && !c->built) return f;
+    const RunResult& result = t ? t->result : c->result;
+    const Indicators& k = result.indicators;
     f.available = true;
     f.fails = k.failure();
     f.dz = k.dz_cm;
@@ -80,7 +91,7 @@ class Source {
     f.tsol_mean_ms = k.tsol.mean_us / 1000.0;
     f.tsol_cmp_ms = k.tsol.median_us / 1000.0;
     f.vdev = k.vdev;
-    f.result = &c->result;
+    f.result = &result;
     return f;
   }
 
@@ -97,6 +108,7 @@ class Source {
 
  private:
   const ThesisReproduction* ours_;
+  bool retuned_ = false;
 };
 
 struct Check {
@@ -387,6 +399,61 @@ std::vector<Conclusion> make_conclusions() {
                   text(k) + ", the dynamic MPC " + text(d) +
                   (k >= 0 && d >= 0 && d > k ? ": the dynamic MPC copes with higher speeds, as in the thesis."
                                              : ".");
+           }
+           return w;
+         }});
+    // The thesis's own protocol: each controller retuned for each speed (the second Table 7.3.1).
+    c.criteria.push_back({"retuned per speed: the dynamic MPC completes every speed up to a higher one than the "
+                          "kinematic MPC",
+                          [](const Source& src) -> Check {
+                            const Source s = src.retuned();
+                            const auto k = highest_completed(s, "kinematic"), d = highest_completed(s, "dynamic");
+                            if (!k || !d) return missing("a retuned 7.3.1 run");
+                            return {*d > *k, "kinematic " + upto(k) + ", dynamic " + upto(d)};
+                          },
+                          [](const ThesisReproduction& rep) {
+                            const Source s = Source(&rep).retuned();
+                            return "retuned, the kinematic MPC completes " + upto(highest_completed(s, "kinematic")) +
+                                   ", the dynamic MPC " + upto(highest_completed(s, "dynamic")) + ".";
+                          }});
+    c.criteria.push_back(
+        {"retuned per speed: each completes the speeds it completes in the thesis (kinematic up to 14, dynamic up "
+         "to 15 m/s)",
+         [](const Source& src) -> Check {
+           const Source s = src.retuned(), thesis(nullptr);
+           const auto k = highest_completed(s, "kinematic"), d = highest_completed(s, "dynamic");
+           if (!k || !d) return missing("a retuned 7.3.1 run");
+           return {*k >= *highest_completed(thesis, "kinematic") && *d >= *highest_completed(thesis, "dynamic"),
+                   "kinematic " + upto(k) + ", dynamic " + upto(d)};
+         },
+         [](const ThesisReproduction& rep) {
+           const Source s = Source(&rep).retuned();
+           const auto k = highest_completed(s, "kinematic");
+           std::string w = "retuned, the kinematic MPC completes " + upto(k) + ", the dynamic MPC " +
+                           upto(highest_completed(s, "dynamic")) + ".";
+           if (k && *k < kMaxSpeed) {
+             const int v = *k + 1;
+             const RetunedComparison* t = find_retuned(rep, find_thesis_run("7.3.1", speed_label("kinematic", v)));
+             const RunResult* one = ours_result(rep, "7.3.1", speed_label("kinematic", v));
+             if (t && t->built && one && t->result.indicators.failure()) {
+               const double half = 0.5 * rep.setup.corner.width;
+               auto leaves_at = [half](const RunResult& r) {
+                 for (const StepRecord& st : r.log)
+                   if (std::fabs(st.offset) > half) return st.s;
+                 return -1.0;
+               };
+               w += " At " + std::to_string(v) + " m/s the search found no weights that complete the corner: the "
+                    "retuned car leaves the road at s = " + fmt("%.1f", leaves_at(t->result)) + " m (the one-tuning "
+                    "car at s = " + fmt("%.1f", leaves_at(*one)) + " m; the curvature starts at s = " +
+                    fmt("%.0f", rep.setup.corner.straight_in) + " m), with the steering at its 40°/s rate limit in " +
+                    fmt("%.0f", 100.0 * rate_limited_share(t->result)) + " % of the steps.";
+               const RetunedComparison* dyn =
+                   find_retuned(rep, find_thesis_run("7.3.1", speed_label("dynamic", v)));
+               if (dyn && dyn->built && !dyn->result.indicators.failure())
+                 w += " The retuned dynamic MPC, whose model has the slip and yaw dynamics the steering lags "
+                      "behind, completes " + std::to_string(v) + " m/s (zmax " +
+                      fmt("%.1f", dyn->result.indicators.zmax_cm) + " cm).";
+             }
            }
            return w;
          }});
