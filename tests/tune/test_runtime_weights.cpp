@@ -59,6 +59,23 @@ TEST(RuntimeWeights, DefaultsDriveAsTheLiteralSolver) {
   EXPECT_NEAR(a.udev_deg, b.udev_deg, 1e-6);
 }
 
+TEST(RuntimeWeights, DynamicDefaultsDriveAsTheLiteralSolver) {
+  // examples/runtime_data/dyn_lat_hp25_runtime.yaml against examples/thesis/dyn_lat_hp25.yaml
+  const auto literal = generated_variants().create("dyn_lat_hp25");
+  const auto runtime = generated_variants().create("dyn_lat_hp25_runtime");
+  std::vector<std::string> names;
+  for (const RuntimeValue& v : runtime->runtime_values()) names.push_back(v.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"Q.X", "Q.Y", "Q.psi", "Q.vx", "Q.vy", "Q.r", "R.delta", "P.X", "P.Y",
+                                             "P.psi", "P.vx", "P.vy", "P.r", "tube_soft.weight",
+                                             "tube_soft.quadratic_weight"}));
+  const Indicators a = corner_run(*literal), b = corner_run(*runtime);
+  EXPECT_FALSE(a.failure());
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_NEAR(a.zmax_cm, b.zmax_cm, 1e-6);
+  EXPECT_NEAR(a.dz_cm, b.dz_cm, 1e-6);
+  EXPECT_NEAR(a.udev_deg, b.udev_deg, 1e-6);
+}
+
 TEST(RuntimeWeights, ChangedWeightsChangeTheRun) {
   const auto c = generated_variants().create("kin_lat_hp25_runtime");
   const Indicators before = corner_run(*c);
