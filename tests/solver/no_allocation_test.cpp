@@ -6,6 +6,8 @@
 #include <random>
 
 #include "dyn_coupled_hp25_runtime.h"
+#include "dyn_lat_hp25_runtime.h"
+#include "kin_lat_hp25_runtime.h"
 #include "racing_ltv.h"
 #include "scenario.h"
 #include "variants.h"
@@ -37,14 +39,15 @@ namespace {
 
 template <class T>
 class NoAllocationTest : public ::testing::Test {};
-// Every checked-in solver, and one whose weights and limits come at solve time.
+// Every checked-in solver, and those whose weights (and limits) come at solve time.
 template <class... Extra>
 struct WithExtra;
 template <class... Ts, class... Extra>
 struct WithExtra<::testing::Types<Ts...>, Extra...> {
   using type = ::testing::Types<Ts..., Extra...>;
 };
-using NoAllocationVariants = WithExtra<AllVariants, dyn_coupled_hp25_runtime::Traits>::type;
+using NoAllocationVariants = WithExtra<AllVariants, dyn_coupled_hp25_runtime::Traits, kin_lat_hp25_runtime::Traits,
+                                       dyn_lat_hp25_runtime::Traits>::type;
 TYPED_TEST_SUITE(NoAllocationTest, NoAllocationVariants, VariantName);
 
 TYPED_TEST(NoAllocationTest, SolveAllocatesNothing) {
