@@ -49,6 +49,7 @@ constraints:
     soft:
       weight: 100000
       quadratic_weight: 1000
+      slack: shared
       runtime: horizon
 solver:
   tolerance: 1e-9
