@@ -1481,12 +1481,14 @@ struct QpDualActiveSet {
   // Divided by ‖H‖ (≤ maxᵢ Hᵢᵢ for H ≻ 0) the residual bounds the error of x, so the test does not
   // depend on how H, f and the rows are scaled; a gradient whose rounding alone exceeds it (an
   // entry of 1e18 cancelled by multipliers of 1e18 against H ~ 1e4) is not certified.
+  // `sides_hold`: solve() has just scanned every side at this x (after the last refinement) and
+  // found none violated; the scan is not repeated.
   static bool kkt_met(const Qp& qp, const QpSettings& settings, const Workspace& ws, const Result& result,
-                      Scalar tol) {
+                      Scalar tol, bool sides_hold) {
     // Every side within its own tolerance, the stopping test of choose() (a bound on the largest
     // |bound| alone would let a row scaled by 1e-8 be violated by all it is worth).
     const QpSettings scan{settings.tolerance, settings.max_iterations, false};
-    if (choose(qp, scan, ws, tol) >= 0) return false;
+    if (!sides_hold && choose(qp, scan, ws, tol) >= 0) return false;
     // choose() skips the active sides; they must hold with equality (complementarity: a side
     // that carries a multiplier of 1e10 a little inside its bound is as wrong as a violated one).
     for (int a = 0; a < ws.active_count; ++a) {
@@ -1616,7 +1618,9 @@ struct QpDualActiveSet {
     // Once per saturation of the soft rows: without soft rows, or when no side with a quadratic
     // weight saturates or leaves saturation, exactly once.
     QpStatus status = QpStatus::kOptimal;
+    bool sides_hold = false;  // the last scan, at the final x, found every side within its tolerance
     for (bool restart = true; restart;) {
+      sides_hold = false;
       ws.active_count = 0;
       for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
       const Objective objective = subproblem(qp, ws);
@@ -1639,7 +1643,11 @@ struct QpDualActiveSet {
       // as by any GI step (x, u and the factors stay consistent), at most twice.
       for (int round = 0; status == QpStatus::kOptimal && !restart; ++round) {
         refine(qp, current_objective(qp, ws), ws);
-        if (round == 2 || choose(qp, settings, ws, tol) < 0) break;
+        if (round == 2) break;
+        if (choose(qp, settings, ws, tol) < 0) {
+          sides_hold = true;
+          break;
+        }
         status = iterate(qp, settings, ws, tol, iterations, restart);
       }
       if (restart) {
@@ -1654,7 +1662,7 @@ struct QpDualActiveSet {
       return QpStatus::kNumericalFailure;
     }
     report(qp, ws, iterations, status != QpStatus::kNumericalFailure, result);
-    if (status == QpStatus::kOptimal && !kkt_met(qp, settings, ws, result, tol)) status = QpStatus::kNumericalFailure;
+    if (status == QpStatus::kOptimal && !kkt_met(qp, settings, ws, result, tol, sides_hold)) status = QpStatus::kNumericalFailure;
     if (status == QpStatus::kOptimal || status == QpStatus::kMaxIterations) remember_active_set(ws);
     else clear_saturation(ws);
     return status;
