@@ -11,7 +11,7 @@ foreach(name IN LISTS MPCGEN_GENERATED_SOLVERS)
     add_library(mpcgen_solver_${name} STATIC ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp)
     target_include_directories(mpcgen_solver_${name} PUBLIC ${MPCGEN_GENERATED_DIR}/${name})
     # The emitted code's contract: warning-free, no exceptions, no RTTI.
-    target_compile_options(mpcgen_solver_${name} PRIVATE -Wall -Wextra -Werror -fno-exceptions -fno-rtti)
+    target_compile_options(mpcgen_solver_${name} PRIVATE -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti)
     # The stack footprint (mpcbench --footprint, FootprintTest) reads the .su file GCC writes
     # next to the object; instrumented builds have none (their frames are not the real ones).
     if(NOT MPCGEN_SANITIZE AND NOT MPCGEN_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

@@ -16,12 +16,12 @@ target_link_libraries(embed_make_cases PRIVATE mpcgen_solver_dyn_coupled_hp25 mp
                       mpcgen_solver_kin_lat_hp25 mpcgen_solver_kin_lat_hp25_float mpcgen_sim)
 target_compile_options(embed_make_cases PRIVATE -Wall -Wextra)
 
-# Host strict compile of the float solvers: no silent double promotion in the emitted code.
+# Host strict compile of the float solvers: no silent double promotion in the emitted code (a
+# front-end warning, so a syntax-only compile finds it).
 foreach(name dyn_coupled_hp25_float kin_lat_hp25_float)
   add_test(NAME embed.strict_float_compile.${name}
-           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -Wdouble-promotion
-                   -fno-exceptions -fno-rtti -c ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp
-                   -o ${CMAKE_CURRENT_BINARY_DIR}/strict_${name}.o)
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -Wall -Wextra -Werror -Wshadow -Wdouble-promotion
+                   -fno-exceptions -fno-rtti -fsyntax-only ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp)
 endforeach()
 
 # --- cross builds --------------------------------------------------------------------------

@@ -6,9 +6,41 @@ foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
   list(APPEND thesis_solvers mpcgen_solver_${name})
 endforeach()
 
-add_executable(solver_test condensing_test.cpp jacobian_test.cpp behaviour_test.cpp footprint_test.cpp
-                           stage_duration_test.cpp terminal_riccati_test.cpp deadline_test.cpp)
-target_link_libraries(solver_test PRIVATE ${thesis_solvers} Eigen3::Eigen nlohmann_json::nlohmann_json GTest::gtest_main)
+# The emitted code's contract: it compiles warning-free with the strict flags, no exceptions, no
+# RTTI (the checked-in solvers' libraries get these flags in cmake/generated_solvers.cmake, the
+# test problems' here) and on its own, with no include path (strict_compile.<name>: a syntax-only
+# compile of the folder's .cpp, which takes a second; the libraries give the full compile).
+# A sanitizer build leaves both out: it builds the same code instrumented, and its compile says
+# nothing more about the contract.
+set(MPCGEN_STRICT_FLAGS -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti)
+function(mpcgen_strict_solver_checks name folder)
+  if(MPCGEN_SANITIZE)
+    return()
+  endif()
+  if(TARGET test_solver_${name})
+    target_compile_options(test_solver_${name} PRIVATE ${MPCGEN_STRICT_FLAGS})
+  endif()
+  add_test(NAME strict_compile.${name}
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 ${MPCGEN_STRICT_FLAGS} -fsyntax-only ${folder}/${name}.cpp)
+endfunction()
+
+# The solvers of variants.h and those the deadline and terminal-weight tests include by name.
+set(solver_test_solvers "")
+foreach(name double_integrator dyn_coupled_hp25 dyn_coupled_robust dyn_lat_hp25 kin_coupled_hp25 kin_lat_hp10
+             kin_lat_hp25 kin_lat_hp30 kin_lat_robust kin_lat_robust_riccati kin_coupled_robust dyn_lat_robust unicycle
+             unicycle_park_shifted axis_riccati_tail dyn_coupled_hp25_free kin_lat_hp25_float kin_lat_hp25_free)
+  list(APPEND solver_test_solvers mpcgen_solver_${name})
+endforeach()
+# A sanitizer build keeps the tests of status handling, deadlines and terminal weights and leaves
+# out the numerical comparisons (condensing against Eigen, Jacobians against finite differences,
+# footprints, unequal stages): they run the same emitted code as the kept ones, and take two
+# thirds of this executable's instrumented compile (.ci/sanitize, README "Reliability").
+set(solver_test_sources behaviour_test.cpp terminal_riccati_test.cpp deadline_test.cpp)
+if(NOT MPCGEN_SANITIZE)
+  list(APPEND solver_test_sources condensing_test.cpp jacobian_test.cpp footprint_test.cpp stage_duration_test.cpp)
+endif()
+add_executable(solver_test ${solver_test_sources})
+target_link_libraries(solver_test PRIVATE ${solver_test_solvers} Eigen3::Eigen nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(solver_test PRIVATE MPCGEN_GENERATED_DIR="${MPCGEN_GENERATED_DIR}")
 gtest_discover_tests(solver_test DISCOVERY_TIMEOUT 60)
 
@@ -29,11 +61,8 @@ if(NOT MPCGEN_SANITIZE)
   gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)
 endif()
 
-# Each emitted folder compiles on its own with the emitted code's contract and no include path.
 foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
-  add_test(NAME strict_compile.${name}
-           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
-                   -c ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_${name}.o)
+  mpcgen_strict_solver_checks(${name} ${MPCGEN_GENERATED_DIR}/${name})
 endforeach()
 
 # The problem-class options, each on a small linear test problem generated at build time,
@@ -47,18 +76,14 @@ add_executable(problem_class_test problem_class_test.cpp)
 target_link_libraries(problem_class_test PRIVATE ${problem_class_solvers} mpcgen_ipopt_reference GTest::gtest_main)
 gtest_discover_tests(problem_class_test DISCOVERY_TIMEOUT 60)
 foreach(problem change_cost_applied change_cost_free rate_first_soft tracker_r0 tracker_r0_singular)
-  add_test(NAME strict_compile.${problem}
-           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
-                   -c ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem}/${problem}.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_${problem}.o)
+  mpcgen_strict_solver_checks(${problem} ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem})
 endforeach()
 
 # Run-time problem data: runtime_data.yaml against its literal twin, Ipopt and bad data.
 foreach(problem runtime_data runtime_literal runtime_limits_only runtime_riccati runtime_riccati_literal runtime_per_row
                 runtime_per_row_literal)
   mpcgen_add_solver(test_solver_${problem} DESCRIPTION ${CMAKE_CURRENT_SOURCE_DIR}/problems/${problem}.yaml)
-  add_test(NAME strict_compile.${problem}
-           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
-                   -c ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem}/${problem}.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_${problem}.o)
+  mpcgen_strict_solver_checks(${problem} ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem})
 endforeach()
 add_executable(runtime_data_test runtime_data_test.cpp)
 target_link_libraries(runtime_data_test PRIVATE test_solver_runtime_data test_solver_runtime_literal
@@ -73,9 +98,7 @@ set(constraint_row_solvers "")
 foreach(problem IN LISTS constraint_row_problems)
   mpcgen_add_solver(test_solver_${problem} DESCRIPTION ${CMAKE_CURRENT_SOURCE_DIR}/problems/${problem}.yaml)
   list(APPEND constraint_row_solvers test_solver_${problem})
-  add_test(NAME strict_compile.${problem}
-           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
-                   -c ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem}/${problem}.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_${problem}.o)
+  mpcgen_strict_solver_checks(${problem} ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem})
 endforeach()
 add_executable(constraint_rows_test constraint_rows_test.cpp)
 target_link_libraries(constraint_rows_test PRIVATE ${constraint_row_solvers} mpcgen_ipopt_reference GTest::gtest_main)
@@ -95,6 +118,4 @@ add_executable(shifted_linearization_test shifted_linearization_test.cpp)
 target_link_libraries(shifted_linearization_test PRIVATE mpcgen_solver_unicycle_park_shifted mpcgen_solver_unicycle_park_reference
                       test_solver_unicycle_park_sqp mpcgen_ipopt_reference GTest::gtest_main)
 gtest_discover_tests(shifted_linearization_test DISCOVERY_TIMEOUT 60)
-add_test(NAME strict_compile.unicycle_park_sqp
-         COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -O2 -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti
-                 -c ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/unicycle_park_sqp/unicycle_park_sqp.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/strict_unicycle_park_sqp.o)
+mpcgen_strict_solver_checks(unicycle_park_sqp ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/unicycle_park_sqp)
