@@ -1421,6 +1421,13 @@ struct QpDualActiveSet {
 
   static void report(const Qp& qp, const Workspace& ws, int iterations, bool with_multipliers,
                      Result& result) {
+    Scalar grad[N];
+    report(qp, ws, iterations, with_multipliers, result, grad);
+  }
+
+  // `grad` receives Hx + f + y_bounds + Aᵀy_rows at the reported point (kkt_met reads it).
+  static void report(const Qp& qp, const Workspace& ws, int iterations, bool with_multipliers,
+                     Result& result, Scalar (&grad)[N]) {
     for (int i = 0; i < N; ++i) {
       result.x[i] = ws.x[i];
       result.y_bounds[i] = Scalar(0);
@@ -1449,7 +1456,6 @@ struct QpDualActiveSet {
 
     // objective, stationarity and feasibility at the reported point
     Scalar objective = Scalar(0), dual = Scalar(0), primal = Scalar(0);
-    Scalar grad[N];
     multiply_h<false>(qp.H, result.x, grad);
     for (int i = 0; i < N; ++i) {
       objective += result.x[i] * (Scalar(0.5) * grad[i] + qp.f[i]);
@@ -1484,7 +1490,7 @@ struct QpDualActiveSet {
   // `sides_hold`: solve() has just scanned every side at this x (after the last refinement) and
   // found none violated; the scan is not repeated.
   static bool kkt_met(const Qp& qp, const QpSettings& settings, const Workspace& ws, const Result& result,
-                      Scalar tol, bool sides_hold) {
+                      const Scalar (&grad)[N], Scalar tol, bool sides_hold) {
     // Every side within its own tolerance, the stopping test of choose() (a bound on the largest
     // |bound| alone would let a row scaled by 1e-8 be violated by all it is worth).
     const QpSettings scan{settings.tolerance, settings.max_iterations, false};
@@ -1508,31 +1514,24 @@ struct QpDualActiveSet {
     }
     const Scalar dual_tolerance = max(tol, kSqrtEpsilon) * h_max * (Scalar(1) + x_max);
     if (!(result.primal_residual <= tolerance_at(tol, bound_max) && result.dual_residual <= dual_tolerance)) return false;
-    return jacobi_stationarity_met(qp, result, tol);
+    return jacobi_stationarity_met(qp, result, grad, tol);
   }
 
   // The same stationarity test per variable in the variables z = diag(√Hᵢᵢ) x, where H has a unit
   // diagonal: |ρᵢ| / √Hᵢᵢ ≤ max(tol, √ε) · (maxₖ √Hₖₖ|xₖ| + maxₖ |fₖ| / √Hₖₖ). Unchanged by a
   // diagonal rescaling of the variables, which the test above is not: with variables scaled by
   // 1e±3 its maxᵢ Hᵢᵢ hides the residual of every variable but the largest.
-  static bool jacobi_stationarity_met(const Qp& qp, const Result& result, Scalar tol) {
-    Scalar grad[N];
-    multiply_h<false>(qp.H, result.x, grad);
-    for (int i = 0; i < N; ++i) grad[i] += qp.f[i] + result.y_bounds[i];
-    for (int j = 0; j < M; ++j) {
-      const Scalar y = result.y_rows[j];
-      if (!(abs(y) > Scalar(0))) continue;
-      const Row row = row_of(qp, j);
-      for (int t = 0; t < row.length; ++t) grad[row.begin + t] += row.values[t] * y;
-    }
+  // `grad`: the gradient of the Lagrangian at the reported point, from report().
+  static bool jacobi_stationarity_met(const Qp& qp, const Result& result, const Scalar (&grad)[N], Scalar tol) {
+    Scalar root[N];
     Scalar size = Scalar(0);
     for (int i = 0; i < N; ++i) {
-      const Scalar root = std::sqrt(qp.h(i, i));
-      size = max(size, max(root * abs(result.x[i]), abs(qp.f[i]) / root));
+      root[i] = std::sqrt(qp.h(i, i));
+      size = max(size, max(root[i] * abs(result.x[i]), abs(qp.f[i]) / root[i]));
     }
     const Scalar limit = max(tol, kSqrtEpsilon) * size;
     for (int i = 0; i < N; ++i)
-      if (!(abs(grad[i]) <= limit * std::sqrt(qp.h(i, i)))) return false;
+      if (!(abs(grad[i]) <= limit * root[i])) return false;
     return true;
   }
 
@@ -1661,8 +1660,9 @@ struct QpDualActiveSet {
       report(qp, ws, iterations, false, result);
       return QpStatus::kNumericalFailure;
     }
-    report(qp, ws, iterations, status != QpStatus::kNumericalFailure, result);
-    if (status == QpStatus::kOptimal && !kkt_met(qp, settings, ws, result, tol, sides_hold)) status = QpStatus::kNumericalFailure;
+    Scalar grad[N];  // the Lagrangian's gradient at the reported point (report, then kkt_met)
+    report(qp, ws, iterations, status != QpStatus::kNumericalFailure, result, grad);
+    if (status == QpStatus::kOptimal && !kkt_met(qp, settings, ws, result, grad, tol, sides_hold)) status = QpStatus::kNumericalFailure;
     if (status == QpStatus::kOptimal || status == QpStatus::kMaxIterations) remember_active_set(ws);
     else clear_saturation(ws);
     return status;
