@@ -82,6 +82,9 @@ ${registry_paths}  return {};
 }  // namespace mpcbench
 ")
 
+# The per-variant harness at -O1 (half the compile time; 34 of them decide the build's length):
+# every phase it times is a call into the solver's library, compiled at the release level.
+set_source_files_properties(${MPCBENCH_VARIANT_SOURCES} PROPERTIES COMPILE_OPTIONS -O1)
 add_library(mpcgen_bench STATIC
   src/qp_file.cpp
   src/report.cpp
