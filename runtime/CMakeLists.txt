@@ -98,6 +98,7 @@ add_library(mpcgen_sweep STATIC
   src/sweep/sweep_merge.cpp
   src/sweep/sweep_plot.cpp
   src/sweep/sweep_scripts.cpp
+  src/sweep/spec_yaml.cpp
   src/sweep/sweep_spec.cpp
 )
 target_link_libraries(mpcgen_sweep PUBLIC mpcgen_sim PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

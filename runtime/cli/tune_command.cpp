@@ -84,9 +84,7 @@ int tune_command(int argc, char** argv, const std::string& command) {
         "Rerun one scenario with: mpcsim --weights " + stem + ".weights.yaml ..."};
     sweep::write_file_atomically(stem + ".weights.yaml", weights_file_text(tuned_weights(spec, result), header));
     sweep::write_file_atomically(stem + ".history.csv", history_csv(spec, result));
-    const std::string png_temporary = stem + ".history.png.tmp." + std::to_string(::getpid());
-    write_plot_png(png_temporary, history_plot(spec, result));
-    fs::rename(png_temporary, stem + ".history.png");
+    write_plot_png(stem + ".history.png", history_plot(spec, result));  // (temporary, then renamed)
 
     for (const std::string& note : result.notes) std::cout << "mpcsim tune: " << note << "\n";
     std::cout << "mpcsim tune: start " << weights_text(spec, first.weights) << ": " << evaluation_text(first) << "\n";

@@ -10,6 +10,7 @@
 
 #include "mpcgen/sim/report/number_text.h"
 #include "mpcgen/sim/sweep/sweep_spec.h"
+#include "job_lines.h"
 
 namespace mpcgen::sim::sweep {
 
@@ -27,13 +28,7 @@ namespace {
 
 using Json = nlohmann::json;
 
-struct Line {
-  Json value;
-  std::string file;
-  std::size_t line;
-  std::string sweep;
-  std::size_t job, jobs;
-};
+using Line = JobLine;
 
 // The fields merge reads, with the JSON type each must have.
 void require_field(const Line& l, const char* name, bool (Json::*is_type)() const, const char* type) {
@@ -65,13 +60,6 @@ Line parse_line(const std::string& file, std::size_t number, const std::string& 
   return l;
 }
 
-std::string value_text(const Json& v) {
-  if (v.is_string()) return v.get<std::string>();
-  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
-  if (v.is_number()) return number_text("%g", v.get<double>());
-  return v.dump();
-}
-
 std::string where(const Line& l) { return l.file + ":" + std::to_string(l.line); }
 
 // The run keys (then "sweep") whose values are not the same on every line.
@@ -97,17 +85,30 @@ std::string median_text(const char* format, double v) { return std::isnan(v) ? "
 
 }  // namespace
 
-MergedTable merge_lines(const std::vector<LinesFile>& inputs, const std::vector<std::string>& by, bool allow_missing) {
-  std::vector<Line> lines;
+std::string value_text(const Json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  if (v.is_number()) return number_text("%g", v.get<double>());
+  return v.dump();
+}
+
+std::vector<JobLine> read_job_lines(const std::vector<LinesFile>& inputs, const std::string& purpose) {
+  std::vector<JobLine> lines;
   for (const LinesFile& in : inputs) {
     std::istringstream text(in.text);
     std::string row;
     for (std::size_t number = 1; std::getline(text, row); ++number)
       if (row.find_first_not_of(" \t\r") != std::string::npos) lines.push_back(parse_line(in.file, number, row));
   }
-  if (lines.empty()) throw MergeError(inputs.empty() ? "mpcsim merge" : inputs.front().file, 0, "no job lines to merge");
-  std::stable_sort(lines.begin(), lines.end(),
-                   [](const Line& a, const Line& b) { return a.sweep != b.sweep ? a.sweep < b.sweep : a.job < b.job; });
+  if (lines.empty()) throw MergeError(inputs.empty() ? "mpcsim merge" : inputs.front().file, 0, "no job lines to " + purpose);
+  std::stable_sort(lines.begin(), lines.end(), [](const JobLine& a, const JobLine& b) {
+    return a.sweep != b.sweep ? a.sweep < b.sweep : a.job < b.job;
+  });
+  return lines;
+}
+
+MergedTable merge_lines(const std::vector<LinesFile>& inputs, const std::vector<std::string>& by, bool allow_missing) {
+  const std::vector<Line> lines = read_job_lines(inputs, "merge");
 
   MergedTable table;
   table.lines = lines.size();

@@ -6,7 +6,7 @@
 #include <map>
 #include <sstream>
 
-#include "mpcgen/sim/report/number_text.h"
+#include "job_lines.h"
 
 namespace mpcgen::sim::sweep {
 
@@ -14,38 +14,7 @@ namespace {
 
 using Json = nlohmann::json;
 
-struct Line {
-  Json value;
-  std::string file;
-  std::size_t line;
-};
-
-std::vector<Line> read_lines(const std::vector<LinesFile>& inputs) {
-  std::vector<Line> lines;
-  for (const LinesFile& in : inputs) {
-    std::istringstream text(in.text);
-    std::string row;
-    for (std::size_t number = 1; std::getline(text, row); ++number) {
-      if (row.find_first_not_of(" \t\r") == std::string::npos) continue;
-      Line l{Json(), in.file, number};
-      try {
-        l.value = Json::parse(row);
-      } catch (const Json::parse_error& e) {
-        throw MergeError(in.file, number, std::string("not a JSON line of mpcsim sweep: ") + e.what());
-      }
-      if (!l.value.is_object()) throw MergeError(in.file, number, "not a JSON object (a line of mpcsim sweep is one)");
-      lines.push_back(std::move(l));
-    }
-  }
-  if (lines.empty()) throw MergeError(inputs.empty() ? "mpcsim merge" : inputs.front().file, 0, "no job lines to plot");
-  // The order of the table: by sweep, then job.
-  auto sweep_of = [](const Line& l) { return l.value.value("sweep", std::string()); };
-  auto job_of = [](const Line& l) { return l.value.value("job", std::size_t{0}); };
-  std::stable_sort(lines.begin(), lines.end(), [&](const Line& a, const Line& b) {
-    return sweep_of(a) != sweep_of(b) ? sweep_of(a) < sweep_of(b) : job_of(a) < job_of(b);
-  });
-  return lines;
-}
+using Line = JobLine;
 
 bool is_plain_number(const Json& v) { return v.is_number() && !v.is_boolean(); }
 
@@ -67,13 +36,6 @@ const Json& field(const Line& l, const std::string& flag, const std::string& key
   return *it;
 }
 
-std::string value_text(const Json& v) {
-  if (v.is_string()) return v.get<std::string>();
-  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
-  if (v.is_number()) return number_text("%g", v.get<double>());
-  return v.dump();
-}
-
 constexpr Colour kPalette[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},   {214, 39, 40},
                                {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127},
                                {188, 189, 34},  {23, 190, 207}};
@@ -85,7 +47,7 @@ struct Samples {
 }  // namespace
 
 LinePlot sweep_plot(const std::vector<LinesFile>& inputs, const SweepPlotRequest& request) {
-  const std::vector<Line> lines = read_lines(inputs);
+  const std::vector<Line> lines = read_job_lines(inputs, "plot");
   std::vector<std::string> by;
   for (const std::string& k : request.by)
     if (k != request.x) by.push_back(k);

@@ -5,16 +5,15 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include "mpcgen/sim/road/centre_line_csv.h"
 #include "mpcgen/sim/report/number_text.h"
 #include "mpcgen/sim/road/thesis_corner.h"
+#include "mpcgen/sim/sweep/spec_yaml.h"
 
 namespace mpcgen::sim::sweep {
 
@@ -23,11 +22,7 @@ SpecError::SpecError(const std::string& file, int line, int column, const std::s
 
 namespace {
 
-std::string joined(const std::vector<std::string>& words) {
-  std::string out;
-  for (std::size_t i = 0; i < words.size(); ++i) out += (i == 0 ? "" : i + 1 == words.size() ? " or " : ", ") + words[i];
-  return out;
-}
+std::string joined(const std::vector<std::string>& words) { return joined_words(words); }
 
 // How each run key's value is read: one of `choices` (empty: any text), a number in a range,
 // or a boolean. The ranges are mpcsim's own flag checks.
@@ -72,13 +67,7 @@ class SpecReader {
   SpecReader(const std::string& file, const VariantRegistry& registry) : file_(file), registry_(registry) {}
 
   SweepSpec read(const std::string& text) {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::ParserException& e) {
-      throw SpecError(file_, e.mark.line + 1, e.mark.column + 1, e.msg);
-    }
-    return read_node(root, "the spec", {"name", "defaults", "grid", "runs"});
+    return read_node(parse_spec_yaml(text, file_), "the spec", {"name", "defaults", "grid", "runs"});
   }
 
   // A scenario set inside another spec: every run drives `variant`, which the set cannot change.
@@ -129,10 +118,7 @@ class SpecReader {
     return keys;
   }
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& what) const {
-    const YAML::Mark m = node.Mark();
-    throw SpecError(file_, m.line + 1, m.column + 1, what);
-  }
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& what) const { fail_at_node(file_, node, what); }
   [[noreturn]] void fail_at(int line, int column, const std::string& what) const {
     throw SpecError(file_, line, column, what);
   }
@@ -344,11 +330,7 @@ SweepSpec scenario_set_from_yaml(const YAML::Node& node, const std::string& file
 }
 
 SweepSpec load_sweep_spec(const std::string& file, const VariantRegistry& registry) {
-  std::ifstream in(file);
-  if (!in) throw SpecError(file, 1, 1, "cannot read the sweep spec");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_sweep_spec(text.str(), file, registry);
+  return parse_sweep_spec(read_spec_text(file, "sweep spec"), file, registry);
 }
 
 }  // namespace mpcgen::sim::sweep

@@ -5,14 +5,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include "mpcgen/sim/control/pi_speed_controller.h"
 #include "mpcgen/sim/report/number_text.h"
+#include "mpcgen/sim/sweep/spec_yaml.h"
 
 namespace mpcgen::sim::tune {
 
@@ -27,23 +26,14 @@ const std::vector<std::string>& optimiser_algorithms() {
 
 namespace {
 
-std::string joined(const std::vector<std::string>& words) {
-  std::string out;
-  for (std::size_t i = 0; i < words.size(); ++i) out += (i == 0 ? "" : i + 1 == words.size() ? " or " : ", ") + words[i];
-  return out;
-}
+std::string joined(const std::vector<std::string>& words) { return sweep::joined_words(words); }
 
 class TuneSpecReader {
  public:
   TuneSpecReader(const std::string& file, const VariantRegistry& registry) : file_(file), registry_(registry) {}
 
   TuneSpec read(const std::string& text) {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::ParserException& e) {
-      throw SpecError(file_, e.mark.line + 1, e.mark.column + 1, e.msg);
-    }
+    const YAML::Node root = sweep::parse_spec_yaml(text, file_);
     const std::vector<std::string> keys{"name", "variant", "tune", "fixed", "scenarios", "objective", "optimiser", "seed"};
     if (!root.IsMap()) fail(root, "a tuning spec is a mapping with keys " + joined(keys));
     TuneSpec spec;
@@ -117,9 +107,7 @@ class TuneSpecReader {
   }
 
  private:
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& what) const {
-    throw SpecError(file_, node.Mark().line + 1, node.Mark().column + 1, what);
-  }
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& what) const { sweep::fail_at_node(file_, node, what); }
 
   // The entries in written order; `allowed` empty: any key (checked by the caller).
   std::vector<std::pair<YAML::Node, YAML::Node>> checked_map(const YAML::Node& node, const std::string& what,
@@ -243,11 +231,7 @@ TuneSpec parse_tune_spec(const std::string& text, const std::string& file, const
 }
 
 TuneSpec load_tune_spec(const std::string& file, const VariantRegistry& registry) {
-  std::ifstream in(file);
-  if (!in) throw SpecError(file, 1, 1, "cannot read the tuning spec");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_tune_spec(text.str(), file, registry);
+  return parse_tune_spec(sweep::read_spec_text(file, "tuning spec"), file, registry);
 }
 
 }  // namespace mpcgen::sim::tune

@@ -4,12 +4,11 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 #include "mpcgen/sim/report/number_text.h"
+#include "mpcgen/sim/sweep/spec_yaml.h"
 #include "mpcgen/sim/sweep/sweep_spec.h"
 
 namespace mpcgen::sim::tune {
@@ -53,22 +52,13 @@ void apply_weights(const std::vector<NamedWeight>& weights, const std::string& f
 namespace {
 
 [[noreturn]] void fail(const std::string& file, const YAML::Node& node, const std::string& what) {
-  throw SpecError(file, node.Mark().line + 1, node.Mark().column + 1, what);
+  sweep::fail_at_node(file, node, what);
 }
 
 }  // namespace
 
 WeightsFile load_weights_file(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw SpecError(file, 1, 1, "cannot read the weights file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  YAML::Node root;
-  try {
-    root = YAML::Load(text.str());
-  } catch (const YAML::ParserException& e) {
-    throw SpecError(file, e.mark.line + 1, e.mark.column + 1, e.msg);
-  }
+  const YAML::Node root = sweep::parse_spec_yaml(sweep::read_spec_text(file, "weights file"), file);
   if (!root.IsMap()) fail(file, root, "a weights file is a mapping with keys variant and weights");
   WeightsFile out;
   out.file = file;
