@@ -8,6 +8,8 @@
 # this repository), MPCGEN_EXECUTABLE (set by find_package(mpcgen) or -DMPCGEN_EXECUTABLE=...),
 # or an `mpcgen` on the PATH / under CMAKE_PREFIX_PATH. Anything else is a configure error that
 # says how to get one.
+# MPCGEN_PREBUILT_GENERATOR, when set, comes first: the sanitizer build (.ci/sanitize) generates
+# with the release build's mpcgen instead of compiling an instrumented generator it does not test.
 include_guard(GLOBAL)
 
 set(MPCGEN_CMAKE_DIR "${CMAKE_CURRENT_LIST_DIR}" CACHE INTERNAL "folder of mpcgen.cmake")
@@ -83,7 +85,10 @@ function(mpcgen_add_solver target)
   else()
     set(out "${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${solver_name}")
   endif()
-  if(TARGET mpcgen)
+  if(MPCGEN_PREBUILT_GENERATOR)
+    set(generator ${MPCGEN_PREBUILT_GENERATOR})
+    set(generator_dependency ${MPCGEN_PREBUILT_GENERATOR})
+  elseif(TARGET mpcgen)
     set(generator $<TARGET_FILE:mpcgen>)
     set(generator_dependency mpcgen)
   else()

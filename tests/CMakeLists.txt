@@ -12,7 +12,16 @@ find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
 # its own flags: the generator, the runtime and the checked-in solvers are built outside tests/
 # (the test problems' solvers generated here and the QP template in tests/qp are compiled at -O1;
 # without FMA contraction on x86-64 their floating-point results do not depend on the level).
-add_compile_options(-O1)
+# A sanitizer build compiles them at -O0: UBSan's checks make -O1 compiles about 3x longer
+# (133 s against 45 s for tests/qp/dual_active_set_test.cpp), and the instrumented tests spend
+# their time in the solvers' libraries and in Ipopt, not in the test code.
+if(MPCGEN_SANITIZE)
+  add_compile_options(-O0)
+else()
+  add_compile_options(-O1)
+endif()
+# tests/common: what every part's tests share (test_instances.h).
+include_directories(${CMAKE_CURRENT_SOURCE_DIR}/common)
 foreach(part symbolic reference qp generator solver runtime tune bench embed package python octave fuzz)
   if((MPCGEN_SANITIZE OR MPCGEN_FUZZ) AND part MATCHES "^(embed|package|python|octave)$")
     continue()
@@ -21,3 +30,19 @@ foreach(part symbolic reference qp generator solver runtime tune bench embed pac
     add_subdirectory(${part})
   endif()
 endforeach()
+
+# The sanitizer step's tests (.ci/sanitize, README "Reliability"): the emitted code's. One target
+# builds them all, so make runs their compiles in parallel (separate --target goals of one call
+# are built one after another), and sanitize_tests.txt lists the executables to run.
+if(MPCGEN_SANITIZE)
+  set(sanitize_test_files "")
+  add_custom_target(mpcgen_sanitize_tests)
+  foreach(test qp_test solver_test problem_class_test runtime_data_test constraint_rows_test
+               shifted_linearization_test racing_closed_loop_test)
+    if(TARGET ${test})
+      add_dependencies(mpcgen_sanitize_tests ${test})
+      string(APPEND sanitize_test_files "$<TARGET_FILE:${test}>\n")
+    endif()
+  endforeach()
+  file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/sanitize_tests.txt CONTENT "${sanitize_test_files}")
+endif()

@@ -28,3 +28,9 @@ foreach(target IN LISTS MPCGEN_FUZZ_TARGETS)
     add_test(NAME fuzz.replay.${target} COMMAND ${target} ${inputs})
   endif()
 endforeach()
+
+# .ci/fuzz builds the four in one target, so make compiles them in parallel.
+if(MPCGEN_FUZZ)
+  add_custom_target(mpcgen_fuzz_targets)
+  add_dependencies(mpcgen_fuzz_targets ${MPCGEN_FUZZ_TARGETS})
+endif()

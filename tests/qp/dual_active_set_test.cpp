@@ -11,6 +11,7 @@
 #include "dual_active_set_host.h"
 #include "ipopt_qp.h"
 #include "random_qp.h"
+#include "test_instances.h"
 
 namespace {
 
@@ -309,7 +310,7 @@ template <int N, int M, int K = (M > 0 ? M : 1) * N>
 void run_random(std::uint64_t seed0, int count, const RandomQpOptions& base, RandomStats& st,
                 bool allow_reference_failure = false) {
   auto p = std::make_unique<Problem<N, M, K>>();
-  for (int t = 0; t < count; ++t) {
+  for (int t = 0; t < test_instances(count); ++t) {
     RandomQpOptions o = base;
     o.n = N;
     o.m = M;

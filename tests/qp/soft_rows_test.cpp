@@ -8,6 +8,7 @@
 
 #include "dual_active_set_host.h"
 #include "random_qp.h"
+#include "test_instances.h"
 
 namespace {
 
@@ -159,7 +160,7 @@ template <bool kQuadratic>
 void random_against_ipopt(int instances) {
   constexpr int N = 10, M = 16;
   int saturated_instances = 0;
-  for (int trial = 0; trial < instances; ++trial) {
+  for (int trial = 0; trial < test_instances(instances); ++trial) {
     qp_testing::RandomQpOptions o;
     o.n = N;
     o.m = M;
@@ -208,7 +209,7 @@ void random_against_ipopt(int instances) {
     }
   }
   // The test is about violated soft rows: most instances must have some.
-  EXPECT_GE(saturated_instances, instances * 3 / 4);
+  EXPECT_GE(saturated_instances, test_instances(instances) * 3 / 4);
 }
 
 TEST(QpSoftRows, L1PenaltyAgainstIpoptExplicitSlacks) { random_against_ipopt<false>(200); }

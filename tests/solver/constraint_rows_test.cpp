@@ -15,6 +15,7 @@
 #include "soft_rows.h"
 #include "soft_rows_per_row.h"
 #include "terminal_rows.h"
+#include "test_instances.h"
 
 namespace {
 
@@ -272,7 +273,7 @@ TYPED_TEST(ConstraintRowsTest, SolutionsMatchIpoptOnTheDenseFormulation) {
   typename T::Solution sol{};
   typename T::Info info{};
   typename T::Settings settings = T::default_settings();
-  constexpr int kInstances = 200;
+  const int kInstances = test_instances(200);
   int binding = 0, most_binding = 0, slack_positive = 0;
   for (int trial = 0; trial < kInstances; ++trial) {
     const mpc_reference::Data data = random_instance<T>(rng, in, problem);
@@ -315,7 +316,7 @@ TYPED_TEST(ConstraintRowsTest, SolutionsMatchIpoptOnTheDenseFormulation) {
     most_binding = std::max(most_binding, count);
   }
   EXPECT_GE(binding, kInstances / 2) << "the new rows must bind in most instances";
-  if (kSoftProblem<T>) EXPECT_GE(slack_positive, 20);
+  if (kSoftProblem<T>) EXPECT_GE(slack_positive, kInstances / 10);
   std::printf("[ %s ] new rows binding in %d of %d instances (at most %d rows), positive slacks %d\n", T::kName, binding,
               kInstances, most_binding, slack_positive);
 }

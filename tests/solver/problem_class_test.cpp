@@ -14,6 +14,7 @@
 #include "rate_first_soft.h"
 #include "tracker_r0.h"
 #include "tracker_r0_singular.h"
+#include "test_instances.h"
 
 namespace {
 
@@ -154,7 +155,7 @@ TYPED_TEST(ProblemClassTest, SolutionsMatchIpoptOnTheDenseFormulation) {
   typename T::Solution sol{};
   typename T::Info info{};
   typename T::Settings settings = T::default_settings();
-  constexpr int kInstances = 200;
+  const int kInstances = test_instances(200);
   int first_rate_active = 0, first_rate_exceeded = 0, changes_weighted = 0, most_proximal_steps = 0;
   for (int trial = 0; trial < kInstances; ++trial) {
     const mpc_reference::Data data = random_instance<T>(rng, in);
@@ -188,9 +189,9 @@ TYPED_TEST(ProblemClassTest, SolutionsMatchIpoptOnTheDenseFormulation) {
   }
   // Each option must show in the instances: an active first-step row (applied), a first step
   // beyond the limit (free, soft), and inputs that change.
-  if (problem.rate_first_step == FirstStep::kApplied) EXPECT_GE(first_rate_active, 20);
-  if (problem.rate_first_step != FirstStep::kApplied) EXPECT_GE(first_rate_exceeded, 20);
-  EXPECT_GE(changes_weighted, 20);
+  if (problem.rate_first_step == FirstStep::kApplied) EXPECT_GE(first_rate_active, kInstances / 10);
+  if (problem.rate_first_step != FirstStep::kApplied) EXPECT_GE(first_rate_exceeded, kInstances / 10);
+  EXPECT_GE(changes_weighted, kInstances / 10);
   std::printf("[ %s ] first-step rate active in %d, exceeded in %d of %d instances; at most %d proximal steps\n", T::kName,
               first_rate_active, first_rate_exceeded, kInstances, most_proximal_steps);
 }
@@ -225,7 +226,7 @@ TEST(ProblemClassSemidefiniteR, SingularHessianMatchesIpoptOn200Instances) {
   T::Info info{};
   T::Settings settings = T::default_settings();
   int most_steps = 0, bound_active = 0;
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < test_instances(200); ++trial) {
     const mpc_reference::Data data = random_instance<T>(rng, in, false);
     settings.warm_start = trial % 2 == 1;
     ASSERT_EQ(T::solve(in, settings, ws, sol, info), T::Status::kOptimal) << "trial " << trial;
@@ -255,9 +256,9 @@ TEST(ProblemClassSemidefiniteR, SingularHessianMatchesIpoptOn200Instances) {
     EXPECT_LE(x.cwiseAbs().maxCoeff(), 1 + 1e-9) << "trial " << trial;
     bound_active += std::fabs(x.cwiseAbs().maxCoeff() - 1) < 1e-7;
   }
-  EXPECT_GE(bound_active, 20);
-  std::printf("[ tracker_r0_singular ] at most %d proximal steps, an input bound active in %d of 200 instances\n",
-              most_steps, bound_active);
+  EXPECT_GE(bound_active, test_instances(200) / 10);
+  std::printf("[ tracker_r0_singular ] at most %d proximal steps, an input bound active in %d of %d instances\n",
+              most_steps, bound_active, test_instances(200));
 }
 
 }  // namespace

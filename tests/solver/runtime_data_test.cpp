@@ -18,6 +18,7 @@
 #include "runtime_per_row_literal.h"
 #include "runtime_riccati.h"
 #include "runtime_riccati_literal.h"
+#include "test_instances.h"
 
 namespace {
 
@@ -210,7 +211,7 @@ void expect_same_as_literal(unsigned seed) {
   typename Literal::Info info_l{};
   Runtime::default_data(in_r);
   int active = 0;
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < test_instances(200); ++trial) {
     random_model(rng, in_r);
     copy_common(in_r, in_l);
     const auto status_r = Runtime::solve(in_r, Runtime::default_settings(), ws_r, sol_r, info_r);
@@ -225,7 +226,7 @@ void expect_same_as_literal(unsigned seed) {
     for (int k = 0; k < Runtime::kNumSoftSets; ++k) EXPECT_NEAR(sol_r.slack[k], sol_l.slack[k], 1e-12);
     EXPECT_NEAR(info_r.objective, info_l.objective, 1e-12 * (1 + std::fabs(info_l.objective))) << "trial " << trial;
   }
-  EXPECT_GE(active, 150);
+  EXPECT_GE(active, test_instances(200) * 3 / 4);
 }
 
 TEST(RuntimeData, DefaultsGiveTheLiteralSolverTo1e12) { expect_same_as_literal<R, L>(3); }
@@ -272,7 +273,7 @@ TEST(RuntimeData, RandomDataMatchesIpoptOn200Instances) {
   R::Info info{};
   R::Settings settings = R::default_settings();
   int bounds_active = 0, tube_violated = 0, rates_active = 0;
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < test_instances(200); ++trial) {
     random_model(rng, in);
     random_data(rng, in.data);
     // Every step's bounds contain [-0.4, 0.4] and u_0 may move 0.1 from u_prev: feasible.
@@ -297,11 +298,11 @@ TEST(RuntimeData, RandomDataMatchesIpoptOn200Instances) {
     rates_active += std::fabs(std::fabs(sol.u[0][0] - in.u_prev[0]) - in.data.input_rates.ax * kTs) < 1e-7;
     tube_violated += sol.slack[0] > 1e-6;
   }
-  EXPECT_GE(bounds_active, 20);
-  EXPECT_GE(rates_active, 20);
-  EXPECT_GE(tube_violated, 20);
-  std::printf("[ runtime_data ] per-step input bound active %d times, first rate active in %d, tube violated in %d of 200\n",
-              bounds_active, rates_active, tube_violated);
+  EXPECT_GE(bounds_active, test_instances(200) / 10);
+  EXPECT_GE(rates_active, test_instances(200) / 10);
+  EXPECT_GE(tube_violated, test_instances(200) / 10);
+  std::printf("[ runtime_data ] per-step input bound active %d times, first rate active in %d, tube violated in %d of %d\n",
+              bounds_active, rates_active, tube_violated, test_instances(200));
 }
 
 // Each kind of bad data: the status is kInvalidInput with its reason, the inputs held at u_prev.

@@ -16,6 +16,7 @@
 #include "unicycle_park_reference.h"
 #include "unicycle_park_shifted.h"
 #include "unicycle_park_sqp.h"
+#include "test_instances.h"
 
 namespace {
 
@@ -145,7 +146,7 @@ TEST(ShiftedLinearization, QpAtAPointMatchesIpoptOnTheDenseFormulation) {
   Shifted::Settings settings = Shifted::default_settings();
   int bound_active = 0;
   double worst = 0;
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < test_instances(200); ++trial) {
     Instance s = random_instance<Shifted>(rng, in);
     fill_linearisation(s);
     set_point<Shifted>(s, ws);
@@ -175,9 +176,9 @@ TEST(ShiftedLinearization, QpAtAPointMatchesIpoptOnTheDenseFormulation) {
     EXPECT_NEAR(info.objective, cost, 1e-7 * (1 + std::fabs(cost))) << "trial " << trial;
     bound_active += (expected.x.cwiseAbs() - VectorXd(problem.u_upper.replicate(kHp, 1))).maxCoeff() > -1e-7;
   }
-  EXPECT_GE(bound_active, 20);
-  std::printf("[ unicycle_park_shifted ] largest input difference to Ipopt %.2e; an input bound active in %d of 200\n",
-              worst, bound_active);
+  EXPECT_GE(bound_active, test_instances(200) / 10);
+  std::printf("[ unicycle_park_shifted ] largest input difference to Ipopt %.2e; an input bound active in %d of %d\n",
+              worst, bound_active, test_instances(200));
 }
 
 // Linearised at a trajectory equal to the reference, the shifted solver is the reference one.
@@ -191,7 +192,7 @@ TEST(ShiftedLinearization, AtTheReferenceReproducesTheReferenceLinearisation) {
   Reference::Solution expected{};
   Shifted::Info info{};
   Reference::Info reference_info{};
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < test_instances(200); ++trial) {
     Instance s = random_instance<Shifted>(rng, in);
     for (int i = 0; i < kHp; ++i) {
       s.zbar[i] = s.data.zref[static_cast<std::size_t>(i)];
@@ -264,7 +265,7 @@ TEST(ShiftedLinearization, SqpIterationsMatchIpoptRelinearisedAtEachSolution) {
   Sqp::Solution sol{};
   Sqp::Info info{};
   double worst = 0, largest_step = 0;
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < test_instances(200); ++trial) {
     Instance s = random_instance<Sqp>(rng, in);
     ASSERT_EQ(Sqp::solve(in, Sqp::default_settings(), ws, sol, info), Sqp::Status::kOptimal) << "trial " << trial;
     EXPECT_TRUE(info.linearized_at_reference);
