@@ -86,6 +86,7 @@ ${registry_paths}  return {};
 # every phase it times is a call into the solver's library, compiled at the release level.
 set_source_files_properties(${MPCBENCH_VARIANT_SOURCES} PROPERTIES COMPILE_OPTIONS -O1)
 add_library(mpcgen_bench STATIC
+  src/calibration.cpp
   src/qp_file.cpp
   src/report.cpp
   src/bench_support.cpp

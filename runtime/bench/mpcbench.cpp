@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "mpcbench/bench_driver.h"
+#include "mpcbench/calibration.h"
 #include "mpcbench/stress_run.h"
 #include "mpcgen/sim/road/thesis_corner.h"
 #include "mpcgen/sim/thesis/thesis_report.h"
@@ -276,6 +277,7 @@ int main(int argc, char** argv) {
     notes << "- step = check_input + linearize + condense + solve_qp + recover; warm = in the recorded order, "
              "workspace carried over (as in the closed loop); cold = reset before every QP\n";
     ro.notes = notes.str();
+    ro.calibration_us = eigen_cholesky_solve_median_us();
     const MachineInfo mi = machine_info();
     std::string md = markdown_report(mi, reports, ro);
     if (!stability_reports.empty()) {

@@ -1,6 +1,7 @@
 // mpcbench end to end: --dump-qp writes QP files that --solve-qp loads back into the generated
 // solver and solves to the closed loop's solution; malformed files fail with file:line.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 
@@ -203,4 +204,32 @@ TEST(MpcbenchCli, StressIsDeterministicInItsSeed) {
   EXPECT_NE(a.out.find("25 QPs, seed 5"), std::string::npos) << a.out;
   // Identical tables (the run time in the last line differs).
   EXPECT_EQ(a.out.substr(0, a.out.find("25 QPs")), b.out.substr(0, b.out.find("25 QPs")));
+}
+
+// The report's machine unit (issue #12): Eigen's 51×51 Cholesky and solve, timed in the same run,
+// in the markdown and the JSON, with each variant's warm step median divided by it. Only that
+// the numbers are there and consistent is checked, never their size.
+TEST(MpcbenchCli, ReportHasTheSameRunCalibration) {
+  const fs::path dir = temp_dir("calibration");
+  const fs::path json_file = dir / "report.json";
+  const Result r = run("--variant kin_lat_hp10 --no-ipopt --no-footprint --no-compile-time --max-time 2 --json " +
+                       json_file.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string key = "Cholesky (LLT) and solve, median of 1001: ";
+  const auto at = r.out.find(key);
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const double unit_us = std::strtod(r.out.c_str() + at + key.size(), nullptr);
+  EXPECT_GT(unit_us, 0.0);
+  const std::string ratio_key = "Warm step median in that unit: kin_lat_hp10 ";
+  const auto ratio_at = r.out.find(ratio_key, at);
+  ASSERT_NE(ratio_at, std::string::npos) << r.out;
+  const double ratio = std::strtod(r.out.c_str() + ratio_at + ratio_key.size(), nullptr);
+
+  const nlohmann::json j = nlohmann::json::parse(read(json_file));
+  const double json_unit_us = j.at("calibration").at("eigen_cholesky_solve_median_us").get<double>();
+  EXPECT_EQ(j["calibration"]["size"], 51);
+  EXPECT_NEAR(json_unit_us, unit_us, 0.01 * json_unit_us);  // the markdown rounds it
+  const double step_us = j["variants"][0]["time_us"]["step_warm"]["median"].get<double>();
+  EXPECT_NEAR(ratio, step_us / json_unit_us, 0.01 + 0.01 * ratio);
+  fs::remove_all(dir);
 }

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mpcbench/calibration.h"
 #include "mpcgen/sim/report/number_text.h"
 
 #ifndef MPCBENCH_CXX_FLAGS_RELEASE
@@ -105,6 +106,14 @@ std::string markdown_report(const MachineInfo& mi, const std::vector<VariantRepo
        << " | " << mmm(r.step_cold) << " | " << fmt("%.0f", r.iterations_warm.median) << " / "
        << fmt("%.0f", r.iterations_warm.max) << " |\n";
   }
+  if (options.calibration_us > 0) {
+    md << "\nCalibration, same run: Eigen's fixed-size " << kCalibrationSize << "×" << kCalibrationSize
+       << " Cholesky (LLT) and solve, median of " << kCalibrationRepeats << ": " << us(options.calibration_us)
+       << " µs. Warm step median in that unit:";
+    for (std::size_t k = 0; k < reports.size(); ++k)
+      md << (k == 0 ? " " : ", ") << reports[k].variant << " " << fmt("%.2f", reports[k].step_warm.median / options.calibration_us);
+    md << ".\n";
+  }
   bool any_ipopt = false;
   for (const auto& r : reports) any_ipopt = any_ipopt || r.ipopt_count > 0;
   if (any_ipopt) {
@@ -148,6 +157,8 @@ std::string json_report(const MachineInfo& mi, const std::vector<VariantReport>&
   j["machine"] = {{"cpu", mi.cpu}, {"nproc", mi.nproc}};
   j["build"] = {{"type", mi.build_type}, {"cxx_flags_release", mi.cxx_flags_release}, {"compiler", mi.compiler}};
   j["date"] = mi.date;
+  if (options.calibration_us > 0) j["calibration"] = {{"eigen_cholesky_solve_median_us", options.calibration_us},
+                                                      {"size", kCalibrationSize}, {"repeats", kCalibrationRepeats}};
   j["command"] = options.command;
   j["notes"] = options.notes;
   j["units"] = "microseconds; per-QP minimum over `repeats` repetitions";

@@ -60,6 +60,7 @@ MachineInfo machine_info();  // /proc/cpuinfo, nproc, __VERSION__, the build's C
 struct ReportOptions {
   std::string command;  // the command line, quoted in the header
   std::string notes;    // extra lines (subsampling etc.)
+  double calibration_us = 0;  // eigen_cholesky_solve_median_us() of this run; 0: not reported
 };
 
 std::string markdown_report(const MachineInfo& machine, const std::vector<VariantReport>& reports,
