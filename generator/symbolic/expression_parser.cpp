@@ -333,9 +333,17 @@ class Parser {
     }
     if (check == RealCheck::kNeeded && contains_imaginary(result)) fail(offset, what + " gives a complex value here");
     if (!table_.constant_values.empty() || exceeds_double_range(result)) {
-      const GiNaC::ex with_constants = result.subs(table_.constant_values);
+      // The constants' values can make a divisor exactly 0 (v / (K*u - 3*u) with K = 3): GiNaC
+      // throws while substituting them.
+      GiNaC::ex with_constants, numeric;
+      try {
+        with_constants = result.subs(table_.constant_values);
+        if (check == RealCheck::kNeeded) numeric = with_constants.evalf();
+      } catch (const std::exception& e) {
+        fail(offset, what + " is undefined with the constants' values: " + e.what());
+      }
       if (exceeds_double_range(with_constants)) fail(offset, what + " gives a value outside the double range");
-      if (check == RealCheck::kNeeded && contains_imaginary(with_constants.evalf())) {
+      if (check == RealCheck::kNeeded && contains_imaginary(numeric)) {
         fail(offset, what + " gives a complex value here with the constants' values");
       }
     }
