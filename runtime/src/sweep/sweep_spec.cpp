@@ -22,7 +22,6 @@ SpecError::SpecError(const std::string& file, int line, int column, const std::s
 
 namespace {
 
-std::string joined(const std::vector<std::string>& words) { return joined_words(words); }
 
 // How each run key's value is read: one of `choices` (empty: any text), a number in a range,
 // or a boolean. The ranges are mpcsim's own flag checks.
@@ -81,7 +80,7 @@ class SpecReader {
     SweepSpec spec;
     spec.file = file_;
     spec.name = std::filesystem::path(file_).stem().string();
-    if (!root.IsMap()) fail(root, (what == "the spec" ? "a sweep spec" : what) + " is a mapping with keys " + joined(keys));
+    if (!root.IsMap()) fail(root, (what == "the spec" ? "a sweep spec" : what) + " is a mapping with keys " + joined_words(keys));
     std::vector<Value> defaults;
     std::optional<YAML::Node> grid, runs;  // (assigning a YAML::Node would write through it)
     for (const auto& [key_node, value] : checked_map(root, what, keys)) {
@@ -127,7 +126,7 @@ class SpecReader {
   // and empty values are errors).
   std::vector<std::pair<YAML::Node, YAML::Node>> checked_map(const YAML::Node& node, const std::string& what,
                                                              const std::vector<std::string>& allowed) const {
-    if (!node.IsMap()) fail(node, what + " must be a mapping of " + joined(allowed));
+    if (!node.IsMap()) fail(node, what + " must be a mapping of " + joined_words(allowed));
     std::vector<std::pair<YAML::Node, YAML::Node>> out;
     std::set<std::string> seen;
     for (const auto& entry : node) {
@@ -136,7 +135,7 @@ class SpecReader {
       const std::string name = key.Scalar();
       bool known = false;
       for (const std::string& a : allowed) known = known || a == name;
-      if (!known) fail(key, "unknown key '" + name + "' in " + what + " (expected " + joined(allowed) + ")");
+      if (!known) fail(key, "unknown key '" + name + "' in " + what + " (expected " + joined_words(allowed) + ")");
       if (!seen.insert(name).second) fail(key, "'" + name + "' appears twice in " + what);
       if (!entry.second || entry.second.IsNull()) fail(key, "'" + name + "' has no value");
       out.emplace_back(key, entry.second);
@@ -164,7 +163,7 @@ class SpecReader {
         for (const std::string& c : choices) ok = ok || c == v.text;
         if (!ok)
           fail(node, "'" + v.text + "' is not a " + (v.key == "variant" ? "variant of this build" : v.key) +
-                         " (expected " + joined(choices) + ")");
+                         " (expected " + joined_words(choices) + ")");
         if (v.key == "road") check_road(v);
         break;
       }

@@ -26,7 +26,6 @@ const std::vector<std::string>& optimiser_algorithms() {
 
 namespace {
 
-std::string joined(const std::vector<std::string>& words) { return sweep::joined_words(words); }
 
 class TuneSpecReader {
  public:
@@ -35,7 +34,7 @@ class TuneSpecReader {
   TuneSpec read(const std::string& text) {
     const YAML::Node root = sweep::parse_spec_yaml(text, file_);
     const std::vector<std::string> keys{"name", "variant", "tune", "fixed", "scenarios", "objective", "optimiser", "seed"};
-    if (!root.IsMap()) fail(root, "a tuning spec is a mapping with keys " + joined(keys));
+    if (!root.IsMap()) fail(root, "a tuning spec is a mapping with keys " + sweep::joined_words(keys));
     TuneSpec spec;
     spec.file = file_;
     spec.name = std::filesystem::path(file_).stem().string();
@@ -49,7 +48,7 @@ class TuneSpecReader {
       } else if (key == "variant") {
         spec.variant = text_of(value, "variant");
         if (!registry_.contains(spec.variant))
-          fail(value, "'" + spec.variant + "' is not a variant of this build (expected " + joined(registry_.names()) + ")");
+          fail(value, "'" + spec.variant + "' is not a variant of this build (expected " + sweep::joined_words(registry_.names()) + ")");
         variant_node_.emplace(value);
       } else if (key == "tune") {
         tune.emplace(value);
@@ -82,7 +81,7 @@ class TuneSpecReader {
       const std::string name = key.Scalar();
       bool known = false;
       for (const std::string& n : names) known = known || n == name;
-      if (!known) fail(key, "'" + name + "' is not a run-time weight of " + spec.variant + " (expected " + joined(names) + ")");
+      if (!known) fail(key, "'" + name + "' is not a run-time weight of " + spec.variant + " (expected " + sweep::joined_words(names) + ")");
       if (is_pi_gain(name) && !uses_pi)
         fail(key, "'" + name + "' has no effect: every scenario runs the coupled strategy, without the PI speed loop");
       if (!seen.insert(name).second) fail(key, "'" + name + "' is both tuned and fixed");
@@ -113,7 +112,7 @@ class TuneSpecReader {
   std::vector<std::pair<YAML::Node, YAML::Node>> checked_map(const YAML::Node& node, const std::string& what,
                                                              const std::vector<std::string>& allowed) const {
     if (!node.IsMap())
-      fail(node, what + " must be a mapping" + (allowed.empty() ? std::string() : " of " + joined(allowed)));
+      fail(node, what + " must be a mapping" + (allowed.empty() ? std::string() : " of " + sweep::joined_words(allowed)));
     std::vector<std::pair<YAML::Node, YAML::Node>> out;
     std::set<std::string> seen;
     for (const auto& entry : node) {
@@ -122,7 +121,7 @@ class TuneSpecReader {
       const std::string name = key.Scalar();
       bool known = allowed.empty();
       for (const std::string& a : allowed) known = known || a == name;
-      if (!known) fail(key, "unknown key '" + name + "' in " + what + " (expected " + joined(allowed) + ")");
+      if (!known) fail(key, "unknown key '" + name + "' in " + what + " (expected " + sweep::joined_words(allowed) + ")");
       if (!seen.insert(name).second) fail(key, "'" + name + "' appears twice in " + what);
       if (!entry.second || entry.second.IsNull()) fail(key, "'" + name + "' has no value");
       out.emplace_back(key, entry.second);
@@ -208,7 +207,7 @@ class TuneSpecReader {
           for (const std::string& a : optimiser_algorithms()) known = known || a == phase.algorithm;
           if (!known)
             fail(v, "'" + phase.algorithm + "' is not a derivative-free NLopt algorithm (expected " +
-                        joined(optimiser_algorithms()) + ")");
+                        sweep::joined_words(optimiser_algorithms()) + ")");
         } else {
           const double n = number_of(v, "evaluations", 1.0, 1e6);
           if (n != std::floor(n)) fail(v, "'evaluations': '" + v.Scalar() + "' is not a whole number");
