@@ -330,7 +330,10 @@ namespace qp {
 //        δx = −J₂J₂ᵀ ρ_d − J₁R⁻ᵀ ρ_p,   δu = R⁻¹(−R⁻ᵀ ρ_p + J₁ᵀ ρ_d),
 //   for residuals ρ_d = H x + f − N u and ρ_p = Nᵀx − b_𝒜. One or two such steps remove the
 //   rounding accumulated by x ← x + t z; a step is kept only if it reduces the residual and keeps
-//   u ≥ 0.
+//   u ≥ 0. Refinement may push an inactive side past its tolerance, so the sides are scanned
+//   again unless the step is too short for that: a side moves by at most ‖δx‖₂ in distance
+//   units (|aᵀδx|/‖a‖ ≤ ‖δx‖₂), and the last scan measured how far the closest side was from its
+//   tolerance (at least tol for a side not violated at all).
 //
 // SOFT ROWS (DenseQp<…, kSoftRows = true>; without it none of this code is compiled)
 //
@@ -535,6 +538,7 @@ struct QpDualActiveSet {
 
   static Scalar abs(Scalar v) { return std::fabs(v); }
   static Scalar max(Scalar a, Scalar b) { return a > b ? a : b; }
+  static Scalar min(Scalar a, Scalar b) { return a < b ? a : b; }
   static bool finite_bound(Scalar v) { return v > -kQpInfinity && v < kQpInfinity; }
   static bool is_nan(Scalar v) { return std::isnan(v); }
   // `M > 0 &&` makes the row branch a compile-time dead branch when the QP has no rows.
@@ -897,7 +901,11 @@ struct QpDualActiveSet {
     return violation * distance_scale > tolerance_at(tol, bound * distance_scale);
   }
 
-  static int choose(const Qp& qp, const QpSettings& settings, const Workspace& ws, Scalar tol) {
+  // `margin` (optional) receives, when no side is violated beyond its tolerance, the smallest
+  // distance by which x can move before one is: tol for a side not violated at all (its
+  // threshold is at least tol away), less for a side violated within its tolerance.
+  static int choose(const Qp& qp, const QpSettings& settings, const Workspace& ws, Scalar tol,
+                    Scalar* margin = nullptr) {
     if (settings.warm_start && ws.previous_count > 0) {
       for (int a = 0; a < ws.previous_count; ++a) {
         const int id = ws.previous_active[a];
@@ -913,6 +921,7 @@ struct QpDualActiveSet {
     }
     int best = -1;
     Scalar best_violation = Scalar(0);
+    Scalar closest = tol;
     for (int group = 0; group < M + N; ++group) {
       if (ws.group_side[group] != 0) continue;  // an active group's other side cannot be violated
       if constexpr (kSoftRows) {
@@ -924,10 +933,12 @@ struct QpDualActiveSet {
           const Scalar s = slack(qp, id, ws.x);
           if (s < Scalar(0)) {
             const Scalar distance_scale = row_scale(qp, group);
-            if (-s * distance_scale > tolerance_at(tol, rhs(qp, id) * distance_scale) && -s * distance_scale > best_violation) {
+            const Scalar threshold = tolerance_at(tol, rhs(qp, id) * distance_scale);
+            if (-s * distance_scale > threshold && -s * distance_scale > best_violation) {
               best_violation = -s * distance_scale;
               best = id;
             }
+            closest = min(closest, threshold + s * distance_scale);
           }
           continue;
         }
@@ -943,9 +954,14 @@ struct QpDualActiveSet {
       const bool above_at_all = has_upper && value - upper > Scalar(0);
       if (!below_at_all && !above_at_all) continue;
       const Scalar distance_scale = row ? row_scale(qp, group) : Scalar(1);  // only for violated rows
-      const bool below = below_at_all && (lower - value) * distance_scale > tolerance_at(tol, lower * distance_scale);
-      const bool above = above_at_all && (value - upper) * distance_scale > tolerance_at(tol, upper * distance_scale);
-      if (!below && !above) continue;
+      const Scalar below_margin = tolerance_at(tol, lower * distance_scale) - (lower - value) * distance_scale;
+      const Scalar above_margin = tolerance_at(tol, upper * distance_scale) - (value - upper) * distance_scale;
+      const bool below = below_at_all && below_margin < Scalar(0);
+      const bool above = above_at_all && above_margin < Scalar(0);
+      if (!below && !above) {
+        closest = min(closest, below_at_all ? below_margin : above_margin);
+        continue;
+      }
       if (below && (lower - value) * distance_scale > best_violation) {
         best_violation = (lower - value) * distance_scale;
         best = 2 * group;
@@ -955,6 +971,7 @@ struct QpDualActiveSet {
         best = 2 * group + 1;
       }
     }
+    if (margin) *margin = best < 0 ? closest : Scalar(0);
     return best;
   }
 
@@ -1196,11 +1213,13 @@ struct QpDualActiveSet {
 
   // `restart`: p, a side with a quadratic weight, saturated or left saturation while violated,
   // where the new quadratic term moves the gradient (solve() restarts on the new subproblem).
+  // `margin`: the final scan's margin (see choose) when the result is optimal.
   static QpStatus iterate(const Qp& qp, const QpSettings& settings, Workspace& ws, Scalar tol,
-                          int& iterations, bool& restart) {
+                          int& iterations, bool& restart, Scalar& margin) {
     restart = false;
+    margin = Scalar(0);
     for (;;) {
-      const int p = choose(qp, settings, ws, tol);
+      const int p = choose(qp, settings, ws, tol, &margin);
       if (p < 0) {
         restart = leave_quadratic_saturation(qp, ws, tol);
         return QpStatus::kOptimal;
@@ -1367,13 +1386,15 @@ struct QpDualActiveSet {
     return worst;
   }
 
-  static void refine(const Qp& qp, const Objective& objective, Workspace& ws) {
+  // Returns how far x moved (the sum of the kept steps' ‖δx‖₂, a bound on the whole move).
+  static Scalar refine(const Qp& qp, const Objective& objective, Workspace& ws) {
     const int q = ws.active_count;
     Scalar* rd = ws.work;
     Scalar* rp = ws.r;
     Scalar magnitude = Scalar(0);
     Scalar current = active_residual(qp, objective, ws, ws.x, ws.u, rd, rp, &magnitude, ws.x_trial);
     const Scalar rounding = Scalar(16) * kEpsilon * (Scalar(1) + magnitude);
+    Scalar moved = Scalar(0);
     for (int pass = 0; pass < 2 && current > rounding; ++pass) {
       // w₁ = R⁻ᵀ(−ρ_p) into d[0..q); w₂ = −J₂ᵀρ_d into d[q..n)
       for (int a = 0; a < q; ++a) ws.d[a] = -rp[a];
@@ -1401,9 +1422,15 @@ struct QpDualActiveSet {
       const Scalar trial = active_residual(qp, objective, ws, ws.x_trial, ws.u_trial, rd, rp);
       if (!(trial < current)) break;
       current = trial;
-      for (int k = 0; k < N; ++k) ws.x[k] = ws.x_trial[k];
+      Scalar step = Scalar(0);
+      for (int k = 0; k < N; ++k) {
+        step += (ws.x_trial[k] - ws.x[k]) * (ws.x_trial[k] - ws.x[k]);
+        ws.x[k] = ws.x_trial[k];
+      }
       for (int a = 0; a < q; ++a) ws.u[a] = ws.u_trial[a];
+      moved += std::sqrt(step);
     }
+    return moved;
   }
 
   static Scalar violation(Scalar v, Scalar lo, Scalar hi) {
@@ -1642,18 +1669,20 @@ struct QpDualActiveSet {
         report(qp, ws, 0, false, result);
         return QpStatus::kInfeasible;
       }
-      status = iterate(qp, settings, ws, tol, iterations, restart);
+      Scalar margin = Scalar(0);
+      status = iterate(qp, settings, ws, tol, iterations, restart, margin);
       // Refinement reduces the active set's residual, which mixes the scales of all rows and of
       // stationarity: it may push an inactive side past its tolerance. Such a side is then added
-      // as by any GI step (x, u and the factors stay consistent), at most twice.
+      // as by any GI step (x, u and the factors stay consistent), at most twice. A move shorter
+      // than the last scan's margin cannot have done that (half of it: rounding in the scan).
       for (int round = 0; status == QpStatus::kOptimal && !restart; ++round) {
-        refine(qp, current_objective(qp, ws), ws);
+        const Scalar moved = refine(qp, current_objective(qp, ws), ws);
         if (round == 2) break;
-        if (choose(qp, settings, ws, tol) < 0) {
+        if (Scalar(2) * moved < margin || choose(qp, settings, ws, tol) < 0) {
           sides_hold = true;
           break;
         }
-        status = iterate(qp, settings, ws, tol, iterations, restart);
+        status = iterate(qp, settings, ws, tol, iterations, restart, margin);
       }
       if (restart) {
         ++iterations;  // a restart counts as a step, so max_iterations bounds the restarts too
