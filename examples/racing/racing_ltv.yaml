@@ -4,7 +4,8 @@
 # each stage's linearisation point (constraints.general) and on z_Hp (constraints.terminal_general).
 #   s: progress along the centre line, n: lateral offset (left positive), mu: heading relative to
 #   the centre line, v: speed, delta: steering angle, a: acceleration; inputs are their rates.
-# tests/solver/racing_closed_loop_test.cpp drives it around a track with curves.
+# tests/solver/racing_closed_loop_test.cpp drives it around a track with curves, with one weight
+# set and with two switched at run time.
 name: racing_ltv
 description: LTV racing MPC in track coordinates with half-plane track boundaries given per stage
 model:
@@ -14,10 +15,12 @@ model:
   Ts: 50 ms
 horizon:
   prediction: 20
+# The weights are run-time data (Input::data.Q, .R, .P): racing controllers switch weight sets
+# while they drive (the closed-loop test holds the line more tightly where the track narrows).
 cost:
-  Q: [1, 0.05, 2, 1, 0, 0]
-  R: [10, 0.05]
-  P: [5, 0.2, 10, 5, 0, 0]
+  Q: { default: [1, 0.05, 2, 1, 0, 0], runtime: horizon }
+  R: { default: [10, 0.05], runtime: horizon }
+  P: { default: [5, 0.2, 10, 5, 0, 0], runtime: horizon }
 constraints:
   input_bounds:
     limits:

@@ -113,20 +113,45 @@ HalfPlanes boundaries(const State& zbar) {
   return h;
 }
 
-TEST(RacingClosedLoop, StaysOnTheTrackAndProgresses) {
+// Where the track is narrow (half-width below 2 m, 1.1 m of room each side of the car) the
+// second weight set holds the centre line and the heading more tightly.
+bool narrow(double s) { return half_width(s) < 2.0; }
+void racing_weights(T::Input& in) { T::default_data(in); }
+void cautious_weights(T::Input& in) {
+  T::default_data(in);
+  in.data.Q[st::s] = 0.2;  // progress matters less than the line
+  in.data.Q[st::n] = 20;
+  in.data.Q[st::mu] = 10;
+  in.data.P[st::s] = 1;
+  in.data.P[st::n] = 50;
+  in.data.P[st::mu] = 20;
+}
+
+struct Drive {
+  int steps = 0, not_optimal = 0, boundary_near = 0, lateral_active = 0, cautious_steps = 0, narrow_steps = 0;
+  double worst_margin = 1e9, largest_lateral = 0, most_iterations = 0, s_final = 0;
+  double narrow_offset_sum = 0;  // sum of |n| over the steps in narrow sections
+  double mean_narrow_offset() const { return narrow_steps > 0 ? narrow_offset_sum / narrow_steps : 0; }
+};
+constexpr double kDuration = 30;  // s, about 1.3 laps of the curvature's longer period
+
+// The closed loop, with the racing weights everywhere or (switch_weights) the cautious set while
+// the stage a second ahead lies in a narrow section.
+Drive drive(bool switch_weights) {
   static T::Workspace ws{};
   static T::Input in{};
+  ws = T::Workspace{};
+  in = T::Input{};
   T::Solution sol{};
   T::Info info{};
   T::fill_constraint_defaults(in);
+  racing_weights(in);
   const double ts = static_cast<double>(T::kSamplingTime);
   State z{0, 0.5, 0.05, 8, 0, 0};
   Control applied{0, 0};
   std::array<Control, hp> plan{};
-  int steps = 0, not_optimal = 0, boundary_near = 0, lateral_active = 0;
-  double worst_margin = 1e9, largest_lateral = 0, most_iterations = 0;
-  constexpr double kDuration = 30;  // s, about 1.3 laps of the curvature's longer period
-  for (double t = 0; t < kDuration; t += ts, ++steps) {
+  Drive d;
+  for (double t = 0; t < kDuration; t += ts, ++d.steps) {
     // Linearisation points: the previous plan shifted by one stage, simulated from the measurement.
     std::array<State, hp + 1> zbar;
     std::array<Control, hp> ubar;
@@ -171,31 +196,68 @@ TEST(RacingClosedLoop, StaysOnTheTrackAndProgresses) {
         in.terminal_lower[racing_ltv::terminal_row::right_boundary] = h.right_lower;
       }
     }
+    const bool cautious = switch_weights && narrow(z[st::s] + z[st::v] * 1.0);
+    if (cautious) cautious_weights(in);
+    else racing_weights(in);
+    d.cautious_steps += cautious;
     const T::Status status = T::solve(in, T::default_settings(), ws, sol, info);
-    not_optimal += status != T::Status::kOptimal;
-    most_iterations = std::max(most_iterations, static_cast<double>(info.iterations));
+    d.not_optimal += status != T::Status::kOptimal;
+    d.most_iterations = std::max(d.most_iterations, static_cast<double>(info.iterations));
     for (int i = 0; i < hp; ++i) plan[static_cast<std::size_t>(i)] = {sol.u[i][0], sol.u[i][1]};
     applied = plan[0];
     z = plant_step(z, applied, ts);
 
     const double n_front = z[st::n] + kWheelbase * std::sin(z[st::mu]);
     const double margin = edge(z[st::s]) - std::max(std::fabs(n_front), std::fabs(z[st::n]));
-    worst_margin = std::min(worst_margin, margin);
-    boundary_near += margin < 0.1;
+    d.worst_margin = std::min(d.worst_margin, margin);
+    d.boundary_near += margin < 0.1;
     const double lateral = z[st::v] * z[st::v] * std::tan(z[st::delta]) / kWheelbase;
-    largest_lateral = std::max(largest_lateral, std::fabs(lateral));
-    lateral_active += std::fabs(lateral) > kLateralLimit - 0.2;
+    d.largest_lateral = std::max(d.largest_lateral, std::fabs(lateral));
+    d.lateral_active += std::fabs(lateral) > kLateralLimit - 0.2;
+    if (narrow(z[st::s])) {
+      ++d.narrow_steps;
+      d.narrow_offset_sum += std::fabs(z[st::n]);
+    }
   }
-  std::printf("[ racing_ltv ] %d steps, s = %.1f m (%.2f of the reference), worst edge margin %.3f m, within 0.1 m of an "
-              "edge in %d steps, |a_lat| up to %.2f m/s^2 (near the limit in %d steps), %d not optimal, at most %.0f QP iterations\n",
-              steps, z[st::s], z[st::s] / (kReferenceSpeed * kDuration), worst_margin, boundary_near, largest_lateral,
-              lateral_active, not_optimal, most_iterations);
-  EXPECT_EQ(not_optimal, 0);
-  EXPECT_GE(worst_margin, -0.05) << "the car left the track";
-  EXPECT_GE(z[st::s], 0.75 * kReferenceSpeed * kDuration) << "the car must progress";
-  EXPECT_GT(boundary_near, 0) << "the boundaries must matter (the car uses the track's width)";
-  EXPECT_LE(largest_lateral, kLateralLimit + 0.3);
-  EXPECT_GT(lateral_active, 0) << "the lateral-acceleration row must bind in the curves";
+  d.s_final = z[st::s];
+  return d;
+}
+
+void print(const char* label, const Drive& d) {
+  std::printf("[ racing_ltv, %s ] %d steps, s = %.1f m (%.2f of the reference), worst edge margin %.3f m, within 0.1 m "
+              "of an edge in %d steps, |a_lat| up to %.2f m/s^2 (near the limit in %d steps), mean |n| in narrow "
+              "sections %.3f m, cautious weights in %d steps, %d not optimal, at most %.0f QP iterations\n",
+              label, d.steps, d.s_final, d.s_final / (kReferenceSpeed * kDuration), d.worst_margin, d.boundary_near,
+              d.largest_lateral, d.lateral_active, d.mean_narrow_offset(), d.cautious_steps, d.not_optimal,
+              d.most_iterations);
+}
+
+TEST(RacingClosedLoop, StaysOnTheTrackAndProgresses) {
+  const Drive d = drive(false);
+  print("one weight set", d);
+  EXPECT_EQ(d.not_optimal, 0);
+  EXPECT_GE(d.worst_margin, -0.05) << "the car left the track";
+  EXPECT_GE(d.s_final, 0.75 * kReferenceSpeed * kDuration) << "the car must progress";
+  EXPECT_GT(d.boundary_near, 0) << "the boundaries must matter (the car uses the track's width)";
+  EXPECT_LE(d.largest_lateral, kLateralLimit + 0.3);
+  EXPECT_GT(d.lateral_active, 0) << "the lateral-acceleration row must bind in the curves";
+}
+
+// Run-time weights: the same loop switching to the cautious set ahead of narrow sections keeps
+// the car nearer the centre line there and within 0.1 m of an edge less often, and still on the
+// track and progressing (the lateral-acceleration limit keeps it off the centre line in curves).
+TEST(RacingClosedLoop, SwitchingWeightSetsAtRunTimeHoldsTheLineWhereTheTrackNarrows) {
+  const Drive racing = drive(false), switching = drive(true);
+  print("two weight sets", switching);
+  EXPECT_EQ(switching.not_optimal, 0);
+  EXPECT_GE(switching.worst_margin, -0.05) << "the car left the track";
+  EXPECT_GE(switching.s_final, 0.75 * kReferenceSpeed * kDuration) << "the car must progress";
+  EXPECT_GT(switching.cautious_steps, switching.steps / 10);
+  EXPECT_LT(switching.cautious_steps, switching.steps * 9 / 10) << "both sets must be used";
+  ASSERT_GT(switching.narrow_steps, 0);
+  EXPECT_LT(switching.mean_narrow_offset(), 0.9 * racing.mean_narrow_offset())
+      << "the cautious weights must pull the car towards the centre line where the track narrows";
+  EXPECT_LT(switching.boundary_near, 0.75 * racing.boundary_near) << "and keep it off the edges more often";
 }
 
 }  // namespace
