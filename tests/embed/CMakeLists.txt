@@ -205,7 +205,7 @@ if(MPCGEN_AARCH64_CXX AND MPCGEN_QEMU_AARCH64 AND EXISTS ${MPCGEN_GTEST_SOURCE_D
                      DEPENDS ${st_objects} COMMENT "Linking solver_test_aarch64" VERBATIM)
   add_custom_target(embed_solver_tests_aarch64 ALL DEPENDS ${st_bin})
   add_test(NAME embed.qemu_aarch64_solver_tests COMMAND ${MPCGEN_QEMU_AARCH64} -L /usr/aarch64-linux-gnu ${st_bin})
-  set_tests_properties(embed.qemu_aarch64_solver_tests PROPERTIES TIMEOUT 600
+  set_tests_properties(embed.qemu_aarch64_solver_tests PROPERTIES TIMEOUT 600 COST 35  # started early: ~35 s
                        PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] [0-9]+ tests?\\." FAIL_REGULAR_EXPRESSION "FAILED")
 elseif(NOT (MPCGEN_AARCH64_CXX AND MPCGEN_QEMU_AARCH64))
   embed_missing_tool(embed.qemu_aarch64_solver_tests "aarch64-linux-gnu-g++ / qemu-aarch64" "g++-aarch64-linux-gnu qemu-user")

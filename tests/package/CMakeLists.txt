@@ -7,7 +7,9 @@ add_test(NAME package.install_and_consume
           -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DPYTHON=${Python_EXECUTABLE} -DOCTAVE=${OCTAVE_CLI}
           -DMPCGEN_SOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
-set_tests_properties(package.install_and_consume PROPERTIES TIMEOUT 600)
+# COST: ctest -j starts the longest tests first (about 40 s here; a clean build has no timing
+# history, and started last this one would leave a core idle at the end of the run).
+set_tests_properties(package.install_and_consume PROPERTIES TIMEOUT 600 COST 40)
 
 # cpack -G DEB: the Debian package holds the generator and the CMake package.
 add_test(NAME package.debian

@@ -36,7 +36,7 @@ add_test(NAME mpcsim.ThesisReproduction
                  --plots ${CMAKE_CURRENT_BINARY_DIR}/figures/)
 set_tests_properties(mpcsim.ThesisReproduction PROPERTIES
                      PASS_REGULAR_EXPRESSION "mpcsim --thesis: [0-9]+ of [0-9]+ thesis configurations completed.*; with Table 7.3.1 retuned per speed: [0-9]+ of 30"
-                     TIMEOUT 180)
+                     TIMEOUT 180 COST 17)  # started early: ~17 s
 
 # Hostile command lines and roads: exit 1 with a message naming the flag or FILE:LINE, and a run
 # that made no control step is a failure (exit 2), not "ok".
