@@ -24,3 +24,17 @@ foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
 endforeach()
 add_test(NAME mpcbench.Stress COMMAND mpcbench --stress 3000 --seed 11 ${stress_variants})
 set_tests_properties(mpcbench.Stress PROPERTIES TIMEOUT 600)
+
+# runtime/bench/side_by_side.py end to end, one build against itself (one alternating round on a
+# shortened closed loop): the table and both ratio columns are printed; a bad flag exits non-zero.
+add_test(NAME mpcbench.SideBySideTable
+         COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/runtime/bench/side_by_side.py
+                 --baseline $<TARGET_FILE:mpcbench> --candidate $<TARGET_FILE:mpcbench> --rounds 1 --
+                 --variant kin_lat_hp10 --max-time 2 --no-ipopt --no-footprint)
+set_tests_properties(mpcbench.SideBySideTable PROPERTIES
+                     PASS_REGULAR_EXPRESSION "\\| kin_lat_hp10 \\| step warm \\| [0-9.e+]+ \\| [0-9.e+]+ \\| [0-9.]+ \\| [0-9.]+ \\|")
+add_test(NAME mpcbench.SideBySideRejectsAMissingBinary
+         COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/runtime/bench/side_by_side.py
+                 --baseline ${CMAKE_CURRENT_BINARY_DIR}/no-such-mpcbench --candidate $<TARGET_FILE:mpcbench>)
+set_tests_properties(mpcbench.SideBySideRejectsAMissingBinary PROPERTIES
+                     PASS_REGULAR_EXPRESSION "--baseline [^ ]*no-such-mpcbench: not an executable file")

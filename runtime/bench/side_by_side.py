@@ -1,0 +1,98 @@
+#!/usr/bin/env python3
+"""Two mpcbench builds side by side: alternating runs of the same command, one Markdown table.
+
+    runtime/bench/side_by_side.py --baseline OLD/mpcbench --candidate build/runtime/bench/mpcbench \
+        --rounds 5 -- --variant kin_lat_hp25 --variant dyn_coupled_hp25 --no-ipopt --no-footprint
+
+Shared machines change speed between runs (here the same binary gives up to 2x different times),
+so a single pair of runs compares little. Each round runs both builds back to back, in an order
+that alternates between rounds; the table gives every round's warm medians and two ratios that a
+change of machine speed between rounds does not move: the median over rounds of candidate /
+baseline within a round, and the same after dividing each run's time by the machine unit timed in
+that run (mpcbench's same-run calibration, when both builds report it).
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+
+PHASES = (("solve_qp_warm", "QP warm"), ("step_warm", "step warm"))
+
+
+def run_once(binary, arguments, json_path):
+    command = [binary, *arguments, "--json", json_path]
+    done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if done.returncode != 0:
+        sys.exit(f"side_by_side: '{' '.join(command)}' exited {done.returncode}:\n{done.stderr}")
+    with open(json_path, encoding="utf-8") as f:
+        report = json.load(f)
+    unit = (report.get("calibration") or {}).get("eigen_cholesky_solve_median_us")
+    medians = {v["variant"]: {p: v["time_us"][p]["median"] for p, _ in PHASES} for v in report["variants"]}
+    iterations = {v["variant"]: v["iterations"]["warm"] for v in report["variants"]}
+    return medians, iterations, unit
+
+
+def number(v):
+    return f"{v:.3g}"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--baseline", required=True, help="the mpcbench binary to compare against")
+    parser.add_argument("--candidate", required=True, help="the mpcbench binary of the change")
+    parser.add_argument("--rounds", type=int, default=5, help="alternating rounds (default 5)")
+    parser.add_argument("mpcbench_arguments", nargs=argparse.REMAINDER,
+                        help="after --: the arguments both builds get (e.g. --variant NAME --no-ipopt)")
+    args = parser.parse_args()
+    for flag, path in (("--baseline", args.baseline), ("--candidate", args.candidate)):
+        if not (os.path.isfile(path) and os.access(path, os.X_OK)):
+            sys.exit(f"side_by_side: {flag} {path}: not an executable file")
+    if args.rounds < 1:
+        sys.exit(f"side_by_side: --rounds {args.rounds}: expected a whole number >= 1")
+    forwarded = args.mpcbench_arguments[1:] if args.mpcbench_arguments[:1] == ["--"] else args.mpcbench_arguments
+    if "--json" in forwarded:
+        sys.exit("side_by_side: --json is set by this script; leave it out of the mpcbench arguments")
+
+    runs = {"baseline": [], "candidate": []}
+    with tempfile.TemporaryDirectory() as work:
+        for r in range(args.rounds):
+            order = ("baseline", "candidate") if r % 2 == 0 else ("candidate", "baseline")
+            for build in order:
+                binary = args.baseline if build == "baseline" else args.candidate
+                runs[build].append(run_once(binary, forwarded, os.path.join(work, f"{build}-{r}.json")))
+                print(f"side_by_side: round {r + 1}/{args.rounds}: {build} done", file=sys.stderr)
+
+    variants = [v for v in runs["baseline"][0][0] if v in runs["candidate"][0][0]]
+    calibrated = all(run[2] for build in runs.values() for run in build)
+    print(f"`{os.path.basename(args.candidate)}` (candidate) against `{args.baseline}` (baseline), "
+          f"{args.rounds} alternating rounds of `mpcbench {' '.join(forwarded)}`; medians in µs.\n")
+    header = "| variant | phase | baseline, per round | candidate, per round | median of the round ratios |"
+    if calibrated:
+        header += " median ratio in same-run units |"
+    print(header)
+    print("| --- | --- | --- | --- | ---: |" + (" ---: |" if calibrated else ""))
+    for v in variants:
+        for phase, label in PHASES:
+            base = [run[0][v][phase] for run in runs["baseline"]]
+            cand = [run[0][v][phase] for run in runs["candidate"]]
+            ratios = [c / b for b, c in zip(base, cand) if b > 0]
+            row = (f"| {v} | {label} | {' / '.join(map(number, base))} | {' / '.join(map(number, cand))} | "
+                   f"{statistics.median(ratios):.2f} |")
+            if calibrated:
+                unit_ratios = [(c / uc) / (b / ub) for (b, ub), (c, uc) in
+                               zip(((run[0][v][phase], run[2]) for run in runs["baseline"]),
+                                   ((run[0][v][phase], run[2]) for run in runs["candidate"])) if b > 0]
+                row += f" {statistics.median(unit_ratios):.2f} |"
+            print(row)
+    for v in variants:
+        b_it, c_it = runs["baseline"][0][1][v], runs["candidate"][0][1][v]
+        if (b_it["median"], b_it["max"]) != (c_it["median"], c_it["max"]):
+            print(f"\nNote: {v}'s warm iterations differ: baseline median {b_it['median']:g} max {b_it['max']:g}, "
+                  f"candidate median {c_it['median']:g} max {c_it['max']:g}.")
+
+
+if __name__ == "__main__":
+    main()
