@@ -171,7 +171,9 @@ int main(int argc, char** argv) {
     for (const auto& b : benches) {
       const auto* run = corner_run(b->name());
       std::printf("%-20s n = %3d  m = %3d  %s\n", b->name().c_str(), b->num_variables(), b->num_constraints(),
-                  b->closed_loop() && run ? ("table " + run->table + " " + run->label).c_str() : "(no closed loop)");
+                  b->point_to_point()      ? "point-to-point moves"
+                  : b->closed_loop() && run ? ("table " + run->table + " " + run->label).c_str()
+                                            : "(no closed loop)");
     }
     return 0;
   }
@@ -217,7 +219,7 @@ int main(int argc, char** argv) {
     const std::set<std::string> wanted(variants.begin(), variants.end());
     for (const auto& w : wanted) {
       bool known = false;
-      for (const auto& b : benches) known = known || (b->name() == w && b->closed_loop());
+      for (const auto& b : benches) known = known || (b->name() == w && (b->closed_loop() || b->point_to_point()));
       if (!known) {
         std::cerr << "mpcbench: '" << w << "' is not a closed-loop variant of this build (see --list)\n";
         return 2;
@@ -235,16 +237,19 @@ int main(int argc, char** argv) {
     std::vector<VariantReport> reports;
     std::vector<VariantReport> stability_reports;
     for (const auto& b : benches) {
-      if (!b->closed_loop() || (!wanted.empty() && !wanted.count(b->name()))) continue;
-      const auto* run = corner_run(b->name());
-      if (!run) continue;
+      if (!wanted.empty() && !wanted.count(b->name())) continue;
+      // A vehicle variant drives its thesis-corner run; an axis tracker its point-to-point moves.
+      const auto* run = b->closed_loop() ? corner_run(b->name()) : nullptr;
+      if (!run && !b->point_to_point()) continue;
       if (!dump_dir.empty()) {
         options.analyse.dump_dir = dump_dir + "/" + b->name();
         fs::create_directories(options.analyse.dump_dir);
       }
-      std::cerr << "mpcbench: " << b->name() << " on table " << run->table << " " << run->label << " ..." << std::flush;
+      std::cerr << "mpcbench: " << b->name() << " on "
+                << (run ? "table " + run->table + " " + run->label : std::string("point-to-point moves")) << " ..."
+                << std::flush;
       const auto t0 = Clock::now();
-      VariantReport rep = b->run(*run, path, params, options, nullptr);
+      VariantReport rep = run ? b->run(*run, path, params, options, nullptr) : b->run_point_to_point(options);
       if (!no_footprint) {
         rep.footprint = measure_footprint(*b, !no_compile_time);
         rep.has_footprint = true;

@@ -233,3 +233,30 @@ TEST(MpcbenchCli, ReportHasTheSameRunCalibration) {
   EXPECT_NEAR(ratio, step_us / json_unit_us, 0.01 + 0.01 * ratio);
   fs::remove_all(dir);
 }
+
+// The axis tracker's point-to-point run (examples/tracker/axis_jerk_hp40.yaml): every QP solved,
+// the moves drive cold solves through many active-set changes, and the solutions agree with
+// Ipopt on the same QPs in cost and feasibility. Not in the inputs: with R = 0 the last snaps move
+// the weighted states by (Ts^4/24)-sized amounts, directions of curvature far below the proximal
+// steps' regularisation (docs/problem-format.md, "A semidefinite R"), which neither solver
+// determines (measured: |u - u_ipopt| up to 1e-3 at a relative cost difference of 1e-13).
+TEST(MpcbenchCli, AxisTrackerPointToPointRunAgreesWithIpopt) {
+  const fs::path dir = temp_dir("point_to_point");
+  const fs::path json_file = dir / "report.json";
+  const Result r = run("--variant axis_jerk_hp40 --max-time 6 --ipopt-qps 12 --no-footprint --json " + json_file.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("| axis_jerk_hp40 | point-to-point moves | 40, 120 | 120 |"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(read(json_file));
+  const nlohmann::json& v = j.at("variants").at(0);
+  EXPECT_EQ(v["run"]["table"], "point-to-point");
+  EXPECT_TRUE(v["run"]["completed"].get<bool>()) << "a solve of the recorded run was not optimal";
+  EXPECT_EQ(v["qps"], 120);  // 6 s at Ts = 50 ms
+  EXPECT_EQ(v["nonoptimal"]["warm"], 0);
+  EXPECT_EQ(v["nonoptimal"]["cold"], 0);
+  EXPECT_GE(v["iterations"]["cold"]["max"].get<double>(), 20) << "the moves must make bounds active together";
+  EXPECT_GE(v["ipopt"]["count"].get<int>(), 10);
+  EXPECT_EQ(v["ipopt"]["not_ok"], 0);
+  EXPECT_LE(v["ipopt"]["max_rel_objective"].get<double>(), 1e-9);
+  EXPECT_LE(v["ipopt"]["max_violation_ours"].get<double>(), 1e-8);
+  fs::remove_all(dir);
+}

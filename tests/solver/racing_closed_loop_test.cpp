@@ -223,6 +223,12 @@ Drive drive(bool switch_weights) {
   return d;
 }
 
+// The single-set drive, shared by both tests (one closed loop less, also under the sanitizers).
+const Drive& racing_drive() {
+  static const Drive d = drive(false);
+  return d;
+}
+
 void print(const char* label, const Drive& d) {
   std::printf("[ racing_ltv, %s ] %d steps, s = %.1f m (%.2f of the reference), worst edge margin %.3f m, within 0.1 m "
               "of an edge in %d steps, |a_lat| up to %.2f m/s^2 (near the limit in %d steps), mean |n| in narrow "
@@ -233,7 +239,7 @@ void print(const char* label, const Drive& d) {
 }
 
 TEST(RacingClosedLoop, StaysOnTheTrackAndProgresses) {
-  const Drive d = drive(false);
+  const Drive& d = racing_drive();
   print("one weight set", d);
   EXPECT_EQ(d.not_optimal, 0);
   EXPECT_GE(d.worst_margin, -0.05) << "the car left the track";
@@ -247,7 +253,8 @@ TEST(RacingClosedLoop, StaysOnTheTrackAndProgresses) {
 // the car nearer the centre line there and within 0.1 m of an edge less often, and still on the
 // track and progressing (the lateral-acceleration limit keeps it off the centre line in curves).
 TEST(RacingClosedLoop, SwitchingWeightSetsAtRunTimeHoldsTheLineWhereTheTrackNarrows) {
-  const Drive racing = drive(false), switching = drive(true);
+  const Drive& racing = racing_drive();
+  const Drive switching = drive(true);
   print("two weight sets", switching);
   EXPECT_EQ(switching.not_optimal, 0);
   EXPECT_GE(switching.worst_margin, -0.05) << "the car left the track";

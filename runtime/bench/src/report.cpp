@@ -96,15 +96,16 @@ std::string markdown_report(const MachineInfo& mi, const std::vector<VariantRepo
   md << "\n### Time per controller step, µs (median / p99 / max over the run's QPs; each QP's time is the "
         "minimum of its repetitions)\n\n";
   md << "| variant | run | n, m | QPs | linearize | condense | QP warm | step warm | max / median | QP cold | "
-        "step cold | iterations warm (med / max) |\n";
-  md << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+        "step cold | iterations warm (med / max) | iterations cold (med / max) |\n";
+  md << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const auto& r : reports) {
     md << "| " << r.variant << " | " << r.table << " " << r.label << (r.completed ? "" : " (**failed**)") << " | "
        << r.n << ", " << r.m << " | " << r.steps << " | " << mmm(r.linearize) << " | " << mmm(r.condense) << " | "
        << mmm(r.qp_warm) << " | " << mmm(r.step_warm) << " | "
        << fmt("%.1f", r.step_warm.median > 0 ? r.step_warm.max / r.step_warm.median : 0) << " | " << mmm(r.qp_cold)
        << " | " << mmm(r.step_cold) << " | " << fmt("%.0f", r.iterations_warm.median) << " / "
-       << fmt("%.0f", r.iterations_warm.max) << " |\n";
+       << fmt("%.0f", r.iterations_warm.max) << " | " << fmt("%.0f", r.iterations_cold.median) << " / "
+       << fmt("%.0f", r.iterations_cold.max) << " |\n";
   }
   if (options.calibration_us > 0) {
     md << "\nCalibration, same run: Eigen's fixed-size " << kCalibrationSize << "×" << kCalibrationSize

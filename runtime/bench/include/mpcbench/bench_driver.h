@@ -83,6 +83,47 @@ std::vector<typename Traits::Input> record_closed_loop(const std::string& name, 
   return controller.take_inputs();
 }
 
+// The point-to-point run of an axis tracker (examples/tracker/): state 0 of the model, its
+// position, moves from rest at 0 through kPointToPointTargets, each target held kPointToPointHold
+// seconds as the reference of every stage (the other states' references 0), so that a move
+// pushes the velocity, acceleration and jerk bounds active together. The model itself is the
+// plant: the next state is Solution::z[1], the solver's own prediction for u_0 (exact for a
+// linear model), so the run needs nothing of the model but that state 0 is what is tracked.
+// Returns every Input solved, in order; `not_optimal` counts the solves that were not optimal.
+inline constexpr double kPointToPointTargets[] = {3.0, -1.0, 4.0, 4.5, 0.0, 2.0};
+inline constexpr double kPointToPointHold = 3.0;  // s per target
+inline double point_to_point_duration() {
+  return kPointToPointHold * static_cast<double>(sizeof(kPointToPointTargets) / sizeof(kPointToPointTargets[0]));
+}
+
+template <class Traits>
+std::vector<typename Traits::Input> record_point_to_point(double max_time, int& not_optimal) {
+  using Input = typename Traits::Input;
+  using Scalar = typename Traits::Scalar;
+  auto input = std::make_unique<Input>();  // zero-initialised: rest at 0, no parameters
+  auto ws = std::make_unique<typename Traits::Workspace>();
+  Traits::default_data(*input);
+  Traits::reset(*ws);
+  typename Traits::Solution sol{};
+  typename Traits::Info info{};
+  const double ts = static_cast<double>(Traits::kSamplingTime);
+  const double duration = max_time > 0 ? std::min(max_time, point_to_point_duration()) : point_to_point_duration();
+  const int steps = static_cast<int>(std::lround(duration / ts));
+  std::vector<Input> inputs;
+  inputs.reserve(static_cast<std::size_t>(steps));
+  not_optimal = 0;
+  for (int k = 0; k < steps; ++k) {
+    const auto target_index = std::min(static_cast<std::size_t>(k * ts / kPointToPointHold),
+                                       sizeof(kPointToPointTargets) / sizeof(kPointToPointTargets[0]) - 1);
+    for (int i = 0; i <= Traits::kHorizon; ++i) input->zref[i][0] = static_cast<Scalar>(kPointToPointTargets[target_index]);
+    inputs.push_back(*input);
+    not_optimal += Traits::solve(*input, Traits::default_settings(), *ws, sol, info) != Traits::Status::kOptimal;
+    for (int s = 0; s < Traits::kNumStates; ++s) input->x0[s] = sol.z[1][s];
+    for (int q = 0; q < Traits::kNumInputs; ++q) input->u_prev[q] = sol.u[0][q];
+  }
+  return inputs;
+}
+
 // ---- ws.qp <-> QpData --------------------------------------------------------------------------
 
 template <class Traits>
@@ -432,11 +473,14 @@ class VariantBench {
   virtual int num_variables() const = 0;
   virtual int num_constraints() const = 0;
   virtual bool closed_loop() const = 0;  // a thesis vehicle variant the simulator can drive
+  virtual bool point_to_point() const = 0;  // an axis tracker driven by record_point_to_point
   virtual std::size_t workspace_bytes() const = 0;
   // Records `run`'s closed loop and analyses its QPs. `run_result`, if given, receives the loop's indicators.
   virtual VariantReport run(const mpcgen::sim::ThesisRun& run, const mpcgen::sim::Path& path,
                             const mpcgen::sim::VehicleParams& params, const RunOptions& options,
                             mpcgen::sim::RunResult* run_result) = 0;
+  // The point-to-point run (point_to_point() solvers only).
+  virtual VariantReport run_point_to_point(const RunOptions& options) = 0;
   virtual SolveQpReport solve(const QpData& qp, int repeats) = 0;
   // The structural span of each QP row (the solver's layout::for_each_row), for --stress.
   virtual const std::vector<RowSpan>& row_spans() const = 0;
@@ -446,12 +490,13 @@ class VariantBench {
 template <class Traits>
 class VariantBenchImpl : public VariantBench {
  public:
-  VariantBenchImpl(bool closed_loop, std::vector<RowSpan> row_spans)
-      : closed_loop_(closed_loop), row_spans_(std::move(row_spans)) {}
+  VariantBenchImpl(bool closed_loop, bool point_to_point, std::vector<RowSpan> row_spans)
+      : closed_loop_(closed_loop), point_to_point_(point_to_point), row_spans_(std::move(row_spans)) {}
   std::string name() const override { return Traits::kName; }
   int num_variables() const override { return Traits::kNumVariables; }
   int num_constraints() const override { return Traits::kNumConstraints; }
   bool closed_loop() const override { return closed_loop_; }
+  bool point_to_point() const override { return point_to_point_; }
   std::size_t workspace_bytes() const override { return sizeof(typename Traits::Workspace); }
   VariantReport run(const mpcgen::sim::ThesisRun& run, const mpcgen::sim::Path& path,
                     const mpcgen::sim::VehicleParams& params, const RunOptions& options,
@@ -467,12 +512,23 @@ class VariantBenchImpl : public VariantBench {
     if (run_result) *run_result = std::move(result);
     return rep;
   }
+  VariantReport run_point_to_point(const RunOptions& options) override {
+    int not_optimal = 0;
+    const auto inputs = record_point_to_point<Traits>(options.max_time, not_optimal);
+    VariantReport rep = analyse_inputs<Traits>(inputs, options.analyse);
+    rep.table = "point-to-point";
+    rep.label = "moves";
+    rep.plant = "the model";
+    rep.strategy = "tracker";
+    rep.completed = not_optimal == 0;
+    return rep;
+  }
   SolveQpReport solve(const QpData& qp, int repeats) override { return solve_qp_data<Traits>(qp, repeats); }
   const std::vector<RowSpan>& row_spans() const override { return row_spans_; }
   bool single_precision() const override { return sizeof(typename Traits::Scalar) < sizeof(double); }
 
  private:
-  bool closed_loop_;
+  bool closed_loop_, point_to_point_;
   std::vector<RowSpan> row_spans_;
 };
 
