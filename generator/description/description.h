@@ -136,6 +136,9 @@ struct Description {
   Model model;
   int horizon = 0;          // Hp
   int control_horizon = 0;  // Hc (defaults to Hp)
+  // horizon.blocks: stages per optimised input move, summing to Hp; empty: the moves are
+  // u_0 .. u_{Hc-1}, the last one held to the end (no move blocking).
+  std::vector<int> blocks;
   std::vector<double> stage_durations;  // [s] per stage 0..Hp-1; empty: every stage lasts Ts
   WeightMatrix Q, R, P;
   // > 0: the terminal weight is the cost-to-go of this many further stages of the last stage's

@@ -222,7 +222,7 @@ class Reader {
   }
 
   void read_horizon(const YAML::Node& node, Description& d) {
-    const Mapping horizon(file_, node, "horizon", {"prediction", "control", "stage_durations"});
+    const Mapping horizon(file_, node, "horizon", {"prediction", "control", "blocks", "stage_durations"});
     const YAML::Node hp = horizon.require("prediction");
     const long prediction = integer(file_, hp, "horizon.prediction");
     if (prediction < 1 || prediction > 500) {
@@ -241,7 +241,45 @@ class Reader {
       }
       d.control_horizon = static_cast<int>(control);
     }
+    if (horizon.has("blocks")) {
+      if (horizon.has("control")) {
+        throw DescriptionError(horizon.key_location("blocks"),
+                               "'horizon.blocks' and 'horizon.control' together: the blocks already say which inputs "
+                               "are optimised (control: Hc is blocks of 1, ..., 1, Hp - Hc + 1); give one of them");
+      }
+      read_blocks(horizon.get("blocks"), d);
+    }
     if (horizon.has("stage_durations")) read_stage_durations(horizon.get("stage_durations"), d);
+  }
+
+  // [n_0, n_1, ...]: move blocking, one optimised input held over n_b consecutive stages; the
+  // counts cover the prediction horizon exactly.
+  void read_blocks(const YAML::Node& node, Description& d) {
+    const std::string what = "horizon.blocks";
+    std::vector<int> blocks;
+    long covered = 0;
+    for (const YAML::Node& item : sequence(file_, node, what)) {
+      const long count = integer(file_, item, what + " entry");
+      if (count < 1 || count > d.horizon) {
+        throw DescriptionError(text_location_of(file_, item),
+                               "expected each '" + what + "' entry to be a number of stages between 1 and the prediction horizon " +
+                                   std::to_string(d.horizon) + ", got " + std::to_string(count));
+      }
+      covered += count;
+      if (covered > d.horizon) {
+        throw DescriptionError(text_location_of(file_, item),
+                               "'" + what + "' covers more than the " + std::to_string(d.horizon) +
+                                   " stages of 'horizon.prediction'");
+      }
+      blocks.push_back(static_cast<int>(count));
+    }
+    if (covered != d.horizon) {
+      throw DescriptionError(location_of(file_, node),
+                             "'" + what + "' covers " + std::to_string(covered) + " stages; expected all " +
+                                 std::to_string(d.horizon) + " of 'horizon.prediction'");
+    }
+    d.blocks = blocks;
+    d.control_horizon = static_cast<int>(blocks.size());
   }
 
   // [{stages: N, duration: T}, ...]: consecutive blocks of stages, covering the prediction

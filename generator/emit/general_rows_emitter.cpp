@@ -19,7 +19,9 @@ class Writer {
     visits(code.layout_visits);
     functions(code.functions);
     if (ir_.has_general()) {
-      code.column_at_step.push_back("general_row_coefficients(in, ws, q, k, k, u, col);");
+      // Step k's column starts at its first stage (stage k without move blocking).
+      code.column_at_step.push_back(ir_.move_blocking ? "general_row_coefficients(in, ws, q, first, k, u, col);"
+                                                      : "general_row_coefficients(in, ws, q, k, k, u, col);");
       code.column_at_stage.push_back("general_row_coefficients(in, ws, q, i, k, u, col);");
       code.bounds.push_back("for (int i = 0; i < kHorizon; ++i) general_row_bounds(in, ws, q, i);");
     }
@@ -143,8 +145,9 @@ class Writer {
       out.push_back("// Column col = (step k, input u) of the general rows of stage i >= k: C_i column_i, nonzero once");
       out.push_back("// step k has moved the state (i > k), plus D_i e_u where step k drives stage i. Only the");
       out.push_back("// declared nonzeros are multiplied, and only the rows whose span holds col are written.");
+      if (ir_.move_blocking) out.push_back("// With move blocking, step k is a block: its column starts at the block's first stage, not at k.");
       out.push_back("[[maybe_unused]] void general_row_coefficients(const Input& in, const Workspace& ws, Qp& q, int i, int k, int u, int col) {");
-      out.push_back("  const bool moved = i > k;");
+      out.push_back(ir_.move_blocking ? "  const bool moved = i > layout::first_stage_of(k);" : "  const bool moved = i > k;");
       out.push_back("  const bool driven = control_step_of(i) == k;");
       out.push_back("  const Scalar* z = ws.column[i];");
       out.push_back("  (void)moved; (void)driven; (void)z; (void)in; (void)q; (void)u; (void)col;");

@@ -62,6 +62,7 @@ Json ir_to_json(const ProblemIR& ir) {
   j["dimensions"] = {{"states", ir.nx}, {"inputs", ir.nu}, {"parameters", ir.np}, {"horizon", ir.horizon},
                      {"control_horizon", ir.control_horizon}, {"variables", ir.num_variables},
                      {"constraints", ir.num_constraints}, {"slacks", ir.slacks.size()}};
+  if (ir.move_blocking) j["dimensions"]["blocks"] = d.blocks;
   j["states"] = d.model.states;
   j["inputs"] = d.model.inputs;
   j["parameters"] = d.model.parameters;

@@ -44,8 +44,16 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
   add("States z = [" + names_text(m.states) + "], inputs u = [" + names_text(m.inputs) + "], parameters p = [" +
       names_text(m.parameters) + "]");
   for (const auto& c : m.constants) add("Constant " + c.name + " = " + round_trip(c.value) + "  (" + c.source_text + ")");
-  add("Sampling time Ts = " + round_trip(m.sampling_time) + " s, prediction horizon Hp = " + std::to_string(ir.horizon) +
-      ", control horizon Hc = " + std::to_string(ir.control_horizon));
+  if (ir.move_blocking) {
+    std::string lengths;
+    for (int b : d.blocks) lengths += (lengths.empty() ? "" : ", ") + std::to_string(b);
+    add("Sampling time Ts = " + round_trip(m.sampling_time) + " s, prediction horizon Hp = " + std::to_string(ir.horizon) +
+        ", move blocking with Nb = " + std::to_string(ir.control_horizon) + " blocks of [" + lengths + "] stages:");
+    add("block b holds one input u_b over stages s_b .. s_{b+1} - 1 (s_0 = 0, s_Nb = Hp), so u_i = u_b for i in block b");
+  } else {
+    add("Sampling time Ts = " + round_trip(m.sampling_time) + " s, prediction horizon Hp = " + std::to_string(ir.horizon) +
+        ", control horizon Hc = " + std::to_string(ir.control_horizon));
+  }
   if (!ir.uniform_stages) {
     std::string blocks;
     for (std::size_t i = 0; i < ir.stage_durations.size();) {
@@ -55,7 +63,8 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
       i = end;
     }
     add("Stage durations dt_i: " + blocks + "; stage i is discretised with step dt_i, its costs are");
-    add("weighted by dt_i / Ts and the rate limit between u_{j-1} and u_j is scaled by dt_{j-1} / Ts (dt_{-1} = Ts)");
+    add(ir.move_blocking ? "weighted by dt_i / Ts and the rate limit between u_{b-1} and u_b is scaled by dt_{s_b - 1} / Ts (dt_{-1} = Ts)"
+                         : "weighted by dt_i / Ts and the rate limit between u_{j-1} and u_j is scaled by dt_{j-1} / Ts (dt_{-1} = Ts)");
   }
   add("");
   if (ir.is_linear()) {
@@ -89,17 +98,30 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
   if (!ir.slacks.empty()) cost += " + sum_k (rho_k s_k + q_k s_k^2)";
   if (ir.soft_rows) cost += " + sum_rows rho_r v_r";
   add(cost);
-  if (d.S.size > 0) {
+  if (d.S.size > 0 && ir.move_blocking) {
+    add(d.S_first_step == FirstStep::kFree ? "            + sum_{b=1}^{Nb-1} (u_b - u_{b-1})' S (u_b - u_{b-1})  (no change within a block)"
+                                           : "            + sum_{b=0}^{Nb-1} (u_b - u_{b-1})' S (u_b - u_{b-1}),  u_{-1} = u_prev  (no change within a block)");
+  } else if (d.S.size > 0) {
     add(d.S_first_step == FirstStep::kFree ? "            + sum_{j=1}^{Hc-1} (u_j - u_{j-1})' S (u_j - u_{j-1})"
                                            : "            + sum_{j=0}^{Hc-1} (u_j - u_{j-1})' S (u_j - u_{j-1}),  u_{-1} = u_prev");
   }
-  add("  subject to  dz_0 = x0 - zref_0, the linearised dynamics, u_i = u_{Hc-1} for i >= Hc,");
+  add(ir.move_blocking ? "  subject to  dz_0 = x0 - zref_0, the linearised dynamics, u_i = u_b for every stage i of block b,"
+                       : "  subject to  dz_0 = x0 - zref_0, the linearised dynamics, u_i = u_{Hc-1} for i >= Hc,");
   const Constraints& c = d.constraints;
   for (const auto& b : c.input_bounds.limits) {
     add("    " + round_trip(b.lower) + " <= " + m.inputs[static_cast<std::size_t>(b.input)] + "_i <= " + round_trip(b.upper) +
         (c.input_bounds.soft ? "  (soft)" : ""));
   }
   for (const auto& r : c.input_rates.limits) {
+    if (ir.move_blocking) {
+      add("    |" + m.inputs[static_cast<std::size_t>(r.input)] + "_b - " + m.inputs[static_cast<std::size_t>(r.input)] +
+          "_{b-1}| <= " + round_trip(r.per_step) + " per step at stage s_b, " +
+          (c.rate_first_step == FirstStep::kFree   ? std::string("b = 1..Nb-1 (no row on u_0)")
+           : c.rate_first_step == FirstStep::kSoft ? std::string("b = 0..Nb-1, with u_{-1} = u_prev (soft at b = 0)")
+                                                   : std::string("b = 0..Nb-1, with u_{-1} = u_prev")) +
+          (c.input_rates.soft ? "  (soft)" : ""));
+      continue;
+    }
     add("    |" + m.inputs[static_cast<std::size_t>(r.input)] + "_j - " + m.inputs[static_cast<std::size_t>(r.input)] +
         "_{j-1}| <= " + round_trip(r.per_step) + " per step, " +
         (c.rate_first_step == FirstStep::kFree   ? std::string("j = 1..Hc-1 (no row on u_0)")
@@ -172,8 +194,14 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
     add("  P <- w Q + A'PA - A'PB (w R + B'PB)^-1 B'PA from P, with w = dt_{Hp-1} / Ts");
   }
   add("");
-  add("Condensed into a dense QP in x = [s; w_0 .. w_{Hc-1}], w_j = u_j - uref_j (n = " + std::to_string(ir.num_variables) +
-      ", m = " + std::to_string(ir.num_constraints) + " rows):");
+  if (ir.move_blocking) {
+    add("Condensed into a dense QP in x = [s; w_0 .. w_{Nb-1}], w_b = u_b - uref_b (n = " + std::to_string(ir.num_variables) +
+        ", m = " + std::to_string(ir.num_constraints) + " rows;");
+    add("uref_b is stage b's reference, a fixed offset like any other, which keeps the rows' formulas of the unblocked layout):");
+  } else {
+    add("Condensed into a dense QP in x = [s; w_0 .. w_{Hc-1}], w_j = u_j - uref_j (n = " + std::to_string(ir.num_variables) +
+        ", m = " + std::to_string(ir.num_constraints) + " rows):");
+  }
   add("  minimise 1/2 x'Hx + f'x  subject to  lbA <= A x <= ubA,  lb <= x <= ub;");
   add("  the MPC cost is the QP objective plus a constant (Info::objective reports the MPC cost).");
   add("Solved by a Goldfarb-Idnani dual active-set method, warm-started from the previous active set.");

@@ -31,7 +31,9 @@ std::vector<WeightField> weight_fields(const ProblemIR& ir) {
       {"Q", &d.Q, "kHorizon", "kNumStates", 1, false, "stage state weight Q_i, i = 1..Hp-1 (entry 0 unused)"},
       {"R", &d.R, "kHorizon", "kNumInputs", 0, !d.R_singular, "input weight R_i, i = 0..Hp-1"},
       {"P", &d.P, "", "kNumStates", 0, false, "terminal state weight P"},
-      {"S", &d.S, "kControlHorizon", "kNumInputs", 0, false, "input-change weight S_j on u_j - u_{j-1}, j = 0..Hc-1"},
+      {"S", &d.S, "kControlHorizon", "kNumInputs", 0, false,
+       ir.move_blocking ? "input-change weight S_b on u_b - u_{b-1} between blocks, b = 0..Nb-1"
+                        : "input-change weight S_j on u_j - u_{j-1}, j = 0..Hc-1"},
   };
   std::vector<WeightField> runtime;
   for (const auto& f : fields) {
@@ -59,7 +61,7 @@ std::vector<LimitSet> limit_sets(const ProblemIR& ir) {
   std::vector<LimitSet> sets;
   if (!c.input_bounds.empty() && is_runtime(c.input_bounds.runtime)) {
     LimitSet s{"input_bounds", "InputBoundLimits", "kControlHorizon", 0, true, c.input_bounds.runtime, {}, {}, {},
-               "lower <= u_j <= upper [SI], j = 0..Hc-1"};
+               ir.move_blocking ? "lower <= u_b <= upper [SI], per block b = 0..Nb-1" : "lower <= u_j <= upper [SI], j = 0..Hc-1"};
     for (const auto& b : c.input_bounds.limits) {
       s.names.push_back(d.model.inputs[static_cast<std::size_t>(b.input)]);
       s.lower.push_back(b.lower);
@@ -69,8 +71,10 @@ std::vector<LimitSet> limit_sets(const ProblemIR& ir) {
   }
   if (!c.input_rates.empty() && is_runtime(c.input_rates.runtime)) {
     LimitSet s{"input_rates", "InputRateLimits", "kControlHorizon", 0, false, c.input_rates.runtime, {}, {}, {},
-               c.rate_unit == 1 ? "|u_j - u_{j-1}| <= limit per step, j = 0..Hc-1"
-                                : "|u_j - u_{j-1}| <= limit * Ts, the limit per second [SI/s], j = 0..Hc-1"};
+               ir.move_blocking ? (c.rate_unit == 1 ? "|u_b - u_{b-1}| <= limit per step, between blocks b = 0..Nb-1"
+                                                    : "|u_b - u_{b-1}| <= limit * Ts, the limit per second [SI/s], between blocks b = 0..Nb-1")
+               : c.rate_unit == 1 ? "|u_j - u_{j-1}| <= limit per step, j = 0..Hc-1"
+                                  : "|u_j - u_{j-1}| <= limit * Ts, the limit per second [SI/s], j = 0..Hc-1"};
     for (const auto& r : c.input_rates.limits) {
       s.names.push_back(d.model.inputs[static_cast<std::size_t>(r.input)]);
       s.lower.push_back(0);

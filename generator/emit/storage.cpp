@@ -6,7 +6,7 @@ namespace mpcgen {
 namespace {
 
 int variable_of(const ProblemIR& ir, int k, int q) { return static_cast<int>(ir.slacks.size()) + k * ir.nu + q; }
-int control_step_of(const ProblemIR& ir, int i) { return std::min(i, ir.control_horizon - 1); }
+int control_step_of(const ProblemIR& ir, int i) { return ir.step_of[static_cast<std::size_t>(i)]; }
 
 // Byte layout with natural alignment: each member aligned to its own size, the struct to its
 // largest member.

@@ -317,6 +317,14 @@ ProblemIR lower(const Description& d) {
   ir.np = static_cast<int>(d.model.parameters.size());
   ir.horizon = d.horizon;
   ir.control_horizon = d.control_horizon;
+  ir.move_blocking = !d.blocks.empty();
+  ir.step_start.push_back(0);
+  for (int k = 0; k < ir.control_horizon; ++k) {
+    const int length = ir.move_blocking ? d.blocks[static_cast<std::size_t>(k)] : (k + 1 < ir.control_horizon ? 1 : d.horizon - k);
+    ir.step_start.push_back(ir.step_start.back() + length);
+    ir.step_of.insert(ir.step_of.end(), static_cast<std::size_t>(length), k);
+  }
+  if (ir.step_start.back() != d.horizon) throw std::logic_error("the control steps do not cover the prediction horizon");
   ir.sampling_time = d.model.sampling_time;
   ir.stage_durations = d.stage_durations;
   if (ir.stage_durations.empty()) ir.stage_durations.assign(static_cast<std::size_t>(d.horizon), d.model.sampling_time);

@@ -46,7 +46,8 @@ struct SoftSet {
 };
 
 // A constraint on the input change u_j - u_{j-1} (u_{-1} = u_prev) or, for soft input
-// bounds, on u_j itself; instantiated for every j < Hc.
+// bounds, on u_j itself; instantiated for every control step j < Hc (with move blocking, the
+// change is between consecutive blocks, at the first stage of block j).
 struct InputRowSpec {
   bool is_rate = true;
   int input = 0;
@@ -100,6 +101,13 @@ struct ProblemIR {
 
   int nx = 0, nu = 0, np = 0;
   int horizon = 0, control_horizon = 0;
+  // The control steps (the optimised input moves) and the stages each drives: step k holds its
+  // input over stages step_start[k] .. step_start[k + 1] - 1 (step_start[Hc] = Hp). Without
+  // horizon.blocks, step k < Hc - 1 is stage k and the last step holds to the end; with it
+  // (move_blocking), every step is one block.
+  bool move_blocking = false;
+  std::vector<int> step_start;  // Hc + 1 entries
+  std::vector<int> step_of;     // per stage 0..Hp-1: the control step that drives it
   double sampling_time = 0;
   // Duration of each stage 0..Hp-1 [s]: all Ts unless horizon.stage_durations says otherwise.
   // With unequal stages the discretisation step is a per-stage value (Ts stays a symbol), the

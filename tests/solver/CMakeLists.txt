@@ -66,16 +66,19 @@ foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
 endforeach()
 
 # The problem-class options, each on a small linear test problem generated at build time,
-# against Ipopt on a dense formulation written in the test (tests/solver/mpc_reference.h).
+# against Ipopt on a dense formulation written in the test (tests/solver/mpc_reference.h);
+# move blocking (horizon.blocks, the blocked_* problems) among them.
 set(problem_class_solvers "")
-foreach(problem change_cost_applied change_cost_free rate_first_soft tracker_r0 tracker_r0_singular)
+foreach(problem change_cost_applied change_cost_free rate_first_soft tracker_r0 tracker_r0_singular blocked_change_cost
+                blocked_first_soft blocked_as_control_horizon)
   mpcgen_add_solver(test_solver_${problem} DESCRIPTION ${CMAKE_CURRENT_SOURCE_DIR}/problems/${problem}.yaml)
   list(APPEND problem_class_solvers test_solver_${problem})
 endforeach()
 add_executable(problem_class_test problem_class_test.cpp)
 target_link_libraries(problem_class_test PRIVATE ${problem_class_solvers} mpcgen_ipopt_reference GTest::gtest_main)
 gtest_discover_tests(problem_class_test DISCOVERY_TIMEOUT 60)
-foreach(problem change_cost_applied change_cost_free rate_first_soft tracker_r0 tracker_r0_singular)
+foreach(problem change_cost_applied change_cost_free rate_first_soft tracker_r0 tracker_r0_singular blocked_change_cost
+                blocked_first_soft blocked_as_control_horizon)
   mpcgen_strict_solver_checks(${problem} ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem})
 endforeach()
 
@@ -93,7 +96,7 @@ target_link_libraries(runtime_data_test PRIVATE test_solver_runtime_data test_so
 gtest_discover_tests(runtime_data_test DISCOVERY_TIMEOUT 60)
 
 # General stage rows and rows on z_Hp (constraints.general, constraints.terminal_*), against Ipopt.
-set(constraint_row_problems general_rows terminal_rows soft_rows soft_rows_per_row)
+set(constraint_row_problems general_rows terminal_rows soft_rows soft_rows_per_row general_rows_blocked)
 set(constraint_row_solvers "")
 foreach(problem IN LISTS constraint_row_problems)
   mpcgen_add_solver(test_solver_${problem} DESCRIPTION ${CMAKE_CURRENT_SOURCE_DIR}/problems/${problem}.yaml)

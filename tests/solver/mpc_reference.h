@@ -26,6 +26,9 @@ enum class FirstStep { kApplied, kFree, kSoft };
 
 struct Problem {
   int hp = 0, hc = 0;
+  // Move blocking: stage counts of the hc blocks, each holding one input (empty: u_0 .. u_{hc-1},
+  // the last held to the end). The rate rows then lie between consecutive blocks.
+  std::vector<int> blocks;
   MatrixXd Q, R, P, S;                     // S with no rows: no input-change cost
   bool S_from_applied = true;              // the change u_0 - u_prev is weighted
   VectorXd u_lower, u_upper;               // absolute input bounds (empty: none)
@@ -112,7 +115,12 @@ struct Reference {
   std::vector<ElasticVariable> elastic;  // then one variable per side of every per-row soft row
 };
 
-inline int control_step(const Problem& p, int i) { return std::min(i, p.hc - 1); }
+inline int control_step(const Problem& p, int i) {
+  if (p.blocks.empty()) return std::min(i, p.hc - 1);
+  int step = 0;
+  for (int end = p.blocks[0]; end <= i; end += p.blocks[static_cast<std::size_t>(step)]) ++step;
+  return step;
+}
 
 // x = [U; s]: the selector E_i with u_i = E_i x.
 inline MatrixXd selector(const Problem& p, int nu, int n, int i) {

@@ -1,0 +1,28 @@
+# Test problem: change_cost_applied (control: 8) written as move blocking, blocks of
+# 1, ..., 1, Hp - Hc + 1: the same problem through the blocked code path.
+name: blocked_as_control_horizon
+model:
+  type: linear
+  states: [x, y, vx, vy]
+  inputs: [ax, ay]
+  Ts: 0.1 s
+horizon:
+  prediction: 12
+  blocks: [1, 1, 1, 1, 1, 1, 1, 5]
+cost:
+  Q: [5, 5, 1, 1]
+  R: [0.1, 0.2]
+  P: [50, 50, 10, 10]
+  S: [[2, 0.5], [0.5, 1]]
+constraints:
+  input_bounds:
+    limits:
+      ax: [-1, 1]
+      ay: [-1, 1]
+  input_rates:
+    per: step
+    limits:
+      ax: 0.3
+      ay: 0.3
+solver:
+  max_iterations: 1000
