@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include "general_rows.h"
+#include "general_rows_blocked.h"
 #include "mpc_reference.h"
 #include "soft_rows.h"
 #include "soft_rows_per_row.h"
@@ -30,7 +31,7 @@ MatrixXd diagonal(std::initializer_list<double> values) {
   return v.asDiagonal();
 }
 
-// The problems of tests/solver/problems/{general_rows,terminal_rows,soft_rows,soft_rows_per_row}.yaml,
+// The problems of tests/solver/problems/{general_rows,general_rows_blocked,terminal_rows,soft_rows,soft_rows_per_row}.yaml,
 // written again.
 mpc_reference::Problem base_problem(int hp, int hc, double u_limit) {
   mpc_reference::Problem p;
@@ -52,6 +53,14 @@ mpc_reference::Problem problem_of<general_rows::Traits>() {
   auto p = base_problem(12, 8, 1);
   p.rate = VectorXd::Constant(2, 0.3);
   p.row_has_inputs = {false, true, true};  // lane, friction, braking
+  return p;
+}
+
+template <>
+mpc_reference::Problem problem_of<general_rows_blocked::Traits>() {
+  auto p = problem_of<general_rows::Traits>();
+  p.hc = 4;
+  p.blocks = {1, 2, 4, 5};
   return p;
 }
 
@@ -93,6 +102,8 @@ mpc_reference::Problem problem_of<soft_rows_per_row::Traits>() {
 
 template <class T>
 constexpr bool kSoftProblem = std::is_same_v<T, soft_rows::Traits> || std::is_same_v<T, soft_rows_per_row::Traits>;
+template <class T>
+constexpr bool kGeneralOnly = std::is_same_v<T, general_rows::Traits> || std::is_same_v<T, general_rows_blocked::Traits>;
 
 constexpr double kNone = 1e20;
 
@@ -125,12 +136,12 @@ mpc_reference::Data random_instance(std::mt19937& rng, typename T::Input& in, co
   d.x0 = d.zref[0] + VectorXd::NullaryExpr(nx, [&]() { return 0.5 * unit(rng); });
   d.u_prev = 0.9 * VectorXd::NullaryExpr(nu, [&]() { return unit(rng); });
 
-  // The plan: inputs within the bounds and (with margin) the rates, held after Hc.
+  // The plan: inputs within the bounds and (with margin) the rates, held after Hc (or over a block).
   const double limit = p.u_upper(0), rate = p.rate.size() > 0 ? 0.9 * p.rate(0) : 2 * limit;
   std::vector<VectorXd> u_plan, z_plan{d.x0};
   VectorXd last = d.u_prev;
   for (int i = 0; i < hp; ++i) {
-    if (i < p.hc) {
+    if (i == 0 || mpc_reference::control_step(p, i) != mpc_reference::control_step(p, i - 1)) {
       VectorXd u = last + rate * VectorXd::NullaryExpr(nu, [&]() { return unit(rng); });
       last = u.cwiseMax(-0.9 * limit).cwiseMin(0.9 * limit);
     }
@@ -233,7 +244,7 @@ mpc_reference::Data random_instance(std::mt19937& rng, typename T::Input& in, co
       }
     }
   }
-  if constexpr (!std::is_same_v<T, general_rows::Traits>) {
+  if constexpr (!kGeneralOnly<T>) {
     for (int k = 0; k < nx; ++k) in.terminal_C[0][k] = d.terminal_C(0, k);
     in.terminal_lower[0] = d.terminal_lower(0);
     in.terminal_upper[0] = d.terminal_upper(0);
@@ -257,7 +268,8 @@ int binding_rows(const ref::DenseQp& qp, const VectorXd& x, int first_row) {
 template <class T>
 class ConstraintRowsTest : public ::testing::Test {};
 using ConstraintRowsSolvers =
-    ::testing::Types<general_rows::Traits, terminal_rows::Traits, soft_rows::Traits, soft_rows_per_row::Traits>;
+    ::testing::Types<general_rows::Traits, general_rows_blocked::Traits, terminal_rows::Traits, soft_rows::Traits,
+                     soft_rows_per_row::Traits>;
 struct SolverName {
   template <class T>
   static std::string GetName(int) { return T::kName; }
@@ -284,9 +296,10 @@ TYPED_TEST(ConstraintRowsTest, SolutionsMatchIpoptOnTheDenseFormulation) {
     const mpc_reference::Reference reference = mpc_reference::build(problem, data);
     const ref::IpoptQpResult expected = ref::solve_with_ipopt(reference.qp, 1e-10);
     ASSERT_TRUE(expected.ok) << "Ipopt failed on trial " << trial;
-    for (int j = 0; j < T::kControlHorizon; ++j) {
+    for (int i = 0; i < T::kHorizon; ++i) {  // each stage's input is its control step's
+      const int j = mpc_reference::control_step(problem, i);
       for (int q = 0; q < T::kNumInputs; ++q) {
-        ASSERT_NEAR(sol.u[j][q], expected.x(j * T::kNumInputs + q), 1e-6) << "u_" << j << "[" << q << "], trial " << trial;
+        ASSERT_NEAR(sol.u[i][q], expected.x(j * T::kNumInputs + q), 1e-6) << "u_" << i << "[" << q << "], trial " << trial;
       }
     }
     for (int k = 0; k < reference.num_slacks; ++k) {

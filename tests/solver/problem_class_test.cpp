@@ -1,6 +1,7 @@
 // The problem-class options (input-change cost S, the first-step rate row applied / free /
-// soft) against Ipopt on the textbook dense formulation of tests/solver/mpc_reference.h, on
-// >= 200 random instances per solver, with the new terms and rows active.
+// soft, move blocking) against Ipopt on the textbook dense formulation of
+// tests/solver/mpc_reference.h, on >= 200 random instances per solver, with the new terms and
+// rows active.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,9 @@
 #include <random>
 #include <type_traits>
 
+#include "blocked_as_control_horizon.h"
+#include "blocked_change_cost.h"
+#include "blocked_first_soft.h"
 #include "change_cost_applied.h"
 #include "change_cost_free.h"
 #include "mpc_reference.h"
@@ -70,6 +74,33 @@ mpc_reference::Problem problem_of<rate_first_soft::Traits>() {
   p.bounds_penalty = {500, 10};
   p.rate_first_step = FirstStep::kSoft;
   p.first_step_penalty = {20, 5};
+  return p;
+}
+
+// Move blocking: the blocks' stage counts, as horizon.blocks gives them.
+template <>
+mpc_reference::Problem problem_of<blocked_change_cost::Traits>() {
+  auto p = common_problem(12, 5);
+  p.blocks = {1, 1, 2, 3, 5};
+  p.S = (MatrixXd(2, 2) << 2, 0.5, 0.5, 1).finished();
+  return p;
+}
+
+template <>
+mpc_reference::Problem problem_of<blocked_first_soft::Traits>() {
+  auto p = common_problem(12, 3);
+  p.blocks = {2, 3, 7};
+  p.bounds_soft = true;
+  p.bounds_penalty = {500, 10};
+  p.rate_first_step = FirstStep::kSoft;
+  p.first_step_penalty = {20, 5};
+  return p;
+}
+
+template <>
+mpc_reference::Problem problem_of<blocked_as_control_horizon::Traits>() {
+  auto p = problem_of<change_cost_applied::Traits>();
+  p.blocks = {1, 1, 1, 1, 1, 1, 1, 5};
   return p;
 }
 
@@ -139,7 +170,8 @@ mpc_reference::Data random_instance(std::mt19937& rng, typename T::Input& in, bo
 template <class T>
 class ProblemClassTest : public ::testing::Test {};
 using ProblemClassSolvers =
-    ::testing::Types<change_cost_applied::Traits, change_cost_free::Traits, rate_first_soft::Traits, tracker_r0::Traits>;
+    ::testing::Types<change_cost_applied::Traits, change_cost_free::Traits, rate_first_soft::Traits, tracker_r0::Traits,
+                     blocked_change_cost::Traits, blocked_first_soft::Traits, blocked_as_control_horizon::Traits>;
 struct SolverName {
   template <class T>
   static std::string GetName(int) { return T::kName; }
@@ -157,6 +189,9 @@ TYPED_TEST(ProblemClassTest, SolutionsMatchIpoptOnTheDenseFormulation) {
   typename T::Settings settings = T::default_settings();
   const int kInstances = test_instances(200);
   int first_rate_active = 0, first_rate_exceeded = 0, changes_weighted = 0, most_proximal_steps = 0;
+  int later_rate_active = 0, bound_active = 0;
+  int second = 1;  // the first stage of control step 1 (of the second block)
+  while (second < T::kHorizon && mpc_reference::control_step(problem, second) == 0) ++second;
   for (int trial = 0; trial < kInstances; ++trial) {
     const mpc_reference::Data data = random_instance<T>(rng, in);
     settings.warm_start = trial % 2 == 1;
@@ -170,9 +205,11 @@ TYPED_TEST(ProblemClassTest, SolutionsMatchIpoptOnTheDenseFormulation) {
     const mpc_reference::Reference reference = mpc_reference::build(problem, data);
     const ref::IpoptQpResult expected = ref::solve_with_ipopt(reference.qp, 1e-10);
     ASSERT_TRUE(expected.ok) << "Ipopt failed on trial " << trial;
-    for (int j = 0; j < T::kControlHorizon; ++j) {
+    // Every stage's input is that of its control step (held after Hc, or over its block).
+    for (int i = 0; i < T::kHorizon; ++i) {
+      const int j = mpc_reference::control_step(problem, i);
       for (int q = 0; q < T::kNumInputs; ++q) {
-        ASSERT_NEAR(sol.u[j][q], expected.x(j * T::kNumInputs + q), 1e-6) << "u_" << j << "[" << q << "], trial " << trial;
+        ASSERT_NEAR(sol.u[i][q], expected.x(j * T::kNumInputs + q), 1e-6) << "u_" << i << "[" << q << "], trial " << trial;
       }
     }
     for (int k = 0; k < reference.num_slacks; ++k) {
@@ -185,15 +222,52 @@ TYPED_TEST(ProblemClassTest, SolutionsMatchIpoptOnTheDenseFormulation) {
     const double first_change = (VectorXd::Map(&sol.u[0][0], 2) - data.u_prev).cwiseAbs().maxCoeff();
     first_rate_active += std::fabs(first_change - 0.3) < 1e-7;
     first_rate_exceeded += first_change > 0.3 + 1e-6;
-    changes_weighted += (VectorXd::Map(&sol.u[1][0], 2) - VectorXd::Map(&sol.u[0][0], 2)).norm() > 1e-3;
+    changes_weighted += (VectorXd::Map(&sol.u[second][0], 2) - VectorXd::Map(&sol.u[0][0], 2)).norm() > 1e-3;
+    for (int i = 1; i < T::kHorizon; ++i) {  // a rate row between two later steps at its limit
+      const double change = (VectorXd::Map(&sol.u[i][0], 2) - VectorXd::Map(&sol.u[i - 1][0], 2)).cwiseAbs().maxCoeff();
+      later_rate_active += std::fabs(change - 0.3) < 1e-7;
+    }
+    for (int i = 0; i < T::kHorizon; ++i) bound_active += std::fabs(VectorXd::Map(&sol.u[i][0], 2).cwiseAbs().maxCoeff() - 1) < 1e-7;
   }
   // Each option must show in the instances: an active first-step row (applied), a first step
   // beyond the limit (free, soft), and inputs that change.
   if (problem.rate_first_step == FirstStep::kApplied) EXPECT_GE(first_rate_active, kInstances / 10);
   if (problem.rate_first_step != FirstStep::kApplied) EXPECT_GE(first_rate_exceeded, kInstances / 10);
   EXPECT_GE(changes_weighted, kInstances / 10);
-  std::printf("[ %s ] first-step rate active in %d, exceeded in %d of %d instances; at most %d proximal steps\n", T::kName,
-              first_rate_active, first_rate_exceeded, kInstances, most_proximal_steps);
+  if (!problem.blocks.empty()) {  // the blocked instances bind the bounds and the rows between blocks too
+    EXPECT_GE(later_rate_active, kInstances / 10);
+    if (!problem.bounds_soft) EXPECT_GE(bound_active, kInstances / 10);
+  }
+  std::printf("[ %s ] first-step rate active in %d, exceeded in %d of %d instances; a later rate row active %d times, "
+              "an input at its bound at %d stages; at most %d proximal steps\n",
+              T::kName, first_rate_active, first_rate_exceeded, kInstances, later_rate_active, bound_active, most_proximal_steps);
+}
+
+// Blocks of 1, ..., 1, Hp - Hc + 1 are horizon.control: Hc (the blocked solver and the
+// control-horizon one agree on the same instances).
+TEST(ProblemClassMoveBlocking, BlocksOfOneThenTheRestMatchTheControlHorizon) {
+  using B = blocked_as_control_horizon::Traits;
+  using C = change_cost_applied::Traits;
+  static_assert(B::kHorizon == C::kHorizon && B::kControlHorizon == C::kControlHorizon && B::kNumVariables == C::kNumVariables);
+  std::mt19937 rng_b(19), rng_c(19);
+  static B::Workspace ws_b{};
+  static C::Workspace ws_c{};
+  static B::Input in_b{};
+  static C::Input in_c{};
+  B::Solution sol_b{};
+  C::Solution sol_c{};
+  B::Info info_b{};
+  C::Info info_c{};
+  for (int trial = 0; trial < test_instances(50); ++trial) {
+    random_instance<B>(rng_b, in_b);
+    random_instance<C>(rng_c, in_c);
+    ASSERT_EQ(B::solve(in_b, B::default_settings(), ws_b, sol_b, info_b), B::Status::kOptimal) << "trial " << trial;
+    ASSERT_EQ(C::solve(in_c, C::default_settings(), ws_c, sol_c, info_c), C::Status::kOptimal) << "trial " << trial;
+    for (int i = 0; i < B::kHorizon; ++i) {
+      for (int q = 0; q < B::kNumInputs; ++q) ASSERT_NEAR(sol_b.u[i][q], sol_c.u[i][q], 1e-9) << "u_" << i << ", trial " << trial;
+    }
+    EXPECT_NEAR(info_b.objective, info_c.objective, 1e-9 * (1 + std::fabs(info_c.objective))) << "trial " << trial;
+  }
 }
 
 // With the first step free and no change cost on it, u_0 does not depend on u_prev at all.
