@@ -70,7 +70,7 @@ endforeach()
 # move blocking (horizon.blocks, the blocked_* problems) among them.
 set(problem_class_solvers "")
 foreach(problem change_cost_applied change_cost_free rate_first_soft tracker_r0 tracker_r0_singular blocked_change_cost
-                blocked_first_soft blocked_as_control_horizon)
+                blocked_first_soft blocked_as_control_horizon blocked_stages)
   mpcgen_add_solver(test_solver_${problem} DESCRIPTION ${CMAKE_CURRENT_SOURCE_DIR}/problems/${problem}.yaml)
   list(APPEND problem_class_solvers test_solver_${problem})
 endforeach()
@@ -78,7 +78,7 @@ add_executable(problem_class_test problem_class_test.cpp)
 target_link_libraries(problem_class_test PRIVATE ${problem_class_solvers} mpcgen_ipopt_reference GTest::gtest_main)
 gtest_discover_tests(problem_class_test DISCOVERY_TIMEOUT 60)
 foreach(problem change_cost_applied change_cost_free rate_first_soft tracker_r0 tracker_r0_singular blocked_change_cost
-                blocked_first_soft blocked_as_control_horizon)
+                blocked_first_soft blocked_as_control_horizon blocked_stages)
   mpcgen_strict_solver_checks(${problem} ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem})
 endforeach()
 

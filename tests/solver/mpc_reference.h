@@ -29,6 +29,10 @@ struct Problem {
   // Move blocking: stage counts of the hc blocks, each holding one input (empty: u_0 .. u_{hc-1},
   // the last held to the end). The rate rows then lie between consecutive blocks.
   std::vector<int> blocks;
+  // Unequal stages (horizon.stage_durations): the cost of stage i (R on u_i, Q on z_i) weighted by
+  // stage_weights[i] = dt_i / Ts, and the rate row into control step j allowing rate_scales[j]
+  // times the limit (empty: every stage lasts Ts).
+  std::vector<double> stage_weights, rate_scales;
   MatrixXd Q, R, P, S;                     // S with no rows: no input-change cost
   bool S_from_applied = true;              // the change u_0 - u_prev is weighted
   VectorXd u_lower, u_upper;               // absolute input bounds (empty: none)
@@ -115,6 +119,11 @@ struct Reference {
   std::vector<ElasticVariable> elastic;  // then one variable per side of every per-row soft row
 };
 
+inline double stage_weight(const Problem& p, int i) {
+  return p.stage_weights.empty() ? 1.0 : p.stage_weights[static_cast<std::size_t>(i)];
+}
+inline double rate_scale(const Problem& p, int j) { return p.rate_scales.empty() ? 1.0 : p.rate_scales[static_cast<std::size_t>(j)]; }
+
 inline int control_step(const Problem& p, int i) {
   if (p.blocks.empty()) return std::min(i, p.hc - 1);
   int step = 0;
@@ -153,10 +162,10 @@ inline Reference build(const Problem& p, const Data& d) {
     Zs.push_back(Z);
     z_consts.push_back(z_const);
     const MatrixXd E = selector(p, nu, n, i);
-    add_square(E, -d.uref[static_cast<std::size_t>(i)], p.R);
+    add_square(E, -d.uref[static_cast<std::size_t>(i)], stage_weight(p, i) * p.R);
     Z = (d.A[static_cast<std::size_t>(i)] * Z + d.B[static_cast<std::size_t>(i)] * E).eval();
     z_const = (d.A[static_cast<std::size_t>(i)] * z_const + d.c[static_cast<std::size_t>(i)]).eval();
-    add_square(Z, z_const - d.zref[static_cast<std::size_t>(i + 1)], i + 1 == p.hp ? p.P : p.Q);
+    add_square(Z, z_const - d.zref[static_cast<std::size_t>(i + 1)], i + 1 == p.hp ? p.P : MatrixXd(stage_weight(p, i + 1) * p.Q));
   }
   if (p.S.rows() > 0) {
     for (int j = p.S_from_applied ? 0 : 1; j < p.hp; ++j) {
@@ -215,7 +224,8 @@ inline Reference build(const Problem& p, const Data& d) {
         double shift = 0;
         if (j > 0) a(v - nu) = -1;
         else shift = d.u_prev(q);
-        add_row(a, shift - p.rate(q), shift + p.rate(q), j == 0 && first_soft ? first_slack : -1);
+        const double limit = rate_scale(p, j) * p.rate(q);
+        add_row(a, shift - limit, shift + limit, j == 0 && first_soft ? first_slack : -1);
       }
     }
   }
@@ -311,14 +321,14 @@ inline double mpc_cost(const Problem& p, const Data& d, const VectorXd& x) {
   for (int i = 0; i < p.hp; ++i) {
     const VectorXd u = u_at(i);
     const VectorXd du = u - d.uref[static_cast<std::size_t>(i)];
-    cost += du.dot(p.R * du);
+    cost += stage_weight(p, i) * du.dot(p.R * du);
     if (p.S.rows() > 0 && (i > 0 || p.S_from_applied)) {
       const VectorXd change = u - (i > 0 ? u_at(i - 1) : d.u_prev);
       cost += change.dot(p.S * change);
     }
     z = (d.A[static_cast<std::size_t>(i)] * z + d.B[static_cast<std::size_t>(i)] * u + d.c[static_cast<std::size_t>(i)]).eval();
     const VectorXd dz = z - d.zref[static_cast<std::size_t>(i + 1)];
-    cost += dz.dot((i + 1 == p.hp ? p.P : p.Q) * dz);
+    cost += i + 1 == p.hp ? dz.dot(p.P * dz) : stage_weight(p, i + 1) * dz.dot(p.Q * dz);
   }
   int slack = p.hc * nu;
   if (p.bounds_soft) {

@@ -12,6 +12,7 @@
 #include "blocked_as_control_horizon.h"
 #include "blocked_change_cost.h"
 #include "blocked_first_soft.h"
+#include "blocked_stages.h"
 #include "change_cost_applied.h"
 #include "change_cost_free.h"
 #include "mpc_reference.h"
@@ -97,6 +98,23 @@ mpc_reference::Problem problem_of<blocked_first_soft::Traits>() {
   return p;
 }
 
+// 4 stages of 0.1 s, then 8 of 0.3 s (Ts = 0.1 s); block b's rate row allows the change over
+// the stage before its first stage s_b (one Ts from u_prev).
+template <>
+mpc_reference::Problem problem_of<blocked_stages::Traits>() {
+  auto p = common_problem(12, 6);
+  p.blocks = {1, 1, 2, 2, 3, 3};
+  p.S = (MatrixXd(2, 2) << 2, 0.5, 0.5, 1).finished();
+  const std::vector<double> dt = {0.1, 0.1, 0.1, 0.1, 0.3, 0.3, 0.3, 0.3, 0.3, 0.3, 0.3, 0.3};
+  for (double t : dt) p.stage_weights.push_back(t / 0.1);
+  int first = 0;
+  for (int length : p.blocks) {
+    p.rate_scales.push_back(first == 0 ? 1.0 : dt[static_cast<std::size_t>(first - 1)] / 0.1);
+    first += length;
+  }
+  return p;
+}
+
 template <>
 mpc_reference::Problem problem_of<blocked_as_control_horizon::Traits>() {
   auto p = problem_of<change_cost_applied::Traits>();
@@ -171,7 +189,8 @@ template <class T>
 class ProblemClassTest : public ::testing::Test {};
 using ProblemClassSolvers =
     ::testing::Types<change_cost_applied::Traits, change_cost_free::Traits, rate_first_soft::Traits, tracker_r0::Traits,
-                     blocked_change_cost::Traits, blocked_first_soft::Traits, blocked_as_control_horizon::Traits>;
+                     blocked_change_cost::Traits, blocked_first_soft::Traits, blocked_as_control_horizon::Traits,
+                     blocked_stages::Traits>;
 struct SolverName {
   template <class T>
   static std::string GetName(int) { return T::kName; }
@@ -189,7 +208,7 @@ TYPED_TEST(ProblemClassTest, SolutionsMatchIpoptOnTheDenseFormulation) {
   typename T::Settings settings = T::default_settings();
   const int kInstances = test_instances(200);
   int first_rate_active = 0, first_rate_exceeded = 0, changes_weighted = 0, most_proximal_steps = 0;
-  int later_rate_active = 0, bound_active = 0;
+  int later_rate_active = 0, scaled_rate_active = 0, bound_active = 0;
   int second = 1;  // the first stage of control step 1 (of the second block)
   while (second < T::kHorizon && mpc_reference::control_step(problem, second) == 0) ++second;
   for (int trial = 0; trial < kInstances; ++trial) {
@@ -225,7 +244,10 @@ TYPED_TEST(ProblemClassTest, SolutionsMatchIpoptOnTheDenseFormulation) {
     changes_weighted += (VectorXd::Map(&sol.u[second][0], 2) - VectorXd::Map(&sol.u[0][0], 2)).norm() > 1e-3;
     for (int i = 1; i < T::kHorizon; ++i) {  // a rate row between two later steps at its limit
       const double change = (VectorXd::Map(&sol.u[i][0], 2) - VectorXd::Map(&sol.u[i - 1][0], 2)).cwiseAbs().maxCoeff();
-      later_rate_active += std::fabs(change - 0.3) < 1e-7;
+      const int j = mpc_reference::control_step(problem, i);
+      const bool active = j != mpc_reference::control_step(problem, i - 1) && std::fabs(change - 0.3 * mpc_reference::rate_scale(problem, j)) < 1e-7;
+      later_rate_active += active;
+      scaled_rate_active += active && mpc_reference::rate_scale(problem, j) > 1;
     }
     for (int i = 0; i < T::kHorizon; ++i) bound_active += std::fabs(VectorXd::Map(&sol.u[i][0], 2).cwiseAbs().maxCoeff() - 1) < 1e-7;
   }
@@ -237,10 +259,12 @@ TYPED_TEST(ProblemClassTest, SolutionsMatchIpoptOnTheDenseFormulation) {
   if (!problem.blocks.empty()) {  // the blocked instances bind the bounds and the rows between blocks too
     EXPECT_GE(later_rate_active, kInstances / 10);
     if (!problem.bounds_soft) EXPECT_GE(bound_active, kInstances / 10);
+    if (!problem.rate_scales.empty()) EXPECT_GE(scaled_rate_active, kInstances / 10) << "a rate row after a longer stage must bind";
   }
-  std::printf("[ %s ] first-step rate active in %d, exceeded in %d of %d instances; a later rate row active %d times, "
-              "an input at its bound at %d stages; at most %d proximal steps\n",
-              T::kName, first_rate_active, first_rate_exceeded, kInstances, later_rate_active, bound_active, most_proximal_steps);
+  std::printf("[ %s ] first-step rate active in %d, exceeded in %d of %d instances; a later rate row active %d times "
+              "(%d after a longer stage), an input at its bound at %d stages; at most %d proximal steps\n",
+              T::kName, first_rate_active, first_rate_exceeded, kInstances, later_rate_active, scaled_rate_active, bound_active,
+              most_proximal_steps);
 }
 
 // Blocks of 1, ..., 1, Hp - Hc + 1 are horizon.control: Hc (the blocked solver and the
