@@ -294,6 +294,39 @@ TEST(ProblemClassMoveBlocking, BlocksOfOneThenTheRestMatchTheControlHorizon) {
   }
 }
 
+// Deadline mode on a blocked solver: the fallback (the previous plan shifted one stage, block b
+// taking the input planned at its first stage + 1) holds one input per block within the hard
+// bounds and the rate limits between blocks, like an optimal plan.
+TEST(ProblemClassMoveBlocking, DeadlineFallbackHoldsEachBlockWithinBoundsAndRates) {
+  using T = blocked_stages::Traits;
+  const mpc_reference::Problem problem = problem_of<T>();
+  std::mt19937 rng(23);
+  static T::Workspace ws{};
+  static T::Input in{};
+  T::Solution sol{};
+  T::Info info{};
+  T::Settings settings = T::default_settings();
+  int deadlines = 0;
+  for (int trial = 0; trial < test_instances(100); ++trial) {
+    random_instance<T>(rng, in);
+    settings.deadline_changes = trial % 4 == 0 ? 0 : 1 + trial % 3;  // 0: an optimal solve, a plan for the next
+    const auto status = T::solve(in, settings, ws, sol, info);
+    ASSERT_TRUE(status == T::Status::kOptimal || status == T::Status::kDeadline) << "trial " << trial << ": " << T::to_string(status);
+    deadlines += status == T::Status::kDeadline;
+    for (int i = 0; i < T::kHorizon; ++i) {
+      const int j = mpc_reference::control_step(problem, i);
+      for (int q = 0; q < T::kNumInputs; ++q) {
+        EXPECT_LE(std::fabs(sol.u[i][q]), 1 + 1e-9) << "u_" << i << ", trial " << trial;
+        const double before = i > 0 ? sol.u[i - 1][q] : in.u_prev[q];
+        const bool boundary = i == 0 || j != mpc_reference::control_step(problem, i - 1);
+        if (boundary) EXPECT_LE(std::fabs(sol.u[i][q] - before), 0.3 * mpc_reference::rate_scale(problem, j) + 1e-9) << "u_" << i << ", trial " << trial;
+        else EXPECT_NEAR(sol.u[i][q], before, 1e-12) << "u_" << i << " within its block, trial " << trial;
+      }
+    }
+  }
+  EXPECT_GE(deadlines, test_instances(100) / 2);
+}
+
 // With the first step free and no change cost on it, u_0 does not depend on u_prev at all.
 TEST(ProblemClassFreeFirstStep, FirstInputIgnoresThePreviousInput) {
   using T = change_cost_free::Traits;
