@@ -15,17 +15,19 @@ model:
   Ts: 50 ms
 horizon:
   prediction: 20
-# The weights are run-time data (Input::data.Q, .R, .P): racing controllers switch weight sets
-# while they drive (the closed-loop test holds the line more tightly where the track narrows).
+# The weights and the input bounds are run-time data (Input::data): racing controllers switch
+# weight sets while they drive (the closed-loop test holds the line more tightly where the track
+# narrows) and rescale limits.
 cost:
   Q: { default: [1, 0.05, 2, 1, 0, 0], runtime: horizon }
   R: { default: [10, 0.05], runtime: horizon }
   P: { default: [5, 0.2, 10, 5, 0, 0], runtime: horizon }
 constraints:
-  input_bounds:
+  input_bounds:                # run-time too (Input::data.input_bounds): e.g. rescaled with speed
     limits:
       delta_rate: [-0.6 rad/s, 0.6 rad/s]
       jerk: [-20, 20]
+    runtime: horizon
   state_bounds:
     limits:
       delta: [-0.4 rad, 0.4 rad]

@@ -236,10 +236,7 @@ TEST(MpcbenchCli, ReportHasTheSameRunCalibration) {
 
 // The axis tracker's point-to-point run (examples/tracker/axis_jerk_hp40.yaml): every QP solved,
 // the moves drive cold solves through many active-set changes, and the solutions agree with
-// Ipopt on the same QPs in cost and feasibility. Not in the inputs: with R = 0 the last snaps move
-// the weighted states by (Ts^4/24)-sized amounts, directions of curvature far below the proximal
-// steps' regularisation (docs/problem-format.md, "A semidefinite R"), which neither solver
-// determines (measured: |u - u_ipopt| up to 1e-3 at a relative cost difference of 1e-13).
+// Ipopt on the same QPs.
 TEST(MpcbenchCli, AxisTrackerPointToPointRunAgreesWithIpopt) {
   const fs::path dir = temp_dir("point_to_point");
   const fs::path json_file = dir / "report.json";
@@ -256,6 +253,7 @@ TEST(MpcbenchCli, AxisTrackerPointToPointRunAgreesWithIpopt) {
   EXPECT_GE(v["iterations"]["cold"]["max"].get<double>(), 20) << "the moves must make bounds active together";
   EXPECT_GE(v["ipopt"]["count"].get<int>(), 10);
   EXPECT_EQ(v["ipopt"]["not_ok"], 0);
+  EXPECT_LE(v["ipopt"]["max_abs_du"].get<double>(), 1e-6);
   EXPECT_LE(v["ipopt"]["max_rel_objective"].get<double>(), 1e-9);
   EXPECT_LE(v["ipopt"]["max_violation_ours"].get<double>(), 1e-8);
   fs::remove_all(dir);

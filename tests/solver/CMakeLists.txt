@@ -113,6 +113,13 @@ if(TARGET mpcgen_solver_racing_ltv)
   target_link_libraries(racing_closed_loop_test PRIVATE mpcgen_solver_racing_ltv GTest::gtest_main)
   gtest_discover_tests(racing_closed_loop_test DISCOVERY_TIMEOUT 60)
 endif()
+
+# The axis tracker example (R = 0, S) through point-to-point moves on an exact plant.
+if(TARGET mpcgen_solver_axis_jerk_hp40)
+  add_executable(axis_tracker_closed_loop_test axis_tracker_closed_loop_test.cpp)
+  target_link_libraries(axis_tracker_closed_loop_test PRIVATE mpcgen_solver_axis_jerk_hp40 GTest::gtest_main)
+  gtest_discover_tests(axis_tracker_closed_loop_test DISCOVERY_TIMEOUT 60)
+endif()
 # solver.linearization / solver.sqp_iterations: the unicycle parking of examples/shifted_linearization/
 # (both modes, checked in) and an SQP test problem generated at build time, against Ipopt on the
 # dense formulation and in closed loop.

@@ -85,13 +85,13 @@ std::vector<typename Traits::Input> record_closed_loop(const std::string& name, 
 
 // The point-to-point run of an axis tracker (examples/tracker/): state 0 of the model, its
 // position, moves from rest at 0 through kPointToPointTargets, each target held kPointToPointHold
-// seconds as the reference of every stage (the other states' references 0), so that a move
+// seconds (enough to settle: tests/solver/axis_tracker_closed_loop_test.cpp) as the reference of every stage (the other states' references 0), so that a move
 // pushes the velocity, acceleration and jerk bounds active together. The model itself is the
 // plant: the next state is Solution::z[1], the solver's own prediction for u_0 (exact for a
 // linear model), so the run needs nothing of the model but that state 0 is what is tracked.
 // Returns every Input solved, in order; `not_optimal` counts the solves that were not optimal.
 inline constexpr double kPointToPointTargets[] = {3.0, -1.0, 4.0, 4.5, 0.0, 2.0};
-inline constexpr double kPointToPointHold = 3.0;  // s per target
+inline constexpr double kPointToPointHold = 5.0;  // s per target
 inline double point_to_point_duration() {
   return kPointToPointHold * static_cast<double>(sizeof(kPointToPointTargets) / sizeof(kPointToPointTargets[0]));
 }
