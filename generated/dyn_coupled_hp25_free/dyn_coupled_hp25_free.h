@@ -401,11 +401,14 @@ namespace qp {
 //                     ones with equality, stationarity
 //                     relative to ‖H‖ and ‖x‖, and per variable after a Jacobi scaling) holds.
 //   kMaxIterations    add + drop steps reached max_iterations; the result is the last iterate.
-//   kInfeasible       a violated constraint can be neither reached (t₂ = ∞) nor traded (t₁ = ∞),
-//                     or some lower bound exceeds its upper bound.
+//   kInfeasible       a violated constraint can be neither reached (t₂ = ∞) nor traded (t₁ = ∞)
+//                     and its Farkas certificate holds (n_p − N r vanishes to rounding and the
+//                     combined bounds leave a positive gap, see infeasibility_certified), or
+//                     some lower bound exceeds its upper bound.
 //   kNumericalFailure H not positive definite (Cholesky pivot ≤ ε_piv·Hᵢᵢ), NaN/Inf in data,
-//                     a row layout that does not fit (see qp_pack_rows), or a final point whose
-//                     KKT residuals miss the tolerance: it is never called optimal.
+//                     a row layout that does not fit (see qp_pack_rows), a final point whose
+//                     KKT residuals miss the tolerance (it is never called optimal), or an
+//                     infeasibility the certificate does not confirm (never called infeasible).
 //   In every case result.x is finite (last iterate, or the origin clipped to the bounds).
 // ============================================================================================
 
@@ -1217,6 +1220,50 @@ struct QpDualActiveSet {
     return changed;
   }
 
+  // The claim "infeasible" (p violated, its normal dependent on the active ones, no multiplier
+  // that could be traded for it) is Farkas's certificate y_p = 1, y_j = −r_j ≥ 0: every feasible
+  // x has Σ yₖ(nₖᵀx − bₖ) ≥ 0, i.e. eᵀx ≥ g with e = n_p − N r and g = b_p − Σ r_j b_j, so the
+  // data are infeasible if e vanishes and g > 0. The dependence test ‖d₂‖ ≤ κ‖d‖ is taken in the
+  // metric of J = L⁻ᵀQ, which a badly scaled H distorts, and p's violation at x may be the drift
+  // of x rather than the data; so e and g are formed from the QP's own rows and bounds: e must be
+  // rounding (√ε) relative to the normals it combines, and g positive. Otherwise the solve ends
+  // as a numerical failure, not as a wrong "infeasible" (docs/stress.md: the g test removes 60 of
+  // 62 wrong answers in 20 000 stressed QPs and keeps every true one; a tolerance on g, or a
+  // bound on eᵀx at the current x's scale, also rejected 29 and 37 true ones).
+  static void add_normal(const Qp& qp, int id, Scalar weight, Scalar* v) {
+    const int group = group_of(id);
+    const Scalar w = negated(id) ? -weight : weight;
+    if (is_row(group)) {
+      const Row row = row_of(qp, group);
+      for (int t = 0; t < row.length; ++t) v[row.begin + t] += w * row.values[t];
+    } else {
+      v[group - M] += w;
+    }
+  }
+  static Scalar normal_size(const Qp& qp, int id) {
+    const int group = group_of(id);
+    if (!is_row(group)) return Scalar(1);
+    const Row row = row_of(qp, group);
+    Scalar largest = Scalar(0);
+    for (int t = 0; t < row.length; ++t) largest = max(largest, abs(row.values[t]));
+    return largest;
+  }
+  static bool infeasibility_certified(const Qp& qp, Workspace& ws, int p) {
+    Scalar* e = ws.x_trial;  // scratch: refinement has not started
+    for (int k = 0; k < N; ++k) e[k] = Scalar(0);
+    add_normal(qp, p, Scalar(1), e);
+    Scalar size = normal_size(qp, p), gap = rhs(qp, p);
+    for (int j = 0; j < ws.active_count; ++j) {
+      const int id = ws.active[j];
+      add_normal(qp, id, -ws.r[j], e);
+      size += abs(ws.r[j]) * normal_size(qp, id);
+      gap -= ws.r[j] * rhs(qp, id);
+    }
+    Scalar largest = Scalar(0);
+    for (int k = 0; k < N; ++k) largest = max(largest, abs(e[k]));
+    return largest <= kSqrtEpsilon * size && gap > Scalar(0);
+  }
+
   // `restart`: p, a side with a quadratic weight, saturated or left saturation while violated,
   // where the new quadratic term moves the gradient (solve() restarts on the new subproblem).
   // `margin`: the final scan's margin (see choose) when the result is optimal.
@@ -1301,7 +1348,8 @@ struct QpDualActiveSet {
           }
           if (t3 < Scalar(0)) t3 = Scalar(0);
         }
-        if (!full_possible && l < 0 && c < 0) return QpStatus::kInfeasible;
+        if (!full_possible && l < 0 && c < 0)
+          return infeasibility_certified(qp, ws, p) ? QpStatus::kInfeasible : QpStatus::kNumericalFailure;
 
         const bool take_full = full_possible && (l < 0 || t2 <= t1) && (c < 0 || t2 <= t3);
         const bool take_cap = !take_full && c >= 0 && (l < 0 || t3 < t1);
