@@ -707,6 +707,17 @@ struct QpDualActiveSet {
     }
   }
 
+  // v += weight · nₖ (nₖ = ±aᵣ for a row side, ±e_i for a bound, negated as the id says).
+  static void add_normal(const Qp& qp, int id, Scalar weight, Scalar* v) {
+    const int group = group_of(id);
+    const Scalar w = negated(id) ? -weight : weight;
+    if (is_row(group)) {
+      const Row row = row_of(qp, group);
+      for (int t = 0; t < row.length; ++t) v[row.begin + t] += w * row.values[t];
+    } else {
+      v[group - M] += w;
+    }
+  }
   // nₖᵀv
   static Scalar normal_dot(const Qp& qp, int id, const Scalar* v) {
     const int group = group_of(id);
@@ -1130,9 +1141,7 @@ struct QpDualActiveSet {
   // f_eff −= c·n_id (soft rows: c = ρ when id saturates or its reversal's multiplier reaches ρ).
   static void shift_linear_term(const Qp& qp, Workspace& ws, int id, Scalar c) {
     if constexpr (kSoftRows) {
-      const Row row = row_of(qp, group_of(id));
-      const Scalar w = negated(id) ? c : -c;
-      for (int t = 0; t < row.length; ++t) ws.f_eff[row.begin + t] += w * row.values[t];
+      add_normal(qp, id, -c, ws.f_eff);
     } else {
       (void)qp;
       (void)ws;
@@ -1213,16 +1222,6 @@ struct QpDualActiveSet {
   // as a numerical failure, not as a wrong "infeasible" (docs/stress.md: the g test removes 60 of
   // 62 wrong answers in 20 000 stressed QPs and keeps every true one; a tolerance on g, or a
   // bound on eᵀx at the current x's scale, also rejected 29 and 37 true ones).
-  static void add_normal(const Qp& qp, int id, Scalar weight, Scalar* v) {
-    const int group = group_of(id);
-    const Scalar w = negated(id) ? -weight : weight;
-    if (is_row(group)) {
-      const Row row = row_of(qp, group);
-      for (int t = 0; t < row.length; ++t) v[row.begin + t] += w * row.values[t];
-    } else {
-      v[group - M] += w;
-    }
-  }
   static Scalar normal_size(const Qp& qp, int id) {
     const int group = group_of(id);
     if (!is_row(group)) return Scalar(1);
@@ -1403,17 +1402,7 @@ struct QpDualActiveSet {
       for (int i = 0; i < N; ++i) largest = max(largest, abs(objective.f[i]) + sizes[i]);
       *magnitude = largest;
     }
-    for (int a = 0; a < ws.active_count; ++a) {
-      const int id = ws.active[a];
-      const int group = group_of(id);
-      const Scalar w = negated(id) ? u[a] : -u[a];  // −u·nₖ
-      if (is_row(group)) {
-        const Row row = row_of(qp, group);
-        for (int t = 0; t < row.length; ++t) rd[row.begin + t] += w * row.values[t];
-      } else {
-        rd[group - M] += w;
-      }
-    }
+    for (int a = 0; a < ws.active_count; ++a) add_normal(qp, ws.active[a], -u[a], rd);  // −u·nₖ
     Scalar worst = Scalar(0);
     for (int i = 0; i < N; ++i) worst = max(worst, abs(rd[i]));
     for (int a = 0; a < ws.active_count; ++a) {

@@ -118,6 +118,8 @@ endif()
 if(TARGET mpcgen_solver_axis_jerk_hp40)
   add_executable(axis_tracker_closed_loop_test axis_tracker_closed_loop_test.cpp)
   target_link_libraries(axis_tracker_closed_loop_test PRIVATE mpcgen_solver_axis_jerk_hp40 GTest::gtest_main)
+  # mpcbench's point-to-point targets (a header of constants only)
+  target_include_directories(axis_tracker_closed_loop_test PRIVATE ${PROJECT_SOURCE_DIR}/runtime/bench/include)
   gtest_discover_tests(axis_tracker_closed_loop_test DISCOVERY_TIMEOUT 60)
 endif()
 # solver.linearization / solver.sqp_iterations: the unicycle parking of examples/shifted_linearization/

@@ -7,16 +7,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
 #include "axis_jerk_hp40.h"
+#include "mpcbench/point_to_point.h"
 
 namespace {
 
 using T = axis_jerk_hp40::Traits;
 namespace st = axis_jerk_hp40::state;
 
-constexpr double kTargets[] = {3.0, -1.0, 4.0, 4.5, 0.0, 2.0};  // m, as mpcbench's run
-constexpr double kHold = 5.0;                                   // s per target
 constexpr double kVelocityLimit = 2, kAccelerationLimit = 4, kJerkLimit = 20, kSnapLimit = 200;
 
 struct AxisState {
@@ -38,12 +38,12 @@ TEST(AxisTrackerClosedLoop, SettlesOnEveryTargetWithinTheBounds) {
   T::default_data(in);
   T::reset(ws);
   const double ts = static_cast<double>(T::kSamplingTime);
-  const int steps_per_target = static_cast<int>(std::lround(kHold / ts));
+  const int steps_per_target = static_cast<int>(std::lround(mpcbench::kPointToPointHold / ts));
   AxisState x;
   int not_optimal = 0, most_iterations = 0;
   double largest_v = 0, largest_a = 0, largest_j = 0, largest_snap = 0;
   double worst_position = 0, worst_velocity = 0, worst_acceleration = 0;  // at the end of each hold
-  for (double target : kTargets) {
+  for (double target : mpcbench::kPointToPointTargets) {
     for (int k = 0; k < steps_per_target; ++k) {
       for (int i = 0; i <= T::kHorizon; ++i) in.zref[i][st::p] = target;
       in.x0[st::p] = x.p;
@@ -67,7 +67,7 @@ TEST(AxisTrackerClosedLoop, SettlesOnEveryTargetWithinTheBounds) {
   std::printf("[ axis_jerk_hp40 ] %zu moves: at the end of a hold |p - target| <= %.2e m, |v| <= %.2e m/s, "
               "|a| <= %.2e m/s^2; |v| up to %.4f m/s, |a| up to %.4f m/s^2, |j| up to %.3f m/s^3, |snap| up to %.1f, "
               "%d not optimal, at most %d QP iterations\n",
-              sizeof(kTargets) / sizeof(kTargets[0]), worst_position, worst_velocity, worst_acceleration, largest_v,
+              std::size(mpcbench::kPointToPointTargets), worst_position, worst_velocity, worst_acceleration, largest_v,
               largest_a, largest_j, largest_snap, not_optimal, most_iterations);
   EXPECT_EQ(not_optimal, 0);
   // Every move settles within its hold: at the target to 5 mm, at rest (the tail of the approach,

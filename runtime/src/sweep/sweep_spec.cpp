@@ -22,7 +22,6 @@ SpecError::SpecError(const std::string& file, int line, int column, const std::s
 
 namespace {
 
-
 // How each run key's value is read: one of `choices` (empty: any text), a number in a range,
 // or a boolean. The ranges are mpcsim's own flag checks.
 struct KeyRule {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "ipopt_qp.h"
+#include "mpcbench/point_to_point.h"
 #include "mpcbench/qp_file.h"
 #include "mpcbench/report.h"
 #include "mpcbench/stress.h"
@@ -90,11 +91,6 @@ std::vector<typename Traits::Input> record_closed_loop(const std::string& name, 
 // plant: the next state is Solution::z[1], the solver's own prediction for u_0 (exact for a
 // linear model), so the run needs nothing of the model but that state 0 is what is tracked.
 // Returns every Input solved, in order; `not_optimal` counts the solves that were not optimal.
-inline constexpr double kPointToPointTargets[] = {3.0, -1.0, 4.0, 4.5, 0.0, 2.0};
-inline constexpr double kPointToPointHold = 5.0;  // s per target
-inline double point_to_point_duration() {
-  return kPointToPointHold * static_cast<double>(sizeof(kPointToPointTargets) / sizeof(kPointToPointTargets[0]));
-}
 
 template <class Traits>
 std::vector<typename Traits::Input> record_point_to_point(double max_time, int& not_optimal) {
@@ -107,14 +103,13 @@ std::vector<typename Traits::Input> record_point_to_point(double max_time, int& 
   typename Traits::Solution sol{};
   typename Traits::Info info{};
   const double ts = static_cast<double>(Traits::kSamplingTime);
-  const double duration = max_time > 0 ? std::min(max_time, point_to_point_duration()) : point_to_point_duration();
+  const double duration = max_time > 0 ? std::min(max_time, kPointToPointDuration) : kPointToPointDuration;
   const int steps = static_cast<int>(std::lround(duration / ts));
   std::vector<Input> inputs;
   inputs.reserve(static_cast<std::size_t>(steps));
   not_optimal = 0;
   for (int k = 0; k < steps; ++k) {
-    const auto target_index = std::min(static_cast<std::size_t>(k * ts / kPointToPointHold),
-                                       sizeof(kPointToPointTargets) / sizeof(kPointToPointTargets[0]) - 1);
+    const auto target_index = std::min(static_cast<std::size_t>(k * ts / kPointToPointHold), std::size(kPointToPointTargets) - 1);
     for (int i = 0; i <= Traits::kHorizon; ++i) input->zref[i][0] = static_cast<Scalar>(kPointToPointTargets[target_index]);
     inputs.push_back(*input);
     not_optimal += Traits::solve(*input, Traits::default_settings(), *ws, sol, info) != Traits::Status::kOptimal;
