@@ -88,9 +88,15 @@ ${registry_paths}  return {};
 }  // namespace mpcbench
 ")
 
-# The per-variant harness at -O1 (half the compile time; 34 of them decide the build's length):
-# every phase it times is a call into the solver's library, compiled at the release level.
-set_source_files_properties(${MPCBENCH_VARIANT_SOURCES} PROPERTIES COMPILE_OPTIONS -O1)
+# The per-variant harness, one object per solver, at -O1 (half the compile time; 34 of them decide
+# the build's length): every phase it times is a call into the solver's library, compiled at the
+# release level. bench_driver.h, which each of them includes, is precompiled once: it is half of
+# each one's compile time.
+add_library(mpcgen_bench_variants OBJECT ${MPCBENCH_VARIANT_SOURCES})
+target_compile_options(mpcgen_bench_variants PRIVATE -O1 -Wall -Wextra)
+target_precompile_headers(mpcgen_bench_variants PRIVATE include/mpcbench/bench_driver.h)
+target_include_directories(mpcgen_bench_variants PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mpcgen_bench_variants PUBLIC mpcgen_sim ${MPCBENCH_IPOPT_REFERENCE})
 add_library(mpcgen_bench STATIC
   src/calibration.cpp
   src/qp_file.cpp
@@ -99,7 +105,7 @@ add_library(mpcgen_bench STATIC
   src/nmpc_solver.cpp
   src/stress.cpp
   src/stress_run.cpp
-  ${MPCBENCH_VARIANT_SOURCES}
+  $<TARGET_OBJECTS:mpcgen_bench_variants>
   ${CMAKE_CURRENT_BINARY_DIR}/bench_registry.cpp
 )
 target_include_directories(mpcgen_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -108,6 +114,7 @@ target_link_libraries(mpcgen_bench PUBLIC mpcgen_sim ${MPCBENCH_IPOPT_REFERENCE}
 foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
   if(TARGET mpcgen_solver_${name})
     target_link_libraries(mpcgen_bench PUBLIC mpcgen_solver_${name})
+    target_link_libraries(mpcgen_bench_variants PUBLIC mpcgen_solver_${name})
   endif()
 endforeach()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)

@@ -147,7 +147,7 @@ endif()
 # The JSON manifests are read from the source tree, which qemu-user sees.
 set(MPCGEN_GTEST_SOURCE_DIR /usr/src/googletest/googletest CACHE PATH "GoogleTest sources for the aarch64 solver tests")
 set(solver_src ${PROJECT_SOURCE_DIR}/tests/solver)
-set(solver_tests condensing_test jacobian_test behaviour_test footprint_test)
+set(solver_tests condensing_test jacobian_test behaviour_test footprint_test solver_access dense_reference)  # and their references
 # The solvers the suite includes: the generated headers named in variants.h.
 file(STRINGS ${solver_src}/variants.h variant_includes REGEX "^#include \"[a-z0-9_]+\\.h\"")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${solver_src}/variants.h)
@@ -194,8 +194,9 @@ if(MPCGEN_AARCH64_CXX AND MPCGEN_QEMU_AARCH64 AND EXISTS ${MPCGEN_GTEST_SOURCE_D
               -Wall -Wextra -Werror -fno-exceptions -fno-rtti -I${MPCGEN_GENERATED_DIR}/${name})
     list(APPEND st_objects ${st_dir}/${name}.o)
   endforeach()
+  # The test code at -O1, as on the host (tests/CMakeLists.txt); the solvers it calls keep -O2.
   foreach(unit IN LISTS solver_tests)
-    st_object(${st_dir}/${unit}.o ${solver_src}/${unit}.cpp ${st_flags} -DGTEST_HAS_PTHREAD=1
+    st_object(${st_dir}/${unit}.o ${solver_src}/${unit}.cpp ${st_flags} -O1 -DGTEST_HAS_PTHREAD=1
               "-DMPCGEN_GENERATED_DIR=\"${MPCGEN_GENERATED_DIR}\"" ${st_variant_includes} -I${st_dir}/include
               ${st_gtest_includes})
     list(APPEND st_objects ${st_dir}/${unit}.o)

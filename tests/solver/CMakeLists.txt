@@ -35,12 +35,20 @@ endforeach()
 # out the numerical comparisons (condensing against Eigen, Jacobians against finite differences,
 # footprints, unequal stages): they run the same emitted code as the kept ones, and take two
 # thirds of this executable's instrumented compile (.ci/sanitize, README "Reliability").
+add_library(mpcgen_mpc_reference STATIC mpc_reference.cpp)
+target_link_libraries(mpcgen_mpc_reference PUBLIC Eigen3::Eigen mpcgen_ipopt_reference)
 set(solver_test_sources behaviour_test.cpp terminal_riccati_test.cpp deadline_test.cpp)
 if(NOT MPCGEN_SANITIZE)
   list(APPEND solver_test_sources condensing_test.cpp jacobian_test.cpp footprint_test.cpp stage_duration_test.cpp)
 endif()
+# The test references' code, compiled once: inline in their headers, the JSON parser of
+# solver_access.h and the Eigen expressions of dense_reference.h and mpc_reference.h cost every
+# including test seconds of compile time.
+add_library(mpcgen_solver_access STATIC solver_access.cpp dense_reference.cpp)
+target_link_libraries(mpcgen_solver_access PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_compile_definitions(mpcgen_solver_access PRIVATE MPCGEN_GENERATED_DIR="${MPCGEN_GENERATED_DIR}")
 add_executable(solver_test ${solver_test_sources})
-target_link_libraries(solver_test PRIVATE ${solver_test_solvers} Eigen3::Eigen nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(solver_test PRIVATE ${solver_test_solvers} mpcgen_solver_access GTest::gtest_main)
 target_compile_definitions(solver_test PRIVATE MPCGEN_GENERATED_DIR="${MPCGEN_GENERATED_DIR}")
 gtest_discover_tests(solver_test DISCOVERY_TIMEOUT 60)
 
@@ -48,7 +56,7 @@ gtest_discover_tests(solver_test DISCOVERY_TIMEOUT 60)
 # solver code it runs is exercised under the sanitizers by the other solver tests.
 if(NOT MPCGEN_SANITIZE)
   add_executable(solver_ipopt_test qp_ipopt_test.cpp)
-  target_link_libraries(solver_ipopt_test PRIVATE ${thesis_solvers} mpcgen_ipopt_reference nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_link_libraries(solver_ipopt_test PRIVATE ${thesis_solvers} mpcgen_ipopt_reference mpcgen_solver_access GTest::gtest_main)
   target_compile_definitions(solver_ipopt_test PRIVATE MPCGEN_GENERATED_DIR="${MPCGEN_GENERATED_DIR}")
   gtest_discover_tests(solver_ipopt_test DISCOVERY_TIMEOUT 60)
 endif()
@@ -75,7 +83,7 @@ foreach(problem change_cost_applied change_cost_free rate_first_soft tracker_r0 
   list(APPEND problem_class_solvers test_solver_${problem})
 endforeach()
 add_executable(problem_class_test problem_class_test.cpp)
-target_link_libraries(problem_class_test PRIVATE ${problem_class_solvers} mpcgen_ipopt_reference GTest::gtest_main)
+target_link_libraries(problem_class_test PRIVATE ${problem_class_solvers} mpcgen_mpc_reference GTest::gtest_main)
 gtest_discover_tests(problem_class_test DISCOVERY_TIMEOUT 60)
 foreach(problem change_cost_applied change_cost_free rate_first_soft tracker_r0 tracker_r0_singular blocked_change_cost
                 blocked_first_soft blocked_as_control_horizon blocked_stages)
@@ -104,7 +112,7 @@ foreach(problem IN LISTS constraint_row_problems)
   mpcgen_strict_solver_checks(${problem} ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem})
 endforeach()
 add_executable(constraint_rows_test constraint_rows_test.cpp)
-target_link_libraries(constraint_rows_test PRIVATE ${constraint_row_solvers} mpcgen_ipopt_reference GTest::gtest_main)
+target_link_libraries(constraint_rows_test PRIVATE ${constraint_row_solvers} mpcgen_mpc_reference GTest::gtest_main)
 gtest_discover_tests(constraint_rows_test DISCOVERY_TIMEOUT 60)
 
 # The racing example in closed loop on a track-coordinate plant with curves.
@@ -128,6 +136,6 @@ endif()
 mpcgen_add_solver(test_solver_unicycle_park_sqp DESCRIPTION ${CMAKE_CURRENT_SOURCE_DIR}/problems/unicycle_park_sqp.yaml)
 add_executable(shifted_linearization_test shifted_linearization_test.cpp)
 target_link_libraries(shifted_linearization_test PRIVATE mpcgen_solver_unicycle_park_shifted mpcgen_solver_unicycle_park_reference
-                      test_solver_unicycle_park_sqp mpcgen_ipopt_reference GTest::gtest_main)
+                      test_solver_unicycle_park_sqp mpcgen_mpc_reference GTest::gtest_main)
 gtest_discover_tests(shifted_linearization_test DISCOVERY_TIMEOUT 60)
 mpcgen_strict_solver_checks(unicycle_park_sqp ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/unicycle_park_sqp)

@@ -5,7 +5,6 @@
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -13,18 +12,12 @@
 
 namespace solver_access {
 
-inline nlohmann::json manifest(const std::string& name) {
-  std::ifstream in(std::string(MPCGEN_GENERATED_DIR) + "/" + name + "/" + name + ".json");
-  return nlohmann::json::parse(in);
-}
+// The manifest <MPCGEN_GENERATED_DIR>/<name>/<name>.json. Defined in solver_access.cpp: the JSON
+// parser is the costliest template of the test suite to compile, once is enough.
+nlohmann::json manifest(const std::string& name);
 
-inline Eigen::MatrixXd matrix(const nlohmann::json& rows) {
-  Eigen::MatrixXd m(rows.size(), rows.size());
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    for (std::size_t c = 0; c < rows.size(); ++c) m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = rows[r][c].get<double>();
-  }
-  return m;
-}
+// A square matrix from the manifest's rows.
+Eigen::MatrixXd matrix(const nlohmann::json& rows);
 
 // Moves the previous input inside the hard input bounds (shrunk by `margin`): with hard rates,
 // a previous input outside the bounds makes the QP infeasible, which is tested separately.
