@@ -20,6 +20,7 @@ add_custom_command(
 
 add_library(mpcgen_core STATIC
   description/description_reader.cpp
+  description/smallest_eigenvalue.cpp
   description/yaml_access.cpp
   ir/discretization.cpp
   ir/lowering.cpp
@@ -36,7 +37,7 @@ add_library(mpcgen_core STATIC
   generate.cpp
   ${EMBEDDED_TEMPLATES})
 target_include_directories(mpcgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mpcgen_core PUBLIC mpcgen_symbolic yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_link_libraries(mpcgen_core PUBLIC mpcgen_symbolic yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_options(mpcgen_core PRIVATE -Wall -Wextra)
 
 add_executable(mpcgen main.cpp)

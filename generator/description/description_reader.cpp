@@ -1,15 +1,13 @@
 #include "description/description_reader.h"
 
-#include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 
+#include "description/smallest_eigenvalue.h"
 #include "description/yaml_access.h"
 
 namespace mpcgen {
@@ -39,6 +37,44 @@ const std::set<std::string>& reserved_words() {
   return words;
 }
 
+// The families of such macros: M_PI and its kin with a type suffix (M_PIf, M_PI_2f128), FP_*,
+// SNAN*, HUGE_VAL_*, and [U]INT*_MAX / _MIN / _C / _WIDTH. String tests rather than a std::regex:
+// the regex library was a fifth of this file's compile time.
+bool is_upper_or_digit(char c, bool underscore) {
+  return (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || (underscore && c == '_');
+}
+bool all_upper_or_digit(const std::string& s, std::size_t from, std::size_t to, bool underscore) {
+  for (std::size_t i = from; i < to; ++i) {
+    if (!is_upper_or_digit(s[i], underscore)) return false;
+  }
+  return true;
+}
+bool starts_with(const std::string& s, const std::string& prefix) { return s.compare(0, prefix.size(), prefix) == 0; }
+bool is_standard_macro_family(const std::string& s) {
+  if (starts_with(s, "M_")) {
+    static const char* const constants[] = {"E", "LOG2E", "LOG10E", "LN2", "LN10", "PI", "PI_2",
+                                            "PI_4", "1_PI", "2_PI", "2_SQRTPI", "SQRT2", "SQRT1_2"};
+    static const std::set<std::string> suffixes = {"", "f", "l", "f16", "f32", "f64", "f128", "f32x", "f64x", "f128x"};
+    for (const char* constant : constants) {
+      const std::string name = std::string("M_") + constant;
+      if (starts_with(s, name) && suffixes.count(s.substr(name.size())) != 0) return true;
+    }
+    return false;
+  }
+  if (starts_with(s, "FP_")) return s.size() > 3 && all_upper_or_digit(s, 3, s.size(), true);
+  if (starts_with(s, "SNAN")) return all_upper_or_digit(s, 4, s.size(), false);
+  if (starts_with(s, "HUGE_VAL_")) return s.size() > 9 && all_upper_or_digit(s, 9, s.size(), false);
+  const std::size_t start = starts_with(s, "U") ? 1 : 0;
+  if (!starts_with(s.substr(start), "INT")) return false;
+  for (const std::string suffix : {"_MAX", "_MIN", "_C", "_WIDTH"}) {
+    if (s.size() >= start + 3 + suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0 &&
+        all_upper_or_digit(s, start + 3, s.size() - suffix.size(), true)) {
+      return true;
+    }
+  }
+  return false;
+}
+
 // Macros of the headers the emitted code includes (<cmath>, <cstdint>, <cstddef>, as in C and
 // POSIX/glibc): a state or constant of that name would be macro-expanded in the emitted code.
 bool is_standard_macro(const std::string& s) {
@@ -49,11 +85,13 @@ bool is_standard_macro(const std::string& s) {
       "PTRDIFF_MAX", "PTRDIFF_MIN", "PTRDIFF_WIDTH", "WCHAR_MAX", "WCHAR_MIN", "WCHAR_WIDTH",
       "WINT_MAX", "WINT_MIN", "WINT_WIDTH", "SIG_ATOMIC_MAX", "SIG_ATOMIC_MIN",
       "SIG_ATOMIC_WIDTH", "BIG_ENDIAN", "LITTLE_ENDIAN", "PDP_ENDIAN", "BYTE_ORDER", "alloca"};
-  static const std::regex patterns(
-      "M_(E|LOG2E|LOG10E|LN2|LN10|PI|PI_2|PI_4|1_PI|2_PI|2_SQRTPI|SQRT2|SQRT1_2)"
-      "(f|l|f16|f32|f64|f128|f32x|f64x|f128x)?"
-      "|FP_[A-Z0-9_]+|SNAN[A-Z0-9]*|HUGE_VAL_[A-Z0-9]+|U?INT[A-Z0-9_]*_(MAX|MIN|C|WIDTH)");
-  return macros.count(s) != 0 || std::regex_match(s, patterns);
+  return macros.count(s) != 0 || is_standard_macro_family(s);
+}
+
+double largest_magnitude(const std::vector<double>& values) {
+  double largest = 0;
+  for (double v : values) largest = std::max(largest, std::fabs(v));
+  return largest;
 }
 
 std::string short_number(double value) {
@@ -377,12 +415,18 @@ class Reader {
       for (int c = 0; c < size; ++c) w.values[static_cast<std::size_t>(r * size + c)] = number(file_, cols[static_cast<std::size_t>(c)], what);
     }
     if (!w.diagonal) {
-      Eigen::MatrixXd m = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(w.values.data(), size, size);
-      if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1 + m.cwiseAbs().maxCoeff())) {
-        throw DescriptionError(location_of(file_, node), "expected '" + what + "' to be symmetric");
+      const double largest = largest_magnitude(w.values);
+      for (int r = 0; r < size; ++r) {
+        for (int c = r + 1; c < size; ++c) {
+          const double upper = w.values[static_cast<std::size_t>(r * size + c)];
+          const double lower = w.values[static_cast<std::size_t>(c * size + r)];
+          if (std::fabs(upper - lower) > 1e-12 * (1 + largest)) {
+            throw DescriptionError(location_of(file_, node), "expected '" + what + "' to be symmetric");
+          }
+        }
       }
-      const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues().minCoeff();
-      const double scale = 1e-12 * (1 + m.cwiseAbs().maxCoeff());
+      const double smallest = smallest_eigenvalue(w.values, size);
+      const double scale = 1e-12 * (1 + largest);
       if (smallest < -scale || (definite && smallest <= scale)) {
         throw DescriptionError(location_of(file_, node), "expected '" + what + "' to be positive " +
                                                              (definite ? "definite" : "semidefinite") +
@@ -394,9 +438,7 @@ class Reader {
 
   // Singular to the same relative threshold read_weight uses for definiteness.
   static bool is_singular(const WeightMatrix& w) {
-    const Eigen::MatrixXd m = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(w.values.data(), w.size, w.size);
-    const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues().minCoeff();
-    return smallest <= 1e-12 * (1 + m.cwiseAbs().maxCoeff());
+    return smallest_eigenvalue(w.values, w.size) <= 1e-12 * (1 + largest_magnitude(w.values));
   }
 
   void read_cost(const YAML::Node& node, Description& d) {

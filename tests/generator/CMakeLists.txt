@@ -3,7 +3,7 @@
 # the command line. Needs GTest (find_package(GTest) + include(GoogleTest)) from the parent.
 include(GoogleTest)
 
-add_executable(generator_test malformed_test.cpp generator_test.cpp golden_test.cpp)
+add_executable(generator_test malformed_test.cpp generator_test.cpp golden_test.cpp smallest_eigenvalue_test.cpp)
 target_link_libraries(generator_test PRIVATE mpcgen_core GTest::gtest_main)
 target_compile_definitions(generator_test PRIVATE
   MPCGEN_EXECUTABLE="$<TARGET_FILE:mpcgen>"
