@@ -403,8 +403,8 @@ namespace qp {
 //   kMaxIterations    add + drop steps reached max_iterations; the result is the last iterate.
 //   kInfeasible       a violated constraint can be neither reached (t₂ = ∞) nor traded (t₁ = ∞)
 //                     and its Farkas certificate holds (n_p − N r vanishes to rounding and the
-//                     combined bounds leave a positive gap, see infeasibility_certified), or
-//                     some lower bound exceeds its upper bound.
+//                     combined bounds leave a gap beyond the rounding of its sum, see
+//                     infeasibility_certified), or some lower bound exceeds its upper bound.
 //   kNumericalFailure H not positive definite (Cholesky pivot ≤ ε_piv·Hᵢᵢ), NaN/Inf in data,
 //                     a row layout that does not fit (see qp_pack_rows), a final point whose
 //                     KKT residuals miss the tolerance (it is never called optimal), or an
@@ -1235,10 +1235,12 @@ struct QpDualActiveSet {
   // data are infeasible if e vanishes and g > 0. The dependence test ‖d₂‖ ≤ κ‖d‖ is taken in the
   // metric of J = L⁻ᵀQ, which a badly scaled H distorts, and p's violation at x may be the drift
   // of x rather than the data; so e and g are formed from the QP's own rows and bounds: e must be
-  // rounding (√ε) relative to the normals it combines, and g positive. Otherwise the solve ends
-  // as a numerical failure, not as a wrong "infeasible" (docs/stress.md: the g test removes 60 of
-  // 62 wrong answers in 20 000 stressed QPs and keeps every true one; a tolerance on g, or a
-  // bound on eᵀx at the current x's scale, also rejected 29 and 37 true ones).
+  // rounding (√ε) relative to the normals it combines, and g positive beyond the rounding of its
+  // own sum: the q + 1 products and sums of g carry an error of at most γ₍q₊₂₎ (|b_p| + Σ|r_j b_j|)
+  // (Higham, Accuracy and Stability of Numerical Algorithms, 3.1), bounded here by (q + 2)·ε·(…).
+  // Otherwise the solve ends as a numerical failure, not as a wrong "infeasible" (docs/stress.md:
+  // these tests remove the wrong answers of 20 000 stressed QPs and keep every true one; a
+  // tolerance on g, or a bound on eᵀx at the current x's scale, rejected 29 and 37 true ones).
   static Scalar normal_size(const Qp& qp, int id) {
     const int group = group_of(id);
     if (!is_row(group)) return Scalar(1);
@@ -1251,16 +1253,17 @@ struct QpDualActiveSet {
     Scalar* e = ws.x_trial;  // scratch: refinement has not started
     for (int k = 0; k < N; ++k) e[k] = Scalar(0);
     add_normal(qp, p, Scalar(1), e);
-    Scalar size = normal_size(qp, p), gap = rhs(qp, p);
+    Scalar size = normal_size(qp, p), gap = rhs(qp, p), gap_scale = abs(rhs(qp, p));
     for (int j = 0; j < ws.active_count; ++j) {
       const int id = ws.active[j];
       add_normal(qp, id, -ws.r[j], e);
       size += abs(ws.r[j]) * normal_size(qp, id);
       gap -= ws.r[j] * rhs(qp, id);
+      gap_scale += abs(ws.r[j] * rhs(qp, id));
     }
     Scalar largest = Scalar(0);
     for (int k = 0; k < N; ++k) largest = max(largest, abs(e[k]));
-    return largest <= kSqrtEpsilon * size && gap > Scalar(0);
+    return largest <= kSqrtEpsilon * size && gap > Scalar(ws.active_count + 2) * kEpsilon * gap_scale;
   }
 
   // `restart`: p, a side with a quadratic weight, saturated or left saturation while violated,

@@ -12,17 +12,10 @@ target_compile_options(mpcbench_tests PRIVATE -Wall -Wextra)
 add_dependencies(mpcbench_tests mpcbench)
 gtest_discover_tests(mpcbench_tests DISCOVERY_TIMEOUT 60)
 
-# The QP stress test (docs/stress.md) at a CI-sized N: fails on any wrong "optimal" or "infeasible"
-# (mpcbench exits 1), prints the table of counts either way.
-# The double solvers only: the float ones still call some feasible QPs infeasible (docs/stress.md,
-# "Open"); their counts are reported by the full run, not hidden.
-set(stress_variants "")
-foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
-  if(TARGET mpcgen_solver_${name} AND NOT name MATCHES "_float$")
-    list(APPEND stress_variants --variant ${name})
-  endif()
-endforeach()
-add_test(NAME mpcbench.Stress COMMAND mpcbench --stress 3000 --seed 11 ${stress_variants})
+# The QP stress test (docs/stress.md) at a CI-sized N over every solver of the build, the float
+# ones included: fails on any wrong "optimal" or "infeasible" (mpcbench exits 1), prints the table
+# of counts either way.
+add_test(NAME mpcbench.Stress COMMAND mpcbench --stress 3000 --seed 11)
 set_tests_properties(mpcbench.Stress PROPERTIES TIMEOUT 600)
 
 # runtime/bench/side_by_side.py end to end, one build against itself (one alternating round on a

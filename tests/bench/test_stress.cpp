@@ -7,6 +7,7 @@
 
 #include "mpcbench/bench_driver.h"
 #include "mpcbench/stress.h"
+#include "mpcbench/stress_run.h"
 
 namespace mpcbench {
 namespace {
@@ -63,6 +64,31 @@ TEST(StressRegressions, BadlyScaledQpsAreNeverWronglyOptimal) {
     const StressVerdict v = judge(inst, r.status, r.x, stress_tolerances(false));
     EXPECT_NE(v.outcome, StressOutcome::kWrongOptimal) << "seed " << seed << ": " << r.status << ", violation "
                                                        << v.violation << ", objective error " << v.objective_error;
+  }
+}
+
+// Feasible QPs answered "infeasible" by a certificate whose gap was the rounding of its own sum
+// (5.7e-16 and 1.1e-6 of |b_p| + Σ|r_j b_j| in double and float): instances of
+// `mpcbench --stress 3000 --seed 14` (#70, #146) and `--stress 20000 --seed 1` (#671, #13895).
+TEST(StressRegressions, FeasibleQpsAreNeverCertifiedInfeasible) {
+  struct Case {
+    const char* solver;
+    StressCategory category;
+    std::uint64_t seed;
+    long long instance;
+  };
+  for (const Case& c : {Case{"axis_jerk_hp40", StressCategory::kBadlyScaled, 14, 70},
+                        Case{"dyn_coupled_hp25_float", StressCategory::kRankDeficient, 14, 146},
+                        Case{"dyn_coupled_hp25_float", StressCategory::kRankDeficient, 1, 671},
+                        Case{"axis_jerk_hp40", StressCategory::kBadlyScaled, 1, 13895}}) {
+    VariantBench* s = solver_named(c.solver);
+    if (!s) GTEST_SKIP() << c.solver << " is not built";
+    const StressInstance inst = make_stress_instance(c.category, s->num_variables(), s->row_spans(),
+                                                     stress_instance_seed(c.seed, c.instance), s->single_precision());
+    ASSERT_EQ(check_certificate(inst), "");
+    ASSERT_TRUE(inst.feasible);
+    const SolveQpReport r = s->solve(inst.qp, 1);
+    EXPECT_NE(r.status, "infeasible") << c.solver << " #" << c.instance << " of seed " << c.seed;
   }
 }
 

@@ -8,15 +8,15 @@
 
 namespace mpcbench {
 
-namespace {
-
-std::uint64_t instance_seed(std::uint64_t seed, long long i) {
+std::uint64_t stress_instance_seed(std::uint64_t seed, long long i) {
   std::uint64_t h = seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(i) + 1;
   h ^= h >> 33;
   h *= 0xFF51AFD7ED558CCDULL;
   h ^= h >> 33;
   return h;
 }
+
+namespace {
 
 constexpr std::size_t kMaxListedCases = 20;
 
@@ -48,7 +48,7 @@ StressReport run_stress(const std::vector<VariantBench*>& solvers, const StressO
     StressVariantCounts& vc = rep.variants[static_cast<std::size_t>(i % V)];
     const auto category = static_cast<StressCategory>((i / V) % kNumStressCategories);
     const StressInstance inst =
-        make_stress_instance(category, solver.num_variables(), solver.row_spans(), instance_seed(options.seed, i),
+        make_stress_instance(category, solver.num_variables(), solver.row_spans(), stress_instance_seed(options.seed, i),
                              solver.single_precision());
     const std::string bad = check_certificate(inst);
     if (!bad.empty()) {
