@@ -24,6 +24,15 @@ function(mpcgen_strict_solver_checks name folder)
            COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 ${MPCGEN_STRICT_FLAGS} -fsyntax-only ${folder}/${name}.cpp)
 endfunction()
 
+# The test references' code, compiled once: inline in their headers, the JSON parser of
+# solver_access.h and the Eigen expressions of dense_reference.h and mpc_reference.h cost every
+# including test seconds of compile time.
+add_library(mpcgen_solver_access STATIC solver_access.cpp dense_reference.cpp)
+target_link_libraries(mpcgen_solver_access PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_compile_definitions(mpcgen_solver_access PRIVATE MPCGEN_GENERATED_DIR="${MPCGEN_GENERATED_DIR}")
+add_library(mpcgen_mpc_reference STATIC mpc_reference.cpp)
+target_link_libraries(mpcgen_mpc_reference PUBLIC Eigen3::Eigen mpcgen_ipopt_reference)
+
 # The solvers of variants.h and those the deadline and terminal-weight tests include by name.
 set(solver_test_solvers "")
 foreach(name double_integrator dyn_coupled_hp25 dyn_coupled_robust dyn_lat_hp25 kin_coupled_hp25 kin_lat_hp10
@@ -35,21 +44,12 @@ endforeach()
 # out the numerical comparisons (condensing against Eigen, Jacobians against finite differences,
 # footprints, unequal stages): they run the same emitted code as the kept ones, and take two
 # thirds of this executable's instrumented compile (.ci/sanitize, README "Reliability").
-add_library(mpcgen_mpc_reference STATIC mpc_reference.cpp)
-target_link_libraries(mpcgen_mpc_reference PUBLIC Eigen3::Eigen mpcgen_ipopt_reference)
 set(solver_test_sources behaviour_test.cpp terminal_riccati_test.cpp deadline_test.cpp)
 if(NOT MPCGEN_SANITIZE)
   list(APPEND solver_test_sources condensing_test.cpp jacobian_test.cpp footprint_test.cpp stage_duration_test.cpp)
 endif()
-# The test references' code, compiled once: inline in their headers, the JSON parser of
-# solver_access.h and the Eigen expressions of dense_reference.h and mpc_reference.h cost every
-# including test seconds of compile time.
-add_library(mpcgen_solver_access STATIC solver_access.cpp dense_reference.cpp)
-target_link_libraries(mpcgen_solver_access PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
-target_compile_definitions(mpcgen_solver_access PRIVATE MPCGEN_GENERATED_DIR="${MPCGEN_GENERATED_DIR}")
 add_executable(solver_test ${solver_test_sources})
 target_link_libraries(solver_test PRIVATE ${solver_test_solvers} mpcgen_solver_access GTest::gtest_main)
-target_compile_definitions(solver_test PRIVATE MPCGEN_GENERATED_DIR="${MPCGEN_GENERATED_DIR}")
 gtest_discover_tests(solver_test DISCOVERY_TIMEOUT 60)
 
 # Not in a sanitizer build: it spends its time in Ipopt on thousands of reference QPs, and the
@@ -57,7 +57,6 @@ gtest_discover_tests(solver_test DISCOVERY_TIMEOUT 60)
 if(NOT MPCGEN_SANITIZE)
   add_executable(solver_ipopt_test qp_ipopt_test.cpp)
   target_link_libraries(solver_ipopt_test PRIVATE ${thesis_solvers} mpcgen_ipopt_reference mpcgen_solver_access GTest::gtest_main)
-  target_compile_definitions(solver_ipopt_test PRIVATE MPCGEN_GENERATED_DIR="${MPCGEN_GENERATED_DIR}")
   gtest_discover_tests(solver_ipopt_test DISCOVERY_TIMEOUT 60)
 endif()
 

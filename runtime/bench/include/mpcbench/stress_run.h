@@ -42,6 +42,7 @@ StressReport run_stress(const std::vector<VariantBench*>& solvers, const StressO
 // The seed of instance i of a run with --seed `seed` (make_stress_instance): a case the run lists
 // ("dyn_coupled_hp25_float #671") can be rebuilt on its own.
 std::uint64_t stress_instance_seed(std::uint64_t seed, long long i);
+
 std::string stress_markdown(const StressReport& report);
 
 }  // namespace mpcbench
