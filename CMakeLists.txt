@@ -8,6 +8,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Unity builds: the files of a target are compiled in batches of 8 as one translation unit, so the
+# headers they share (GiNaC, Eigen, GoogleTest, Ipopt) are parsed once per batch instead of once
+# per file; that halves the compile time of the multi-file libraries and test executables (README
+# "Tests", CI). Off for editing one file at a time: -DMPCGEN_UNITY_BUILD=OFF.
+option(MPCGEN_UNITY_BUILD "Compile each target's files in batches (unity build)" ON)
+set(CMAKE_UNITY_BUILD ${MPCGEN_UNITY_BUILD})
 
 option(MPCGEN_BUILD_TESTS "Build the test suite (needs Ipopt, GoogleTest and the simulator)" ON)
 option(MPCGEN_BUILD_SIMULATOR "Build the closed-loop simulator harness and mpcsim" ON)

@@ -17,8 +17,9 @@ foreach(name IN LISTS MPCGEN_GENERATED_SOLVERS)
     if(NOT MPCGEN_SANITIZE AND NOT MPCGEN_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
       target_compile_options(mpcgen_solver_${name} PRIVATE -fstack-usage)
     endif()
+    # Compiled on its own, as users compile it (and its .su file named after it), not in a unity batch.
     set_target_properties(mpcgen_solver_${name} PROPERTIES MPCGEN_SOLVER_NAME ${name}
-                          MPCGEN_SOLVER_DIR ${MPCGEN_GENERATED_DIR}/${name})
+                          MPCGEN_SOLVER_DIR ${MPCGEN_GENERATED_DIR}/${name} UNITY_BUILD OFF)
     list(APPEND MPCGEN_SOLVER_NAMES ${name})
   endif()
 endforeach()

@@ -28,8 +28,6 @@ std::string ginac_text(const GiNaC::ex& e) {
   return out.str();
 }
 
-const GiNaC::numeric& numeric_of(const Node& node) { return GiNaC::ex_to<GiNaC::numeric>(node.value); }
-
 bool is_one(const GiNaC::numeric& n) { return n.is_equal(GiNaC::numeric(1)); }
 
 // Operand groups, in this order: pi*x, x*y^2/z, x + y*z + 1.

@@ -64,6 +64,9 @@ struct Node {
   std::uint64_t key = 0;        // structural, independent of GiNaC and of ids
 };
 
+// The numeric of a kNumber node.
+inline const GiNaC::numeric& numeric_of(const Node& node) { return GiNaC::ex_to<GiNaC::numeric>(node.value); }
+
 class CanonicalForm {
  public:
   explicit CanonicalForm(const SymbolAccess& access) : access_(access) {}

@@ -57,8 +57,6 @@ long small_integer(const GiNaC::numeric& exponent) {
   return exponent.to_long();
 }
 
-const GiNaC::numeric& numeric_of(const Node& node) { return GiNaC::ex_to<GiNaC::numeric>(node.value); }
-
 class CsePrinter {
  public:
   CsePrinter(const SymbolAccess& access, const CseOptions& options) : form_(access), options_(options) {}

@@ -11,6 +11,7 @@
 #include <optional>
 #include <tuple>
 
+#include "mpcgen/sim/report/number_text.h"
 #include "mpcgen/sim/thesis/thesis_report.h"
 
 namespace mpcgen::sim {
@@ -33,12 +34,6 @@ constexpr double kAcceptableZmaxCm = 50.0;   // "A zmax <= 0.5 meters is deemed 
 constexpr double kVeryAccurateZmaxCm = 5.0;  // a tenth of that
 constexpr int kMinSpeed = 10, kMaxSpeed = 16;  // Table 7.3.1
 const char* const kTable651Label = "CVXGEN MPC row, cruise 10 m/s";
-
-std::string fmt(const char* format, double value) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, value);
-  return buf;
-}
 
 // The figures of one table row, from our runs or from the thesis.
 struct Fig {
@@ -99,11 +94,11 @@ class Source {
   std::string cm(double x) const { return len(x) + " cm"; }
   std::string len(double x) const {
     if (thesis()) return thesis_figure_text(x);
-    return std::fabs(x) < 10.0 ? fmt("%.2f", x) : fmt("%.1f", x);
+    return std::fabs(x) < 10.0 ? number_text("%.2f", x) : number_text("%.1f", x);
   }
-  std::string deg(double x) const { return (thesis() ? thesis_figure_text(x) : fmt("%.2f", x)) + "°"; }
+  std::string deg(double x) const { return (thesis() ? thesis_figure_text(x) : number_text("%.2f", x)) + "°"; }
   std::string time(double ms) const {
-    return thesis() ? thesis_figure_text(ms) + " ms" : fmt("%.1f", 1000.0 * ms) + " µs";
+    return thesis() ? thesis_figure_text(ms) + " ms" : number_text("%.1f", 1000.0 * ms) + " µs";
   }
 
  private:
@@ -232,20 +227,20 @@ std::vector<Conclusion> make_conclusions() {
       double worst = 0;
       for (const char* l : {"Hp = 10", "Hp = 25", "Hp = 30"})
         if (const RunResult* r = ours_result(rep, "7.1.2", l)) worst = std::max(worst, r->indicators.zmax_cm);
-      w += "all three horizons stay within " + fmt("%.1f", worst) +
+      w += "all three horizons stay within " + number_text("%.1f", worst) +
            " cm on our corner. Its easing curves ramp the curvature, and with it the steering reference, up over " +
-           fmt("%.1f", rep.setup.corner.transition_length) +
+           number_text("%.1f", rep.setup.corner.transition_length) +
            " m, so even Hp = 10 (0.1 s, 1 m of preview) is never surprised by the corner; the thesis's geometry "
            "is unknown, and a curvature step defeats every horizon (S2).";
       if (const RunResult* r = ours_result(rep, "7.1.2", "Hp = 25"))
         if (const StepRecord* s = largest_deviation(*r)) {
           const double a = std::fabs(s->a);
-          w += " What is left is the corner entry: Hp = 25 deviates most at s = " + fmt("%.1f", s->s) +
-               " m, where the PI is still braking (v = " + fmt("%.1f", s->vx) + " m/s against " +
-               fmt("%.1f", s->v_ref) + " m/s, a = " + fmt("%.1f", s->a) +
+          w += " What is left is the corner entry: Hp = 25 deviates most at s = " + number_text("%.1f", s->s) +
+               " m, where the PI is still braking (v = " + number_text("%.1f", s->vx) + " m/s against " +
+               number_text("%.1f", s->v_ref) + " m/s, a = " + number_text("%.1f", s->a) +
                " m/s²). The MPC predicts that deceleration, but Algorithm 1 places the stages v Ts apart at the "
                "current speed, a mismatch growing with the square of the horizon: ½ a (Hp Ts)² = " +
-               fmt("%.1f", 50.0 * a * 0.1 * 0.1) + " cm at Hp = 10, " + fmt("%.1f", 50.0 * a * 0.25 * 0.25) +
+               number_text("%.1f", 50.0 * a * 0.1 * 0.1) + " cm at Hp = 10, " + number_text("%.1f", 50.0 * a * 0.25 * 0.25) +
                " cm at Hp = 25.";
         }
       const SupplementaryComparison* b10 = supplementary(rep, "S1", "kin_lat_hp10");
@@ -254,7 +249,7 @@ std::vector<Conclusion> make_conclusions() {
       auto zmax3 = [](const SupplementaryComparison* a, const SupplementaryComparison* b,
                       const SupplementaryComparison* c) {
         auto z = [](const SupplementaryComparison* x) {
-          return x->result.indicators.failure() ? std::string("fails") : fmt("%.2f", x->result.indicators.zmax_cm);
+          return x->result.indicators.failure() ? std::string("fails") : number_text("%.2f", x->result.indicators.zmax_cm);
         };
         return z(a) + " / " + z(b) + " / " + z(c) + " cm for Hp = 10 / 25 / 30";
       };
@@ -321,8 +316,8 @@ std::vector<Conclusion> make_conclusions() {
                             const RunResult* r = ours_result(rep, "7.1.2", "Hp = 30");
                             std::string w = "our Tsol is the generated C++ solver on this machine";
                             if (r && r->indicators.tsol.mean_us > 0)
-                              w += ": a mean of " + fmt("%.0f", r->indicators.tsol.mean_us) + " µs at Hp = 30, " +
-                                   fmt("%.0f", kTsMs * 1000.0 / r->indicators.tsol.mean_us) + " times below Ts";
+                              w += ": a mean of " + number_text("%.0f", r->indicators.tsol.mean_us) + " µs at Hp = 30, " +
+                                   number_text("%.0f", kTsMs * 1000.0 / r->indicators.tsol.mean_us) + " times below Ts";
                             return w + "; the thesis's was MATLAB + CVXGEN on a 2015 PC. The real-time reason to "
                                        "stop at Hp = 25 does not arise here.";
                           }});
@@ -381,8 +376,8 @@ std::vector<Conclusion> make_conclusions() {
                 upto(highest_completed(s, "dynamic")) + " (dynamic).";
            if (failing > 0) {
              w += " In the failed runs the steering moves at its 40°/s rate limit in " +
-                  fmt("%.0f", 100.0 * failing_share / failing) + " % of the steps before the car leaves the road";
-             if (ok > 0) w += " (" + fmt("%.0f", 100.0 * ok_share / ok) + " % in the completed ones)";
+                  number_text("%.0f", 100.0 * failing_share / failing) + " % of the steps before the car leaves the road";
+             if (ok > 0) w += " (" + number_text("%.0f", 100.0 * ok_share / ok) + " % in the completed ones)";
              w += ": it ramps up and down at that rate around its reference, a growing oscillation";
              if (!plotted.empty()) w += " (see the plots of '" + plotted + "')";
              w += ". The linear-tyre plant has no friction limit, so it is the controller that gives up, not the "
@@ -443,16 +438,16 @@ std::vector<Conclusion> make_conclusions() {
                  return -1.0;
                };
                w += " At " + std::to_string(v) + " m/s the search found no weights that complete the corner: the "
-                    "retuned car leaves the road at s = " + fmt("%.1f", leaves_at(t->result)) + " m (the one-tuning "
-                    "car at s = " + fmt("%.1f", leaves_at(*one)) + " m; the curvature starts at s = " +
-                    fmt("%.0f", rep.setup.corner.straight_in) + " m), with the steering at its 40°/s rate limit in " +
-                    fmt("%.0f", 100.0 * rate_limited_share(t->result)) + " % of the steps.";
+                    "retuned car leaves the road at s = " + number_text("%.1f", leaves_at(t->result)) + " m (the one-tuning "
+                    "car at s = " + number_text("%.1f", leaves_at(*one)) + " m; the curvature starts at s = " +
+                    number_text("%.0f", rep.setup.corner.straight_in) + " m), with the steering at its 40°/s rate limit in " +
+                    number_text("%.0f", 100.0 * rate_limited_share(t->result)) + " % of the steps.";
                const RetunedComparison* dyn =
                    find_retuned(rep, find_thesis_run("7.3.1", speed_label("dynamic", v)));
                if (dyn && dyn->built && !dyn->result.indicators.failure())
                  w += " The retuned dynamic MPC, whose model has the slip and yaw dynamics the steering lags "
                       "behind, completes " + std::to_string(v) + " m/s (zmax " +
-                      fmt("%.1f", dyn->result.indicators.zmax_cm) + " cm).";
+                      number_text("%.1f", dyn->result.indicators.zmax_cm) + " cm).";
              }
            }
            return w;
@@ -595,8 +590,8 @@ std::vector<Conclusion> make_conclusions() {
                             {&dc, "dyn. coupled"}}))
         return *n;
       return {kd.vdev > kc.vdev && dd.vdev > dc.vdev,
-              "kinematic " + fmt("%.2f", kd.vdev) + " vs " + fmt("%.2f", kc.vdev) + " m/s, dynamic " +
-                  fmt("%.2f", dd.vdev) + " vs " + fmt("%.2f", dc.vdev) + " m/s"};
+              "kinematic " + number_text("%.2f", kd.vdev) + " vs " + number_text("%.2f", kc.vdev) + " m/s, dynamic " +
+                  number_text("%.2f", dd.vdev) + " vs " + number_text("%.2f", dc.vdev) + " m/s"};
     };
     c.criteria.push_back(
         {"the PI follows the speed reference less closely than the coupled MPC: mean |v - vref| is larger "
@@ -610,15 +605,15 @@ std::vector<Conclusion> make_conclusions() {
            for (const auto& [name, dec, cou] : {std::tuple{"kinematic", kd, kc}, std::tuple{"dynamic", dd, dc}}) {
              if (dec.vdev > cou.vdev) continue;
              w += std::string(w.empty() ? "" : " ") + "The " + name + " coupled MPC trails the speed reference by " +
-                  fmt("%.2f", cou.vdev) + " m/s on average, the PI by " + fmt("%.2f", dec.vdev) + " m/s.";
+                  number_text("%.2f", cou.vdev) + " m/s on average, the PI by " + number_text("%.2f", dec.vdev) + " m/s.";
            }
            const double exit = corner_exit(rep);
-           w += " Out of the corner (s > " + fmt("%.1f", exit) + " m) the vmax reference steps back up to the "
+           w += " Out of the corner (s > " + number_text("%.1f", exit) + " m) the vmax reference steps back up to the "
                 "straight-road speed;";
            for (const auto& [name, dec, cou] : {std::tuple{"kinematic", kd, kc}, std::tuple{"dynamic", dd, dc}})
              if (dec.result && cou.result)
-               w += std::string(" ") + name + ": " + fmt("%.2f", speed_error_after(*cou.result, exit)) +
-                    " m/s of the coupled mean accrue there, " + fmt("%.2f", speed_error_after(*dec.result, exit)) +
+               w += std::string(" ") + name + ": " + number_text("%.2f", speed_error_after(*cou.result, exit)) +
+                    " m/s of the coupled mean accrue there, " + number_text("%.2f", speed_error_after(*dec.result, exit)) +
                     " m/s of the PI's;";
            w.back() = '.';
            return w + " The PI answers the step at once with its 1 m/s² limit, while the coupled MPC weighs the "
@@ -665,13 +660,13 @@ std::vector<Conclusion> make_conclusions() {
                           [kin](const ThesisReproduction& rep) {
                             Source s(&rep);
                             const auto [d, k] = kin(s);
-                            std::string w = "the coupled kinematic MPC steers " + fmt("%.2f", d.udev - k.udev) +
+                            std::string w = "the coupled kinematic MPC steers " + number_text("%.2f", d.udev - k.udev) +
                                             "° closer to its reference on average (" + s.deg(k.udev) + " vs " +
                                             s.deg(d.udev) + "), a difference of the size the thesis reports (0.1°) "
                                             "in the other direction.";
                             if (k.vdev < d.vdev)
                               w += " It brakes into the corner with the horizon's preview of the speed drop (mean "
-                                   "|v - vref| " + fmt("%.2f", k.vdev) + " against the PI's " + fmt("%.2f", d.vdev) +
+                                   "|v - vref| " + number_text("%.2f", k.vdev) + " against the PI's " + number_text("%.2f", d.vdev) +
                                    " m/s), so it enters slower and needs less steering correction.";
                             return w;
                           }});
@@ -703,7 +698,7 @@ std::vector<Conclusion> make_conclusions() {
                             const auto [d, k] = dyn(s);
                             return "the generated solver of the coupled dynamic MPC takes " + s.time(k.tsol_mean_ms) +
                                    " per step on this machine (p99 " +
-                                   (k.result ? fmt("%.0f", k.result->indicators.tsol.p99_us) : std::string("?")) +
+                                   (k.result ? number_text("%.0f", k.result->indicators.tsol.p99_us) : std::string("?")) +
                                    " µs), far below Ts; the thesis's 10.7 ms were MATLAB + CVXGEN on a 2015 PC.";
                           }});
     out.push_back(std::move(c));
@@ -730,9 +725,9 @@ std::vector<Conclusion> make_conclusions() {
              const Fig o = s.get("7.4.1", old_label), n = s.get("7.4.1", new_label);
              std::string w;
              if (n.dz >= o.dz)
-               w += "dz rises by " + fmt("%.2f", n.dz - o.dz) + " cm (" + s.cm(o.dz) + " → " + s.cm(n.dz) + ")";
+               w += "dz rises by " + number_text("%.2f", n.dz - o.dz) + " cm (" + s.cm(o.dz) + " → " + s.cm(n.dz) + ")";
              if (n.zmax >= o.zmax)
-               w += std::string(w.empty() ? "" : ", ") + "zmax rises by " + fmt("%.2f", n.zmax - o.zmax) + " cm";
+               w += std::string(w.empty() ? "" : ", ") + "zmax rises by " + number_text("%.2f", n.zmax - o.zmax) + " cm";
              if (n.dz >= o.dz && std::fabs(n.dz - o.dz) < 0.1) w += ", less than a millimetre";
              if (n.zmax < o.zmax)
                w += " while zmax falls (" + s.cm(o.zmax) + " → " + s.cm(n.zmax) + ")";

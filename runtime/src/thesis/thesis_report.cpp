@@ -233,10 +233,8 @@ RetunedCount count_completed_retuned(const ThesisReproduction& rep) {
 
 namespace {
 
-std::string fmt(const char* format, double value) { return number_text(format, value); }
-
 // Ours: two decimals below 10, one above (our deviations are often millimetres).
-std::string num(double x) { return std::fabs(x) < 10.0 ? fmt("%.2f", x) : fmt("%.1f", x); }
+std::string num(double x) { return std::fabs(x) < 10.0 ? number_text("%.2f", x) : number_text("%.1f", x); }
 // The thesis's figures as printed.
 std::string thesis_num(double x) { return thesis_figure_text(x); }
 
@@ -263,7 +261,7 @@ std::string failure_text(const RunResult& r, double half_width) {
   const Indicators& k = r.indicators;
   if (k.left_road) {
     for (const StepRecord& s : r.log)
-      if (std::fabs(s.offset) > half_width) return "left the road at s = " + fmt("%.1f", s.s) + " m";
+      if (std::fabs(s.offset) > half_width) return "left the road at s = " + number_text("%.1f", s.s) + " m";
     return "left the road";
   }
   if (!k.completed) return "did not finish within the time limit";
@@ -293,8 +291,8 @@ std::string table_setup(const ThesisReproduction& rep, const std::string& table)
     }
   }
   if (vmax > 0)
-    profiles.insert(vmin == vmax ? "constant " + fmt("%g", vmin) + " m/s"
-                                 : "constant " + fmt("%g", vmin) + "-" + fmt("%g", vmax) + " m/s");
+    profiles.insert(vmin == vmax ? "constant " + number_text("%g", vmin) + " m/s"
+                                 : "constant " + number_text("%g", vmin) + "-" + number_text("%g", vmax) + " m/s");
   return "plant " + join(plants) + "; strategy " + join(strategies) + "; speed " + join(profiles);
 }
 
@@ -326,7 +324,7 @@ RowCells row_cells(const ThesisRun& run, bool built, const RunResult& result, do
   cells.dz = paired(k.dz_cm, fails, t.dz_cm);
   cells.zmax = paired(k.zmax_cm, fails, t.zmax_cm);
   cells.udev = paired(k.udev_deg, fails, t.udev_deg);
-  cells.tsol = fmt("%.1f", k.tsol.mean_us) + " / " + fmt("%.1f", k.tsol.median_us) + " / " + fmt("%.1f", k.tsol.p99_us);
+  cells.tsol = number_text("%.1f", k.tsol.mean_us) + " / " + number_text("%.1f", k.tsol.median_us) + " / " + number_text("%.1f", k.tsol.p99_us);
   const std::string ours = fails ? (markdown ? "**Fails**: " : "Fails: ") + failure_text(result, half_width)
                                  : std::string("completed");
   cells.result = ours + " (" + (t.fails ? "Fails" : "completed") + ")";
@@ -417,7 +415,7 @@ std::string alternatives_markdown(const ThesisReproduction& rep, double half_wid
     if (!built) return "not built";
     const Indicators& k = r.indicators;
     return std::string(k.failure() ? "**fails** (" + failure_text(r, half_width) + ")" : "completes") + ", " +
-           num(k.zmax_cm) + ", " + fmt("%.0f", k.max_steering_rate_deg_s);
+           num(k.zmax_cm) + ", " + number_text("%.0f", k.max_steering_rate_deg_s);
   };
   for (const ThesisComparison& c : rep.runs) {
     md += "| " + c.run->table + " | " + c.run->label + " | " + (c.run->thesis.fails ? "fails" : "completes") + " | " +
@@ -439,7 +437,7 @@ std::string alternatives_markdown(const ThesisReproduction& rep, double half_wid
     const AlternativeCount a = count_completed(rep, f);
     if (a.built == 0) continue;
     md += "; " + f + " " + std::to_string(a.ours) + " of " + std::to_string(a.built) + ", applied steering up to " +
-          fmt("%.0f", a.max_steering_rate_deg_s) + " deg/s";
+          number_text("%.0f", a.max_steering_rate_deg_s) + " deg/s";
   }
   md += " (the thesis: " + std::to_string(n.thesis) + " of " + std::to_string(n.built) + ").\n";
   return md;
@@ -501,7 +499,7 @@ std::string thesis_summary_line(const ThesisReproduction& rep, const std::vector
     const AlternativeCount a = count_completed(rep, formulation);
     if (a.built == 0) continue;
     line += "; " + formulation + ": " + std::to_string(a.ours) + " of " + std::to_string(a.built) +
-            " (applied steering up to " + fmt("%.0f", a.max_steering_rate_deg_s) + " deg/s)";
+            " (applied steering up to " + number_text("%.0f", a.max_steering_rate_deg_s) + " deg/s)";
   }
   line += "; conclusions: " + std::to_string(confirmed) + " confirmed, " + std::to_string(partly) +
           " partly confirmed, " + std::to_string(not_confirmed) + " not confirmed";
@@ -625,7 +623,7 @@ std::string thesis_reproduction_markdown(const ThesisReproduction& rep,
       if (it == context.plots.end()) continue;
       md += "\n### Table " + c.run->table + ", " + c.run->label + "\n\n`" + c.run->variant + "`, " +
             plant_text(c.run->plant) + " plant, " + to_string(c.run->strategy) + ", " +
-            (c.run->strategy == Strategy::kCruise ? "constant " + fmt("%g", c.run->cruise_speed) + " m/s"
+            (c.run->strategy == Strategy::kCruise ? "constant " + number_text("%g", c.run->cruise_speed) + " m/s"
                                                   : std::string(profile_text(c.run->profile))) +
             ": " + (c.built && c.result.indicators.failure() ? failure_text(c.result, half) : "completed") + ".\n\n";
       for (const std::string& link : it->second) {
@@ -674,7 +672,7 @@ std::string thesis_reproduction_markdown(const ThesisReproduction& rep,
               "result |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
       }
       const bool kinematic_variant = s.run->variant.rfind("kin_", 0) == 0;
-      md += "| " + s.run->label + " | `" + s.run->variant + "` | " + fmt("%g", s.transition_length) + " | " +
+      md += "| " + s.run->label + " | `" + s.run->variant + "` | " + number_text("%g", s.transition_length) + " | " +
             (kinematic_variant ? heading_name(s.heading) : "-") + " | ";
       if (!s.built || s.result.indicators.failure()) {
         md += "- | - | - | " + supplementary_outcome(s, half) + " |\n";
