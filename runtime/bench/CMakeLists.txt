@@ -108,6 +108,9 @@ add_library(mpcgen_bench STATIC
   $<TARGET_OBJECTS:mpcgen_bench_variants>
   ${CMAKE_CURRENT_BINARY_DIR}/bench_registry.cpp
 )
+# Compiled on its own: its pimpl holds a type of the file's anonymous namespace, which GCC accepts
+# only in the main file of a translation unit (-Wsubobject-linkage inside a unity batch).
+set_source_files_properties(src/nmpc_solver.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(mpcgen_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mpcgen_bench PUBLIC mpcgen_sim ${MPCBENCH_IPOPT_REFERENCE}
                       PRIVATE nlohmann_json::nlohmann_json PkgConfig::IPOPT)
