@@ -10,6 +10,7 @@
 #include "dual_active_set_host.h"
 #include "ipopt_qp.h"
 #include "random_qp.h"
+#include "test_instances.h"
 
 namespace {
 
@@ -43,7 +44,7 @@ class ObjectiveScale : public ::testing::TestWithParam<double> {};
 TEST_P(ObjectiveScale, SameMinimiserAsTheUnscaledQp) {
   const double s = GetParam();
   auto p = std::make_unique<Problem>();
-  for (std::uint64_t seed = 31000; seed < 31040; ++seed) {
+  for (std::uint64_t seed = 31000; seed < 31000 + static_cast<std::uint64_t>(test_instances(40)); ++seed) {
     const RefQp ref = random_qp(seed);
     const mpcgen::reference::IpoptQpResult expected = mpcgen::reference::solve_with_ipopt(ref);
     ASSERT_TRUE(expected.ok) << "seed " << seed;
@@ -64,7 +65,7 @@ class RowScale : public ::testing::TestWithParam<double> {};
 TEST_P(RowScale, SameMinimiserAsTheUnscaledQp) {
   const double s = GetParam();
   auto p = std::make_unique<Problem>();
-  for (std::uint64_t seed = 32000; seed < 32040; ++seed) {
+  for (std::uint64_t seed = 32000; seed < 32000 + static_cast<std::uint64_t>(test_instances(40)); ++seed) {
     const RefQp ref = random_qp(seed);
     const mpcgen::reference::IpoptQpResult expected = mpcgen::reference::solve_with_ipopt(ref);
     ASSERT_TRUE(expected.ok) << "seed " << seed;

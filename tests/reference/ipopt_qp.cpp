@@ -288,7 +288,7 @@ KktResiduals kkt_residuals(const DenseQp& qp, const Eigen::VectorXd& x,
 
 namespace {
 
-IpoptQpResult ipopt_attempt(const DenseQp& qp, double tol, bool retry) {
+IpoptQpResult ipopt_attempt(const DenseQp& qp, double tol, bool retry, MuOracle oracle) {
   IpoptQpResult result;
   Ipopt::SmartPtr<QpTnlp> nlp = new QpTnlp(qp);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -303,6 +303,7 @@ IpoptQpResult ipopt_attempt(const DenseQp& qp, double tol, bool retry) {
   app->Options()->SetNumericValue("acceptable_tol", tol);
   app->Options()->SetNumericValue("bound_relax_factor", 0.0);
   app->Options()->SetStringValue("mu_strategy", retry ? "monotone" : "adaptive");
+  if (!retry) app->Options()->SetStringValue("mu_oracle", oracle == MuOracle::kProbing ? "probing" : "quality-function");
   // Retry: fixed variables (lb == ub) stay variables with slightly relaxed bounds, which keeps
   // Ipopt's Jacobian regular when equality rows become dependent once they are removed.
   if (retry) app->Options()->SetStringValue("fixed_variable_treatment", "relax_bounds");
@@ -351,13 +352,13 @@ IpoptQpResult ipopt_attempt(const DenseQp& qp, double tol, bool retry) {
 
 }  // namespace
 
-IpoptQpResult solve_with_ipopt(const DenseQp& qp, double tol) {
-  IpoptQpResult result = ipopt_attempt(qp, tol, false);
+IpoptQpResult solve_with_ipopt(const DenseQp& qp, double tol, MuOracle oracle) {
+  IpoptQpResult result = ipopt_attempt(qp, tol, false, oracle);
   // Degenerate QPs (dependent equality constraints, fixed variables) can make Ipopt fail before
   // it is close enough for the polish; one retry with tol 1e-8, monotone μ and relaxed fixed
   // variables (the polish restores full accuracy).
   if (!result.ok && tol < 1e-8) {
-    IpoptQpResult retry = ipopt_attempt(qp, 1e-8, true);
+    IpoptQpResult retry = ipopt_attempt(qp, 1e-8, true, oracle);
     if (retry.ok) {
       retry.ipopt_iterations += result.ipopt_iterations;
       return retry;

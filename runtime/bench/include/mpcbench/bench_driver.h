@@ -358,7 +358,9 @@ VariantReport analyse_inputs(const std::vector<typename Traits::Input>& inputs, 
     if (use_ipopt && i % static_cast<std::size_t>(every) == 0) {
       const auto dq = to_reference(q);
       const auto t0 = Clock::now();
-      const auto ref = mpcgen::reference::solve_with_ipopt(dq, opt.ipopt_tolerance);
+      // Ipopt as users run it (its default mu_oracle), not the tests' faster reference setting.
+      const auto ref = mpcgen::reference::solve_with_ipopt(dq, opt.ipopt_tolerance,
+                                                           mpcgen::reference::MuOracle::kQualityFunction);
       const auto t1 = Clock::now();
       const double ti = micros(t0, t1);
       ++rep.ipopt_count;
