@@ -94,6 +94,14 @@ std::optional<double> constant_value(const GiNaC::ex& e, const GiNaC::exmap& con
   return n.to_double();
 }
 
+// How deeply powers with a non-constant exponent nest in `e` (0: none).
+int variable_exponent_nesting(const GiNaC::ex& e, const GiNaC::exmap& constant_values) {
+  int deepest = 0;
+  for (std::size_t i = 0; i < e.nops(); ++i) deepest = std::max(deepest, variable_exponent_nesting(e.op(i), constant_values));
+  if (GiNaC::is_a<GiNaC::power>(e) && !constant_value(e.op(1), constant_values)) ++deepest;
+  return deepest;
+}
+
 class Parser {
  public:
   Parser(const std::string& text, const SymbolTable& table) : text_(text), table_(table) {}
@@ -295,7 +303,15 @@ class Parser {
     if (b && *b < 0 && !(e && std::nearbyint(*e) == *e)) {
       fail(offset, what + " raises a negative constant to a power that is not a constant integer: not a real number");
     }
-    if (!e) return false;
+    if (!e) {
+      const int nesting = 1 + std::max(variable_exponent_nesting(base, table_.constant_values),
+                                       variable_exponent_nesting(exponent, table_.constant_values));
+      if (nesting > kMaxVariableExponentNesting) {
+        fail(offset, what + ": powers with a variable exponent nest " + std::to_string(nesting) + " deep here (limit " +
+                         std::to_string(kMaxVariableExponentNesting) + "; their derivatives would not end in reasonable time)");
+      }
+      return false;
+    }
     if (!std::isfinite(*e)) fail(offset, what + ": the exponent is outside the double range");
     if (!b) {
       if (std::fabs(*e) > kMaxVariablePowerExponent) {

@@ -45,6 +45,12 @@ struct SymbolTable {
 // are expanded by the discretisation and differentiation into expressions that take minutes.
 constexpr int kMaxVariablePowerExponent = 32;
 
+// Deepest nesting accepted of powers whose exponent depends on a state, input or parameter (a
+// tower such as 2^x^x^x: each level repeats the levels below it in its derivative, and a 98-character
+// tower of ten levels kept GiNaC's differentiation running for minutes). Models use one level (a^x,
+// x^y) or two.
+constexpr int kMaxVariableExponentNesting = 3;
+
 struct ParseResult {
   GiNaC::ex expression;              // valid when ok()
   std::optional<SourceError> error;  // set when parsing failed

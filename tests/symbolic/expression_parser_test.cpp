@@ -45,6 +45,19 @@ TEST_F(ExpressionParserTest, PowerBindsTighterThanUnaryMinus) {
   EXPECT_TRUE(Same(parse_ok("(-2)^2"), 4));
 }
 
+TEST_F(ExpressionParserTest, PowersWithVariableExponentsNestAtMostThreeDeep) {
+  // d/dx of a tower repeats the levels below each level: a ten-level one found by fuzz_expression
+  // kept GiNaC's differentiation busy for minutes.
+  const GiNaC::ex three = parse_ok("2^x^x^x");
+  EXPECT_TRUE(Same(three, GiNaC::pow(2, GiNaC::pow(x, GiNaC::pow(x, x)))));
+  (void)three.diff(x);
+  EXPECT_TRUE(Same(parse_ok("2^(x*3^(x*4^x))*5^(y*6^y)"),
+                   GiNaC::pow(2, x * GiNaC::pow(3, x * GiNaC::pow(4, x))) * GiNaC::pow(5, y * GiNaC::pow(6, y))));
+  const SourceError error = parse_error("v + 2^x^x^x^x");
+  EXPECT_NE(error.message.find("powers with a variable exponent nest 4 deep here (limit 3"), std::string::npos) << error.message;
+  EXPECT_EQ(error.offset, 5u);  // the '^' of the outermost level
+}
+
 TEST_F(ExpressionParserTest, ExponentMayHaveASign) {
   EXPECT_TRUE(Same(parse_ok("2^-1"), GiNaC::numeric(1, 2)));
   EXPECT_TRUE(Same(parse_ok("2^-x^2"), GiNaC::pow(2, -GiNaC::pow(x, 2))));
