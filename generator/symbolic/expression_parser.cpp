@@ -304,6 +304,22 @@ class Parser {
       fail(offset, what + " raises a negative constant to a power that is not a constant integer: not a real number");
     }
     if (!e) {
+      // GiNaC expands a^(x + c) into a^x * a^c, raising the constant c exactly: bound a^c as a
+      // constant power (2.5e29^(x - 1.5e29) would never end).
+      if (b && std::fabs(*b) != 1 && *b != 0) {
+        const GiNaC::ex expanded = exponent.subs(table_.constant_values).expand();
+        double constant_term = 0;
+        if (GiNaC::is_a<GiNaC::add>(expanded)) {
+          for (std::size_t i = 0; i < expanded.nops(); ++i) {
+            if (const std::optional<double> c = constant_value(expanded.op(i), table_.constant_values)) constant_term += *c;
+          }
+        }
+        const double log10_magnitude = constant_term * std::log10(std::fabs(*b));
+        if (!std::isfinite(log10_magnitude) || log10_magnitude > 308 || log10_magnitude < -324 ||
+            std::fabs(constant_term) > 1e6) {
+          fail(offset, what + ": the constant part of the exponent gives a factor outside the double range");
+        }
+      }
       const int nesting = 1 + std::max(variable_exponent_nesting(base, table_.constant_values),
                                        variable_exponent_nesting(exponent, table_.constant_values));
       if (nesting > kMaxVariableExponentNesting) {

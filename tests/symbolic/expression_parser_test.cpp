@@ -58,6 +58,15 @@ TEST_F(ExpressionParserTest, PowersWithVariableExponentsNestAtMostThreeDeep) {
   EXPECT_EQ(error.offset, 5u);  // the '^' of the outermost level
 }
 
+TEST_F(ExpressionParserTest, AConstantInAVariableExponentIsBoundedLikeAConstantPower) {
+  // GiNaC expands a^(x + c) into a^x * a^c with a^c exact: abs() of 2.5e29^(x - 1.5e29) never ended.
+  EXPECT_TRUE(Same(parse_ok("abs(2^(x - 100))"), GiNaC::abs(GiNaC::pow(2, x - 100))));
+  const SourceError error = parse_error("abs(2.5e29^(x - 1.5e29))");
+  EXPECT_NE(error.message.find("the constant part of the exponent gives a factor outside the double range"),
+            std::string::npos) << error.message;
+  EXPECT_EQ(error.offset, 10u);  // its '^'
+}
+
 TEST_F(ExpressionParserTest, ExponentMayHaveASign) {
   EXPECT_TRUE(Same(parse_ok("2^-1"), GiNaC::numeric(1, 2)));
   EXPECT_TRUE(Same(parse_ok("2^-x^2"), GiNaC::pow(2, -GiNaC::pow(x, 2))));
