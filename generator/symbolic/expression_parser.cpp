@@ -94,6 +94,13 @@ std::optional<double> constant_value(const GiNaC::ex& e, const GiNaC::exmap& con
   return n.to_double();
 }
 
+// log10 of |base|^exponent for constants, and whether that power leaves the double range (or its
+// exponent exceeds 1e6, beyond which GiNaC's exact arithmetic takes too long even for a small base).
+double constant_power_log10(double base, double exponent) { return exponent * std::log10(std::fabs(base)); }
+bool constant_power_out_of_range(double log10_magnitude, double exponent) {
+  return !(log10_magnitude <= 308 && log10_magnitude >= -324) || std::fabs(exponent) > 1e6;
+}
+
 // How deeply powers with a non-constant exponent nest in `e` (0: none).
 int variable_exponent_nesting(const GiNaC::ex& e, const GiNaC::exmap& constant_values) {
   int deepest = 0;
@@ -305,18 +312,15 @@ class Parser {
     }
     if (!e) {
       // GiNaC expands a^(x + c) into a^x * a^c, raising the constant c exactly: bound a^c as a
-      // constant power (2.5e29^(x - 1.5e29) would never end).
-      if (b && std::fabs(*b) != 1 && *b != 0) {
-        const GiNaC::ex expanded = exponent.subs(table_.constant_values).expand();
+      // constant power (2.5e29^(x - 1.5e29) would never end). The constant terms are read off the
+      // sum as GiNaC holds it (it distributes numeric factors itself); expanding the exponent here
+      // would itself never end on e.g. 2^(((x+v+u+1)^32)^32).
+      if (b && std::fabs(*b) != 1 && *b != 0 && GiNaC::is_a<GiNaC::add>(exponent)) {
         double constant_term = 0;
-        if (GiNaC::is_a<GiNaC::add>(expanded)) {
-          for (std::size_t i = 0; i < expanded.nops(); ++i) {
-            if (const std::optional<double> c = constant_value(expanded.op(i), table_.constant_values)) constant_term += *c;
-          }
+        for (std::size_t i = 0; i < exponent.nops(); ++i) {
+          if (const std::optional<double> c = constant_value(exponent.op(i), table_.constant_values)) constant_term += *c;
         }
-        const double log10_magnitude = constant_term * std::log10(std::fabs(*b));
-        if (!std::isfinite(log10_magnitude) || log10_magnitude > 308 || log10_magnitude < -324 ||
-            std::fabs(constant_term) > 1e6) {
+        if (constant_power_out_of_range(constant_power_log10(*b, constant_term), constant_term)) {
           fail(offset, what + ": the constant part of the exponent gives a factor outside the double range");
         }
       }
@@ -342,8 +346,8 @@ class Parser {
       if (std::fabs(*e) > 1e6) fail(offset, what + ": the exponent is too large (limit 1e6)");
       return *b == 0;
     }
-    const double log10_magnitude = *e * std::log10(std::fabs(*b));
-    if (log10_magnitude > 308 || log10_magnitude < -324 || std::fabs(*e) > 1e6) {
+    const double log10_magnitude = constant_power_log10(*b, *e);
+    if (constant_power_out_of_range(log10_magnitude, *e)) {
       fail(offset, what + " gives a value outside the double range (about 1e" +
                        std::to_string(static_cast<long long>(std::max(-1e18, std::min(log10_magnitude, 1e18)))) + ")");
     }

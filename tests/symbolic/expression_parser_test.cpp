@@ -61,6 +61,8 @@ TEST_F(ExpressionParserTest, PowersWithVariableExponentsNestAtMostThreeDeep) {
 TEST_F(ExpressionParserTest, AConstantInAVariableExponentIsBoundedLikeAConstantPower) {
   // GiNaC expands a^(x + c) into a^x * a^c with a^c exact: abs() of 2.5e29^(x - 1.5e29) never ended.
   EXPECT_TRUE(Same(parse_ok("abs(2^(x - 100))"), GiNaC::abs(GiNaC::pow(2, x - 100))));
+  // The check reads the exponent's sum as it stands: expanding this exponent would never end.
+  (void)parse_ok("2^(((x+y+v+1)^32)^32)");
   const SourceError error = parse_error("abs(2.5e29^(x - 1.5e29))");
   EXPECT_NE(error.message.find("the constant part of the exponent gives a factor outside the double range"),
             std::string::npos) << error.message;
