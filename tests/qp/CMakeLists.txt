@@ -31,3 +31,19 @@ if(benchmark_FOUND AND NOT MPCGEN_SANITIZE)
 else()
   message(STATUS "Google Benchmark not found: qp_bench is not built")
 endif()
+
+# The Riccati interior-point OCP solver (templates/qp/riccati_interior_point.inc): its strict
+# compile check (double and float, the emitted code's warning set) and its tests against Ipopt.
+add_library(mpcgen_riccati_strict_check OBJECT riccati_strict_compile_check.cpp)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(mpcgen_riccati_strict_check PRIVATE
+    -Wall -Wextra -Wpedantic -Werror -Wdouble-promotion -Wconversion -Wshadow -Wold-style-cast
+    -Wfloat-equal -Wcast-qual -fno-exceptions -fno-rtti)
+endif()
+add_executable(riccati_ip_test riccati_interior_point_test.cpp)
+if(NOT MPCGEN_SANITIZE)
+  target_sources(riccati_ip_test PRIVATE $<TARGET_OBJECTS:mpcgen_riccati_strict_check>)
+endif()
+target_link_libraries(riccati_ip_test PRIVATE mpcgen_ipopt_reference GTest::gtest_main)
+target_include_directories(riccati_ip_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(riccati_ip_test DISCOVERY_TIMEOUT 60)
