@@ -6,6 +6,7 @@ set(MPCGEN_GENERATED_DIR ${PROJECT_SOURCE_DIR}/generated)
 file(GLOB MPCGEN_GENERATED_SOLVERS LIST_DIRECTORIES true CONFIGURE_DEPENDS RELATIVE ${MPCGEN_GENERATED_DIR} ${MPCGEN_GENERATED_DIR}/*)
 list(SORT MPCGEN_GENERATED_SOLVERS)
 set(MPCGEN_SOLVER_NAMES "")
+set(MPCGEN_STAGEWISE_SOLVER_NAMES "")
 foreach(name IN LISTS MPCGEN_GENERATED_SOLVERS)
   if(MPCGEN_BUILD_SIMULATOR AND IS_DIRECTORY ${MPCGEN_GENERATED_DIR}/${name} AND EXISTS ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp)
     add_library(mpcgen_solver_${name} STATIC ${MPCGEN_GENERATED_DIR}/${name}/${name}.cpp)
@@ -20,7 +21,15 @@ foreach(name IN LISTS MPCGEN_GENERATED_SOLVERS)
     # Compiled on its own, as users compile it (and its .su file named after it), not in a unity batch.
     set_target_properties(mpcgen_solver_${name} PROPERTIES MPCGEN_SOLVER_NAME ${name}
                           MPCGEN_SOLVER_DIR ${MPCGEN_GENERATED_DIR}/${name} UNITY_BUILD OFF)
-    list(APPEND MPCGEN_SOLVER_NAMES ${name})
+    # The stage-wise solvers (solver.method: riccati_interior_point) have no condensed QP to
+    # export, time or compare by itself: the harness drives them through their own list.
+    file(READ ${MPCGEN_GENERATED_DIR}/${name}/${name}.json manifest)
+    string(JSON method ERROR_VARIABLE no_method GET "${manifest}" solver method)
+    if(method STREQUAL "riccati_interior_point")
+      list(APPEND MPCGEN_STAGEWISE_SOLVER_NAMES ${name})
+    else()
+      list(APPEND MPCGEN_SOLVER_NAMES ${name})
+    endif()
   endif()
 endforeach()
 

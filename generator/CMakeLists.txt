@@ -2,7 +2,8 @@
 add_subdirectory(symbolic)
 
 file(GLOB MPCGEN_TEMPLATE_FILES RELATIVE ${PROJECT_SOURCE_DIR}/templates
-     CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.mustache ${PROJECT_SOURCE_DIR}/templates/qp/*.inc)
+     CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.mustache ${PROJECT_SOURCE_DIR}/templates/stagewise/*.mustache
+     ${PROJECT_SOURCE_DIR}/templates/qp/*.inc)
 list(SORT MPCGEN_TEMPLATE_FILES)
 set(MPCGEN_TEMPLATE_PATHS "")
 foreach(name IN LISTS MPCGEN_TEMPLATE_FILES)

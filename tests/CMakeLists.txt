@@ -37,7 +37,7 @@ endforeach()
 if(MPCGEN_SANITIZE)
   set(sanitize_test_files "")
   add_custom_target(mpcgen_sanitize_tests)
-  foreach(test qp_test solver_test problem_class_test runtime_data_test constraint_rows_test
+  foreach(test qp_test riccati_ip_test solver_test problem_class_test runtime_data_test constraint_rows_test
                shifted_linearization_test racing_closed_loop_test)
     if(TARGET ${test})
       add_dependencies(mpcgen_sanitize_tests ${test})

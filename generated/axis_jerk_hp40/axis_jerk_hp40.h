@@ -63,6 +63,9 @@ constexpr Scalar kSamplingTime = 0.05;
 constexpr Scalar kStageDuration[kHorizon] = { 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05 };
 constexpr bool kUniformStages = true;
 constexpr bool kLinearModel = false;
+// solver.method: false = the condensed QP by the dual active-set method, true = the stage-wise QP
+// by the Riccati interior-point method (no warm start; iterations are interior-point steps).
+constexpr bool kStagewiseMethod = false;
 
 namespace state {
 constexpr int p = 0;
@@ -239,7 +242,7 @@ struct Info {
   int proximal_steps;      // regularised QP solves (iterations counts all of them)
 };
 
-// The dense QP solver every emitted solver contains (templates/qp/dual_active_set.inc).
+// The dense QP solver of the condensed QP (templates/qp/dual_active_set.inc).
 namespace qp {
 // ============================================================================================
 // Dense strictly convex QP: Goldfarb–Idnani dual active-set method (fixed sizes, no heap)
@@ -1834,6 +1837,7 @@ struct Traits {
   static constexpr bool kUniformStages = axis_jerk_hp40::kUniformStages;
   static Scalar stage_duration(int i) { return kStageDuration[i]; }
   static constexpr bool kLinearModel = axis_jerk_hp40::kLinearModel;
+  static constexpr bool kStagewiseMethod = axis_jerk_hp40::kStagewiseMethod;
   static const char* state_name(int i) { return kStateNames[i]; }
   static const char* input_name(int i) { return kInputNames[i]; }
   static const char* parameter_name(int i) { return kParameterNames[i]; }

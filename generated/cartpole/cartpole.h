@@ -66,6 +66,9 @@ constexpr Scalar kSamplingTime = 0.02;
 constexpr Scalar kStageDuration[kHorizon] = { 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 0.02 };
 constexpr bool kUniformStages = true;
 constexpr bool kLinearModel = false;
+// solver.method: false = the condensed QP by the dual active-set method, true = the stage-wise QP
+// by the Riccati interior-point method (no warm start; iterations are interior-point steps).
+constexpr bool kStagewiseMethod = false;
 
 namespace state {
 constexpr int x = 0;
@@ -237,7 +240,7 @@ struct Info {
   InvalidInput invalid_input;  // why the status is kInvalidInput (kNone otherwise)
 };
 
-// The dense QP solver every emitted solver contains (templates/qp/dual_active_set.inc).
+// The dense QP solver of the condensed QP (templates/qp/dual_active_set.inc).
 namespace qp {
 // ============================================================================================
 // Dense strictly convex QP: Goldfarb–Idnani dual active-set method (fixed sizes, no heap)
@@ -1828,6 +1831,7 @@ struct Traits {
   static constexpr bool kUniformStages = cartpole::kUniformStages;
   static Scalar stage_duration(int i) { return kStageDuration[i]; }
   static constexpr bool kLinearModel = cartpole::kLinearModel;
+  static constexpr bool kStagewiseMethod = cartpole::kStagewiseMethod;
   static const char* state_name(int i) { return kStateNames[i]; }
   static const char* input_name(int i) { return kInputNames[i]; }
   static const char* parameter_name(int i) { return kParameterNames[i]; }

@@ -72,6 +72,9 @@ constexpr Scalar kSamplingTime = 0.01;
 constexpr Scalar kStageDuration[kHorizon] = { 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01 };
 constexpr bool kUniformStages = true;
 constexpr bool kLinearModel = false;
+// solver.method: false = the condensed QP by the dual active-set method, true = the stage-wise QP
+// by the Riccati interior-point method (no warm start; iterations are interior-point steps).
+constexpr bool kStagewiseMethod = false;
 // solver.linearization: at the previous solution shifted by one stage (true) or at the reference.
 constexpr bool kShiftedLinearization = true;
 constexpr int kSqpIterations = 1;  // QP solves per solve(), re-linearised at each solution
@@ -251,7 +254,7 @@ struct Info {
   bool linearized_at_reference;  // the first QP was linearised at (zref_i, uref_i), not at a previous solution
 };
 
-// The dense QP solver every emitted solver contains (templates/qp/dual_active_set.inc).
+// The dense QP solver of the condensed QP (templates/qp/dual_active_set.inc).
 namespace qp {
 // ============================================================================================
 // Dense strictly convex QP: Goldfarb–Idnani dual active-set method (fixed sizes, no heap)
@@ -1847,6 +1850,7 @@ struct Traits {
   static constexpr bool kUniformStages = dyn_coupled_hp25_shifted::kUniformStages;
   static Scalar stage_duration(int i) { return kStageDuration[i]; }
   static constexpr bool kLinearModel = dyn_coupled_hp25_shifted::kLinearModel;
+  static constexpr bool kStagewiseMethod = dyn_coupled_hp25_shifted::kStagewiseMethod;
   static const char* state_name(int i) { return kStateNames[i]; }
   static const char* input_name(int i) { return kInputNames[i]; }
   static const char* parameter_name(int i) { return kParameterNames[i]; }

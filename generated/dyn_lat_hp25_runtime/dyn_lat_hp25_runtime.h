@@ -71,6 +71,9 @@ constexpr Scalar kSamplingTime = 0.01;
 constexpr Scalar kStageDuration[kHorizon] = { 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.01 };
 constexpr bool kUniformStages = true;
 constexpr bool kLinearModel = false;
+// solver.method: false = the condensed QP by the dual active-set method, true = the stage-wise QP
+// by the Riccati interior-point method (no warm start; iterations are interior-point steps).
+constexpr bool kStagewiseMethod = false;
 
 namespace state {
 constexpr int X = 0;
@@ -273,7 +276,7 @@ struct Info {
   InvalidInput invalid_input;  // why the status is kInvalidInput (kNone otherwise)
 };
 
-// The dense QP solver every emitted solver contains (templates/qp/dual_active_set.inc).
+// The dense QP solver of the condensed QP (templates/qp/dual_active_set.inc).
 namespace qp {
 // ============================================================================================
 // Dense strictly convex QP: Goldfarb–Idnani dual active-set method (fixed sizes, no heap)
@@ -1865,6 +1868,7 @@ struct Traits {
   static constexpr bool kUniformStages = dyn_lat_hp25_runtime::kUniformStages;
   static Scalar stage_duration(int i) { return kStageDuration[i]; }
   static constexpr bool kLinearModel = dyn_lat_hp25_runtime::kLinearModel;
+  static constexpr bool kStagewiseMethod = dyn_lat_hp25_runtime::kStagewiseMethod;
   static const char* state_name(int i) { return kStateNames[i]; }
   static const char* input_name(int i) { return kInputNames[i]; }
   static const char* parameter_name(int i) { return kParameterNames[i]; }

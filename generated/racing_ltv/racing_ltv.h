@@ -65,6 +65,9 @@ constexpr Scalar kSamplingTime = 0.05;
 constexpr Scalar kStageDuration[kHorizon] = { 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05 };
 constexpr bool kUniformStages = true;
 constexpr bool kLinearModel = true;
+// solver.method: false = the condensed QP by the dual active-set method, true = the stage-wise QP
+// by the Riccati interior-point method (no warm start; iterations are interior-point steps).
+constexpr bool kStagewiseMethod = false;
 
 namespace state {
 constexpr int s = 0;
@@ -328,7 +331,7 @@ struct Info {
   InvalidInput invalid_input;  // why the status is kInvalidInput (kNone otherwise)
 };
 
-// The dense QP solver every emitted solver contains (templates/qp/dual_active_set.inc).
+// The dense QP solver of the condensed QP (templates/qp/dual_active_set.inc).
 namespace qp {
 // ============================================================================================
 // Dense strictly convex QP: Goldfarb–Idnani dual active-set method (fixed sizes, no heap)
@@ -1919,6 +1922,7 @@ struct Traits {
   static constexpr bool kUniformStages = racing_ltv::kUniformStages;
   static Scalar stage_duration(int i) { return kStageDuration[i]; }
   static constexpr bool kLinearModel = racing_ltv::kLinearModel;
+  static constexpr bool kStagewiseMethod = racing_ltv::kStagewiseMethod;
   static const char* state_name(int i) { return kStateNames[i]; }
   static const char* input_name(int i) { return kInputNames[i]; }
   static const char* parameter_name(int i) { return kParameterNames[i]; }

@@ -23,6 +23,9 @@ enum class RuntimeKind { kLiteral, kHorizon, kStage };
 // Where the model is linearised: at the reference (zref_i, uref_i), or at the previous
 // solution shifted by one stage (real-time iteration), falling back to the reference.
 enum class Linearization { kReference, kShifted };
+// solver.method: the condensed QP in the inputs by the dual active-set method, or the stage-wise
+// QP (states kept) by an interior-point method with a Riccati recursion (linear in Hp).
+enum class QpMethod { kCondensedActiveSet, kRiccatiInteriorPoint };
 
 struct NamedConstant {
   std::string name;
@@ -122,6 +125,7 @@ struct SolverOptions {
   bool warm_start = true;
   Precision precision = Precision::kDouble;
   Linearization linearization = Linearization::kReference;
+  QpMethod method = QpMethod::kCondensedActiveSet;
   // QP solves per call of solve(): each one after the first re-linearises at the last solution.
   int sqp_iterations = 1;
   // Whether linearize() takes its point from the workspace (not always the reference).

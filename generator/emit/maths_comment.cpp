@@ -194,6 +194,13 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
     add("  P <- w Q + A'PA - A'PB (w R + B'PB)^-1 B'PA from P, with w = dt_{Hp-1} / Ts");
   }
   add("");
+  if (d.solver.method == QpMethod::kRiccatiInteriorPoint) {
+    add("Kept stage-wise (solver.method: riccati_interior_point): stage k's variables du_k = u_k - uref_k and x_k = z_k - zref_k");
+    add("(with p_k = u_{k-1}, p_0 = u_prev, appended when a rate row, the input-change cost or a held input needs it), the");
+    add("dynamics as equalities, each row on one stage, solved by a Mehrotra predictor-corrector interior-point method whose");
+    add("Newton steps are backward Riccati recursions over the stages: O(Hp) time and memory, no warm start.");
+    return out;
+  }
   if (ir.move_blocking) {
     add("Condensed into a dense QP in x = [s; w_0 .. w_{Nb-1}], w_b = u_b - uref_b (n = " + std::to_string(ir.num_variables) +
         ", m = " + std::to_string(ir.num_constraints) + " rows;");

@@ -63,6 +63,29 @@ TEST(Determinism, GeneratingTwiceInOneProcessGivesIdenticalBytes) {
   }
 }
 
+// The stage-wise method (solver.method: riccati_interior_point) of a thesis description: the same
+// bytes twice, the Riccati interior point instead of the condensed QP in them.
+TEST(Determinism, StagewiseMethodGivesIdenticalBytes) {
+  const TempDir scratch;
+  const fs::path source = fs::path(EXAMPLES_DIR) / "thesis" / "dyn_coupled_hp25.yaml";
+  std::string text = read_file(source);
+  const std::size_t at = text.find("\nsolver:\n");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + 9, "  method: riccati_interior_point\n");
+  const fs::path description = scratch / "dyn_coupled_hp25.yaml";
+  write_file(description, text);
+  const mpcgen::OutputSink first = mpcgen::generate_from_file(description.string());
+  const mpcgen::OutputSink second = mpcgen::generate_from_file(description.string());
+  EXPECT_EQ(first_difference(as_list(first.files()), as_list(second.files())), "") << "two generations in one process differ";
+  const std::string& header = first.files().at("dyn_coupled_hp25.h");
+  const std::string& source_file = first.files().at("dyn_coupled_hp25.cpp");
+  EXPECT_NE(header.find("constexpr bool kStagewiseMethod = true;"), std::string::npos);
+  EXPECT_NE(header.find("ocp::Ocp<kHorizon, kStageStates"), std::string::npos);
+  EXPECT_EQ(header.find("qp::DenseQp"), std::string::npos) << "a stage-wise solver carries no condensed QP";
+  EXPECT_NE(source_file.find("void assemble_stages(const Input& in, Workspace& ws)"), std::string::npos);
+  EXPECT_EQ(source_file.find("void condense("), std::string::npos);
+}
+
 // Separate processes (different addresses, so nothing may depend on pointer order or hashing
 // of addresses), a different folder for the description: still the same bytes, and the same
 // bytes as the in-process sink.

@@ -89,6 +89,43 @@ foreach(problem change_cost_applied change_cost_free rate_first_soft tracker_r0 
   mpcgen_strict_solver_checks(${problem} ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${problem})
 endforeach()
 
+# The Riccati interior-point method (solver.method: riccati_interior_point): twins of checked-in
+# solvers and of the problem-class problems, the same descriptions with the other method
+# (cmake/description_variants.cmake), against the condensed method and against Ipopt.
+function(mpcgen_stagewise_twin target description name)
+  mpcgen_description_variant(${CMAKE_CURRENT_BINARY_DIR}/twins/${name}_ipm.yaml FROM ${description} NAME ${name}_ipm
+                             METHOD riccati_interior_point)
+  mpcgen_add_solver(${target} DESCRIPTION ${CMAKE_CURRENT_BINARY_DIR}/twins/${name}_ipm.yaml)
+  mpcgen_strict_solver_checks(${name}_ipm ${CMAKE_CURRENT_BINARY_DIR}/mpcgen/${name}_ipm)
+endfunction()
+set(stagewise_twins dyn_coupled_hp25 dyn_coupled_hp25_row_soft dyn_coupled_hp25_runtime dyn_coupled_hp25_shifted
+                    dyn_lat_hp25_free kin_coupled_hp25 kin_lat_hp25_riccati kin_lat_hp25_float)
+if(MPCGEN_BUILD_SIMULATOR)
+  set(stagewise_solvers "")
+  foreach(name IN LISTS stagewise_twins)
+    file(GLOB_RECURSE description ${PROJECT_SOURCE_DIR}/examples/${name}.yaml)
+    list(LENGTH description found)
+    if(NOT found EQUAL 1)
+      message(FATAL_ERROR "tests/solver: expected one examples/**/${name}.yaml, found '${description}'")
+    endif()
+    mpcgen_stagewise_twin(test_solver_${name}_ipm ${description} ${name})
+    list(APPEND stagewise_solvers test_solver_${name}_ipm mpcgen_solver_${name})
+  endforeach()
+  add_executable(stagewise_test stagewise_test.cpp)
+  target_link_libraries(stagewise_test PRIVATE ${stagewise_solvers} GTest::gtest_main)
+  gtest_discover_tests(stagewise_test DISCOVERY_TIMEOUT 60)
+  if(TARGET no_allocation_test)
+    target_link_libraries(no_allocation_test PRIVATE test_solver_dyn_coupled_hp25_ipm test_solver_dyn_coupled_hp25_row_soft_ipm
+                                                     test_solver_kin_lat_hp25_float_ipm)
+  endif()
+endif()
+set(problem_class_twins change_cost_applied change_cost_free rate_first_soft tracker_r0 blocked_change_cost blocked_first_soft
+                        blocked_stages)
+foreach(problem IN LISTS problem_class_twins)
+  mpcgen_stagewise_twin(test_solver_${problem}_ipm ${CMAKE_CURRENT_SOURCE_DIR}/problems/${problem}.yaml ${problem})
+  target_link_libraries(problem_class_test PRIVATE test_solver_${problem}_ipm)
+endforeach()
+
 # Run-time problem data: runtime_data.yaml against its literal twin, Ipopt and bad data.
 foreach(problem runtime_data runtime_literal runtime_limits_only runtime_riccati runtime_riccati_literal runtime_per_row
                 runtime_per_row_literal)

@@ -5,8 +5,11 @@
 #include <new>
 #include <random>
 
+#include "dyn_coupled_hp25_ipm.h"
+#include "dyn_coupled_hp25_row_soft_ipm.h"
 #include "dyn_coupled_hp25_runtime.h"
 #include "dyn_lat_hp25_runtime.h"
+#include "kin_lat_hp25_float_ipm.h"
 #include "kin_lat_hp25_runtime.h"
 #include "racing_ltv.h"
 #include "scenario.h"
@@ -39,7 +42,8 @@ namespace {
 
 template <class T>
 class NoAllocationTest : public ::testing::Test {};
-// Every checked-in solver, and those whose weights (and limits) come at solve time.
+// Every checked-in solver, those whose weights (and limits) come at solve time, and stage-wise
+// (Riccati interior-point) twins written at build time.
 template <class... Extra>
 struct WithExtra;
 template <class... Ts, class... Extra>
@@ -47,7 +51,8 @@ struct WithExtra<::testing::Types<Ts...>, Extra...> {
   using type = ::testing::Types<Ts..., Extra...>;
 };
 using NoAllocationVariants = WithExtra<AllVariants, dyn_coupled_hp25_runtime::Traits, kin_lat_hp25_runtime::Traits,
-                                       dyn_lat_hp25_runtime::Traits>::type;
+                                       dyn_lat_hp25_runtime::Traits, dyn_coupled_hp25_ipm::Traits, dyn_coupled_hp25_row_soft_ipm::Traits,
+                                       kin_lat_hp25_float_ipm::Traits>::type;
 TYPED_TEST_SUITE(NoAllocationTest, NoAllocationVariants, VariantName);
 
 TYPED_TEST(NoAllocationTest, SolveAllocatesNothing) {

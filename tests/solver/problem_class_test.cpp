@@ -1,7 +1,7 @@
 // The problem-class options (input-change cost S, the first-step rate row applied / free /
 // soft, move blocking) against Ipopt on the textbook dense formulation of
 // tests/solver/mpc_reference.h, on >= 200 random instances per solver, with the new terms and
-// rows active.
+// rows active; each problem also with the Riccati interior-point method (the *_ipm twins).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +10,13 @@
 #include <type_traits>
 
 #include "blocked_as_control_horizon.h"
+#include "blocked_change_cost_ipm.h"
+#include "blocked_first_soft_ipm.h"
+#include "blocked_stages_ipm.h"
+#include "change_cost_applied_ipm.h"
+#include "change_cost_free_ipm.h"
+#include "rate_first_soft_ipm.h"
+#include "tracker_r0_ipm.h"
 #include "blocked_change_cost.h"
 #include "blocked_first_soft.h"
 #include "blocked_stages.h"
@@ -139,6 +146,23 @@ mpc_reference::Problem problem_of<tracker_r0_singular::Traits>() {
   return p;
 }
 
+// The same problems solved by the Riccati interior-point method (solver.method, written at build
+// time by cmake/description_variants.cmake).
+template <>
+mpc_reference::Problem problem_of<change_cost_applied_ipm::Traits>() { return problem_of<change_cost_applied::Traits>(); }
+template <>
+mpc_reference::Problem problem_of<change_cost_free_ipm::Traits>() { return problem_of<change_cost_free::Traits>(); }
+template <>
+mpc_reference::Problem problem_of<rate_first_soft_ipm::Traits>() { return problem_of<rate_first_soft::Traits>(); }
+template <>
+mpc_reference::Problem problem_of<tracker_r0_ipm::Traits>() { return problem_of<tracker_r0::Traits>(); }
+template <>
+mpc_reference::Problem problem_of<blocked_change_cost_ipm::Traits>() { return problem_of<blocked_change_cost::Traits>(); }
+template <>
+mpc_reference::Problem problem_of<blocked_first_soft_ipm::Traits>() { return problem_of<blocked_first_soft::Traits>(); }
+template <>
+mpc_reference::Problem problem_of<blocked_stages_ipm::Traits>() { return problem_of<blocked_stages::Traits>(); }
+
 // A perturbed planar double integrator per stage, a drifting reference, and a previous input
 // far enough from the optimum that the first-step rows and the change cost matter. With
 // `inputs_move_positions` false the inputs drive only the velocities (Euler), so the last input
@@ -190,7 +214,7 @@ class ProblemClassTest : public ::testing::Test {};
 using ProblemClassSolvers =
     ::testing::Types<change_cost_applied::Traits, change_cost_free::Traits, rate_first_soft::Traits, tracker_r0::Traits,
                      blocked_change_cost::Traits, blocked_first_soft::Traits, blocked_as_control_horizon::Traits,
-                     blocked_stages::Traits>;
+                     blocked_stages::Traits, change_cost_applied_ipm::Traits, change_cost_free_ipm::Traits, rate_first_soft_ipm::Traits, tracker_r0_ipm::Traits, blocked_change_cost_ipm::Traits, blocked_first_soft_ipm::Traits, blocked_stages_ipm::Traits>;
 struct SolverName {
   template <class T>
   static std::string GetName(int) { return T::kName; }
