@@ -105,6 +105,7 @@ add_library(mpcgen_bench STATIC
   src/nmpc_solver.cpp
   src/stress.cpp
   src/stress_run.cpp
+  src/horizon_sweep.cpp
   $<TARGET_OBJECTS:mpcgen_bench_variants>
   ${CMAKE_CURRENT_BINARY_DIR}/bench_registry.cpp
 )
@@ -120,6 +121,31 @@ foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
     target_link_libraries(mpcgen_bench_variants PUBLIC mpcgen_solver_${name})
   endif()
 endforeach()
+# The stage-wise solvers are timed only by the horizon sweep (src/horizon_sweep.cpp), beside the
+# condensed solvers of the same horizons.
+foreach(name IN LISTS MPCGEN_STAGEWISE_SOLVER_NAMES)
+  target_link_libraries(mpcgen_bench PUBLIC mpcgen_solver_${name})
+endforeach()
+# The horizon sweep's solvers: dyn_coupled_hp25's description at Hp = 25, 50, 100 with both QP
+# methods (Hp = 25 condensed is the checked-in solver), written at build time.
+if(TARGET mpcgen_solver_dyn_coupled_hp25)
+  set(sweep_description ${PROJECT_SOURCE_DIR}/examples/thesis/dyn_coupled_hp25.yaml)
+  foreach(hp 25 50 100)
+    foreach(method condensed_active_set riccati_interior_point)
+      set(name dyn_coupled_hp${hp})
+      if(method STREQUAL "riccati_interior_point")
+        string(APPEND name _ipm)
+      elseif(hp EQUAL 25)
+        continue()
+      endif()
+      mpcgen_description_variant(${CMAKE_CURRENT_BINARY_DIR}/horizon_sweep/${name}.yaml FROM ${sweep_description} NAME ${name}
+                                 PREDICTION ${hp} METHOD ${method})
+      mpcgen_add_solver(mpcbench_solver_${name} DESCRIPTION ${CMAKE_CURRENT_BINARY_DIR}/horizon_sweep/${name}.yaml)
+      target_compile_options(mpcbench_solver_${name} PRIVATE -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti)
+      target_link_libraries(mpcgen_bench PUBLIC mpcbench_solver_${name})
+    endforeach()
+  endforeach()
+endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
 target_compile_definitions(mpcgen_bench PRIVATE
   MPCBENCH_GENERATED_DIR="${MPCGEN_GENERATED_DIR}"
@@ -130,7 +156,7 @@ target_compile_definitions(mpcgen_bench PRIVATE
 target_compile_options(mpcgen_bench PRIVATE -Wall -Wextra)
 
 add_executable(mpcbench mpcbench.cpp)
-target_link_libraries(mpcbench PRIVATE mpcgen_bench CLI11::CLI11)
+target_link_libraries(mpcbench PRIVATE mpcgen_bench mpcgen_sweep CLI11::CLI11)
 target_compile_options(mpcbench PRIVATE -Wall -Wextra)
 
 # The NMPC reference (docs/benchmarks.md, "NMPC reference"): LTV solver vs. Ipopt NMPC in closed loop.

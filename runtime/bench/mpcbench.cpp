@@ -19,6 +19,8 @@
 
 #include "mpcbench/bench_driver.h"
 #include "mpcbench/calibration.h"
+#include "mpcbench/horizon_sweep.h"
+#include "mpcgen/sim/sweep/sweep_job.h"
 #include "mpcbench/stress_run.h"
 #include "mpcgen/sim/road/thesis_corner.h"
 #include "mpcgen/sim/thesis/thesis_report.h"
@@ -164,7 +166,28 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "with --stress: the seed of the instances")->needs(stress_option);
   app.add_option("--stress-failures", stress_failures, "with --stress: write every wrongly answered QP to DIR")
       ->needs(stress_option);
+  bool horizon_sweep = false;
+  int sweep_passes = 3;
+  auto* sweep_option = app.add_flag("--horizon-sweep", horizon_sweep,
+                                    "dyn_coupled at Hp = 25, 50, 100 with both QP methods (docs/benchmarks.md)");
+  app.add_option("--sweep-passes", sweep_passes, "with --horizon-sweep: replays of each closed loop (each step keeps its fastest)")
+      ->check(CLI::PositiveNumber)
+      ->needs(sweep_option);
   CLI11_PARSE(app, argc, argv);
+  if (horizon_sweep) {
+    try {
+      const auto rows = run_horizon_sweep(sweep_passes, max_time);
+      const std::string report = horizon_sweep_markdown(rows, command_line(argc, argv));
+      std::cout << report;
+      if (!markdown_file.empty()) mpcgen::sim::sweep::write_file_atomically(markdown_file, report);
+      int not_optimal = 0;
+      for (const auto& r : rows) not_optimal += r.not_optimal;
+      return not_optimal == 0 ? 0 : 1;
+    } catch (const std::exception& e) {
+      std::cerr << "mpcbench: " << e.what() << "\n";
+      return 1;
+    }
+  }
 
   auto benches = make_variant_benches();
   if (list) {

@@ -1,0 +1,152 @@
+#include "mpcbench/horizon_sweep.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "mpcbench/bench_driver.h"
+#include "mpcgen/sim/road/thesis_corner.h"
+#include "mpcgen/sim/thesis/thesis_runs.h"
+
+#if __has_include("dyn_coupled_hp100_ipm.h")
+#include "dyn_coupled_hp100.h"
+#include "dyn_coupled_hp100_ipm.h"
+#include "dyn_coupled_hp25.h"
+#include "dyn_coupled_hp25_ipm.h"
+#include "dyn_coupled_hp50.h"
+#include "dyn_coupled_hp50_ipm.h"
+#define MPCBENCH_HAS_HORIZON_SWEEP 1
+#endif
+
+namespace mpcbench {
+
+#ifdef MPCBENCH_HAS_HORIZON_SWEEP
+namespace {
+
+// The two solvers of one horizon share the Input layout (same model, horizon and parameters).
+template <class To, class From>
+void copy_input(const From& from, To& to) {
+  static_assert(sizeof(from.x0) == sizeof(to.x0) && sizeof(from.zref) == sizeof(to.zref) &&
+                    sizeof(from.uref) == sizeof(to.uref) && sizeof(from.u_prev) == sizeof(to.u_prev) &&
+                    sizeof(from.param) == sizeof(to.param),
+                "the two methods of one horizon must take the same Input");
+  std::memcpy(to.x0, from.x0, sizeof to.x0);
+  std::memcpy(to.zref, from.zref, sizeof to.zref);
+  std::memcpy(to.uref, from.uref, sizeof to.uref);
+  std::memcpy(to.u_prev, from.u_prev, sizeof to.u_prev);
+  std::memcpy(to.param, from.param, sizeof to.param);
+}
+
+const mpcgen::sim::ThesisRun& dyn_coupled_corner_run() {
+  for (const auto& run : mpcgen::sim::thesis_runs())
+    if (run.variant == "dyn_coupled_hp25" && run.table != "6.5.1" && run.table != "7.3.1" && run.table != "7.4.1") return run;
+  throw std::runtime_error("no thesis corner run of dyn_coupled_hp25");
+}
+
+// Replays `inputs` through solver T in closed-loop order (warm start as the loop had it), `passes`
+// times from a reset workspace; each step keeps its fastest time. plans[k] receives step k's plan.
+template <class T, class Input>
+HorizonSweepRow replay(const std::vector<Input>& inputs, int passes, std::vector<std::vector<double>>& plans) {
+  auto in = std::make_unique<typename T::Input>();
+  auto ws = std::make_unique<typename T::Workspace>();
+  auto sol = std::make_unique<typename T::Solution>();
+  typename T::Info info{};
+  const typename T::Settings settings = T::default_settings();
+  std::vector<double> best(inputs.size(), 1e300), iterations(inputs.size(), 0);
+  plans.assign(inputs.size(), {});
+  HorizonSweepRow row;
+  for (int pass = 0; pass < passes; ++pass) {
+    *ws = typename T::Workspace{};
+    T::reset(*ws);
+    int not_optimal = 0;
+    for (std::size_t k = 0; k < inputs.size(); ++k) {
+      copy_input(inputs[k], *in);
+      const auto start = Clock::now();
+      const auto status = T::solve(*in, settings, *ws, *sol, info);
+      const auto end = Clock::now();
+      best[k] = std::min(best[k], micros(start, end));
+      not_optimal += status != T::Status::kOptimal;
+      iterations[k] = info.iterations;
+      if (pass == 0) {
+        for (int i = 0; i < T::kHorizon; ++i)
+          for (int q = 0; q < T::kNumInputs; ++q) plans[k].push_back(static_cast<double>(sol->u[i][q]));
+      }
+    }
+    row.not_optimal = not_optimal;
+  }
+  row.variant = T::kName;
+  row.method = T::kStagewiseMethod ? "Riccati interior point" : "condensed active set";
+  row.horizon = T::kHorizon;
+  row.steps = static_cast<int>(inputs.size());
+  row.step_us = compute_stats(best);
+  row.iterations = compute_stats(iterations);
+  row.workspace_bytes = sizeof(typename T::Workspace);
+  return row;
+}
+
+template <class Condensed, class Stagewise>
+void sweep_horizon(int passes, double max_time, std::vector<HorizonSweepRow>& rows) {
+  static_assert(Condensed::kHorizon == Stagewise::kHorizon, "one horizon per pair");
+  const auto inputs = record_closed_loop<Condensed>(Condensed::kName, dyn_coupled_corner_run(), mpcgen::sim::make_thesis_corner(),
+                                                    {}, max_time);
+  std::vector<std::vector<double>> condensed_plans, stagewise_plans;
+  rows.push_back(replay<Condensed>(inputs, passes, condensed_plans));
+  HorizonSweepRow stagewise = replay<Stagewise>(inputs, passes, stagewise_plans);
+  for (std::size_t k = 0; k < inputs.size(); ++k)
+    for (std::size_t v = 0; v < condensed_plans[k].size(); ++v)
+      stagewise.max_input_difference = std::max(stagewise.max_input_difference, std::fabs(condensed_plans[k][v] - stagewise_plans[k][v]));
+  rows.push_back(stagewise);
+}
+
+}  // namespace
+
+std::vector<HorizonSweepRow> run_horizon_sweep(int passes, double max_time) {
+  std::vector<HorizonSweepRow> rows;
+  sweep_horizon<dyn_coupled_hp25::Traits, dyn_coupled_hp25_ipm::Traits>(passes, max_time, rows);
+  sweep_horizon<dyn_coupled_hp50::Traits, dyn_coupled_hp50_ipm::Traits>(passes, max_time, rows);
+  sweep_horizon<dyn_coupled_hp100::Traits, dyn_coupled_hp100_ipm::Traits>(passes, max_time, rows);
+  return rows;
+}
+#else
+std::vector<HorizonSweepRow> run_horizon_sweep(int, double) {
+  throw std::runtime_error("this build has no solvers of examples/long_horizon/ (generated/dyn_coupled_hp*_ipm)");
+}
+#endif
+
+std::string horizon_sweep_markdown(const std::vector<HorizonSweepRow>& rows, const std::string& command) {
+  std::ostringstream out;
+  out << "# " << command << "\n\n"
+      << "| Hp | method | variant | steps | not optimal | step median µs | p99 µs | p99/median | iterations median / max | "
+         "sizeof(Workspace) KiB | max |Δu| vs condensed |\n"
+      << "| ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  char line[512];
+  for (const auto& r : rows) {
+    std::snprintf(line, sizeof line, "| %d | %s | %s | %d | %d | %.1f | %.1f | %.2f | %.0f / %.0f | %.1f | %.1e |\n", r.horizon,
+                  r.method.c_str(), r.variant.c_str(), r.steps, r.not_optimal, r.step_us.median, r.step_us.p99,
+                  r.step_us.p99 / r.step_us.median, r.iterations.median, r.iterations.max,
+                  static_cast<double>(r.workspace_bytes) / 1024.0, r.max_input_difference);
+    out << line;
+  }
+  // The growth from Hp = 25 to Hp = 100 of each method, the measure of linear scaling.
+  for (const char* method : {"condensed active set", "Riccati interior point"}) {
+    const HorizonSweepRow *first = nullptr, *last = nullptr;
+    for (const auto& r : rows) {
+      if (r.method != method) continue;
+      if (!first || r.horizon < first->horizon) first = &r;
+      if (!last || r.horizon > last->horizon) last = &r;
+    }
+    if (!first || first == last) continue;
+    std::snprintf(line, sizeof line, "\n%s, Hp = %d -> %d: step median x%.2f, workspace x%.2f", method, first->horizon,
+                  last->horizon, last->step_us.median / first->step_us.median,
+                  static_cast<double>(last->workspace_bytes) / static_cast<double>(first->workspace_bytes));
+    out << line;
+  }
+  out << "\n";
+  return out.str();
+}
+
+}  // namespace mpcbench
