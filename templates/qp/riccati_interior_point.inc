@@ -103,7 +103,7 @@
 //   The polished point (t = max(c, 0), multipliers clipped to their sign) is accepted only if the
 //   KKT tests above hold at it and its KKT error is below the interior point's; else one
 //   active-set correction (sides with λ < 0 leave, violated sides enter) and another try, twice at
-//   most. A polish is tried once the KKT tests hold with 1e4·ε (again after each tenfold drop of
+//   most. A polish is tried once the KKT tests hold with 1e6·ε (again after each tenfold drop of
 //   the KKT error), at convergence, and for up to 4 interior-point iterations past it; a rejected
 //   polish restores the iterate. A polish is also tried where the interior point stops at
 //   max_iterations or loses its step (factorisation failure): accepted, the status is kOptimal.
@@ -719,7 +719,7 @@ struct OcpInteriorPoint {
 
   // The LQ solve for the linear terms lin_x, lin_u (and the dynamics residual re as offsets, or
   // none), into dx, du, dy.
-  static void lq_solve(const Problem& qp, Workspace& ws, bool offsets) {
+  static void lq_solve(const Problem& qp, Workspace& ws, bool offsets, bool costates = true) {
     for (int i = 0; i < NX; ++i) ws.p[N][i] = ws.lin_x[N][i];
     for (int k = N - 1; k >= 0; --k) {
       const Scalar(&pk1)[NX][NX] = ws.P[k + 1];
@@ -769,6 +769,7 @@ struct OcpInteriorPoint {
         const int i = ws.b_rows[k][m];
         for (int a = 0; a < NU; ++a) xn[i] += qp.B[k][i][a] * uk[a];
       }
+      if (!costates) continue;  // (the predictor's Δy is not used)
       Scalar* yn = ws.dy[k + 1];
       for (int i = 0; i < NX; ++i) {
         Scalar v = ws.p[k + 1][i];
@@ -879,17 +880,18 @@ struct OcpInteriorPoint {
 
   // One Newton solve (predictor, or corrector with σμ): Δz, Δy (LQ + Schur complement), then every
   // pair's step, and the largest α ∈ (0, 1] that keeps every pair ≥ 0. False if not finite.
-  static bool newton_step(const Problem& qp, Workspace& ws, bool corrector, Scalar sigma_mu, Scalar& alpha) {
+  static bool newton_step(const Problem& qp, Workspace& ws, bool corrector, Scalar sigma_mu, Scalar& alpha,
+                          bool costates = true) {
     linear_terms(qp, ws, corrector, sigma_mu);
-    reduced_solve(qp, ws);
+    reduced_solve(qp, ws, costates);
     for (int j = 0; j < NG; ++j) ws.dlamg[j] = -(ws.rcg[j] + ws.lamg[j] * ws.dg[j]) / ws.g[j];
-    return pair_steps(qp, ws, alpha);
+    return pair_steps(qp, ws, alpha, costates);
   }
 
   // The reduced Newton system for the linear terms lin_x, lin_u, lin_g and the dynamics offsets
   // re: Δz, Δy by the LQ solve, Δg by the Schur complement.
-  static void reduced_solve(const Problem& qp, Workspace& ws) {
-    lq_solve(qp, ws, true);
+  static void reduced_solve(const Problem& qp, Workspace& ws, bool costates = true) {
+    lq_solve(qp, ws, true, costates);
     if constexpr (NG > 0) {
       Scalar fz[Workspace::kNg];
       coupling_products(qp, ws, fz);
@@ -900,7 +902,7 @@ struct OcpInteriorPoint {
         for (int k = 0; k <= N; ++k) {
           for (int i = 0; i < NX; ++i) {
             ws.dx[k][i] += dgj * ws.Zx[j][k][i];
-            ws.dy[k][i] += dgj * ws.Zy[j][k][i];
+            if (costates) ws.dy[k][i] += dgj * ws.Zy[j][k][i];
           }
           if (k < N)
             for (int a = 0; a < NU; ++a) ws.du[k][a] += dgj * ws.Zu[j][k][a];
@@ -910,7 +912,7 @@ struct OcpInteriorPoint {
   }
 
   // Every pair's step from Δz, and the largest α ∈ (0, 1] that keeps every pair ≥ 0.
-  static bool pair_steps(const Problem& qp, Workspace& ws, Scalar& alpha) {
+  static bool pair_steps(const Problem& qp, Workspace& ws, Scalar& alpha, bool costates) {
     alpha = Scalar(1);
     for (int j = 0; j < NG; ++j) {
       limit(alpha, ws.g[j], ws.dg[j]);
@@ -945,7 +947,7 @@ struct OcpInteriorPoint {
       }
     }
     for (int k = 0; k <= N; ++k)
-      for (int i = 0; i < NX; ++i) size += abs(ws.dx[k][i]) + abs(ws.dy[k][i]);
+      for (int i = 0; i < NX; ++i) size += abs(ws.dx[k][i]) + (costates ? abs(ws.dy[k][i]) : Scalar(0));
     for (int j = 0; j < NG; ++j) size += abs(ws.dg[j]) + abs(ws.dlamg[j]);
     return finite(size);
   }
@@ -1103,7 +1105,7 @@ struct OcpInteriorPoint {
   static constexpr Scalar kSeparation = Scalar(100);
   static constexpr bool kPolish = !kFloat;  // (float: the polish would not reach below the tolerance)
   static constexpr int kPolishRetries = 4;
-  static constexpr Scalar kEarlyPolish = Scalar(1e4);     // polish tried from KKT tests with kEarlyPolish·tol
+  static constexpr Scalar kEarlyPolish = Scalar(1e6);     // polish tried from KKT tests with kEarlyPolish·tol
   static constexpr Scalar kPolishProgress = Scalar(0.1);  // and again after each tenfold drop of the KKT error
   static constexpr int kPolishCorrections = 2;
   static constexpr Scalar kPolishStall = Scalar(0.25);  // the violation must shrink by this per iteration  // active-set corrections of a rejected polish
@@ -1467,7 +1469,7 @@ struct OcpInteriorPoint {
       weights(qp, ws);
       bool ok = factorize(qp, ws);
       Scalar alpha = Scalar(1), alpha_max = Scalar(1);
-      if (ok) ok = newton_step(qp, ws, false, Scalar(0), alpha_max);  // predictor
+      if (ok) ok = newton_step(qp, ws, false, Scalar(0), alpha_max, ws.pairs == 0);  // predictor (Δy only if final)
       if (ok && ws.pairs > 0) {
         const Scalar ratio = ms.mu > Scalar(0) ? min(trial_mu(qp, ws, alpha_max) / ms.mu, Scalar(1)) : Scalar(0);
         ok = newton_step(qp, ws, true, ratio * ratio * ratio * ms.mu, alpha_max);  // corrector
