@@ -126,11 +126,11 @@ endforeach()
 foreach(name IN LISTS MPCGEN_STAGEWISE_SOLVER_NAMES)
   target_link_libraries(mpcgen_bench PUBLIC mpcgen_solver_${name})
 endforeach()
-# The horizon sweep's solvers: dyn_coupled_hp25's description at Hp = 25, 50, 100 with both QP
-# methods (Hp = 25 condensed is the checked-in solver), written at build time.
+# The horizon sweep's solvers: dyn_coupled_hp25's description at Hp = 25, 50, 100, 200 with both
+# QP methods (Hp = 25 condensed is the checked-in solver), written at build time.
 if(TARGET mpcgen_solver_dyn_coupled_hp25)
   set(sweep_description ${PROJECT_SOURCE_DIR}/examples/thesis/dyn_coupled_hp25.yaml)
-  foreach(hp 25 50 100)
+  foreach(hp 25 50 100 200)
     foreach(method condensed_active_set riccati_interior_point)
       set(name dyn_coupled_hp${hp})
       if(method STREQUAL "riccati_interior_point")

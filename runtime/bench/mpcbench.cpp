@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
   bool horizon_sweep = false;
   int sweep_passes = 3;
   auto* sweep_option = app.add_flag("--horizon-sweep", horizon_sweep,
-                                    "dyn_coupled at Hp = 25, 50, 100 with both QP methods (docs/benchmarks.md)");
+                                    "dyn_coupled at Hp = 25, 50, 100, 200 with both QP methods (docs/benchmarks.md)");
   app.add_option("--sweep-passes", sweep_passes, "with --horizon-sweep: replays of each closed loop (each step keeps its fastest)")
       ->check(CLI::PositiveNumber)
       ->needs(sweep_option);

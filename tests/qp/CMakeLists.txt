@@ -1,14 +1,19 @@
-# Tests and benchmark of the emitted dual active-set QP solver (templates/qp/dual_active_set.inc).
-# Needs GTest (find_package(GTest) + include(GoogleTest)) and the mpcgen_ipopt_reference target
-# (tests/reference) from the parent scope.
+# Tests and benchmark of the emitted QP solvers: the dual active-set method of the condensed QP
+# (templates/qp/dual_active_set.inc) and the Riccati interior point of the stage-wise QP
+# (templates/qp/riccati_interior_point.inc). Needs GTest (find_package(GTest) +
+# include(GoogleTest)) and the mpcgen_ipopt_reference target (tests/reference) from the parent scope.
 
-# The .inc compiled on its own with the warnings the emitted code must survive (double and float).
-add_library(mpcgen_qp_strict_check OBJECT strict_compile_check.cpp)
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(mpcgen_qp_strict_check PRIVATE
-    -Wall -Wextra -Wpedantic -Werror -Wdouble-promotion -Wconversion -Wshadow -Wold-style-cast
-    -Wfloat-equal -Wcast-qual -fno-exceptions -fno-rtti)
-endif()
+# A solver's .inc compiled on its own with the warnings the emitted code must survive (double and
+# float), as an object library the solver's test links.
+function(mpcgen_qp_strict_check target source)
+  add_library(${target} OBJECT ${source})
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE
+      -Wall -Wextra -Wpedantic -Werror -Wdouble-promotion -Wconversion -Wshadow -Wold-style-cast
+      -Wfloat-equal -Wcast-qual -fno-exceptions -fno-rtti)
+  endif()
+endfunction()
+mpcgen_qp_strict_check(mpcgen_qp_strict_check strict_compile_check.cpp)
 
 # (A sanitizer build leaves the strict compile out: it is a compile check, with nothing to run.)
 add_executable(qp_test dual_active_set_test.cpp dual_active_set_scaling_test.cpp soft_rows_test.cpp)
@@ -32,14 +37,8 @@ else()
   message(STATUS "Google Benchmark not found: qp_bench is not built")
 endif()
 
-# The Riccati interior-point OCP solver (templates/qp/riccati_interior_point.inc): its strict
-# compile check (double and float, the emitted code's warning set) and its tests against Ipopt.
-add_library(mpcgen_riccati_strict_check OBJECT riccati_strict_compile_check.cpp)
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(mpcgen_riccati_strict_check PRIVATE
-    -Wall -Wextra -Wpedantic -Werror -Wdouble-promotion -Wconversion -Wshadow -Wold-style-cast
-    -Wfloat-equal -Wcast-qual -fno-exceptions -fno-rtti)
-endif()
+# The Riccati interior-point solver: its strict compile check and its tests against Ipopt.
+mpcgen_qp_strict_check(mpcgen_riccati_strict_check riccati_strict_compile_check.cpp)
 add_executable(riccati_ip_test riccati_interior_point_test.cpp)
 if(NOT MPCGEN_SANITIZE)
   target_sources(riccati_ip_test PRIVATE $<TARGET_OBJECTS:mpcgen_riccati_strict_check>)

@@ -7,14 +7,17 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "mpcbench/bench_driver.h"
 #include "mpcgen/sim/road/thesis_corner.h"
 #include "mpcgen/sim/thesis/thesis_runs.h"
 
-#if __has_include("dyn_coupled_hp100_ipm.h")
+#if __has_include("dyn_coupled_hp200_ipm.h")
 #include "dyn_coupled_hp100.h"
 #include "dyn_coupled_hp100_ipm.h"
+#include "dyn_coupled_hp200.h"
+#include "dyn_coupled_hp200_ipm.h"
 #include "dyn_coupled_hp25.h"
 #include "dyn_coupled_hp25_ipm.h"
 #include "dyn_coupled_hp50.h"
@@ -109,6 +112,7 @@ std::vector<HorizonSweepRow> run_horizon_sweep(int passes, double max_time) {
   sweep_horizon<dyn_coupled_hp25::Traits, dyn_coupled_hp25_ipm::Traits>(passes, max_time, rows);
   sweep_horizon<dyn_coupled_hp50::Traits, dyn_coupled_hp50_ipm::Traits>(passes, max_time, rows);
   sweep_horizon<dyn_coupled_hp100::Traits, dyn_coupled_hp100_ipm::Traits>(passes, max_time, rows);
+  sweep_horizon<dyn_coupled_hp200::Traits, dyn_coupled_hp200_ipm::Traits>(passes, max_time, rows);
   return rows;
 }
 #else
@@ -131,19 +135,22 @@ std::string horizon_sweep_markdown(const std::vector<HorizonSweepRow>& rows, con
                   static_cast<double>(r.workspace_bytes) / 1024.0, r.max_input_difference);
     out << line;
   }
-  // The growth from Hp = 25 to Hp = 100 of each method, the measure of linear scaling.
+  // Each method's growth from Hp = 25 to 100 (the measure of linear scaling: x4 for a
+  // linear method) and from 100 to 200.
+  const auto at = [&rows](const char* method, int horizon) -> const HorizonSweepRow* {
+    for (const auto& r : rows)
+      if (r.method == method && r.horizon == horizon) return &r;
+    return nullptr;
+  };
   for (const char* method : {"condensed active set", "Riccati interior point"}) {
-    const HorizonSweepRow *first = nullptr, *last = nullptr;
-    for (const auto& r : rows) {
-      if (r.method != method) continue;
-      if (!first || r.horizon < first->horizon) first = &r;
-      if (!last || r.horizon > last->horizon) last = &r;
+    for (const auto& [from, to] : {std::pair<int, int>{25, 100}, std::pair<int, int>{100, 200}}) {
+      const HorizonSweepRow *a = at(method, from), *b = at(method, to);
+      if (!a || !b) continue;
+      std::snprintf(line, sizeof line, "\n%s, Hp = %d -> %d: step median x%.2f, workspace x%.2f", method, from, to,
+                    b->step_us.median / a->step_us.median,
+                    static_cast<double>(b->workspace_bytes) / static_cast<double>(a->workspace_bytes));
+      out << line;
     }
-    if (!first || first == last) continue;
-    std::snprintf(line, sizeof line, "\n%s, Hp = %d -> %d: step median x%.2f, workspace x%.2f", method, first->horizon,
-                  last->horizon, last->step_us.median / first->step_us.median,
-                  static_cast<double>(last->workspace_bytes) / static_cast<double>(first->workspace_bytes));
-    out << line;
   }
   out << "\n";
   return out.str();

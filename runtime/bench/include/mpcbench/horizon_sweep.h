@@ -1,5 +1,5 @@
 // The horizon sweep of docs/benchmarks.md (mpcbench --horizon-sweep): the dynamic coupled MPC
-// (examples/thesis/dyn_coupled_hp25.yaml) at Hp = 25, 50 and 100, each horizon's thesis-corner
+// (examples/thesis/dyn_coupled_hp25.yaml) at Hp = 25, 50, 100 and 200, each horizon's thesis-corner
 // closed loop recorded once with the condensed solver and replayed, step by step, through both
 // QP methods (the condensed dual active-set method, warm-started as in the loop, and the
 // stage-wise Riccati interior-point method of examples/long_horizon/).
