@@ -119,8 +119,15 @@ if(MPCGEN_BUILD_SIMULATOR)
                                                      test_solver_kin_lat_hp25_float_ipm)
   endif()
 endif()
-set(problem_class_twins change_cost_applied change_cost_free rate_first_soft tracker_r0 blocked_change_cost blocked_first_soft
-                        blocked_stages)
+# A sanitizer build keeps two twins (shared slacks, a soft first step, move blocking, unequal
+# stages, S): the others run the same emitted code and would add a third to its problem-class time.
+if(MPCGEN_SANITIZE)
+  set(problem_class_twins rate_first_soft blocked_stages)
+else()
+  set(problem_class_twins change_cost_applied change_cost_free rate_first_soft tracker_r0 blocked_change_cost
+                          blocked_first_soft blocked_stages)
+  target_compile_definitions(problem_class_test PRIVATE MPCGEN_ALL_PROBLEM_CLASS_TWINS)
+endif()
 foreach(problem IN LISTS problem_class_twins)
   mpcgen_stagewise_twin(test_solver_${problem}_ipm ${CMAKE_CURRENT_SOURCE_DIR}/problems/${problem}.yaml ${problem})
   target_link_libraries(problem_class_test PRIVATE test_solver_${problem}_ipm)

@@ -10,13 +10,15 @@
 #include <type_traits>
 
 #include "blocked_as_control_horizon.h"
+#include "blocked_stages_ipm.h"
+#include "rate_first_soft_ipm.h"
+#ifdef MPCGEN_ALL_PROBLEM_CLASS_TWINS  // (a sanitizer build has two twins)
 #include "blocked_change_cost_ipm.h"
 #include "blocked_first_soft_ipm.h"
-#include "blocked_stages_ipm.h"
 #include "change_cost_applied_ipm.h"
 #include "change_cost_free_ipm.h"
-#include "rate_first_soft_ipm.h"
 #include "tracker_r0_ipm.h"
+#endif
 #include "blocked_change_cost.h"
 #include "blocked_first_soft.h"
 #include "blocked_stages.h"
@@ -148,18 +150,20 @@ mpc_reference::Problem problem_of<tracker_r0_singular::Traits>() {
 
 // The same problems solved by the Riccati interior-point method (solver.method, written at build
 // time by cmake/description_variants.cmake).
+#ifdef MPCGEN_ALL_PROBLEM_CLASS_TWINS
 template <>
 mpc_reference::Problem problem_of<change_cost_applied_ipm::Traits>() { return problem_of<change_cost_applied::Traits>(); }
 template <>
 mpc_reference::Problem problem_of<change_cost_free_ipm::Traits>() { return problem_of<change_cost_free::Traits>(); }
-template <>
-mpc_reference::Problem problem_of<rate_first_soft_ipm::Traits>() { return problem_of<rate_first_soft::Traits>(); }
 template <>
 mpc_reference::Problem problem_of<tracker_r0_ipm::Traits>() { return problem_of<tracker_r0::Traits>(); }
 template <>
 mpc_reference::Problem problem_of<blocked_change_cost_ipm::Traits>() { return problem_of<blocked_change_cost::Traits>(); }
 template <>
 mpc_reference::Problem problem_of<blocked_first_soft_ipm::Traits>() { return problem_of<blocked_first_soft::Traits>(); }
+#endif
+template <>
+mpc_reference::Problem problem_of<rate_first_soft_ipm::Traits>() { return problem_of<rate_first_soft::Traits>(); }
 template <>
 mpc_reference::Problem problem_of<blocked_stages_ipm::Traits>() { return problem_of<blocked_stages::Traits>(); }
 
@@ -214,7 +218,11 @@ class ProblemClassTest : public ::testing::Test {};
 using ProblemClassSolvers =
     ::testing::Types<change_cost_applied::Traits, change_cost_free::Traits, rate_first_soft::Traits, tracker_r0::Traits,
                      blocked_change_cost::Traits, blocked_first_soft::Traits, blocked_as_control_horizon::Traits,
-                     blocked_stages::Traits, change_cost_applied_ipm::Traits, change_cost_free_ipm::Traits, rate_first_soft_ipm::Traits, tracker_r0_ipm::Traits, blocked_change_cost_ipm::Traits, blocked_first_soft_ipm::Traits, blocked_stages_ipm::Traits>;
+                     blocked_stages::Traits, rate_first_soft_ipm::Traits, blocked_stages_ipm::Traits
+#ifdef MPCGEN_ALL_PROBLEM_CLASS_TWINS
+                     , change_cost_applied_ipm::Traits, change_cost_free_ipm::Traits, tracker_r0_ipm::Traits, blocked_change_cost_ipm::Traits, blocked_first_soft_ipm::Traits
+#endif
+                     >;
 struct SolverName {
   template <class T>
   static std::string GetName(int) { return T::kName; }
