@@ -87,11 +87,12 @@ TYPED_TEST(StagewiseTwinTest, PlansMatchTheCondensedMethod) {
   using S = typename TypeParam::Stagewise;
   static_assert(S::kStagewiseMethod && !C::kStagewiseMethod, "a condensed solver and its stage-wise twin");
   // Double: the interior point's active-set polish gives the condensed method's solution to
-  // rounding level (1e-9 leaves room for the conditioning of the tube rows). Float: no polish, and
+  // rounding level (largest seen 8.4e-10 on dyn_coupled_hp25, whose tube rows are the worst
+  // conditioned; 5e-9 leaves room for another compiler's rounding). Float: no polish, and
   // an interior point stops about sqrt(eps) from the active bounds: within 1e-2 of the float
   // condensed method, whose own error is 1e-4 (embed.FloatAgreement).
   constexpr bool single = sizeof(typename S::Scalar) < sizeof(double);
-  const double tolerance = single ? 1e-2 : 1e-9;
+  const double tolerance = single ? 1e-2 : 5e-9;
   static typename C::Workspace cws{};
   static typename S::Workspace sws{};
   static typename S::Input sin{};
@@ -103,6 +104,7 @@ TYPED_TEST(StagewiseTwinTest, PlansMatchTheCondensedMethod) {
   S::reset(sws);
   std::mt19937 rng(3);
   int compared = 0, most_iterations = 0, slack_positive = 0;
+  double largest_difference = 0;  // |Δu| / max(1, max |u|), the quantity the tolerance bounds
   for (int trial = 0; trial < test_instances(100); ++trial) {
     scenario::Builder<C> b;
     b.build(rng);
@@ -122,6 +124,7 @@ TYPED_TEST(StagewiseTwinTest, PlansMatchTheCondensedMethod) {
     for (int i = 0; i < C::kHorizon; ++i) {
       for (int q = 0; q < C::kNumInputs; ++q) {
         ASSERT_NEAR(ssol.u[i][q], csol.u[i][q], tolerance * scale) << "u_" << i << "[" << q << "], trial " << trial;
+        largest_difference = std::max(largest_difference, std::fabs(static_cast<double>(ssol.u[i][q] - csol.u[i][q])) / scale);
       }
     }
     for (int i = 0; i <= C::kHorizon; ++i) {
@@ -137,8 +140,8 @@ TYPED_TEST(StagewiseTwinTest, PlansMatchTheCondensedMethod) {
   }
   // (The float condensed solver reaches its tolerance on fewer of these hard instances.)
   EXPECT_GE(compared, test_instances(100) * (single ? 1 : 3) / (single ? 2 : 4));
-  std::printf("[ %s ] %d instances compared, at most %d interior-point iterations, a soft set violated in %d\n", S::kName,
-              compared, most_iterations, slack_positive);
+  std::printf("[ %s ] %d instances compared, largest scaled |du| %.1e, at most %d interior-point iterations, a soft set "
+              "violated in %d\n", S::kName, compared, largest_difference, most_iterations, slack_positive);
 }
 
 // Deadline mode: the fallback plan holds the hard input bounds and rates like an optimal plan.
