@@ -191,12 +191,14 @@ Json ir_to_json(const ProblemIR& ir) {
     j["solver"]["linearization"] = d.solver.linearization == Linearization::kShifted ? "shifted" : "reference";
     j["solver"]["sqp_iterations"] = d.solver.sqp_iterations;
   }
-  if (d.solver.method == QpMethod::kRiccatiInteriorPoint) j["solver"]["method"] = "riccati_interior_point";
+  if (d.solver.method == QpMethod::kRiccatiInteriorPoint) {
+    j["solver"]["method"] = "riccati_interior_point";
+    // The storage model counts the condensed QP's layout; a stage-wise solver's Workspace is
+    // measured by sizeof (mpcbench --horizon-sweep) instead.
+    return j;
+  }
   // The static part of the footprint follows from the description; the stack of solve(), the
   // .text bytes and the compile time depend on the compiler and are measured by mpcbench.
-  // The storage model counts the condensed QP's layout; a stage-wise solver's Workspace is
-  // measured by sizeof (mpcbench --horizon-sweep) instead.
-  if (d.solver.method == QpMethod::kRiccatiInteriorPoint) return j;
   const SolverStorage storage = solver_storage(ir);
   j["footprint"] = {{"workspace_bytes", storage.workspace_bytes},
                     {"scalar_bytes", storage.scalar_bytes},

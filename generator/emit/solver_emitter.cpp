@@ -61,19 +61,18 @@ class Emitter {
   // per input-row spec, hard bound and state-row spec (the most any stage has), the state rows
   // again on z_Hp.
   void add_method(data& t) const {
-    const bool stagewise = d_.solver.method == QpMethod::kRiccatiInteriorPoint;
+    const bool stagewise = stagewise_method();
     t.set("condensed_method", section(!stagewise));
     t.set("stagewise_method", section(stagewise));
     t.set("stagewise_flag", flag(stagewise));
     t.set("condensed_semidefinite", section(!stagewise && d_.R_singular));
-    bool rates = d_.S.size > 0 || ir_.control_horizon < ir_.horizon || ir_.move_blocking;
-    for (const auto& r : ir_.input_rows) rates = rates || r.is_rate;
-    for (const auto& r : ir_.first_step_rows) rates = rates || r.is_rate;
-    t.set("carries_previous", section(rates));
-    t.set("stage_states", std::to_string(ir_.nx + (rates ? ir_.nu : 0)));
+    bool carries_previous = d_.S.size > 0 || ir_.control_horizon < ir_.horizon || ir_.move_blocking;
+    for (const auto& r : ir_.input_rows) carries_previous = carries_previous || r.is_rate;
+    for (const auto& r : ir_.first_step_rows) carries_previous = carries_previous || r.is_rate;
+    t.set("carries_previous", section(carries_previous));
+    t.set("stage_states", std::to_string(ir_.nx + (carries_previous ? ir_.nu : 0)));
     int box = 0;
-    for (int u = 0; u < ir_.nu; ++u)
-      box += ir_.input_lower[static_cast<std::size_t>(u)] > -1e20 || ir_.input_upper[static_cast<std::size_t>(u)] < 1e20;
+    for (int u = 0; u < ir_.nu; ++u) box += has_input_box(u);
     const std::size_t input_rows = std::max(ir_.input_rows.size(), ir_.distinct_first_step ? ir_.first_step_rows.size() : 0);
     t.set("stage_rows", std::to_string(input_rows + static_cast<std::size_t>(box) + ir_.state_rows.size()));
     t.set("terminal_stage_rows", std::to_string(ir_.state_rows.size()));
@@ -124,8 +123,7 @@ class Emitter {
     t.set("parameter_names", quoted_list(d_.model.parameters));
     t.set("linear_inputs", ir_.is_linear() ? data(data::type::bool_true) : data(data::type::bool_false));
     t.set("nonlinear_model", ir_.is_linear() ? data(data::type::bool_false) : data(data::type::bool_true));
-    t.set("qp_solver", embedded_template(d_.solver.method == QpMethod::kRiccatiInteriorPoint ? "qp/riccati_interior_point.inc"
-                                                                                            : "qp/dual_active_set.inc"));
+    t.set("qp_solver", embedded_template(stagewise_method() ? "qp/riccati_interior_point.inc" : "qp/dual_active_set.inc"));
     t.set("terminal_riccati", section(d_.terminal_riccati_stages > 0));
     t.set("semidefinite", d_.R_singular ? data(data::type::bool_true) : data(data::type::bool_false));
     const RuntimeDataCode runtime = runtime_data_code(ir_);
@@ -182,7 +180,7 @@ class Emitter {
     add_soft_sets(t);
     data box{data::type::list};
     for (int u = 0; u < ir_.nu; ++u) {
-      if (ir_.input_lower[static_cast<std::size_t>(u)] <= -1e20 && ir_.input_upper[static_cast<std::size_t>(u)] >= 1e20) continue;
+      if (!has_input_box(u)) continue;
       data item;
       item.set("input", std::to_string(u));
       item.set("lower", box_limit(ir_, u, false));
@@ -206,9 +204,8 @@ class Emitter {
     t.set("general_checks", lines_list(general_.checks));
     t.set("constraint_defaults", lines_list(general_.defaults));
     add_linearization(t);
-    const bool stagewise = d_.solver.method == QpMethod::kRiccatiInteriorPoint;
-    t.set("stagewise_internals", stagewise ? render_template("stagewise/stage_rows.cpp.mustache", t) : std::string());
-    t.set("stagewise_public", stagewise ? render_template("stagewise/stage_qp.cpp.mustache", t) : std::string());
+    t.set("stagewise_internals", stagewise_method() ? render_template("stagewise/stage_rows.cpp.mustache", t) : std::string());
+    t.set("stagewise_public", stagewise_method() ? render_template("stagewise/stage_qp.cpp.mustache", t) : std::string());
     return t;
   }
 
@@ -220,6 +217,13 @@ class Emitter {
   GeneralRowsCode general_;
 
   std::string literal(double v) const { return cpp_literal(v, precision_); }
+
+  bool stagewise_method() const { return d_.solver.method == QpMethod::kRiccatiInteriorPoint; }
+
+  // Whether input u has a hard bound (a box bound of the condensed QP, a row of the stage-wise one).
+  bool has_input_box(int u) const {
+    return ir_.input_lower[static_cast<std::size_t>(u)] > -1e20 || ir_.input_upper[static_cast<std::size_t>(u)] < 1e20;
+  }
 
   std::string literal_list(const std::vector<double>& values) const {
     std::string out;
