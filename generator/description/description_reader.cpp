@@ -735,22 +735,13 @@ class Reader {
     if (solver.has("method")) read_method(solver.get("method"), d);
   }
 
-  // solver.method. The Riccati interior-point method keeps the stage structure, so it takes the
-  // rows that live on one stage; general and terminal rows are the condensed method's for now.
+  // solver.method: the condensed dense active-set method or the Riccati interior-point method on
+  // the stage-wise QP; both take the whole problem class.
   void read_method(const YAML::Node& n, Description& d) {
     const std::string m = scalar(file_, n, "solver.method");
     if (m == "condensed_active_set") d.solver.method = QpMethod::kCondensedActiveSet;
     else if (m == "riccati_interior_point") d.solver.method = QpMethod::kRiccatiInteriorPoint;
     else throw DescriptionError(text_location_of(file_, n), "expected 'solver.method' to be 'condensed_active_set' or 'riccati_interior_point', got '" + m + "'");
-    if (d.solver.method != QpMethod::kRiccatiInteriorPoint) return;
-    const Constraints& c = d.constraints;
-    const char* unsupported = !c.general.empty() ? "constraints.general"
-                              : !c.terminal_general.empty() ? "constraints.terminal_general"
-                              : !c.terminal_bounds.empty() ? "constraints.terminal_bounds"
-                              : !c.terminal_equality.empty() ? "constraints.terminal_equality" : nullptr;
-    if (unsupported != nullptr)
-      throw DescriptionError(text_location_of(file_, n), std::string("'solver.method: riccati_interior_point' does not support ") + unsupported +
-                                                             " yet; use 'condensed_active_set'");
   }
 
   // solver.linearization and solver.sqp_iterations. A linear model's A_i, B_i, c_i come from the

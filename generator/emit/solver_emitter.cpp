@@ -58,8 +58,8 @@ class Emitter {
 
   // solver.method, and the stage-wise QP's sizes (templates/stagewise/): the carried input p_k
   // whenever a row or cost compares u_k with the input before it or a stage holds it, one row
-  // per input-row spec, hard bound and state-row spec (the most any stage has), the state rows
-  // again on z_Hp.
+  // per input-row spec, hard bound, state-row spec and general row (the most any stage has), the
+  // state rows and the terminal rows on z_Hp.
   void add_method(data& t) const {
     const bool stagewise = stagewise_method();
     t.set("condensed_method", section(!stagewise));
@@ -74,8 +74,9 @@ class Emitter {
     int box = 0;
     for (int u = 0; u < ir_.nu; ++u) box += has_input_box(u);
     const std::size_t input_rows = std::max(ir_.input_rows.size(), ir_.distinct_first_step ? ir_.first_step_rows.size() : 0);
-    t.set("stage_rows", std::to_string(input_rows + static_cast<std::size_t>(box) + ir_.state_rows.size()));
-    t.set("terminal_stage_rows", std::to_string(ir_.state_rows.size()));
+    const std::size_t general_rows = std::max(ir_.general_rows.size(), ir_.general_first_rows.size());
+    t.set("stage_rows", std::to_string(input_rows + static_cast<std::size_t>(box) + ir_.state_rows.size() + general_rows));
+    t.set("terminal_stage_rows", std::to_string(ir_.state_rows.size() + ir_.terminal_rows.size()));
     t.set("assemble", stagewise ? "assemble_stages" : "condense");
   }
 
@@ -204,6 +205,7 @@ class Emitter {
     t.set("general_checks", lines_list(general_.checks));
     t.set("constraint_defaults", lines_list(general_.defaults));
     add_linearization(t);
+    if (stagewise_method()) add_stagewise_rows(t);
     t.set("stagewise_internals", stagewise_method() ? render_template("stagewise/stage_rows.cpp.mustache", t) : std::string());
     t.set("stagewise_public", stagewise_method() ? render_template("stagewise/stage_qp.cpp.mustache", t) : std::string());
     return t;
@@ -326,6 +328,46 @@ class Emitter {
       input_rows.push_back(item);
     }
     return input_rows;
+  }
+
+  // The general rows (constraints.general: stage 0 keeps those with input columns) and the rows
+  // on z_Hp (constraints.terminal_*) as the stage-wise template writes them, one call per row.
+  void add_stagewise_rows(data& t) const {
+    const auto general_list = [&](const std::vector<GeneralRowSpec>& rows) {
+      data list{data::type::list};
+      for (const auto& r : rows) {
+        data item;
+        item.set("row", std::to_string(r.row));
+        item.set("slack", std::to_string(r.slack));
+        item.set("soft_set", std::to_string(r.soft_set));
+        list.push_back(item);
+      }
+      return list;
+    };
+    t.set("stage_general", section(ir_.has_general()));
+    t.set("stage0_general_rows", general_list(ir_.general_first_rows));
+    t.set("stage_general_rows", general_list(ir_.general_rows));
+    const TerminalEquality& equality = d_.constraints.terminal_equality;
+    t.set("stage_terminal_general", section(!d_.constraints.terminal_general.empty()));
+    t.set("stage_terminal_equality", section(!equality.empty()));
+    t.set("terminal_target", equality.to_reference ? "in.zref[kHorizon][state]" : "in.terminal_target[state]");
+    data rows{data::type::list};
+    for (const auto& r : ir_.terminal_rows) {
+      data item;
+      item.set("is_bound", section(r.kind == TerminalKind::kBound));
+      item.set("is_general", section(r.kind == TerminalKind::kGeneral));
+      item.set("is_equality", section(r.kind == TerminalKind::kEquality));
+      item.set("state", std::to_string(r.state));
+      item.set("lower", literal(r.lower));
+      item.set("upper", literal(r.upper));
+      if (r.kind == TerminalKind::kGeneral) {
+        item.set("row", std::to_string(ir_.terminal_general_rows[static_cast<std::size_t>(r.general)].row));
+      }
+      item.set("slack", std::to_string(r.slack));
+      item.set("soft_set", std::to_string(r.soft_set));
+      rows.push_back(item);
+    }
+    t.set("stage_terminal_rows", rows);
   }
 
   // solver.linearization / solver.sqp_iterations: the reference with one QP emits no point at all.

@@ -17,7 +17,9 @@
 //
 //   Every finite side is one inequality cᵢ(z) ≥ 0 with sign σ = +1 (lower) or −1 (upper):
 //        cᵢ = σ(valueᵢ − boundᵢ) [+ gⱼ | + vᵢ],   valueᵢ = Cₖ[i]xₖ + Dₖ[i]uₖ,
-//   and vᵢ ≥ 0, gⱼ ≥ 0 are inequalities too (their slack is the variable itself). z = (u₀, x₁, …,
+//   A hard row with lower = upper (an equality) has no interior; its sides are moved apart by
+//   ε_eq·(1 + |bound|) each (ε_eq = 1e-11 double, 1e-6 float: below the tolerance, above rounding).
+//   vᵢ ≥ 0, gⱼ ≥ 0 are inequalities too (their slack is the variable itself). z = (u₀, x₁, …,
 //   x_N, g, v). With slacks tᵢ ≥ 0 and multipliers λᵢ ≥ 0 (m pairs in all), the KKT conditions are
 //        r_d = ∇J(z) + J_eᵀy − Gᵀλ = 0      (dual: Lagrangian gradient, y the costates)
 //        r_e = Aₖxₖ + Bₖuₖ + bₖ − xₖ₊₁ = 0   (dynamics)
@@ -72,7 +74,8 @@
 //     3. predictor (affine) step: r_c = tλ; α_aff = largest step in [0, 1] keeping t, λ ≥ 0;
 //        μ_aff = (t + α_aff Δt)ᵀ(λ + α_aff Δλ)/m, centring σ = (μ_aff/μ)³;
 //     4. corrector: r_c = tλ + Δt_affΔλ_aff − σμ, same factorisation;
-//     5. one step length α = min(1, τ·α_max), τ = max(0.995, 1 − μ), for primal and dual alike.
+//     5. one step length α = min(1, τ·α_max), τ = max(0.995, 1 − μ) (0.995 with equality rows),
+//        for primal and dual alike.
 //   Start (Mehrotra's heuristic): z = 0, y = 0, t = λ = 1, g = v = 1; one affine full step; then
 //   the slacks and multipliers are shifted to be positive and balanced:
 //        δt = max(−1.5·min t, 0), δλ = max(−1.5·min λ, 0),
@@ -210,6 +213,7 @@ struct OcpWorkspace {
   int a_rows[N][NX], a_cols[N][NX], b_rows[N][NX];
   int a_row_count[N], a_col_count[N], b_row_count[N];
   Scalar alpha;  // the last step length (the polish reads the last step's rates off it)
+  bool has_equality;  // some hard row has lower = upper (the step length rule differs)
   int pairs;  // m: number of complementarity pairs
 };
 
@@ -226,6 +230,7 @@ struct OcpInteriorPoint {
   static constexpr Scalar kPivot = Scalar(100) * kEpsilon;  // Cholesky pivot ≤ kPivot·scale: singular
   static constexpr Scalar kRegularization = kFloat ? Scalar(3.4526698e-04) : Scalar(1.4901161193847656e-08);
   static constexpr Scalar kFractionToBoundary = Scalar(0.995);
+  static constexpr Scalar kEqualityRelaxation = kFloat ? Scalar(1e-6) : Scalar(1e-11);  // see row()
 
   static Scalar abs(Scalar v) { return std::fabs(v); }
   static Scalar max(Scalar a, Scalar b) { return a > b ? a : b; }
@@ -254,6 +259,15 @@ struct OcpInteriorPoint {
       rw = {qp.CN[i], nullptr, {qp.lowerN[i], qp.upperN[i]}, qp.penaltyN[i], qp.slackN[i], Kind::kHard};
     }
     rw.kind = rw.slack >= 0 ? Kind::kSlack : (rw.penalty > Scalar(0) ? Kind::kSoft : Kind::kHard);
+    // A hard equality (lower = upper) has no interior: both sides' slacks would have to reach
+    // rounding level together, and the step is lost there. Its sides move apart by
+    // kEqualityRelaxation·(1 + |bound|) each, below the tolerance and well above rounding (as
+    // Ipopt's bound_relax_factor does for bounds).
+    if (rw.kind == Kind::kHard && finite_bound(rw.bound[0]) && !(rw.bound[0] < rw.bound[1]) && !(rw.bound[0] > rw.bound[1])) {
+      const Scalar widen = kEqualityRelaxation * (Scalar(1) + abs(rw.bound[0]));
+      rw.bound[0] -= widen;
+      rw.bound[1] += widen;
+    }
     return rw;
   }
   static Scalar row_value(const Row& rw, const Scalar* x, const Scalar* u) {
@@ -586,6 +600,14 @@ struct OcpInteriorPoint {
 
   // The nonzero rows and columns of every A_k and the nonzero rows of every B_k.
   static void structure(const Problem& qp, Workspace& ws) {
+    ws.has_equality = false;
+    for (int k = 0; k <= N; ++k) {
+      for (int i = 0; i < rows_at(k); ++i) {
+        const Row rw = row(qp, k, i);
+        ws.has_equality = ws.has_equality || (rw.kind == Kind::kHard && finite_bound(rw.bound[0]) && finite_bound(rw.bound[1]) &&
+                                              rw.bound[1] - rw.bound[0] <= Scalar(3) * kEqualityRelaxation * (Scalar(1) + abs(rw.bound[0])));
+      }
+    }
     for (int k = 0; k < N; ++k) {
       int na = 0, nc = 0, nb = 0;
       for (int i = 0; i < NX; ++i) {
@@ -1473,8 +1495,13 @@ struct OcpInteriorPoint {
       if (ok && ws.pairs > 0) {
         const Scalar ratio = ms.mu > Scalar(0) ? min(trial_mu(qp, ws, alpha_max) / ms.mu, Scalar(1)) : Scalar(0);
         ok = newton_step(qp, ws, true, ratio * ratio * ratio * ms.mu, alpha_max);  // corrector
-        // Fraction to the boundary 0.995, closer (1 − μ) once μ is small.
-        alpha = min(Scalar(1), max(kFractionToBoundary, Scalar(1) - ms.mu) * alpha_max);
+        // Fraction to the boundary 0.995, closer (1 − μ) once μ is small, except with equality
+        // rows (see kEqualityRelaxation): both sides of one have slacks within 2ε_eq of zero, so
+        // their Σ = λ/t is large from the start, and 1 − μ lets it reach 1e20 and more in one step;
+        // rows that pin a stage's state in more directions than it has inputs (terminal
+        // equalities and bounds) then leave P indefinite in Qe − SeᵀRe⁻¹Se.
+        const Scalar tau = ws.has_equality ? kFractionToBoundary : max(kFractionToBoundary, Scalar(1) - ms.mu);
+        alpha = min(Scalar(1), tau * alpha_max);
       }
       if (!ok) {
         if (converged_at >= 0) return OcpStatus::kOptimal;
