@@ -69,6 +69,7 @@ set(MPCGEN_SIM_VARIANTS
   kin_lat_hp25_runtime
   dyn_lat_hp25_runtime
   dyn_coupled_hp25_shifted
+  dyn_coupled_hp100_ipm
 )
 
 set(MPCGEN_SIM_VARIANT_INCLUDES "")

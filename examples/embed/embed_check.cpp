@@ -8,14 +8,18 @@
 // output and exit status through semihosting, and solve()'s stack use measured by painting the
 // stack. Hosted (EMBED_HOSTED, e.g. aarch64 Linux under qemu-aarch64): stdout and exit code.
 //
-// Build with -DEMBED_DOUBLE (dyn_coupled_hp25, kin_lat_hp25) and/or -DEMBED_FLOAT (their
-// _float twins); no heap, no exceptions, no RTTI.
+// Build with -DEMBED_DOUBLE (dyn_coupled_hp25, kin_lat_hp25), -DEMBED_STAGEWISE
+// (dyn_coupled_hp100_ipm: the stage-wise QP method at Hp = 100, double) and/or -DEMBED_FLOAT
+// (the _float twins); no heap, no exceptions, no RTTI.
 #include <cmath>
 #include <cstdint>
 
 #ifdef EMBED_DOUBLE
 #include "embed_cases_dyn_coupled_hp25.h"
 #include "embed_cases_kin_lat_hp25.h"
+#endif
+#ifdef EMBED_STAGEWISE
+#include "embed_cases_dyn_coupled_hp100_ipm.h"
 #endif
 #ifdef EMBED_FLOAT
 #include "embed_cases_dyn_coupled_hp25_float.h"
@@ -145,6 +149,9 @@ int main() {
 #ifdef EMBED_DOUBLE
   EMBED_RUN(dyn_coupled_hp25);
   EMBED_RUN(kin_lat_hp25);
+#endif
+#ifdef EMBED_STAGEWISE
+  EMBED_RUN(dyn_coupled_hp100_ipm);
 #endif
 #ifdef EMBED_FLOAT
   EMBED_RUN(dyn_coupled_hp25_float);

@@ -127,7 +127,7 @@ foreach(name IN LISTS MPCGEN_STAGEWISE_SOLVER_NAMES)
   target_link_libraries(mpcgen_bench PUBLIC mpcgen_solver_${name})
 endforeach()
 # The horizon sweep's solvers: dyn_coupled_hp25's description at Hp = 25, 50, 100, 200 with both
-# QP methods (Hp = 25 condensed is the checked-in solver), written at build time.
+# QP methods, written at build time (Hp = 25 condensed and Hp = 100 stage-wise are checked in).
 if(TARGET mpcgen_solver_dyn_coupled_hp25)
   set(sweep_description ${PROJECT_SOURCE_DIR}/examples/thesis/dyn_coupled_hp25.yaml)
   foreach(hp 25 50 100 200)
@@ -136,6 +136,9 @@ if(TARGET mpcgen_solver_dyn_coupled_hp25)
       if(method STREQUAL "riccati_interior_point")
         string(APPEND name _ipm)
       elseif(hp EQUAL 25)
+        continue()
+      endif()
+      if(TARGET mpcgen_solver_${name})  # checked in (generated/): linked with the stage-wise solvers above
         continue()
       endif()
       mpcgen_description_variant(${CMAKE_CURRENT_BINARY_DIR}/horizon_sweep/${name}.yaml FROM ${sweep_description} NAME ${name}

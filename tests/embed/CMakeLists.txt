@@ -13,7 +13,8 @@ gtest_discover_tests(embed_float_test TEST_PREFIX "embed." DISCOVERY_TIMEOUT 60)
 # The recorded cases of the cross-built checks, as headers with hex-float literals.
 add_executable(embed_make_cases make_cases.cpp)
 target_link_libraries(embed_make_cases PRIVATE mpcgen_solver_dyn_coupled_hp25 mpcgen_solver_dyn_coupled_hp25_float
-                      mpcgen_solver_kin_lat_hp25 mpcgen_solver_kin_lat_hp25_float mpcgen_sim)
+                      mpcgen_solver_kin_lat_hp25 mpcgen_solver_kin_lat_hp25_float mpcgen_solver_dyn_coupled_hp100_ipm
+                      mpcgen_sim)
 target_compile_options(embed_make_cases PRIVATE -Wall -Wextra)
 
 # Host strict compile of the float solvers: no silent double promotion in the emitted code (a
@@ -43,7 +44,7 @@ function(embed_missing_tool test tool package)
   set_tests_properties(${test} PROPERTIES WILL_FAIL TRUE)
 endfunction()
 
-set(embed_solvers dyn_coupled_hp25 kin_lat_hp25 dyn_coupled_hp25_float kin_lat_hp25_float)
+set(embed_solvers dyn_coupled_hp25 kin_lat_hp25 dyn_coupled_hp25_float kin_lat_hp25_float dyn_coupled_hp100_ipm)
 set(embed_case_headers "")
 foreach(name IN LISTS embed_solvers)
   add_custom_command(OUTPUT ${embed_out}/cases/embed_cases_${name}.h
@@ -82,8 +83,8 @@ set(cm4_flags -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard)
 set(embed_images "")
 if(MPCGEN_ARM_CXX AND MPCGEN_QEMU_ARM)
   embed_cross(${embed_out}/embed_check_cm7.elf ${MPCGEN_ARM_CXX} FLAGS ${cm7_flags} ${embed_flags} -DEMBED_DOUBLE
-              SOLVERS dyn_coupled_hp25 kin_lat_hp25 SOURCES ${embed_dir}/embed_check.cpp ${embed_dir}/startup.cpp
-              LINK ${arm_link})
+              -DEMBED_STAGEWISE SOLVERS dyn_coupled_hp25 kin_lat_hp25 dyn_coupled_hp100_ipm
+              SOURCES ${embed_dir}/embed_check.cpp ${embed_dir}/startup.cpp LINK ${arm_link})
   embed_cross(${embed_out}/embed_check_cm4f.elf ${MPCGEN_ARM_CXX} FLAGS ${cm4_flags} ${embed_flags} -DEMBED_FLOAT
               SOLVERS dyn_coupled_hp25_float kin_lat_hp25_float SOURCES ${embed_dir}/embed_check.cpp ${embed_dir}/startup.cpp
               LINK ${arm_link})
@@ -92,7 +93,9 @@ if(MPCGEN_ARM_CXX AND MPCGEN_QEMU_ARM)
   set(qemu_cm4 ${MPCGEN_QEMU_ARM} -M mps2-an386 -cpu cortex-m4 -semihosting -nographic -monitor none -serial none)
   add_test(NAME embed.qemu_cortex_m7_double COMMAND ${qemu_cm7} -kernel ${embed_out}/embed_check_cm7.elf)
   add_test(NAME embed.qemu_cortex_m4f_float COMMAND ${qemu_cm4} -kernel ${embed_out}/embed_check_cm4f.elf)
-  set_tests_properties(embed.qemu_cortex_m7_double embed.qemu_cortex_m4f_float PROPERTIES
+  set_tests_properties(embed.qemu_cortex_m7_double PROPERTIES
+                       TIMEOUT 120 PASS_REGULAR_EXPRESSION "\n30 passed, 0 failed" FAIL_REGULAR_EXPRESSION "FAIL")
+  set_tests_properties(embed.qemu_cortex_m4f_float PROPERTIES
                        TIMEOUT 120 PASS_REGULAR_EXPRESSION "\n20 passed, 0 failed" FAIL_REGULAR_EXPRESSION "FAIL")
   # No heap: the image must not contain malloc or the _sbrk it would need.
   add_test(NAME embed.cortex_m_no_heap
@@ -129,11 +132,11 @@ endif()
 # aarch64 Linux: the same check, hosted, double and float solvers in one program.
 if(MPCGEN_AARCH64_CXX AND MPCGEN_QEMU_AARCH64)
   embed_cross(${embed_out}/embed_check_aarch64 ${MPCGEN_AARCH64_CXX} FLAGS ${embed_flags} -DEMBED_HOSTED -DEMBED_DOUBLE
-              -DEMBED_FLOAT SOLVERS ${embed_solvers} SOURCES ${embed_dir}/embed_check.cpp LINK -lm)
+              -DEMBED_STAGEWISE -DEMBED_FLOAT SOLVERS ${embed_solvers} SOURCES ${embed_dir}/embed_check.cpp LINK -lm)
   list(APPEND embed_images ${embed_out}/embed_check_aarch64)
   add_test(NAME embed.qemu_aarch64
            COMMAND ${MPCGEN_QEMU_AARCH64} -L /usr/aarch64-linux-gnu ${embed_out}/embed_check_aarch64)
-  set_tests_properties(embed.qemu_aarch64 PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "\n40 passed, 0 failed"
+  set_tests_properties(embed.qemu_aarch64 PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "\n50 passed, 0 failed"
                        FAIL_REGULAR_EXPRESSION "FAIL")
 else()
   embed_missing_tool(embed.qemu_aarch64 "aarch64-linux-gnu-g++ / qemu-aarch64" "g++-aarch64-linux-gnu qemu-user")

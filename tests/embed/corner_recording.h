@@ -1,7 +1,7 @@
 // Solver inputs recorded from the thesis corner closed loop (runtime/, issue 3): the QPs the
 // embedded checks solve are the ones a controller meets on the road, not synthetic ones.
 //
-// record_corner<T>() runs the thesis configuration of variant T (its first row in
+// record_corner<T>() runs the thesis configuration of variant T (or of the variant it extends; its first row in
 // thesis_runs(), table 7.2.4 for dyn_coupled_hp25, 7.1.2 for kin_lat_hp25) with a wrapper around
 // T's Traits whose solve() stores every Input before solving, then keeps `count` of them evenly
 // spread over the run. convert_input() rounds a double Input to another solver's Input of the
@@ -44,11 +44,13 @@ inline const mpcgen::sim::ThesisRun& thesis_run_of(const std::string& variant) {
   return *first;
 }
 
-// `count` inputs spread evenly over the closed loop (all of them when count <= 0).
+// `count` inputs spread evenly over the closed loop (all of them when count <= 0), on the thesis
+// run of `run_variant` (T's own by default; a variant the thesis does not have, such as a longer
+// horizon, drives the run of the one it extends).
 template <class T>
-std::vector<typename T::Input> record_corner(int count) {
+std::vector<typename T::Input> record_corner(int count, const std::string& run_variant = T::kName) {
   using namespace mpcgen::sim;
-  const ThesisRun& run = thesis_run_of(T::kName);
+  const ThesisRun& run = thesis_run_of(run_variant);
   const VehicleParams params{};
   auto plant = make_plant(run.plant, params);
   Scenario scenario = scenario_for(run, params);

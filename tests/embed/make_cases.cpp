@@ -8,6 +8,7 @@
 #include <string>
 
 #include "corner_recording.h"
+#include "dyn_coupled_hp100_ipm.h"
 #include "dyn_coupled_hp25.h"
 #include "dyn_coupled_hp25_float.h"
 #include "kin_lat_hp25.h"
@@ -41,10 +42,11 @@ void put_rows(std::FILE* out, const S (&rows)[R][N], const char* indent) {
   std::fprintf(out, "%s}", indent);
 }
 
-// D: the double solver whose closed loop is recorded; S: the solver the header is for.
+// D: the double solver whose closed loop is recorded (on the thesis run of `run_variant`, D's own
+// by default); S: the solver the header is for.
 template <class D, class S>
-int write_cases(int count, const char* path) {
-  const auto inputs = corner_recording::record_corner<D>(count);
+int write_cases(int count, const char* path, const char* run_variant = D::kName) {
+  const auto inputs = corner_recording::record_corner<D>(count, run_variant);
   std::FILE* out = std::fopen(path, "w");
   if (!out) {
     std::perror(path);
@@ -133,6 +135,9 @@ int main(int argc, char** argv) {
     return write_cases<dyn_coupled_hp25::Traits, dyn_coupled_hp25_float::Traits>(count, argv[3]);
   if (name == "kin_lat_hp25_float")
     return write_cases<kin_lat_hp25::Traits, kin_lat_hp25_float::Traits>(count, argv[3]);
+  // The stage-wise solver at Hp = 100 on dyn_coupled_hp25's thesis run.
+  if (name == "dyn_coupled_hp100_ipm")
+    return write_cases<dyn_coupled_hp100_ipm::Traits, dyn_coupled_hp100_ipm::Traits>(count, argv[3], "dyn_coupled_hp25");
   std::fprintf(stderr, "%s: unknown solver %s\n", argv[0], argv[1]);
   return 2;
 }

@@ -54,6 +54,16 @@ TEST(GeneratedVariants, EveryStrategyCompletesTheCornerOnTheLinearTyrePlant) {
   if (ran == 0) GTEST_SKIP() << "no generated variant is built";
 }
 
+// The stage-wise QP method in the closed loop: dyn_coupled_hp25's controller at Hp = 100
+// (examples/long_horizon/) drives the corner on the linear-tyre plant, every QP solved to optimality.
+TEST(GeneratedVariants, StagewiseLongHorizonCompletesTheCorner) {
+  REQUIRE_VARIANT("dyn_coupled_hp100_ipm");
+  const RunResult run = drive("dyn_coupled_hp100_ipm", PlantKind::kDynamicLinear, Strategy::kCoupled);
+  EXPECT_FALSE(run.indicators.failure()) << indicator_table_row(run);
+  EXPECT_EQ(run.indicators.nonoptimal_steps, 0) << indicator_table_row(run);
+  EXPECT_GT(run.indicators.steps, 500) << indicator_table_row(run);
+}
+
 // Deadline mode in the closed loop: with one active-set change per solve most solves hit the
 // deadline; the loop applies their fallback input, counts them (Indicators::deadline_steps, the
 // "deadline=N" of the result) and the applied steering stays within kin_lat_hp25's hard limits

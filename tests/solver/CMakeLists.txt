@@ -68,7 +68,7 @@ if(NOT MPCGEN_SANITIZE)
   gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)
 endif()
 
-foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
+foreach(name IN LISTS MPCGEN_SOLVER_NAMES MPCGEN_STAGEWISE_SOLVER_NAMES)
   mpcgen_strict_solver_checks(${name} ${MPCGEN_GENERATED_DIR}/${name})
 endforeach()
 
