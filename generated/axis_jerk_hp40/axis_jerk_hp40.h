@@ -330,7 +330,9 @@ namespace qp {
 //   u ≥ 0. Refinement may push an inactive side past its tolerance, so the sides are scanned
 //   again unless the step is too short for that: a side moves by at most ‖δx‖₂ in distance
 //   units (|aᵀδx|/‖a‖ ≤ ‖δx‖₂), and the last scan measured how far the closest side was from its
-//   tolerance (at least tol for a side not violated at all).
+//   tolerance (at least tol for a side not violated at all). Last, every active bound within the
+//   tolerance of its value is set to it exactly (xᵢ = lbᵢ or ubᵢ): the steps leave it off by
+//   their rounding.
 //
 // SOFT ROWS (DenseQp<…, kSoftRows = true>; without it none of this code is compiled)
 //
@@ -1252,9 +1254,12 @@ struct QpDualActiveSet {
       gap -= ws.r[j] * rhs(qp, id);
       gap_scale += abs(ws.r[j] * rhs(qp, id));
     }
-    Scalar largest = Scalar(0);
-    for (int k = 0; k < N; ++k) largest = max(largest, abs(e[k]));
-    return largest <= kSqrtEpsilon * size && gap > Scalar(ws.active_count + 2) * kEpsilon * gap_scale;
+    Scalar largest = Scalar(0), at_x = Scalar(0);
+    for (int k = 0; k < N; ++k) {
+      largest = max(largest, abs(e[k]));
+      at_x += abs(e[k] * ws.x[k]);
+    }
+    return largest <= kSqrtEpsilon * size && gap > Scalar(ws.active_count + 2) * kEpsilon * gap_scale && gap > at_x;
   }
 
   // `restart`: p, a side with a quadratic weight, saturated or left saturation while violated,
@@ -1468,6 +1473,20 @@ struct QpDualActiveSet {
       moved += std::sqrt(step);
     }
     return moved;
+  }
+
+  // x ← x with every active bound met exactly. x ← x + t z leaves an active bound off by the
+  // rounding of the steps, within the tolerance but not zero; a large gradient on that variable
+  // turns the gap into an objective error (f = 6.6e12 on a bound 3.7e-10 away in the stress run).
+  // A bound further off than the tolerance is left alone: the KKT check is to see that point.
+  static void snap_active_bounds(const Qp& qp, Workspace& ws, Scalar tol) {
+    for (int a = 0; a < active_size(ws); ++a) {
+      const int id = ws.active[a];
+      const int group = group_of(id);
+      if (is_row(group) || is_reversed(id)) continue;
+      const Scalar bound = side_of(id) == 1 ? qp.ub[group - M] : qp.lb[group - M];
+      if (abs(ws.x[group - M] - bound) <= tol * (Scalar(1) + abs(bound))) ws.x[group - M] = bound;
+    }
   }
 
   static Scalar violation(Scalar v, Scalar lo, Scalar hi) {
@@ -1732,6 +1751,7 @@ struct QpDualActiveSet {
       report(qp, ws, iterations, false, result);
       return QpStatus::kNumericalFailure;
     }
+    if (status == QpStatus::kOptimal) snap_active_bounds(qp, ws, tol);
     Scalar grad[N];  // the Lagrangian's gradient at the reported point (report, then kkt_met)
     report(qp, ws, iterations, status != QpStatus::kNumericalFailure, result, grad);
     if (status == QpStatus::kOptimal && !kkt_met(qp, settings, ws, result, grad, tol, sides_hold)) status = QpStatus::kNumericalFailure;

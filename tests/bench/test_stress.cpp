@@ -69,7 +69,9 @@ TEST(StressRegressions, BadlyScaledQpsAreNeverWronglyOptimal) {
 
 // Feasible QPs answered "infeasible" by a certificate whose gap was the rounding of its own sum
 // (5.7e-16 and 1.1e-6 of |b_p| + Σ|r_j b_j| in double and float): instances of
-// `mpcbench --stress 3000 --seed 14` (#70, #146) and `--stress 20000 --seed 1` (#671, #13895).
+// `mpcbench --stress 3000 --seed 14` (#70, #146) and `--stress 20000 --seed 1` (#671, #13895);
+// and one whose gap 1.0e-15 was below what eᵀx amounts to at the iterate, Σ|eₖxₖ| = 3e-15
+// (`--stress 100000 --seed 1` #35957).
 TEST(StressRegressions, FeasibleQpsAreNeverCertifiedInfeasible) {
   struct Case {
     const char* solver;
@@ -80,7 +82,8 @@ TEST(StressRegressions, FeasibleQpsAreNeverCertifiedInfeasible) {
   for (const Case& c : {Case{"axis_jerk_hp40", StressCategory::kBadlyScaled, 14, 70},
                         Case{"dyn_coupled_hp25_float", StressCategory::kRankDeficient, 14, 146},
                         Case{"dyn_coupled_hp25_float", StressCategory::kRankDeficient, 1, 671},
-                        Case{"axis_jerk_hp40", StressCategory::kBadlyScaled, 1, 13895}}) {
+                        Case{"axis_jerk_hp40", StressCategory::kBadlyScaled, 1, 13895},
+                        Case{"dyn_lat_hp25", StressCategory::kBadlyScaled, 1, 35957}}) {
     VariantBench* s = solver_named(c.solver);
     if (!s) GTEST_SKIP() << c.solver << " is not built";
     const StressInstance inst = make_stress_instance(c.category, s->num_variables(), s->row_spans(),
@@ -90,6 +93,21 @@ TEST(StressRegressions, FeasibleQpsAreNeverCertifiedInfeasible) {
     const SolveQpReport r = s->solve(inst.qp, 1);
     EXPECT_NE(r.status, "infeasible") << c.solver << " #" << c.instance << " of seed " << c.seed;
   }
+}
+
+// A feasible badly scaled QP whose optimum holds x₃ at its upper bound against a gradient of
+// 6.6e12: the steps left x₃ 3.7e-10 inside (within the tolerance), which cost 2.4e-6 of the
+// objective (`--stress 100000 --seed 1` #90400). Active bounds are now met exactly.
+TEST(StressRegressions, ActiveBoundsAreMetExactly) {
+  VariantBench* s = solver_named("point_mass");
+  if (!s) GTEST_SKIP() << "point_mass is not built";
+  const StressInstance inst = make_stress_instance(StressCategory::kBadlyScaled, s->num_variables(), s->row_spans(),
+                                                   stress_instance_seed(1, 90400), s->single_precision());
+  ASSERT_EQ(check_certificate(inst), "");
+  const SolveQpReport r = s->solve(inst.qp, 1);
+  const StressVerdict v = judge(inst, r.status, r.x, stress_tolerances(false));
+  EXPECT_EQ(v.outcome, StressOutcome::kAgrees) << r.status << ", violation " << v.violation << ", objective error "
+                                               << v.objective_error;
 }
 
 }  // namespace
