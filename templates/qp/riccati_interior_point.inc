@@ -209,6 +209,10 @@ struct OcpWorkspace {
   // of A_k and the nonzero rows of B_k (index lists, counts in *_count).
   int a_rows[N][NX], a_cols[N][NX], b_rows[N][NX];
   int a_row_count[N], a_col_count[N], b_row_count[N];
+  // Per row (index as rows) the indices of its nonzero coefficients: row_nx of them on x_k, then
+  // up to row_nz on u_k.
+  int row_cols[kRows][NX + NU];
+  int row_nx[kRows], row_nz[kRows];
   Scalar alpha;  // the last step length (the polish reads the last step's rates off it)
   int pairs;  // m: number of complementarity pairs
 };
@@ -245,34 +249,38 @@ struct OcpInteriorPoint {
     Scalar penalty;
     int slack;
     Kind kind;
+    const int* cols;  // the nonzero coefficients (see structure()): nx on x_k, then nz − nx on u_k
+    int nx, nz;
   };
-  static Row row(const Problem& qp, int k, int i) {
+  static Row row(const Problem& qp, const Workspace& ws, int k, int i) {
     Row rw;
+    const int r = row_index(k, i);
     if (k < N) {
-      rw = {qp.C[k][i], qp.D[k][i], {qp.lower[k][i], qp.upper[k][i]}, qp.penalty[k][i], qp.slack[k][i], Kind::kHard};
+      rw = {qp.C[k][i], qp.D[k][i], {qp.lower[k][i], qp.upper[k][i]}, qp.penalty[k][i], qp.slack[k][i], Kind::kHard,
+            ws.row_cols[r], ws.row_nx[r], ws.row_nz[r]};
     } else {
-      rw = {qp.CN[i], nullptr, {qp.lowerN[i], qp.upperN[i]}, qp.penaltyN[i], qp.slackN[i], Kind::kHard};
+      rw = {qp.CN[i], nullptr, {qp.lowerN[i], qp.upperN[i]}, qp.penaltyN[i], qp.slackN[i], Kind::kHard,
+            ws.row_cols[r], ws.row_nx[r], ws.row_nz[r]};
     }
     rw.kind = rw.slack >= 0 ? Kind::kSlack : (rw.penalty > Scalar(0) ? Kind::kSoft : Kind::kHard);
     return rw;
   }
+  // Row products over the nonzero coefficients only (the emitted rows have one or two): the same
+  // sums as over all coefficients, since the skipped terms are zero.
   static Scalar row_value(const Row& rw, const Scalar* x, const Scalar* u) {
-    Scalar s = Scalar(0);
-    for (int j = 0; j < NX; ++j) s += rw.c[j] * x[j];
-    if (rw.d != nullptr)
-      for (int j = 0; j < NU; ++j) s += rw.d[j] * u[j];
+    Scalar s = state_part(rw, x);
+    for (int m = rw.nx; m < rw.nz; ++m) s += rw.d[rw.cols[m]] * u[rw.cols[m]];
     return s;
   }
   static Scalar state_part(const Row& rw, const Scalar* x) {
     Scalar s = Scalar(0);
-    for (int j = 0; j < NX; ++j) s += rw.c[j] * x[j];
+    for (int m = 0; m < rw.nx; ++m) s += rw.c[rw.cols[m]] * x[rw.cols[m]];
     return s;
   }
   // Adds f·(c, d) of the row to (gx, gu).
   static void add_row(const Row& rw, Scalar f, Scalar* gx, Scalar* gu) {
-    for (int j = 0; j < NX; ++j) gx[j] += f * rw.c[j];
-    if (rw.d != nullptr)
-      for (int j = 0; j < NU; ++j) gu[j] += f * rw.d[j];
+    for (int m = 0; m < rw.nx; ++m) gx[rw.cols[m]] += f * rw.c[rw.cols[m]];
+    for (int m = rw.nx; m < rw.nz; ++m) gu[rw.cols[m]] += f * rw.d[rw.cols[m]];
   }
   // The row's relaxation of side s: g_j, v_s or nothing.
   static Scalar relaxation(const Row& rw, const OcpRowState& st, const Workspace& ws, int s) {
@@ -300,7 +308,7 @@ struct OcpInteriorPoint {
       if (!all_finite(a[i])) return false;
     return true;
   }
-  static bool data_valid(const Problem& qp) {
+  static bool data_valid(const Problem& qp, const Workspace& ws) {
     if (!all_finite(qp.x0) || !all_finite(qp.A) || !all_finite(qp.B) || !all_finite(qp.b) || !all_finite(qp.Q) ||
         !all_finite(qp.S) || !all_finite(qp.R) || !all_finite(qp.q) || !all_finite(qp.r))
       return false;
@@ -308,7 +316,7 @@ struct OcpInteriorPoint {
       if (!finite(qp.Hg[j]) || !finite(qp.fg[j]) || qp.Hg[j] < Scalar(0)) return false;
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         for (int j = 0; j < NX; ++j)
           if (!finite(rw.c[j])) return false;
         if (rw.d != nullptr)
@@ -323,17 +331,15 @@ struct OcpInteriorPoint {
   }
   // Hard rows that no input can satisfy: lower > upper, or a stage-0 row without inputs that x₀
   // violates.
-  static bool trivially_infeasible(const Problem& qp, Scalar tol) {
+  static bool trivially_infeasible(const Problem& qp, const Workspace& ws, Scalar tol) {
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         if (rw.kind != Kind::kHard) continue;
         const bool lo = finite_bound(rw.bound[0]), up = finite_bound(rw.bound[1]);
         if (lo && up && rw.bound[0] > rw.bound[1]) return true;
         if (k != 0) continue;
-        bool constant = true;
-        for (int j = 0; j < NU; ++j) constant = constant && !(abs(rw.d[j]) > Scalar(0));
-        if (!constant) continue;
+        if (rw.nz > rw.nx) continue;  // (a row with inputs)
         const Scalar value = state_part(rw, qp.x0);
         const Scalar slackness = tol * (Scalar(1) + abs(value));
         if ((lo && value < rw.bound[0] - slackness - tol * abs(rw.bound[0])) ||
@@ -378,7 +384,7 @@ struct OcpInteriorPoint {
       const Scalar* uk = k < N ? ws.u[k] : ws.x[k];  // (terminal rows read no input)
       Scalar gx[NX] = {}, gu[NU] = {};  // Gᵀλ of the stage's rows
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         const Scalar value = row_value(rw, xk, uk);
         const Scalar constant = k == 0 ? state_part(rw, xk) : Scalar(0);  // C x₀: data at stage 0
@@ -508,7 +514,7 @@ struct OcpInteriorPoint {
     for (int j = 0; j < NG; ++j) ws.gdiag[j] = qp.Hg[j] + ws.lamg[j] / ws.g[j];
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         st.weight = st.coupling = Scalar(0);
         for (int s = 0; s < 2; ++s) {
@@ -534,15 +540,13 @@ struct OcpInteriorPoint {
     for (int i = 0; i < M; ++i)
       for (int j = 0; j < K2; ++j) to[i][j] = from[i][j];
   }
-  // m += w·c cᵀ for a row c of NX coefficients.
-  static void add_weighted_outer(Scalar w, const Scalar* row_c, Scalar (&m)[NX][NX]) {
+  // m += w·c cᵀ for the row's coefficients c on x, over its nonzeros.
+  static void add_weighted_outer(Scalar w, const Row& rw, Scalar (&m)[NX][NX]) {
     if (!(w > Scalar(0))) return;
-    Scalar c[NX];
-    for (int j = 0; j < NX; ++j) c[j] = row_c[j];
-    for (int i = 0; i < NX; ++i) {
-      const Scalar wc = w * c[i];
-      if (wc > Scalar(0) || wc < Scalar(0))  // (rows are often sparse: unit rows, input rows)
-        for (int j = 0; j < NX; ++j) m[i][j] += wc * c[j];
+    for (int a = 0; a < rw.nx; ++a) {
+      const int i = rw.cols[a];
+      const Scalar wc = w * rw.c[i];
+      for (int b = 0; b < rw.nx; ++b) m[i][rw.cols[b]] += wc * rw.c[rw.cols[b]];
     }
   }
 
@@ -584,8 +588,25 @@ struct OcpInteriorPoint {
     }
   }
 
-  // The nonzero rows and columns of every A_k and the nonzero rows of every B_k.
+  static bool nonzero(Scalar v) { return !(abs(v) <= Scalar(0)); }  // (NaN too: data_valid rejects it)
+
+  // The nonzero rows and columns of every A_k, the nonzero rows of every B_k and the nonzero
+  // coefficients of every row.
   static void structure(const Problem& qp, Workspace& ws) {
+    for (int k = 0; k <= N; ++k) {
+      for (int i = 0; i < rows_at(k); ++i) {
+        const int r = row_index(k, i);
+        const Scalar* c = k < N ? qp.C[k][i] : qp.CN[i];
+        int n = 0;
+        for (int j = 0; j < NX; ++j)
+          if (nonzero(c[j])) ws.row_cols[r][n++] = j;
+        ws.row_nx[r] = n;
+        if (k < N)
+          for (int j = 0; j < NU; ++j)
+            if (nonzero(qp.D[k][i][j])) ws.row_cols[r][n++] = j;
+        ws.row_nz[r] = n;
+      }
+    }
     for (int k = 0; k < N; ++k) {
       int na = 0, nc = 0, nb = 0;
       for (int i = 0; i < NX; ++i) {
@@ -612,7 +633,7 @@ struct OcpInteriorPoint {
     Scalar p[NX][NX];
     for (int i = 0; i < NX; ++i)  // P_N = Q_N + C_N'diag(d)C_N
       for (int j = 0; j < NX; ++j) p[i][j] = qp.Q[N][i][j];
-    for (int r = 0; r < NCN; ++r) add_weighted_outer(ws.rows[row_index(N, r)].weight, qp.CN[r], p);
+    for (int r = 0; r < NCN; ++r) add_weighted_outer(ws.rows[row_index(N, r)].weight, row(qp, ws, N, r), p);
     copy(p, ws.P[N]);
     for (int k = N - 1; k >= 0; --k) {
       Scalar a[NX][NX], bm[NX][NU];
@@ -657,14 +678,12 @@ struct OcpInteriorPoint {
       for (int r = 0; r < NC; ++r) {
         const Scalar w = ws.rows[row_index(k, r)].weight;
         if (!(w > Scalar(0))) continue;  // (a row without finite sides)
-        Scalar c[NX], d[NU];
-        for (int j = 0; j < NX; ++j) c[j] = qp.C[k][r][j];
-        for (int j = 0; j < NU; ++j) d[j] = qp.D[k][r][j];
-        for (int i = 0; i < NU; ++i) {
-          const Scalar wd = w * d[i];
-          if (!(wd > Scalar(0) || wd < Scalar(0))) continue;
-          for (int j = 0; j < NU; ++j) re[i][j] += wd * d[j];
-          for (int j = 0; j < NX; ++j) se[i][j] += wd * c[j];
+        const Row rw = row(qp, ws, k, r);
+        for (int ma = rw.nx; ma < rw.nz; ++ma) {
+          const int i = rw.cols[ma];
+          const Scalar wd = w * rw.d[i];
+          for (int mb = rw.nx; mb < rw.nz; ++mb) re[i][rw.cols[mb]] += wd * rw.d[rw.cols[mb]];
+          for (int mb = 0; mb < rw.nx; ++mb) se[i][rw.cols[mb]] += wd * rw.c[rw.cols[mb]];
         }
       }
       Scalar lk[NU][NU];
@@ -708,7 +727,7 @@ struct OcpInteriorPoint {
         }
         for (int j = 0; j < NX; ++j) pn[i][j] = acc[j];
       }
-      for (int r = 0; r < NC; ++r) add_weighted_outer(ws.rows[row_index(k, r)].weight, qp.C[k][r], pn);
+      for (int r = 0; r < NC; ++r) add_weighted_outer(ws.rows[row_index(k, r)].weight, row(qp, ws, k, r), pn);
       for (int i = 0; i < NX; ++i)  // A'PA is symmetric only up to rounding
         for (int j = 0; j < NX; ++j) p[i][j] = Scalar(0.5) * (pn[i][j] + pn[j][i]);
       copy(p, ws.P[k]);
@@ -784,7 +803,7 @@ struct OcpInteriorPoint {
     for (int i = 0; i < NG; ++i) out[i] = Scalar(0);
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         if (rw.kind != Kind::kSlack) continue;
         out[rw.slack] += ws.rows[row_index(k, i)].coupling * row_value(rw, ws.dx[k], k < N ? ws.du[k] : ws.dx[k]);
       }
@@ -800,7 +819,7 @@ struct OcpInteriorPoint {
         if (k < N)
           for (int a = 0; a < NU; ++a) ws.lin_u[k][a] = Scalar(0);
         for (int i = 0; i < rows_at(k); ++i) {
-          const Row rw = row(qp, k, i);
+          const Row rw = row(qp, ws, k, i);
           if (rw.kind == Kind::kSlack && rw.slack == j)
             add_row(rw, ws.rows[row_index(k, i)].coupling, ws.lin_x[k], k < N ? ws.lin_u[k] : nullptr);
         }
@@ -851,7 +870,7 @@ struct OcpInteriorPoint {
       if (k < N)
         for (int a = 0; a < NU; ++a) lu[a] = ws.rd_u[k][a];
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         Scalar e = Scalar(0);
         for (int s = 0; s < 2; ++s) {
@@ -921,7 +940,7 @@ struct OcpInteriorPoint {
     Scalar size = Scalar(0);
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         const Scalar dvalue = row_value(rw, ws.dx[k], k < N ? ws.du[k] : ws.dx[k]);
         for (int s = 0; s < 2; ++s) {
@@ -958,7 +977,7 @@ struct OcpInteriorPoint {
     for (int j = 0; j < NG; ++j) sum += (ws.g[j] + alpha * ws.dg[j]) * (ws.lamg[j] + alpha * ws.dlamg[j]);
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         const OcpRowState& st = ws.rows[row_index(k, i)];
         for (int s = 0; s < 2; ++s) {
           if (!finite_bound(rw.bound[s])) continue;
@@ -986,7 +1005,7 @@ struct OcpInteriorPoint {
     }
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         for (int s = 0; s < 2; ++s) {
           if (!finite_bound(rw.bound[s])) continue;
@@ -1012,7 +1031,7 @@ struct OcpInteriorPoint {
     }
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         for (int s = 0; s < 2; ++s) {
           if (!finite_bound(rw.bound[s])) continue;
@@ -1128,9 +1147,8 @@ struct OcpInteriorPoint {
   }
   static Scalar row_norm2(const Row& rw) {
     Scalar s = rw.kind == Kind::kSlack ? Scalar(1) : Scalar(0);
-    for (int j = 0; j < NX; ++j) s += rw.c[j] * rw.c[j];
-    if (rw.d != nullptr)
-      for (int j = 0; j < NU; ++j) s += rw.d[j] * rw.d[j];
+    for (int m = 0; m < rw.nx; ++m) s += rw.c[rw.cols[m]] * rw.c[rw.cols[m]];
+    for (int m = rw.nx; m < rw.nz; ++m) s += rw.d[rw.cols[m]] * rw.d[rw.cols[m]];
     return s;
   }
 
@@ -1152,7 +1170,7 @@ struct OcpInteriorPoint {
     }
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         for (int s = 0; s < 2; ++s) {
           st.mode[s] = kInactive;
@@ -1180,7 +1198,7 @@ struct OcpInteriorPoint {
     }
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         st.weight = st.coupling = Scalar(0);
         const Scalar rho = rho0 / max(row_norm2(rw), kEpsilon);
@@ -1219,7 +1237,7 @@ struct OcpInteriorPoint {
     for (int k = 0; k <= N; ++k) {
       const Scalar* uk = k < N ? ws.u[k] : ws.x[k];
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         const Scalar value = row_value(rw, ws.x[k], uk);
         for (int s = 0; s < 2; ++s) {
@@ -1275,7 +1293,7 @@ struct OcpInteriorPoint {
         for (int i = 0; i < rows_at(k); ++i) {
           OcpRowState& st = ws.rows[row_index(k, i)];
           if (st.mode[0] != kActive && st.mode[1] != kActive) continue;
-          const Row rw = row(qp, k, i);
+          const Row rw = row(qp, ws, k, i);
           Scalar e = Scalar(0);
           for (int s = 0; s < 2; ++s) {
             if (st.mode[s] != kActive) continue;
@@ -1320,7 +1338,7 @@ struct OcpInteriorPoint {
     for (int k = 0; k <= N; ++k) {
       const Scalar* uk = k < N ? ws.u[k] : ws.x[k];
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         const Scalar value = row_value(rw, ws.x[k], uk);
         for (int s = 0; s < 2; ++s) {
@@ -1395,7 +1413,7 @@ struct OcpInteriorPoint {
         }
       }
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         const Scalar value = row_value(rw, xk, uk);
         const Scalar relax = rw.kind == Kind::kSlack ? res.g[rw.slack] : Scalar(0);
         for (int s = 0; s < 2; ++s) {
@@ -1416,19 +1434,19 @@ struct OcpInteriorPoint {
   }
 
   static OcpStatus solve(const Problem& qp, const OcpSettings& settings, Workspace& ws, Result& res) {
-    if (!data_valid(qp)) {
+    structure(qp, ws);  // (first: every row product, even finish()'s, reads the rows' nonzeros)
+    if (!data_valid(qp, ws)) {
       zero_iterate(qp, ws);
       finish(qp, ws, res, 0, kOcpInfinity);
       res.objective = res.primal_residual = res.dual_residual = kOcpInfinity;
       return OcpStatus::kNumericalFailure;
     }
     const Scalar tol = settings.tolerance > Scalar(0) ? settings.tolerance : kDefaultTolerance;
-    if (trivially_infeasible(qp, tol)) {
+    if (trivially_infeasible(qp, ws, tol)) {
       zero_iterate(qp, ws);
       finish(qp, ws, res, 0, kOcpInfinity);
       return OcpStatus::kInfeasible;
     }
-    structure(qp, ws);
     if (!initial_point(qp, ws)) {
       finish(qp, ws, res, 0, kOcpInfinity);
       return OcpStatus::kNumericalFailure;
