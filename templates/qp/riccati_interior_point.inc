@@ -634,6 +634,8 @@ struct OcpInteriorPoint {
     for (int i = 0; i < NX; ++i)  // P_N = Q_N + C_N'diag(d)C_N
       for (int j = 0; j < NX; ++j) p[i][j] = qp.Q[N][i][j];
     for (int r = 0; r < NCN; ++r) add_weighted_outer(ws.rows[row_index(N, r)].weight, row(qp, ws, N, r), p);
+    for (int i = 0; i < NX; ++i)  // (exactly symmetric, as every P_k: the LQ solve reads P by rows for columns)
+      for (int j = 0; j < i; ++j) p[i][j] = p[j][i] = Scalar(0.5) * (p[i][j] + p[j][i]);
     copy(p, ws.P[N]);
     for (int k = N - 1; k >= 0; --k) {
       Scalar a[NX][NX], bm[NX][NU];
@@ -739,62 +741,76 @@ struct OcpInteriorPoint {
   // The LQ solve for the linear terms lin_x, lin_u (and the dynamics residual re as offsets, or
   // none), into dx, du, dy.
   static void lq_solve(const Problem& qp, Workspace& ws, bool offsets, bool costates = true) {
-    for (int i = 0; i < NX; ++i) ws.p[N][i] = ws.lin_x[N][i];
+    // Stage vectors in local arrays (no aliasing with the data: they stay in registers); the
+    // products with P by its rows, which are its columns (P is symmetric exactly), so that the NX
+    // sums run side by side, each in the order of the row-wise sum.
+    Scalar p[NX];  // p_{k+1}
+    for (int i = 0; i < NX; ++i) p[i] = ws.p[N][i] = ws.lin_x[N][i];
     for (int k = N - 1; k >= 0; --k) {
       const Scalar(&pk1)[NX][NX] = ws.P[k + 1];
       Scalar h[NX];  // P b̃ + p
-      for (int i = 0; i < NX; ++i) h[i] = ws.p[k + 1][i];
-      if (offsets)
-        for (int i = 0; i < NX; ++i)
-          for (int j = 0; j < NX; ++j) h[i] += pk1[i][j] * ws.re[k][j];
+      for (int i = 0; i < NX; ++i) h[i] = p[i];
+      if (offsets) {
+        for (int j = 0; j < NX; ++j) {
+          const Scalar rj = ws.re[k][j];
+          for (int i = 0; i < NX; ++i) h[i] += pk1[j][i] * rj;
+        }
+      }
       Scalar le[NU];  // ℓu + B'h
       for (int a = 0; a < NU; ++a) le[a] = ws.lin_u[k][a];
       for (int m = 0; m < ws.b_row_count[k]; ++m) {
         const int l = ws.b_rows[k][m];
         for (int a = 0; a < NU; ++a) le[a] += qp.B[k][l][a] * h[l];
       }
-      Scalar* kf = ws.kff[k];
+      Scalar kf[NU];
       for (int a = 0; a < NU; ++a) kf[a] = -le[a];
       cholesky_solve(ws.L[k], kf);
+      for (int a = 0; a < NU; ++a) ws.kff[k][a] = kf[a];
       if (k == 0) break;
-      Scalar* pk = ws.p[k];
-      for (int i = 0; i < NX; ++i) pk[i] = ws.lin_x[k][i];
+      for (int i = 0; i < NX; ++i) p[i] = ws.lin_x[k][i];
       for (int m = 0; m < ws.a_row_count[k]; ++m) {
         const int l = ws.a_rows[k][m];
         const Scalar hl = h[l];
-        for (int i = 0; i < NX; ++i) pk[i] += qp.A[k][l][i] * hl;
+        for (int i = 0; i < NX; ++i) p[i] += qp.A[k][l][i] * hl;
       }
       for (int a = 0; a < NU; ++a) {
         const Scalar la = le[a];
-        for (int i = 0; i < NX; ++i) pk[i] += ws.K[k][a][i] * la;
+        for (int i = 0; i < NX; ++i) p[i] += ws.K[k][a][i] * la;
       }
+      for (int i = 0; i < NX; ++i) ws.p[k][i] = p[i];
     }
-    for (int i = 0; i < NX; ++i) ws.dx[0][i] = ws.dy[0][i] = Scalar(0);
+    Scalar x[NX];  // Δx_k
+    for (int i = 0; i < NX; ++i) x[i] = ws.dx[0][i] = ws.dy[0][i] = Scalar(0);
     for (int k = 0; k < N; ++k) {
-      const Scalar* xk = ws.dx[k];
-      Scalar* uk = ws.du[k];
-      for (int a = 0; a < NU; ++a) uk[a] = ws.kff[k][a];
-      if (k > 0)
-        for (int a = 0; a < NU; ++a)
-          for (int j = 0; j < NX; ++j) uk[a] += ws.K[k][a][j] * xk[j];
-      Scalar* xn = ws.dx[k + 1];
+      Scalar u[NU];
+      for (int a = 0; a < NU; ++a) u[a] = ws.kff[k][a];
+      if (k > 0) {
+        for (int j = 0; j < NX; ++j) {
+          const Scalar xj = x[j];
+          for (int a = 0; a < NU; ++a) u[a] += ws.K[k][a][j] * xj;
+        }
+      }
+      Scalar xn[NX];
       for (int i = 0; i < NX; ++i) xn[i] = offsets ? ws.re[k][i] : Scalar(0);
       for (int m = 0; m < ws.a_col_count[k]; ++m) {  // A x by columns, B u
         const int j = ws.a_cols[k][m];
-        const Scalar xj = xk[j];
+        const Scalar xj = x[j];
         for (int i = 0; i < NX; ++i) xn[i] += qp.A[k][i][j] * xj;
       }
       for (int m = 0; m < ws.b_row_count[k]; ++m) {
         const int i = ws.b_rows[k][m];
-        for (int a = 0; a < NU; ++a) xn[i] += qp.B[k][i][a] * uk[a];
+        for (int a = 0; a < NU; ++a) xn[i] += qp.B[k][i][a] * u[a];
       }
+      for (int a = 0; a < NU; ++a) ws.du[k][a] = u[a];
+      for (int i = 0; i < NX; ++i) x[i] = ws.dx[k + 1][i] = xn[i];
       if (!costates) continue;  // (the predictor's Δy is not used)
-      Scalar* yn = ws.dy[k + 1];
-      for (int i = 0; i < NX; ++i) {
-        Scalar v = ws.p[k + 1][i];
-        for (int j = 0; j < NX; ++j) v += ws.P[k + 1][i][j] * xn[j];
-        yn[i] = v;
+      Scalar yn[NX];
+      for (int i = 0; i < NX; ++i) yn[i] = ws.p[k + 1][i];
+      for (int j = 0; j < NX; ++j) {
+        const Scalar xj = xn[j];
+        for (int i = 0; i < NX; ++i) yn[i] += ws.P[k + 1][j][i] * xj;
       }
+      for (int i = 0; i < NX; ++i) ws.dy[k + 1][i] = yn[i];
     }
   }
 
