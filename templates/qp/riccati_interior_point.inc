@@ -444,13 +444,19 @@ struct OcpInteriorPoint {
           lane_ps[i] = max(lane_ps[i], max(max(abs(ax), abs(qp.b[k][i])), abs(ws.x[k + 1][i])));
           lane_fg[i] += yn[i] * e0[i];
         }
+        // R u, S x, B'y (over B's nonzero rows): the NU sums side by side, each in index order.
+        Scalar ru[NU] = {}, sx[NU] = {}, by[NU] = {};
+        for (int j = 0; j < NU; ++j)
+          for (int a = 0; a < NU; ++a) ru[a] += qp.R[k][a][j] * uk[j];
+        for (int j = 0; j < NX; ++j)
+          for (int a = 0; a < NU; ++a) sx[a] += qp.S[k][a][j] * xk[j];
+        for (int m = 0; m < ws.b_row_count[k]; ++m) {
+          const int j = ws.b_rows[k][m];
+          for (int a = 0; a < NU; ++a) by[a] += qp.B[k][j][a] * yn[j];
+        }
         for (int a = 0; a < NU; ++a) {  // r_d of u_k
-          Scalar ru = Scalar(0), sx = Scalar(0), ey = Scalar(0);
-          for (int j = 0; j < NU; ++j) ru += qp.R[k][a][j] * uk[j];
-          for (int j = 0; j < NX; ++j) sx += qp.S[k][a][j] * xk[j];
-          const Scalar hz = ru + sx;
-          ms.objective += uk[a] * (Scalar(0.5) * ru + sx + qp.r[k][a]);  // (u'Sx counted here)
-          for (int j = 0; j < NX; ++j) ey += qp.B[k][j][a] * yn[j];
+          const Scalar hz = ru[a] + sx[a], ey = by[a];
+          ms.objective += uk[a] * (Scalar(0.5) * ru[a] + sx[a] + qp.r[k][a]);  // (u'Sx counted here)
           ws.rd_u[k][a] = hz + qp.r[k][a] + ey - gu[a];
           track(ms.dual, ws.rd_u[k][a]);
           track(ms.dual_scale, hz);
@@ -461,9 +467,13 @@ struct OcpInteriorPoint {
           track(ms.z_size, uk[a]);
         }
       }
+      Scalar qxs[NX] = {};  // Q x, the NX sums side by side
+      for (int j = 0; j < NX; ++j) {
+        const Scalar xj = xk[j];
+        for (int i = 0; i < NX; ++i) qxs[i] += qp.Q[k][i][j] * xj;
+      }
       for (int i = 0; i < NX; ++i) {  // objective, r_d of x_k (k >= 1)
-        Scalar qx = Scalar(0);
-        for (int j = 0; j < NX; ++j) qx += qp.Q[k][i][j] * xk[j];
+        const Scalar qx = qxs[i];
         lane_obj[i] += xk[i] * (Scalar(0.5) * qx + qp.q[k][i]);
         if (k == 0) continue;
         {
