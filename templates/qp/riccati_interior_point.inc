@@ -389,16 +389,16 @@ struct OcpInteriorPoint {
         const Scalar value = row_value(rw, xk, uk);
         const Scalar constant = k == 0 ? state_part(rw, xk) : Scalar(0);  // C x₀: data at stage 0
         Scalar net = Scalar(0);
+        // The row's largest |r_p| and |term|, folded into the measures once per row (a max is
+        // exact in any order; a chain of them through every side would be latency bound).
+        Scalar row_primal = Scalar(0), row_scale = Scalar(0);
         for (int s = 0; s < 2; ++s) {
           if (!finite_bound(rw.bound[s])) continue;
           const Scalar sg = side_sign(s);
           const Scalar extra = relaxation(rw, st, ws, s);
           st.rp[s] = sg * (value - rw.bound[s]) + extra - st.t[s];
-          track(ms.primal, st.rp[s]);
-          track(ms.primal_scale, value);
-          track(ms.primal_scale, rw.bound[s]);
-          track(ms.primal_scale, st.t[s]);
-          track(ms.primal_scale, extra);
+          row_primal = max(row_primal, abs(st.rp[s]));
+          row_scale = max(row_scale, max(max(abs(value), abs(rw.bound[s])), max(abs(st.t[s]), abs(extra))));
           net += sg * st.lam[s];
           gsum += st.t[s] * st.lam[s];
           ms.farkas_gap += st.lam[s] * sg * (rw.bound[s] - constant);
@@ -415,6 +415,8 @@ struct OcpInteriorPoint {
             ms.objective += rw.penalty * st.v[s];
           }
         }
+        ms.primal = max(ms.primal, row_primal);
+        ms.primal_scale = max(ms.primal_scale, row_scale);
         add_row(rw, net, gx, gu);
       }
       Scalar ay[NX] = {};  // A_k'y_{k+1}
@@ -991,8 +993,10 @@ struct OcpInteriorPoint {
         }
       }
     }
+    Scalar lane[NX] = {};  // (a finiteness test only: per-component sums, not one chain)
     for (int k = 0; k <= N; ++k)
-      for (int i = 0; i < NX; ++i) size += abs(ws.dx[k][i]) + (costates ? abs(ws.dy[k][i]) : Scalar(0));
+      for (int i = 0; i < NX; ++i) lane[i] += abs(ws.dx[k][i]) + (costates ? abs(ws.dy[k][i]) : Scalar(0));
+    for (int i = 0; i < NX; ++i) size += lane[i];
     for (int j = 0; j < NG; ++j) size += abs(ws.dg[j]) + abs(ws.dlamg[j]);
     return finite(size);
   }
