@@ -523,28 +523,32 @@ struct OcpInteriorPoint {
 
   // Barrier weights: each row's d and coupling φ, and the diagonal of Hgg.
   static void weights(const Problem& qp, Workspace& ws) {
-    for (int j = 0; j < NG; ++j) ws.gdiag[j] = qp.Hg[j] + ws.lamg[j] / ws.g[j];
+    Scalar gdiag[Workspace::kNg];  // (sums in local variables: no store-to-load chain through ws)
+    for (int j = 0; j < NG; ++j) gdiag[j] = qp.Hg[j] + ws.lamg[j] / ws.g[j];
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
         const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
-        st.weight = st.coupling = Scalar(0);
+        Scalar weight = Scalar(0), coupling = Scalar(0);
         for (int s = 0; s < 2; ++s) {
           if (!finite_bound(rw.bound[s])) continue;
           const Scalar sig = st.lam[s] / st.t[s];
           if (rw.kind == Kind::kSoft) {
             const Scalar sig_v = st.lamv[s] / st.v[s];
-            st.weight += sig * sig_v / (sig + sig_v);
+            weight += sig * sig_v / (sig + sig_v);
           } else {
-            st.weight += sig;
+            weight += sig;
           }
           if (rw.kind == Kind::kSlack) {
-            st.coupling += side_sign(s) * sig;
-            ws.gdiag[rw.slack] += sig;
+            coupling += side_sign(s) * sig;
+            gdiag[rw.slack] += sig;
           }
         }
+        st.weight = weight;
+        st.coupling = coupling;
       }
     }
+    for (int j = 0; j < NG; ++j) ws.gdiag[j] = gdiag[j];
   }
 
   template <int M, int K2>
@@ -828,14 +832,15 @@ struct OcpInteriorPoint {
 
   // Fᵢᵀ(dx, du): Σ over the rows of gᵢ of φ·(row value of the step) for every i, into out.
   static void coupling_products(const Problem& qp, const Workspace& ws, Scalar* out) {
-    for (int i = 0; i < NG; ++i) out[i] = Scalar(0);
+    Scalar sum[Workspace::kNg] = {};  // (local: out may alias nothing, the compiler cannot know)
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
         const Row rw = row(qp, ws, k, i);
         if (rw.kind != Kind::kSlack) continue;
-        out[rw.slack] += ws.rows[row_index(k, i)].coupling * row_value(rw, ws.dx[k], k < N ? ws.du[k] : ws.dx[k]);
+        sum[rw.slack] += ws.rows[row_index(k, i)].coupling * row_value(rw, ws.dx[k], k < N ? ws.du[k] : ws.dx[k]);
       }
     }
+    for (int i = 0; i < NG; ++i) out[i] = sum[i];
   }
 
   // The columns Z_j = LQ solution for g_j's coupling column, and the Schur complement's Cholesky.
@@ -971,6 +976,7 @@ struct OcpInteriorPoint {
         const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         const Scalar dvalue = row_value(rw, ws.dx[k], k < N ? ws.du[k] : ws.dx[k]);
+        Scalar row_size = Scalar(0);  // (folded into size once per row, as in residuals())
         for (int s = 0; s < 2; ++s) {
           if (!finite_bound(rw.bound[s])) continue;
           const Scalar sg = side_sign(s);
@@ -981,16 +987,17 @@ struct OcpInteriorPoint {
             st.dv[s] = (ss.rho_v - ss.sig * sg * dvalue) / ss.den;
             st.dlamv[s] = -(st.rcv[s] + st.lamv[s] * st.dv[s]) / st.v[s];
             dt += st.dv[s];
-            track(size, st.dlamv[s]);
+            track(row_size, st.dlamv[s]);
             limit(alpha, st.v[s], st.dv[s]);
             limit(alpha, st.lamv[s], st.dlamv[s]);
           }
           st.dt[s] = dt;
           st.dlam[s] = -(st.rc[s] + st.lam[s] * dt) / st.t[s];
-          track(size, st.dlam[s]);
+          track(row_size, st.dlam[s]);
           limit(alpha, st.t[s], dt);
           limit(alpha, st.lam[s], st.dlam[s]);
         }
+        size = max(size, row_size);
       }
     }
     Scalar lane[NX] = {};  // (a finiteness test only: per-component sums, not one chain)
