@@ -110,9 +110,14 @@
 //   OcpResult::polished tells which point was returned. Cost: one factorisation and a few LQ
 //   solves per attempt, O(N).
 //
-// STRUCTURE: the zero rows and columns of every A_k and the zero rows of every B_k are detected
-//   once per solve and skipped in the factorisation, the solves and the residuals (the emitted
-//   problems' carried inputs: A = [A_model 0; 0 0], B = 0 on held stages).
+// STRUCTURE: detected once per solve and skipped in the factorisation, the solves and the
+//   residuals: the zero rows and columns of every A_k and the zero rows of every B_k (the emitted
+//   problems' carried inputs: A = [A_model 0; 0 0], B = 0 on held stages), and the zero
+//   coefficients of every row (the emitted rows have one or two: input bounds, rates du − p, tube
+//   rows on one state), so that the barrier terms C'ΣC, D'ΣC, D'ΣD, the row values and Gᵀλ run
+//   over a row's nonzeros. P_k is kept exactly symmetric, so products with it go by its rows;
+//   matrix–vector products keep their NX (NU) sums side by side in local arrays, each in index
+//   order. Skipped terms are zeros and no sum changes its order: none of this changes a rounding.
 //
 // STATUS
 //   kOptimal          the tests above hold at the returned point.
