@@ -72,7 +72,7 @@
 //     3. predictor (affine) step: r_c = tλ; α_aff = largest step in [0, 1] keeping t, λ ≥ 0;
 //        μ_aff = (t + α_aff Δt)ᵀ(λ + α_aff Δλ)/m, centring σ = (μ_aff/μ)³;
 //     4. corrector: r_c = tλ + Δt_affΔλ_aff − σμ, same factorisation;
-//     5. one step length α = min(1, τ·α_max), τ = max(0.995, 1 − μ), for primal and dual alike.
+//     5. one step length α = min(1, τ·α_max), τ = max(0.998, 1 − μ), for primal and dual alike.
 //   Start (Mehrotra's heuristic): z = 0, y = 0, t = λ = 1, g = v = 1; one affine full step; then
 //   the slacks and multipliers are shifted to be positive and balanced:
 //        δt = max(−1.5·min t, 0), δλ = max(−1.5·min λ, 0),
@@ -99,7 +99,8 @@
 //   penalty), and the equality-constrained problem on it is solved by the method of multipliers
 //   with a fixed penalty ϱ = 1e7·max diag(Q, R, Hg)/‖row‖² per active side: each iteration one LQ
 //   solve with the Riccati factorisation of H + ϱG_AᵀG_A (factorised once), z ← argmin of the
-//   augmented Lagrangian, λ ← λ − ϱc_A(z), until c_A and r_d are at rounding level (at most 8).
+//   augmented Lagrangian, λ ← λ − ϱc_A(z), until c_A and r_d are at rounding level (at most 8;
+//   given up when c_A stops shrinking, at convergence only while c_A is above 1e-8 relative).
 //   The polished point (t = max(c, 0), multipliers clipped to their sign) is accepted only if the
 //   KKT tests above hold at it and its KKT error is below the interior point's; else one
 //   active-set correction (sides with λ < 0 leave, violated sides enter) and another try, twice at
@@ -234,7 +235,7 @@ struct OcpInteriorPoint {
   static constexpr Scalar kDefaultTolerance = kFloat ? Scalar(1e-5) : Scalar(1e-9);
   static constexpr Scalar kPivot = Scalar(100) * kEpsilon;  // Cholesky pivot ≤ kPivot·scale: singular
   static constexpr Scalar kRegularization = kFloat ? Scalar(3.4526698e-04) : Scalar(1.4901161193847656e-08);
-  static constexpr Scalar kFractionToBoundary = Scalar(0.995);
+  static constexpr Scalar kFractionToBoundary = Scalar(0.998);  // (0.995: 24 % more iterations on dyn_coupled_hp100)
 
   static Scalar abs(Scalar v) { return std::fabs(v); }
   static Scalar max(Scalar a, Scalar b) { return a > b ? a : b; }
@@ -1169,6 +1170,7 @@ struct OcpInteriorPoint {
   static constexpr Scalar kEarlyPolish = Scalar(1e6);     // polish tried from KKT tests with kEarlyPolish·tol
   static constexpr Scalar kPolishProgress = Scalar(0.1);  // and again after each tenfold drop of the KKT error
   static constexpr int kPolishCorrections = 2;
+  static constexpr Scalar kPolishGiveUp = Scalar(1e-8);  // a stalled violation above this (relative) gives up
   static constexpr Scalar kPolishStall = Scalar(0.25);  // the violation must shrink by this per iteration  // active-set corrections of a rejected polish
   static constexpr Scalar kRetryFactor = Scalar(100);  // past convergence: stop when the KKT tests fail by more  // interior-point iterations past convergence for another polish
   enum : signed char { kInactive = 0, kActive = 1, kViolated = 2 };
@@ -1308,7 +1310,7 @@ struct OcpInteriorPoint {
 
   // The method of multipliers' iterations (see above). With t = 0 (and v = 0 off the violated
   // soft sides), residuals() leaves c(z) of every side in rp and r_d for the multipliers in lam.
-  static bool polish_iterate(const Problem& qp, Workspace& ws) {
+  static bool polish_iterate(const Problem& qp, Workspace& ws, bool early) {
     const Scalar rhog = kPolishPenalty * hessian_scale(qp);  // (the penalty of g_j = 0)
     Scalar last_violation = kOcpInfinity;
     for (int iteration = 0;; ++iteration) {
@@ -1355,7 +1357,13 @@ struct OcpInteriorPoint {
         return true;
       if (iteration >= kPolishIterations) return true;
       // An active set that cannot be met (the violation stalls): given up, left to the correction.
-      if (iteration >= 2 && violation > kPolishStall * last_violation) return true;
+      // At convergence only if it stalls far from rounding level: one that stalls near it goes
+      // on, the multipliers still improving (stopping there left plans 2e-8 off on the
+      // ill-conditioned tube rows of dyn_coupled_hp25). An early attempt gives up at any stall
+      // (cheap; the interior point goes on).
+      if (iteration >= 2 && violation > kPolishStall * last_violation &&
+          (early || violation > kPolishGiveUp * (Scalar(1) + ms.primal_scale)))
+        return true;
       last_violation = violation;
       reduced_solve(qp, ws);
       for (int k = 0; k <= N; ++k) {
@@ -1533,7 +1541,7 @@ struct OcpInteriorPoint {
       if (ok && ws.pairs > 0) {
         const Scalar ratio = ms.mu > Scalar(0) ? min(trial_mu(qp, ws, alpha_max) / ms.mu, Scalar(1)) : Scalar(0);
         ok = newton_step(qp, ws, true, ratio * ratio * ratio * ms.mu, alpha_max);  // corrector
-        // Fraction to the boundary 0.995, closer (1 − μ) once μ is small.
+        // Fraction to the boundary 0.998, closer (1 − μ) once μ is small.
         alpha = min(Scalar(1), max(kFractionToBoundary, Scalar(1) - ms.mu) * alpha_max);
       }
       if (!ok) {
@@ -1553,7 +1561,7 @@ struct OcpInteriorPoint {
     if (!kPolish) return false;
     save(qp, ws, true);
     polish_classify(qp, ws);
-    for (int round = 0; polish_factorize(qp, ws) && polish_iterate(qp, ws); ++round) {
+    for (int round = 0; polish_factorize(qp, ws) && polish_iterate(qp, ws, early); ++round) {
       const Measures pm = polish_point(qp, ws);
       if (pm.finite && iterate_finite(ws) && converged(pm, tol) && kkt_error(pm) < kkt_error(ms)) {
         finish(qp, ws, res, iteration, pm.dual);
