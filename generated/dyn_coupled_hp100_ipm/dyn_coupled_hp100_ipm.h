@@ -325,7 +325,7 @@ struct Info {
 //     3. predictor (affine) step: r_c = tλ; α_aff = largest step in [0, 1] keeping t, λ ≥ 0;
 //        μ_aff = (t + α_aff Δt)ᵀ(λ + α_aff Δλ)/m, centring σ = (μ_aff/μ)³;
 //     4. corrector: r_c = tλ + Δt_affΔλ_aff − σμ, same factorisation;
-//     5. one step length α = min(1, τ·α_max), τ = max(0.995, 1 − μ) (0.995 with equality rows),
+//     5. one step length α = min(1, τ·α_max), τ = max(0.998, 1 − μ) (0.998 with equality rows),
 //        for primal and dual alike.
 //   Start (Mehrotra's heuristic): z = 0, y = 0, t = λ = 1, g = v = 1; one affine full step; then
 //   the slacks and multipliers are shifted to be positive and balanced:
@@ -353,7 +353,8 @@ struct Info {
 //   penalty), and the equality-constrained problem on it is solved by the method of multipliers
 //   with a fixed penalty ϱ = 1e7·max diag(Q, R, Hg)/‖row‖² per active side: each iteration one LQ
 //   solve with the Riccati factorisation of H + ϱG_AᵀG_A (factorised once), z ← argmin of the
-//   augmented Lagrangian, λ ← λ − ϱc_A(z), until c_A and r_d are at rounding level (at most 8).
+//   augmented Lagrangian, λ ← λ − ϱc_A(z), until c_A and r_d are at rounding level (at most 8;
+//   given up when c_A stops shrinking, at convergence only while c_A is above 1e-8 relative).
 //   The polished point (t = max(c, 0), multipliers clipped to their sign) is accepted only if the
 //   KKT tests above hold at it and its KKT error is below the interior point's; else one
 //   active-set correction (sides with λ < 0 leave, violated sides enter) and another try, twice at
@@ -364,9 +365,14 @@ struct Info {
 //   OcpResult::polished tells which point was returned. Cost: one factorisation and a few LQ
 //   solves per attempt, O(N).
 //
-// STRUCTURE: the zero rows and columns of every A_k and the zero rows of every B_k are detected
-//   once per solve and skipped in the factorisation, the solves and the residuals (the emitted
-//   problems' carried inputs: A = [A_model 0; 0 0], B = 0 on held stages).
+// STRUCTURE: detected once per solve and skipped in the factorisation, the solves and the
+//   residuals: the zero rows and columns of every A_k and the zero rows of every B_k (the emitted
+//   problems' carried inputs: A = [A_model 0; 0 0], B = 0 on held stages), and the zero
+//   coefficients of every row (the emitted rows have one or two: input bounds, rates du − p, tube
+//   rows on one state), so that the barrier terms C'ΣC, D'ΣC, D'ΣD, the row values and Gᵀλ run
+//   over a row's nonzeros. P_k is kept exactly symmetric, so products with it go by its rows;
+//   matrix–vector products keep their NX (NU) sums side by side in local arrays, each in index
+//   order. Skipped terms are zeros and no sum changes its order: none of this changes a rounding.
 //
 // STATUS
 //   kOptimal          the tests above hold at the returned point.
@@ -463,6 +469,10 @@ struct OcpWorkspace {
   // of A_k and the nonzero rows of B_k (index lists, counts in *_count).
   int a_rows[N][NX], a_cols[N][NX], b_rows[N][NX];
   int a_row_count[N], a_col_count[N], b_row_count[N];
+  // Per row (index as rows) the indices of its nonzero coefficients: row_nx of them on x_k, then
+  // up to row_nz on u_k.
+  int row_cols[kRows][NX + NU];
+  int row_nx[kRows], row_nz[kRows];
   Scalar alpha;  // the last step length (the polish reads the last step's rates off it)
   bool has_equality;  // some hard row has lower = upper (the step length rule differs)
   int pairs;  // m: number of complementarity pairs
@@ -480,7 +490,7 @@ struct OcpInteriorPoint {
   static constexpr Scalar kDefaultTolerance = kFloat ? Scalar(1e-5) : Scalar(1e-9);
   static constexpr Scalar kPivot = Scalar(100) * kEpsilon;  // Cholesky pivot ≤ kPivot·scale: singular
   static constexpr Scalar kRegularization = kFloat ? Scalar(3.4526698e-04) : Scalar(1.4901161193847656e-08);
-  static constexpr Scalar kFractionToBoundary = Scalar(0.995);
+  static constexpr Scalar kFractionToBoundary = Scalar(0.998);  // (0.995: 24 % more iterations on dyn_coupled_hp100)
   static constexpr Scalar kEqualityRelaxation = kFloat ? Scalar(1e-6) : Scalar(1e-11);  // see row()
 
   static Scalar abs(Scalar v) { return std::fabs(v); }
@@ -501,13 +511,18 @@ struct OcpInteriorPoint {
     Scalar penalty;
     int slack;
     Kind kind;
+    const int* cols;  // the nonzero coefficients (see structure()): nx on x_k, then nz − nx on u_k
+    int nx, nz;
   };
-  static Row row(const Problem& qp, int k, int i) {
+  static Row row(const Problem& qp, const Workspace& ws, int k, int i) {
     Row rw;
+    const int r = row_index(k, i);
     if (k < N) {
-      rw = {qp.C[k][i], qp.D[k][i], {qp.lower[k][i], qp.upper[k][i]}, qp.penalty[k][i], qp.slack[k][i], Kind::kHard};
+      rw = {qp.C[k][i], qp.D[k][i], {qp.lower[k][i], qp.upper[k][i]}, qp.penalty[k][i], qp.slack[k][i], Kind::kHard,
+            ws.row_cols[r], ws.row_nx[r], ws.row_nz[r]};
     } else {
-      rw = {qp.CN[i], nullptr, {qp.lowerN[i], qp.upperN[i]}, qp.penaltyN[i], qp.slackN[i], Kind::kHard};
+      rw = {qp.CN[i], nullptr, {qp.lowerN[i], qp.upperN[i]}, qp.penaltyN[i], qp.slackN[i], Kind::kHard,
+            ws.row_cols[r], ws.row_nx[r], ws.row_nz[r]};
     }
     rw.kind = rw.slack >= 0 ? Kind::kSlack : (rw.penalty > Scalar(0) ? Kind::kSoft : Kind::kHard);
     // A hard equality (lower = upper) has no interior: both sides' slacks would have to reach
@@ -521,23 +536,22 @@ struct OcpInteriorPoint {
     }
     return rw;
   }
+  // Row products over the nonzero coefficients only (the emitted rows have one or two): the same
+  // sums as over all coefficients, since the skipped terms are zero.
   static Scalar row_value(const Row& rw, const Scalar* x, const Scalar* u) {
-    Scalar s = Scalar(0);
-    for (int j = 0; j < NX; ++j) s += rw.c[j] * x[j];
-    if (rw.d != nullptr)
-      for (int j = 0; j < NU; ++j) s += rw.d[j] * u[j];
+    Scalar s = state_part(rw, x);
+    for (int m = rw.nx; m < rw.nz; ++m) s += rw.d[rw.cols[m]] * u[rw.cols[m]];
     return s;
   }
   static Scalar state_part(const Row& rw, const Scalar* x) {
     Scalar s = Scalar(0);
-    for (int j = 0; j < NX; ++j) s += rw.c[j] * x[j];
+    for (int m = 0; m < rw.nx; ++m) s += rw.c[rw.cols[m]] * x[rw.cols[m]];
     return s;
   }
   // Adds f·(c, d) of the row to (gx, gu).
   static void add_row(const Row& rw, Scalar f, Scalar* gx, Scalar* gu) {
-    for (int j = 0; j < NX; ++j) gx[j] += f * rw.c[j];
-    if (rw.d != nullptr)
-      for (int j = 0; j < NU; ++j) gu[j] += f * rw.d[j];
+    for (int m = 0; m < rw.nx; ++m) gx[rw.cols[m]] += f * rw.c[rw.cols[m]];
+    for (int m = rw.nx; m < rw.nz; ++m) gu[rw.cols[m]] += f * rw.d[rw.cols[m]];
   }
   // The row's relaxation of side s: g_j, v_s or nothing.
   static Scalar relaxation(const Row& rw, const OcpRowState& st, const Workspace& ws, int s) {
@@ -565,7 +579,7 @@ struct OcpInteriorPoint {
       if (!all_finite(a[i])) return false;
     return true;
   }
-  static bool data_valid(const Problem& qp) {
+  static bool data_valid(const Problem& qp, const Workspace& ws) {
     if (!all_finite(qp.x0) || !all_finite(qp.A) || !all_finite(qp.B) || !all_finite(qp.b) || !all_finite(qp.Q) ||
         !all_finite(qp.S) || !all_finite(qp.R) || !all_finite(qp.q) || !all_finite(qp.r))
       return false;
@@ -573,7 +587,7 @@ struct OcpInteriorPoint {
       if (!finite(qp.Hg[j]) || !finite(qp.fg[j]) || qp.Hg[j] < Scalar(0)) return false;
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         for (int j = 0; j < NX; ++j)
           if (!finite(rw.c[j])) return false;
         if (rw.d != nullptr)
@@ -588,17 +602,15 @@ struct OcpInteriorPoint {
   }
   // Hard rows that no input can satisfy: lower > upper, or a stage-0 row without inputs that x₀
   // violates.
-  static bool trivially_infeasible(const Problem& qp, Scalar tol) {
+  static bool trivially_infeasible(const Problem& qp, const Workspace& ws, Scalar tol) {
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         if (rw.kind != Kind::kHard) continue;
         const bool lo = finite_bound(rw.bound[0]), up = finite_bound(rw.bound[1]);
         if (lo && up && rw.bound[0] > rw.bound[1]) return true;
         if (k != 0) continue;
-        bool constant = true;
-        for (int j = 0; j < NU; ++j) constant = constant && !(abs(rw.d[j]) > Scalar(0));
-        if (!constant) continue;
+        if (rw.nz > rw.nx) continue;  // (a row with inputs)
         const Scalar value = state_part(rw, qp.x0);
         const Scalar slackness = tol * (Scalar(1) + abs(value));
         if ((lo && value < rw.bound[0] - slackness - tol * abs(rw.bound[0])) ||
@@ -643,21 +655,21 @@ struct OcpInteriorPoint {
       const Scalar* uk = k < N ? ws.u[k] : ws.x[k];  // (terminal rows read no input)
       Scalar gx[NX] = {}, gu[NU] = {};  // Gᵀλ of the stage's rows
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         const Scalar value = row_value(rw, xk, uk);
         const Scalar constant = k == 0 ? state_part(rw, xk) : Scalar(0);  // C x₀: data at stage 0
         Scalar net = Scalar(0);
+        // The row's largest |r_p| and |term|, folded into the measures once per row (a max is
+        // exact in any order; a chain of them through every side would be latency bound).
+        Scalar row_primal = Scalar(0), row_scale = Scalar(0);
         for (int s = 0; s < 2; ++s) {
           if (!finite_bound(rw.bound[s])) continue;
           const Scalar sg = side_sign(s);
           const Scalar extra = relaxation(rw, st, ws, s);
           st.rp[s] = sg * (value - rw.bound[s]) + extra - st.t[s];
-          track(ms.primal, st.rp[s]);
-          track(ms.primal_scale, value);
-          track(ms.primal_scale, rw.bound[s]);
-          track(ms.primal_scale, st.t[s]);
-          track(ms.primal_scale, extra);
+          row_primal = max(row_primal, abs(st.rp[s]));
+          row_scale = max(row_scale, max(max(abs(value), abs(rw.bound[s])), max(abs(st.t[s]), abs(extra))));
           net += sg * st.lam[s];
           gsum += st.t[s] * st.lam[s];
           ms.farkas_gap += st.lam[s] * sg * (rw.bound[s] - constant);
@@ -674,6 +686,8 @@ struct OcpInteriorPoint {
             ms.objective += rw.penalty * st.v[s];
           }
         }
+        ms.primal = max(ms.primal, row_primal);
+        ms.primal_scale = max(ms.primal_scale, row_scale);
         add_row(rw, net, gx, gu);
       }
       Scalar ay[NX] = {};  // A_k'y_{k+1}
@@ -703,13 +717,19 @@ struct OcpInteriorPoint {
           lane_ps[i] = max(lane_ps[i], max(max(abs(ax), abs(qp.b[k][i])), abs(ws.x[k + 1][i])));
           lane_fg[i] += yn[i] * e0[i];
         }
+        // R u, S x, B'y (over B's nonzero rows): the NU sums side by side, each in index order.
+        Scalar ru[NU] = {}, sx[NU] = {}, by[NU] = {};
+        for (int j = 0; j < NU; ++j)
+          for (int a = 0; a < NU; ++a) ru[a] += qp.R[k][a][j] * uk[j];
+        for (int j = 0; j < NX; ++j)
+          for (int a = 0; a < NU; ++a) sx[a] += qp.S[k][a][j] * xk[j];
+        for (int m = 0; m < ws.b_row_count[k]; ++m) {
+          const int j = ws.b_rows[k][m];
+          for (int a = 0; a < NU; ++a) by[a] += qp.B[k][j][a] * yn[j];
+        }
         for (int a = 0; a < NU; ++a) {  // r_d of u_k
-          Scalar ru = Scalar(0), sx = Scalar(0), ey = Scalar(0);
-          for (int j = 0; j < NU; ++j) ru += qp.R[k][a][j] * uk[j];
-          for (int j = 0; j < NX; ++j) sx += qp.S[k][a][j] * xk[j];
-          const Scalar hz = ru + sx;
-          ms.objective += uk[a] * (Scalar(0.5) * ru + sx + qp.r[k][a]);  // (u'Sx counted here)
-          for (int j = 0; j < NX; ++j) ey += qp.B[k][j][a] * yn[j];
+          const Scalar hz = ru[a] + sx[a], ey = by[a];
+          ms.objective += uk[a] * (Scalar(0.5) * ru[a] + sx[a] + qp.r[k][a]);  // (u'Sx counted here)
           ws.rd_u[k][a] = hz + qp.r[k][a] + ey - gu[a];
           track(ms.dual, ws.rd_u[k][a]);
           track(ms.dual_scale, hz);
@@ -720,9 +740,13 @@ struct OcpInteriorPoint {
           track(ms.z_size, uk[a]);
         }
       }
+      Scalar qxs[NX] = {};  // Q x, the NX sums side by side
+      for (int j = 0; j < NX; ++j) {
+        const Scalar xj = xk[j];
+        for (int i = 0; i < NX; ++i) qxs[i] += qp.Q[k][i][j] * xj;
+      }
       for (int i = 0; i < NX; ++i) {  // objective, r_d of x_k (k >= 1)
-        Scalar qx = Scalar(0);
-        for (int j = 0; j < NX; ++j) qx += qp.Q[k][i][j] * xk[j];
+        const Scalar qx = qxs[i];
         lane_obj[i] += xk[i] * (Scalar(0.5) * qx + qp.q[k][i]);
         if (k == 0) continue;
         {
@@ -770,28 +794,32 @@ struct OcpInteriorPoint {
 
   // Barrier weights: each row's d and coupling φ, and the diagonal of Hgg.
   static void weights(const Problem& qp, Workspace& ws) {
-    for (int j = 0; j < NG; ++j) ws.gdiag[j] = qp.Hg[j] + ws.lamg[j] / ws.g[j];
+    Scalar gdiag[Workspace::kNg];  // (sums in local variables: no store-to-load chain through ws)
+    for (int j = 0; j < NG; ++j) gdiag[j] = qp.Hg[j] + ws.lamg[j] / ws.g[j];
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
-        st.weight = st.coupling = Scalar(0);
+        Scalar weight = Scalar(0), coupling = Scalar(0);
         for (int s = 0; s < 2; ++s) {
           if (!finite_bound(rw.bound[s])) continue;
           const Scalar sig = st.lam[s] / st.t[s];
           if (rw.kind == Kind::kSoft) {
             const Scalar sig_v = st.lamv[s] / st.v[s];
-            st.weight += sig * sig_v / (sig + sig_v);
+            weight += sig * sig_v / (sig + sig_v);
           } else {
-            st.weight += sig;
+            weight += sig;
           }
           if (rw.kind == Kind::kSlack) {
-            st.coupling += side_sign(s) * sig;
-            ws.gdiag[rw.slack] += sig;
+            coupling += side_sign(s) * sig;
+            gdiag[rw.slack] += sig;
           }
         }
+        st.weight = weight;
+        st.coupling = coupling;
       }
     }
+    for (int j = 0; j < NG; ++j) ws.gdiag[j] = gdiag[j];
   }
 
   template <int M, int K2>
@@ -799,15 +827,13 @@ struct OcpInteriorPoint {
     for (int i = 0; i < M; ++i)
       for (int j = 0; j < K2; ++j) to[i][j] = from[i][j];
   }
-  // m += w·c cᵀ for a row c of NX coefficients.
-  static void add_weighted_outer(Scalar w, const Scalar* row_c, Scalar (&m)[NX][NX]) {
+  // m += w·c cᵀ for the row's coefficients c on x, over its nonzeros.
+  static void add_weighted_outer(Scalar w, const Row& rw, Scalar (&m)[NX][NX]) {
     if (!(w > Scalar(0))) return;
-    Scalar c[NX];
-    for (int j = 0; j < NX; ++j) c[j] = row_c[j];
-    for (int i = 0; i < NX; ++i) {
-      const Scalar wc = w * c[i];
-      if (wc > Scalar(0) || wc < Scalar(0))  // (rows are often sparse: unit rows, input rows)
-        for (int j = 0; j < NX; ++j) m[i][j] += wc * c[j];
+    for (int a = 0; a < rw.nx; ++a) {
+      const int i = rw.cols[a];
+      const Scalar wc = w * rw.c[i];
+      for (int b = 0; b < rw.nx; ++b) m[i][rw.cols[b]] += wc * rw.c[rw.cols[b]];
     }
   }
 
@@ -849,12 +875,25 @@ struct OcpInteriorPoint {
     }
   }
 
-  // The nonzero rows and columns of every A_k and the nonzero rows of every B_k.
+  static bool nonzero(Scalar v) { return !(abs(v) <= Scalar(0)); }  // (NaN too: data_valid rejects it)
+
+  // The nonzero rows and columns of every A_k, the nonzero rows of every B_k and the nonzero
+  // coefficients of every row; whether some hard row is an equality.
   static void structure(const Problem& qp, Workspace& ws) {
     ws.has_equality = false;
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const int r = row_index(k, i);
+        const Scalar* c = k < N ? qp.C[k][i] : qp.CN[i];
+        int n = 0;
+        for (int j = 0; j < NX; ++j)
+          if (nonzero(c[j])) ws.row_cols[r][n++] = j;
+        ws.row_nx[r] = n;
+        if (k < N)
+          for (int j = 0; j < NU; ++j)
+            if (nonzero(qp.D[k][i][j])) ws.row_cols[r][n++] = j;
+        ws.row_nz[r] = n;
+        const Row rw = row(qp, ws, k, i);  // (widened if an equality, see row())
         ws.has_equality = ws.has_equality || (rw.kind == Kind::kHard && finite_bound(rw.bound[0]) && finite_bound(rw.bound[1]) &&
                                               rw.bound[1] - rw.bound[0] <= Scalar(3) * kEqualityRelaxation * (Scalar(1) + abs(rw.bound[0])));
       }
@@ -885,7 +924,9 @@ struct OcpInteriorPoint {
     Scalar p[NX][NX];
     for (int i = 0; i < NX; ++i)  // P_N = Q_N + C_N'diag(d)C_N
       for (int j = 0; j < NX; ++j) p[i][j] = qp.Q[N][i][j];
-    for (int r = 0; r < NCN; ++r) add_weighted_outer(ws.rows[row_index(N, r)].weight, qp.CN[r], p);
+    for (int r = 0; r < NCN; ++r) add_weighted_outer(ws.rows[row_index(N, r)].weight, row(qp, ws, N, r), p);
+    for (int i = 0; i < NX; ++i)  // (exactly symmetric, as every P_k: the LQ solve reads P by rows for columns)
+      for (int j = 0; j < i; ++j) p[i][j] = p[j][i] = Scalar(0.5) * (p[i][j] + p[j][i]);
     copy(p, ws.P[N]);
     for (int k = N - 1; k >= 0; --k) {
       Scalar a[NX][NX], bm[NX][NU];
@@ -930,14 +971,12 @@ struct OcpInteriorPoint {
       for (int r = 0; r < NC; ++r) {
         const Scalar w = ws.rows[row_index(k, r)].weight;
         if (!(w > Scalar(0))) continue;  // (a row without finite sides)
-        Scalar c[NX], d[NU];
-        for (int j = 0; j < NX; ++j) c[j] = qp.C[k][r][j];
-        for (int j = 0; j < NU; ++j) d[j] = qp.D[k][r][j];
-        for (int i = 0; i < NU; ++i) {
-          const Scalar wd = w * d[i];
-          if (!(wd > Scalar(0) || wd < Scalar(0))) continue;
-          for (int j = 0; j < NU; ++j) re[i][j] += wd * d[j];
-          for (int j = 0; j < NX; ++j) se[i][j] += wd * c[j];
+        const Row rw = row(qp, ws, k, r);
+        for (int ma = rw.nx; ma < rw.nz; ++ma) {
+          const int i = rw.cols[ma];
+          const Scalar wd = w * rw.d[i];
+          for (int mb = rw.nx; mb < rw.nz; ++mb) re[i][rw.cols[mb]] += wd * rw.d[rw.cols[mb]];
+          for (int mb = 0; mb < rw.nx; ++mb) se[i][rw.cols[mb]] += wd * rw.c[rw.cols[mb]];
         }
       }
       Scalar lk[NU][NU];
@@ -981,7 +1020,7 @@ struct OcpInteriorPoint {
         }
         for (int j = 0; j < NX; ++j) pn[i][j] = acc[j];
       }
-      for (int r = 0; r < NC; ++r) add_weighted_outer(ws.rows[row_index(k, r)].weight, qp.C[k][r], pn);
+      for (int r = 0; r < NC; ++r) add_weighted_outer(ws.rows[row_index(k, r)].weight, row(qp, ws, k, r), pn);
       for (int i = 0; i < NX; ++i)  // A'PA is symmetric only up to rounding
         for (int j = 0; j < NX; ++j) p[i][j] = Scalar(0.5) * (pn[i][j] + pn[j][i]);
       copy(p, ws.P[k]);
@@ -993,75 +1032,90 @@ struct OcpInteriorPoint {
   // The LQ solve for the linear terms lin_x, lin_u (and the dynamics residual re as offsets, or
   // none), into dx, du, dy.
   static void lq_solve(const Problem& qp, Workspace& ws, bool offsets, bool costates = true) {
-    for (int i = 0; i < NX; ++i) ws.p[N][i] = ws.lin_x[N][i];
+    // Stage vectors in local arrays (no aliasing with the data: they stay in registers); the
+    // products with P by its rows, which are its columns (P is symmetric exactly), so that the NX
+    // sums run side by side, each in the order of the row-wise sum.
+    Scalar p[NX];  // p_{k+1}
+    for (int i = 0; i < NX; ++i) p[i] = ws.p[N][i] = ws.lin_x[N][i];
     for (int k = N - 1; k >= 0; --k) {
       const Scalar(&pk1)[NX][NX] = ws.P[k + 1];
       Scalar h[NX];  // P b̃ + p
-      for (int i = 0; i < NX; ++i) h[i] = ws.p[k + 1][i];
-      if (offsets)
-        for (int i = 0; i < NX; ++i)
-          for (int j = 0; j < NX; ++j) h[i] += pk1[i][j] * ws.re[k][j];
+      for (int i = 0; i < NX; ++i) h[i] = p[i];
+      if (offsets) {
+        for (int j = 0; j < NX; ++j) {
+          const Scalar rj = ws.re[k][j];
+          for (int i = 0; i < NX; ++i) h[i] += pk1[j][i] * rj;
+        }
+      }
       Scalar le[NU];  // ℓu + B'h
       for (int a = 0; a < NU; ++a) le[a] = ws.lin_u[k][a];
       for (int m = 0; m < ws.b_row_count[k]; ++m) {
         const int l = ws.b_rows[k][m];
         for (int a = 0; a < NU; ++a) le[a] += qp.B[k][l][a] * h[l];
       }
-      Scalar* kf = ws.kff[k];
+      Scalar kf[NU];
       for (int a = 0; a < NU; ++a) kf[a] = -le[a];
       cholesky_solve(ws.L[k], kf);
+      for (int a = 0; a < NU; ++a) ws.kff[k][a] = kf[a];
       if (k == 0) break;
-      Scalar* pk = ws.p[k];
-      for (int i = 0; i < NX; ++i) pk[i] = ws.lin_x[k][i];
+      for (int i = 0; i < NX; ++i) p[i] = ws.lin_x[k][i];
       for (int m = 0; m < ws.a_row_count[k]; ++m) {
         const int l = ws.a_rows[k][m];
         const Scalar hl = h[l];
-        for (int i = 0; i < NX; ++i) pk[i] += qp.A[k][l][i] * hl;
+        for (int i = 0; i < NX; ++i) p[i] += qp.A[k][l][i] * hl;
       }
       for (int a = 0; a < NU; ++a) {
         const Scalar la = le[a];
-        for (int i = 0; i < NX; ++i) pk[i] += ws.K[k][a][i] * la;
+        for (int i = 0; i < NX; ++i) p[i] += ws.K[k][a][i] * la;
       }
+      for (int i = 0; i < NX; ++i) ws.p[k][i] = p[i];
     }
-    for (int i = 0; i < NX; ++i) ws.dx[0][i] = ws.dy[0][i] = Scalar(0);
+    Scalar x[NX];  // Δx_k
+    for (int i = 0; i < NX; ++i) x[i] = ws.dx[0][i] = ws.dy[0][i] = Scalar(0);
     for (int k = 0; k < N; ++k) {
-      const Scalar* xk = ws.dx[k];
-      Scalar* uk = ws.du[k];
-      for (int a = 0; a < NU; ++a) uk[a] = ws.kff[k][a];
-      if (k > 0)
-        for (int a = 0; a < NU; ++a)
-          for (int j = 0; j < NX; ++j) uk[a] += ws.K[k][a][j] * xk[j];
-      Scalar* xn = ws.dx[k + 1];
+      Scalar u[NU];
+      for (int a = 0; a < NU; ++a) u[a] = ws.kff[k][a];
+      if (k > 0) {
+        for (int j = 0; j < NX; ++j) {
+          const Scalar xj = x[j];
+          for (int a = 0; a < NU; ++a) u[a] += ws.K[k][a][j] * xj;
+        }
+      }
+      Scalar xn[NX];
       for (int i = 0; i < NX; ++i) xn[i] = offsets ? ws.re[k][i] : Scalar(0);
       for (int m = 0; m < ws.a_col_count[k]; ++m) {  // A x by columns, B u
         const int j = ws.a_cols[k][m];
-        const Scalar xj = xk[j];
+        const Scalar xj = x[j];
         for (int i = 0; i < NX; ++i) xn[i] += qp.A[k][i][j] * xj;
       }
       for (int m = 0; m < ws.b_row_count[k]; ++m) {
         const int i = ws.b_rows[k][m];
-        for (int a = 0; a < NU; ++a) xn[i] += qp.B[k][i][a] * uk[a];
+        for (int a = 0; a < NU; ++a) xn[i] += qp.B[k][i][a] * u[a];
       }
+      for (int a = 0; a < NU; ++a) ws.du[k][a] = u[a];
+      for (int i = 0; i < NX; ++i) x[i] = ws.dx[k + 1][i] = xn[i];
       if (!costates) continue;  // (the predictor's Δy is not used)
-      Scalar* yn = ws.dy[k + 1];
-      for (int i = 0; i < NX; ++i) {
-        Scalar v = ws.p[k + 1][i];
-        for (int j = 0; j < NX; ++j) v += ws.P[k + 1][i][j] * xn[j];
-        yn[i] = v;
+      Scalar yn[NX];
+      for (int i = 0; i < NX; ++i) yn[i] = ws.p[k + 1][i];
+      for (int j = 0; j < NX; ++j) {
+        const Scalar xj = xn[j];
+        for (int i = 0; i < NX; ++i) yn[i] += ws.P[k + 1][j][i] * xj;
       }
+      for (int i = 0; i < NX; ++i) ws.dy[k + 1][i] = yn[i];
     }
   }
 
   // Fᵢᵀ(dx, du): Σ over the rows of gᵢ of φ·(row value of the step) for every i, into out.
   static void coupling_products(const Problem& qp, const Workspace& ws, Scalar* out) {
-    for (int i = 0; i < NG; ++i) out[i] = Scalar(0);
+    Scalar sum[Workspace::kNg] = {};  // (local: out may alias nothing, the compiler cannot know)
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         if (rw.kind != Kind::kSlack) continue;
-        out[rw.slack] += ws.rows[row_index(k, i)].coupling * row_value(rw, ws.dx[k], k < N ? ws.du[k] : ws.dx[k]);
+        sum[rw.slack] += ws.rows[row_index(k, i)].coupling * row_value(rw, ws.dx[k], k < N ? ws.du[k] : ws.dx[k]);
       }
     }
+    for (int i = 0; i < NG; ++i) out[i] = sum[i];
   }
 
   // The columns Z_j = LQ solution for g_j's coupling column, and the Schur complement's Cholesky.
@@ -1073,7 +1127,7 @@ struct OcpInteriorPoint {
         if (k < N)
           for (int a = 0; a < NU; ++a) ws.lin_u[k][a] = Scalar(0);
         for (int i = 0; i < rows_at(k); ++i) {
-          const Row rw = row(qp, k, i);
+          const Row rw = row(qp, ws, k, i);
           if (rw.kind == Kind::kSlack && rw.slack == j)
             add_row(rw, ws.rows[row_index(k, i)].coupling, ws.lin_x[k], k < N ? ws.lin_u[k] : nullptr);
         }
@@ -1124,7 +1178,7 @@ struct OcpInteriorPoint {
       if (k < N)
         for (int a = 0; a < NU; ++a) lu[a] = ws.rd_u[k][a];
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         Scalar e = Scalar(0);
         for (int s = 0; s < 2; ++s) {
@@ -1194,9 +1248,10 @@ struct OcpInteriorPoint {
     Scalar size = Scalar(0);
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         const Scalar dvalue = row_value(rw, ws.dx[k], k < N ? ws.du[k] : ws.dx[k]);
+        Scalar row_size = Scalar(0);  // (folded into size once per row, as in residuals())
         for (int s = 0; s < 2; ++s) {
           if (!finite_bound(rw.bound[s])) continue;
           const Scalar sg = side_sign(s);
@@ -1207,20 +1262,23 @@ struct OcpInteriorPoint {
             st.dv[s] = (ss.rho_v - ss.sig * sg * dvalue) / ss.den;
             st.dlamv[s] = -(st.rcv[s] + st.lamv[s] * st.dv[s]) / st.v[s];
             dt += st.dv[s];
-            track(size, st.dlamv[s]);
+            track(row_size, st.dlamv[s]);
             limit(alpha, st.v[s], st.dv[s]);
             limit(alpha, st.lamv[s], st.dlamv[s]);
           }
           st.dt[s] = dt;
           st.dlam[s] = -(st.rc[s] + st.lam[s] * dt) / st.t[s];
-          track(size, st.dlam[s]);
+          track(row_size, st.dlam[s]);
           limit(alpha, st.t[s], dt);
           limit(alpha, st.lam[s], st.dlam[s]);
         }
+        size = max(size, row_size);
       }
     }
+    Scalar lane[NX] = {};  // (a finiteness test only: per-component sums, not one chain)
     for (int k = 0; k <= N; ++k)
-      for (int i = 0; i < NX; ++i) size += abs(ws.dx[k][i]) + (costates ? abs(ws.dy[k][i]) : Scalar(0));
+      for (int i = 0; i < NX; ++i) lane[i] += abs(ws.dx[k][i]) + (costates ? abs(ws.dy[k][i]) : Scalar(0));
+    for (int i = 0; i < NX; ++i) size += lane[i];
     for (int j = 0; j < NG; ++j) size += abs(ws.dg[j]) + abs(ws.dlamg[j]);
     return finite(size);
   }
@@ -1231,7 +1289,7 @@ struct OcpInteriorPoint {
     for (int j = 0; j < NG; ++j) sum += (ws.g[j] + alpha * ws.dg[j]) * (ws.lamg[j] + alpha * ws.dlamg[j]);
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         const OcpRowState& st = ws.rows[row_index(k, i)];
         for (int s = 0; s < 2; ++s) {
           if (!finite_bound(rw.bound[s])) continue;
@@ -1259,7 +1317,7 @@ struct OcpInteriorPoint {
     }
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         for (int s = 0; s < 2; ++s) {
           if (!finite_bound(rw.bound[s])) continue;
@@ -1285,7 +1343,7 @@ struct OcpInteriorPoint {
     }
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         for (int s = 0; s < 2; ++s) {
           if (!finite_bound(rw.bound[s])) continue;
@@ -1381,6 +1439,7 @@ struct OcpInteriorPoint {
   static constexpr Scalar kEarlyPolish = Scalar(1e6);     // polish tried from KKT tests with kEarlyPolish·tol
   static constexpr Scalar kPolishProgress = Scalar(0.1);  // and again after each tenfold drop of the KKT error
   static constexpr int kPolishCorrections = 2;
+  static constexpr Scalar kPolishGiveUp = Scalar(1e-8);  // a stalled violation above this (relative) gives up
   static constexpr Scalar kPolishStall = Scalar(0.25);  // the violation must shrink by this per iteration  // active-set corrections of a rejected polish
   static constexpr Scalar kRetryFactor = Scalar(100);  // past convergence: stop when the KKT tests fail by more  // interior-point iterations past convergence for another polish
   enum : signed char { kInactive = 0, kActive = 1, kViolated = 2 };
@@ -1401,9 +1460,8 @@ struct OcpInteriorPoint {
   }
   static Scalar row_norm2(const Row& rw) {
     Scalar s = rw.kind == Kind::kSlack ? Scalar(1) : Scalar(0);
-    for (int j = 0; j < NX; ++j) s += rw.c[j] * rw.c[j];
-    if (rw.d != nullptr)
-      for (int j = 0; j < NU; ++j) s += rw.d[j] * rw.d[j];
+    for (int m = 0; m < rw.nx; ++m) s += rw.c[rw.cols[m]] * rw.c[rw.cols[m]];
+    for (int m = rw.nx; m < rw.nz; ++m) s += rw.d[rw.cols[m]] * rw.d[rw.cols[m]];
     return s;
   }
 
@@ -1425,7 +1483,7 @@ struct OcpInteriorPoint {
     }
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         for (int s = 0; s < 2; ++s) {
           st.mode[s] = kInactive;
@@ -1453,7 +1511,7 @@ struct OcpInteriorPoint {
     }
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         st.weight = st.coupling = Scalar(0);
         const Scalar rho = rho0 / max(row_norm2(rw), kEpsilon);
@@ -1492,7 +1550,7 @@ struct OcpInteriorPoint {
     for (int k = 0; k <= N; ++k) {
       const Scalar* uk = k < N ? ws.u[k] : ws.x[k];
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         const Scalar value = row_value(rw, ws.x[k], uk);
         for (int s = 0; s < 2; ++s) {
@@ -1521,7 +1579,7 @@ struct OcpInteriorPoint {
 
   // The method of multipliers' iterations (see above). With t = 0 (and v = 0 off the violated
   // soft sides), residuals() leaves c(z) of every side in rp and r_d for the multipliers in lam.
-  static bool polish_iterate(const Problem& qp, Workspace& ws) {
+  static bool polish_iterate(const Problem& qp, Workspace& ws, bool early) {
     const Scalar rhog = kPolishPenalty * hessian_scale(qp);  // (the penalty of g_j = 0)
     Scalar last_violation = kOcpInfinity;
     for (int iteration = 0;; ++iteration) {
@@ -1548,7 +1606,7 @@ struct OcpInteriorPoint {
         for (int i = 0; i < rows_at(k); ++i) {
           OcpRowState& st = ws.rows[row_index(k, i)];
           if (st.mode[0] != kActive && st.mode[1] != kActive) continue;
-          const Row rw = row(qp, k, i);
+          const Row rw = row(qp, ws, k, i);
           Scalar e = Scalar(0);
           for (int s = 0; s < 2; ++s) {
             if (st.mode[s] != kActive) continue;
@@ -1568,7 +1626,13 @@ struct OcpInteriorPoint {
         return true;
       if (iteration >= kPolishIterations) return true;
       // An active set that cannot be met (the violation stalls): given up, left to the correction.
-      if (iteration >= 2 && violation > kPolishStall * last_violation) return true;
+      // At convergence only if it stalls far from rounding level: one that stalls near it goes
+      // on, the multipliers still improving (stopping there left plans 2e-8 off on the
+      // ill-conditioned tube rows of dyn_coupled_hp25). An early attempt gives up at any stall
+      // (cheap; the interior point goes on).
+      if (iteration >= 2 && violation > kPolishStall * last_violation &&
+          (early || violation > kPolishGiveUp * (Scalar(1) + ms.primal_scale)))
+        return true;
       last_violation = violation;
       reduced_solve(qp, ws);
       for (int k = 0; k <= N; ++k) {
@@ -1593,7 +1657,7 @@ struct OcpInteriorPoint {
     for (int k = 0; k <= N; ++k) {
       const Scalar* uk = k < N ? ws.u[k] : ws.x[k];
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         const Scalar value = row_value(rw, ws.x[k], uk);
         for (int s = 0; s < 2; ++s) {
@@ -1668,7 +1732,7 @@ struct OcpInteriorPoint {
         }
       }
       for (int i = 0; i < rows_at(k); ++i) {
-        const Row rw = row(qp, k, i);
+        const Row rw = row(qp, ws, k, i);
         const Scalar value = row_value(rw, xk, uk);
         const Scalar relax = rw.kind == Kind::kSlack ? res.g[rw.slack] : Scalar(0);
         for (int s = 0; s < 2; ++s) {
@@ -1689,19 +1753,19 @@ struct OcpInteriorPoint {
   }
 
   static OcpStatus solve(const Problem& qp, const OcpSettings& settings, Workspace& ws, Result& res) {
-    if (!data_valid(qp)) {
+    structure(qp, ws);  // (first: every row product, even finish()'s, reads the rows' nonzeros)
+    if (!data_valid(qp, ws)) {
       zero_iterate(qp, ws);
       finish(qp, ws, res, 0, kOcpInfinity);
       res.objective = res.primal_residual = res.dual_residual = kOcpInfinity;
       return OcpStatus::kNumericalFailure;
     }
     const Scalar tol = settings.tolerance > Scalar(0) ? settings.tolerance : kDefaultTolerance;
-    if (trivially_infeasible(qp, tol)) {
+    if (trivially_infeasible(qp, ws, tol)) {
       zero_iterate(qp, ws);
       finish(qp, ws, res, 0, kOcpInfinity);
       return OcpStatus::kInfeasible;
     }
-    structure(qp, ws);
     if (!initial_point(qp, ws)) {
       finish(qp, ws, res, 0, kOcpInfinity);
       return OcpStatus::kNumericalFailure;
@@ -1746,7 +1810,7 @@ struct OcpInteriorPoint {
       if (ok && ws.pairs > 0) {
         const Scalar ratio = ms.mu > Scalar(0) ? min(trial_mu(qp, ws, alpha_max) / ms.mu, Scalar(1)) : Scalar(0);
         ok = newton_step(qp, ws, true, ratio * ratio * ratio * ms.mu, alpha_max);  // corrector
-        // Fraction to the boundary 0.995, closer (1 − μ) once μ is small, except with equality
+        // Fraction to the boundary 0.998, closer (1 − μ) once μ is small, except with equality
         // rows (see kEqualityRelaxation): both sides of one have slacks within 2ε_eq of zero, so
         // their Σ = λ/t is large from the start, and 1 − μ lets it reach 1e20 and more in one step;
         // rows that pin a stage's state in more directions than it has inputs (terminal
@@ -1771,7 +1835,7 @@ struct OcpInteriorPoint {
     if (!kPolish) return false;
     save(qp, ws, true);
     polish_classify(qp, ws);
-    for (int round = 0; polish_factorize(qp, ws) && polish_iterate(qp, ws); ++round) {
+    for (int round = 0; polish_factorize(qp, ws) && polish_iterate(qp, ws, early); ++round) {
       const Measures pm = polish_point(qp, ws);
       if (pm.finite && iterate_finite(ws) && converged(pm, tol) && kkt_error(pm) < kkt_error(ms)) {
         finish(qp, ws, res, iteration, pm.dual);

@@ -310,7 +310,7 @@ TYPED_TEST(ConstraintRowsTest, SolutionsMatchIpoptOnTheDenseFormulation) {
   const int kInstances = test_instances(200);
   // Per-row soft sets make the cost piecewise linear along the rows: where the polish cannot
   // certify the stage-wise method's iterate (KKT error 1e-9, objective within 3e-10 of Ipopt's),
-  // its plan is determined to a few 1e-6 only (6.4e-6 at most seen in 200 instances).
+  // its plan is determined to a few 1e-6 only (8.3e-6 at most seen in 200 instances).
   const double plan_tolerance = T::kStagewiseMethod && kProblem<T> == Problem::kSoftPerRow ? 2e-5 : 1e-6;
   double largest_difference = 0;
   int binding = 0, most_binding = 0, slack_positive = 0;
