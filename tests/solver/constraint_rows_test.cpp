@@ -54,22 +54,17 @@ mpc_reference::Problem base_problem(int hp, int hc, double u_limit) {
 enum class Problem { kGeneral, kGeneralBlocked, kTerminal, kSoft, kSoftPerRow };
 template <class T>
 constexpr Problem kProblem = Problem::kGeneral;
-template <>
-constexpr Problem kProblem<general_rows_blocked::Traits> = Problem::kGeneralBlocked;
-template <>
-constexpr Problem kProblem<general_rows_blocked_ipm::Traits> = Problem::kGeneralBlocked;
-template <>
-constexpr Problem kProblem<terminal_rows::Traits> = Problem::kTerminal;
-template <>
-constexpr Problem kProblem<terminal_rows_ipm::Traits> = Problem::kTerminal;
-template <>
-constexpr Problem kProblem<soft_rows::Traits> = Problem::kSoft;
-template <>
-constexpr Problem kProblem<soft_rows_ipm::Traits> = Problem::kSoft;
-template <>
-constexpr Problem kProblem<soft_rows_per_row::Traits> = Problem::kSoftPerRow;
-template <>
-constexpr Problem kProblem<soft_rows_per_row_ipm::Traits> = Problem::kSoftPerRow;
+// A solver and its stage-wise twin (namespace <name>_ipm) solve the same problem.
+#define CONSTRAINT_ROWS_PROBLEM(name, problem)                                \
+  template <>                                                                 \
+  constexpr Problem kProblem<name::Traits> = Problem::problem;                \
+  template <>                                                                 \
+  constexpr Problem kProblem<name##_ipm::Traits> = Problem::problem;
+CONSTRAINT_ROWS_PROBLEM(general_rows_blocked, kGeneralBlocked)
+CONSTRAINT_ROWS_PROBLEM(terminal_rows, kTerminal)
+CONSTRAINT_ROWS_PROBLEM(soft_rows, kSoft)
+CONSTRAINT_ROWS_PROBLEM(soft_rows_per_row, kSoftPerRow)
+#undef CONSTRAINT_ROWS_PROBLEM
 
 mpc_reference::Problem problem_of(Problem which) {
   switch (which) {
