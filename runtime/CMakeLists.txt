@@ -69,23 +69,33 @@ set(MPCGEN_SIM_VARIANTS
   kin_lat_hp25_runtime
   dyn_lat_hp25_runtime
   dyn_coupled_hp25_shifted
+)
+# Registered too, but not part of the thesis study (`mpcsim --robustness` leaves them out): a
+# longer horizon, the 1:10 car.
+set(MPCGEN_SIM_OTHER_VARIANTS
   dyn_coupled_hp100_ipm
+  kin_lat_f1tenth
+  dyn_coupled_f1tenth
 )
 
 set(MPCGEN_SIM_VARIANT_INCLUDES "")
 set(MPCGEN_SIM_VARIANT_REGISTRATIONS "")
-foreach(variant IN LISTS MPCGEN_SIM_VARIANTS)
+foreach(variant IN LISTS MPCGEN_SIM_VARIANTS MPCGEN_SIM_OTHER_VARIANTS)
+  set(thesis_study true)
+  if(variant IN_LIST MPCGEN_SIM_OTHER_VARIANTS)
+    set(thesis_study false)
+  endif()
   string(APPEND MPCGEN_SIM_VARIANT_INCLUDES
     "#if __has_include(\"${variant}.h\")\n#include \"${variant}.h\"\n#define MPCGEN_SIM_HAS_${variant} 1\n#endif\n")
   string(APPEND MPCGEN_SIM_VARIANT_REGISTRATIONS
-    "#ifdef MPCGEN_SIM_HAS_${variant}\n  registry.add_generated<${variant}::Traits>(\"${variant}\");\n#endif\n")
+    "#ifdef MPCGEN_SIM_HAS_${variant}\n  registry.add_generated<${variant}::Traits>(\"${variant}\", ${thesis_study});\n#endif\n")
 endforeach()
 configure_file(variants/registered_variants.cpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/registered_variants.cpp @ONLY)
 
 add_library(mpcgen_sim_variants STATIC ${CMAKE_CURRENT_BINARY_DIR}/registered_variants.cpp)
 target_link_libraries(mpcgen_sim_variants PUBLIC mpcgen_sim)
-foreach(variant IN LISTS MPCGEN_SIM_VARIANTS)
+foreach(variant IN LISTS MPCGEN_SIM_VARIANTS MPCGEN_SIM_OTHER_VARIANTS)
   # The solver targets are defined before this directory (cmake/generated_solvers.cmake); linking
   # them by name also orders their build before everything that links the registry.
   if(TARGET mpcgen_solver_${variant})

@@ -61,6 +61,16 @@ add_test(NAME mpcsim.EllipseTrackTwoLaps
          COMMAND mpcsim -r ${CMAKE_CURRENT_SOURCE_DIR}/data/ellipse_track.csv -p linear --laps 2 --max-time 100)
 set_tests_properties(mpcsim.EllipseTrackTwoLaps PROPERTIES
                      PASS_REGULAR_EXPRESSION "decoupled vmax .* ok\nlap times \\[s\\]: [0-9.]+ [0-9.]+\nvdev: ")
+# The 1:10 car (examples/f1tenth/) on the ellipse track at 1:10 (make_ellipse_track.py --scale 0.1):
+# both variants complete a lap on the Pacejka plant of the same car at a 3 m/s speed cap.
+foreach(variant kin_lat_f1tenth dyn_coupled_f1tenth)
+  if(TARGET mpcgen_solver_${variant})
+    add_test(NAME mpcsim.${variant}_lap
+             COMMAND mpcsim -c ${variant} --vehicle f1tenth -r ${CMAKE_CURRENT_SOURCE_DIR}/data/ellipse_track_1to10.csv
+                     -p pacejka --v-cap 3)
+    set_tests_properties(mpcsim.${variant}_lap PROPERTIES PASS_REGULAR_EXPRESSION "${variant} +dynamic-pacejka .* ok\nlap times \\[s\\]: [0-9.]+\n")
+  endif()
+endforeach()
 mpcsim_expect(LeavingTheRoadEndsTheRun 2 "left the road at s = [0-9.]+ m"
               -r ${CMAKE_CURRENT_SOURCE_DIR}/data/ellipse_track.csv -p pacejka --friction-margin 1)
 mpcsim_expect(RacetrackLayoutErrorNamesItsLine 1 "track_bad_fields.csv:3: error: expected 4 fields"

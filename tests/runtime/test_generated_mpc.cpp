@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "fake_solvers.h"
 #include "mpcgen/sim/control/generated_mpc.h"
 #include "mpcgen/sim/control/variant_registry.h"
@@ -102,6 +104,31 @@ TEST(VariantRegistry, CreatesRegisteredVariantsAndListsKnownOnError) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("built: fake_kin_lat"), std::string::npos);
   }
+}
+
+// The thesis study's variants (mpcsim --robustness's default) leave out the ones registered
+// for another car or horizon; every variant can still be created by name.
+TEST(VariantRegistry, ThesisStudyNamesLeaveOutTheOtherVariants) {
+  VariantRegistry registry;
+  registry.add_generated<fake::KinLat>("fake_thesis");
+  registry.add_generated<fake::KinLat>("fake_other_car", false);
+  EXPECT_EQ(registry.names(), (std::vector<std::string>{"fake_other_car", "fake_thesis"}));
+  EXPECT_EQ(registry.thesis_study_names(), std::vector<std::string>{"fake_thesis"});
+  EXPECT_EQ(registry.create("fake_other_car")->name(), "fake_other_car");
+}
+
+// The build's registry: the 1:10 car's and the long-horizon variants are registered, outside the study.
+TEST(VariantRegistry, GeneratedOtherVariantsAreOutsideTheThesisStudy) {
+  const VariantRegistry& registry = generated_variants();
+  const std::vector<std::string> study = registry.thesis_study_names();
+  int checked = 0;
+  for (const char* name : {"kin_lat_f1tenth", "dyn_coupled_f1tenth", "dyn_coupled_hp100_ipm"}) {
+    if (!registry.contains(name)) continue;
+    ++checked;
+    EXPECT_EQ(std::count(study.begin(), study.end(), name), 0) << name;
+  }
+  if (registry.contains("kin_lat_hp25")) EXPECT_EQ(std::count(study.begin(), study.end(), "kin_lat_hp25"), 1);
+  if (checked == 0) GTEST_SKIP() << "none of them is built";
 }
 
 }  // namespace

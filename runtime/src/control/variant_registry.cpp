@@ -4,9 +4,10 @@
 
 namespace mpcgen::sim {
 
-void VariantRegistry::add(const std::string& name, Factory factory) {
+void VariantRegistry::add(const std::string& name, Factory factory, bool thesis_study) {
   if (!factories_.emplace(name, std::move(factory)).second)
     throw std::invalid_argument("variant '" + name + "' registered twice");
+  thesis_study_[name] = thesis_study;
 }
 
 std::unique_ptr<Controller> VariantRegistry::create(const std::string& name) const {
@@ -23,6 +24,13 @@ std::unique_ptr<Controller> VariantRegistry::create(const std::string& name) con
 std::vector<std::string> VariantRegistry::names() const {
   std::vector<std::string> out;
   for (const auto& [n, f] : factories_) out.push_back(n);
+  return out;
+}
+
+std::vector<std::string> VariantRegistry::thesis_study_names() const {
+  std::vector<std::string> out;
+  for (const auto& [n, in_study] : thesis_study_)
+    if (in_study) out.push_back(n);
   return out;
 }
 

@@ -71,7 +71,7 @@ std::string grid_text(const std::vector<double>& values, const char* unit) {
 RobustnessSweep run_robustness_sweep(const VariantRegistry& registry, const RobustnessGrid& grid) {
   RobustnessSweep sweep;
   sweep.grid = grid;
-  if (sweep.grid.variants.empty()) sweep.grid.variants = registry.names();
+  if (sweep.grid.variants.empty()) sweep.grid.variants = registry.thesis_study_names();
   struct Job { std::string variant; PlantKind plant; double speed, transition, offset; };
   std::vector<Job> jobs;
   for (const std::string& v : sweep.grid.variants) {

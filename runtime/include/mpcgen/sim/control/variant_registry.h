@@ -17,19 +17,23 @@ class VariantRegistry {
  public:
   using Factory = std::function<std::unique_ptr<Controller>()>;
 
-  void add(const std::string& name, Factory factory);
+  // `thesis_study`: a controller for the thesis's car and corner study (the default variants of
+  // `mpcsim --robustness`); false for the others (another car, a longer horizon), driven by name.
+  void add(const std::string& name, Factory factory, bool thesis_study = true);
   template <class Traits>
-  void add_generated(const std::string& name) {
-    add(name, [name] { return std::make_unique<GeneratedMpc<Traits>>(name); });
+  void add_generated(const std::string& name, bool thesis_study = true) {
+    add(name, [name] { return std::make_unique<GeneratedMpc<Traits>>(name); }, thesis_study);
   }
 
   bool contains(const std::string& name) const { return factories_.count(name) != 0; }
   // Throws std::invalid_argument listing the known names if `name` is not registered.
   std::unique_ptr<Controller> create(const std::string& name) const;
   std::vector<std::string> names() const;
+  std::vector<std::string> thesis_study_names() const;
 
  private:
   std::map<std::string, Factory> factories_;
+  std::map<std::string, bool> thesis_study_;
 };
 
 // Every generated solver this build links (the ones whose mpcgen_solver_<name> target exists).
