@@ -315,12 +315,19 @@ class Parser {
       // constant power (2.5e29^(x - 1.5e29) would never end). The constant terms are read off the
       // sum as GiNaC holds it (it distributes numeric factors itself); expanding the exponent here
       // would itself never end on e.g. 2^(((x+v+u+1)^32)^32).
-      if (b && std::fabs(*b) != 1 && *b != 0 && GiNaC::is_a<GiNaC::add>(exponent)) {
+      // The same holds for the constant term an expansion of the exponent would give: GiNaC
+      // expands 2^((u + 11^30)^2) into 2^(u^2) * 2^(2*11^30*u) * 2^(11^60) when abs() asks for
+      // the real part; that term is the exponent's value with every variable at 0.
+      if (b && std::fabs(*b) != 1 && *b != 0) {
         double constant_term = 0;
-        for (std::size_t i = 0; i < exponent.nops(); ++i) {
-          if (const std::optional<double> c = constant_value(exponent.op(i), table_.constant_values)) constant_term += *c;
+        if (GiNaC::is_a<GiNaC::add>(exponent)) {
+          for (std::size_t i = 0; i < exponent.nops(); ++i) {
+            if (const std::optional<double> c = constant_value(exponent.op(i), table_.constant_values)) constant_term += *c;
+          }
         }
-        if (constant_power_out_of_range(constant_power_log10(*b, constant_term), constant_term)) {
+        const std::optional<double> at_zero = value_with_variables_at_zero(exponent);
+        const double largest = at_zero && std::fabs(*at_zero) > std::fabs(constant_term) ? *at_zero : constant_term;
+        if (constant_power_out_of_range(constant_power_log10(*b, largest), largest)) {
           fail(offset, what + ": the constant part of the exponent gives a factor outside the double range");
         }
       }
@@ -352,6 +359,21 @@ class Parser {
                        std::to_string(static_cast<long long>(std::max(-1e18, std::min(log10_magnitude, 1e18)))) + ")");
     }
     return false;
+  }
+
+  // e with every variable set to 0 and the named constants to their values, as a double (none if
+  // that is undefined, e.g. 1/u, or not a real number). Safe to evaluate: every power in e was
+  // bounded when it was parsed.
+  std::optional<double> value_with_variables_at_zero(const GiNaC::ex& e) const {
+    GiNaC::exmap zero;
+    for (const auto& [name, symbol] : table_.symbols) {
+      if (!table_.constant_values.count(symbol)) zero[symbol] = 0;
+    }
+    try {
+      return constant_value(e.subs(zero), table_.constant_values);
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
   }
 
   // GiNaC evaluates eagerly and throws on e.g. 1/0, log(0), tan(pi/2); report
