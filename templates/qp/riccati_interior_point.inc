@@ -222,6 +222,7 @@ struct OcpWorkspace {
   // up to row_nz on u_k.
   int row_cols[kRows][NX + NU];
   int row_nx[kRows], row_nz[kRows];
+  bool row_equality[kRows];  // a hard row with lower = upper (widened by row())
   Scalar alpha;  // the last step length (the polish reads the last step's rates off it)
   bool has_equality;  // some hard row has lower = upper (the step length rule differs)
   int pairs;  // m: number of complementarity pairs
@@ -277,13 +278,16 @@ struct OcpInteriorPoint {
     // A hard equality (lower = upper) has no interior: both sides' slacks would have to reach
     // rounding level together, and the step is lost there. Its sides move apart by
     // kEqualityRelaxation·(1 + |bound|) each, below the tolerance and well above rounding (as
-    // Ipopt's bound_relax_factor does for bounds).
-    if (rw.kind == Kind::kHard && finite_bound(rw.bound[0]) && !(rw.bound[0] < rw.bound[1]) && !(rw.bound[0] > rw.bound[1])) {
+    // Ipopt's bound_relax_factor does for bounds). structure() finds these rows.
+    if (ws.row_equality[r]) {
       const Scalar widen = kEqualityRelaxation * (Scalar(1) + abs(rw.bound[0]));
       rw.bound[0] -= widen;
       rw.bound[1] += widen;
     }
     return rw;
+  }
+  static bool hard_equality(const Row& rw) {
+    return rw.kind == Kind::kHard && finite_bound(rw.bound[0]) && !(rw.bound[0] < rw.bound[1]) && !(rw.bound[0] > rw.bound[1]);
   }
   // Row products over the nonzero coefficients only (the emitted rows have one or two): the same
   // sums as over all coefficients, since the skipped terms are zero.
@@ -642,9 +646,9 @@ struct OcpInteriorPoint {
           for (int j = 0; j < NU; ++j)
             if (nonzero(qp.D[k][i][j])) ws.row_cols[r][n++] = j;
         ws.row_nz[r] = n;
-        const Row rw = row(qp, ws, k, i);  // (widened if an equality, see row())
-        ws.has_equality = ws.has_equality || (rw.kind == Kind::kHard && finite_bound(rw.bound[0]) && finite_bound(rw.bound[1]) &&
-                                              rw.bound[1] - rw.bound[0] <= Scalar(3) * kEqualityRelaxation * (Scalar(1) + abs(rw.bound[0])));
+        ws.row_equality[r] = false;
+        ws.row_equality[r] = hard_equality(row(qp, ws, k, i));
+        ws.has_equality = ws.has_equality || ws.row_equality[r];
       }
     }
     for (int k = 0; k < N; ++k) {
