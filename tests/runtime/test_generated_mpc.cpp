@@ -127,7 +127,9 @@ TEST(VariantRegistry, GeneratedOtherVariantsAreOutsideTheThesisStudy) {
     ++checked;
     EXPECT_EQ(std::count(study.begin(), study.end(), name), 0) << name;
   }
-  if (registry.contains("kin_lat_hp25")) EXPECT_EQ(std::count(study.begin(), study.end(), "kin_lat_hp25"), 1);
+  if (registry.contains("kin_lat_hp25")) {
+    EXPECT_EQ(std::count(study.begin(), study.end(), "kin_lat_hp25"), 1);
+  }
   if (checked == 0) GTEST_SKIP() << "none of them is built";
 }
 

@@ -25,15 +25,18 @@ class VariantRegistry {
     add(name, [name] { return std::make_unique<GeneratedMpc<Traits>>(name); }, thesis_study);
   }
 
-  bool contains(const std::string& name) const { return factories_.count(name) != 0; }
+  bool contains(const std::string& name) const { return entries_.count(name) != 0; }
   // Throws std::invalid_argument listing the known names if `name` is not registered.
   std::unique_ptr<Controller> create(const std::string& name) const;
   std::vector<std::string> names() const;
   std::vector<std::string> thesis_study_names() const;
 
  private:
-  std::map<std::string, Factory> factories_;
-  std::map<std::string, bool> thesis_study_;
+  struct Entry {
+    Factory factory;
+    bool thesis_study;
+  };
+  std::map<std::string, Entry> entries_;
 };
 
 // Every generated solver this build links (the ones whose mpcgen_solver_<name> target exists).
