@@ -113,6 +113,7 @@ if(MPCGEN_BUILD_SIMULATOR)
   endforeach()
   add_executable(stagewise_test stagewise_test.cpp)
   target_link_libraries(stagewise_test PRIVATE ${stagewise_solvers} GTest::gtest_main)
+  target_include_directories(stagewise_test PRIVATE ${PROJECT_SOURCE_DIR}/runtime/bench/include)  # mpcbench/twin_input.h
   gtest_discover_tests(stagewise_test DISCOVERY_TIMEOUT 60)
   if(TARGET no_allocation_test)
     target_link_libraries(no_allocation_test PRIVATE test_solver_dyn_coupled_hp25_ipm test_solver_dyn_coupled_hp25_row_soft_ipm

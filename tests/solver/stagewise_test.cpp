@@ -28,6 +28,7 @@
 #include "kin_lat_hp25_float_ipm.h"
 #include "kin_lat_hp25_riccati.h"
 #include "kin_lat_hp25_riccati_ipm.h"
+#include "mpcbench/twin_input.h"
 #include "scenario.h"
 #include "test_instances.h"
 
@@ -38,14 +39,6 @@ struct Pair {
   using Condensed = C;
   using Stagewise = S;
 };
-
-// The twins take the same Input: the same generated struct in another namespace.
-template <class To, class From>
-void copy_input(const From& from, To& to) {
-  static_assert(sizeof(From) == sizeof(To) && std::is_trivially_copyable_v<From> && std::is_trivially_copyable_v<To>,
-                "twins must have the same Input");
-  std::memcpy(static_cast<void*>(&to), static_cast<const void*>(&from), sizeof(To));
-}
 
 // A solver that linearises at its last solution (solver.linearization: shifted) carries the point
 // in its workspace; the twin is given the condensed solver's point, so that both solve one QP.
@@ -108,7 +101,7 @@ TYPED_TEST(StagewiseTwinTest, PlansMatchTheCondensedMethod) {
   for (int trial = 0; trial < test_instances(100); ++trial) {
     scenario::Builder<C> b;
     b.build(rng);
-    copy_input(b.input, sin);
+    mpcbench::copy_twin_input(b.input, sin);
     copy_linearization_point(cws, sws);
     const auto cstatus = C::solve(b.input, C::default_settings(), cws, csol, cinfo);
     const auto sstatus = S::solve(sin, S::default_settings(), sws, ssol, sinfo);

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include "mpcbench/bench_driver.h"
+#include "mpcbench/twin_input.h"
 #include "mpcgen/sim/road/thesis_corner.h"
 #include "mpcgen/sim/thesis/thesis_runs.h"
 
@@ -29,20 +29,6 @@ namespace mpcbench {
 
 #ifdef MPCBENCH_HAS_HORIZON_SWEEP
 namespace {
-
-// The two solvers of one horizon share the Input layout (same model, horizon and parameters).
-template <class To, class From>
-void copy_input(const From& from, To& to) {
-  static_assert(sizeof(from.x0) == sizeof(to.x0) && sizeof(from.zref) == sizeof(to.zref) &&
-                    sizeof(from.uref) == sizeof(to.uref) && sizeof(from.u_prev) == sizeof(to.u_prev) &&
-                    sizeof(from.param) == sizeof(to.param),
-                "the two methods of one horizon must take the same Input");
-  std::memcpy(to.x0, from.x0, sizeof to.x0);
-  std::memcpy(to.zref, from.zref, sizeof to.zref);
-  std::memcpy(to.uref, from.uref, sizeof to.uref);
-  std::memcpy(to.u_prev, from.u_prev, sizeof to.u_prev);
-  std::memcpy(to.param, from.param, sizeof to.param);
-}
 
 const mpcgen::sim::ThesisRun& dyn_coupled_corner_run() {
   for (const auto& run : mpcgen::sim::thesis_runs())
@@ -67,7 +53,7 @@ HorizonSweepRow replay(const std::vector<Input>& inputs, int passes, std::vector
     T::reset(*ws);
     int not_optimal = 0;
     for (std::size_t k = 0; k < inputs.size(); ++k) {
-      copy_input(inputs[k], *in);
+      copy_twin_input(inputs[k], *in);  // the two methods of one horizon take the same Input
       const auto start = Clock::now();
       const auto status = T::solve(*in, settings, *ws, *sol, info);
       const auto end = Clock::now();
@@ -117,7 +103,7 @@ std::vector<HorizonSweepRow> run_horizon_sweep(int passes, double max_time) {
 }
 #else
 std::vector<HorizonSweepRow> run_horizon_sweep(int, double) {
-  throw std::runtime_error("this build has no solvers of examples/long_horizon/ (generated/dyn_coupled_hp*_ipm)");
+  throw std::runtime_error("this build has no horizon-sweep solvers (runtime/bench/CMakeLists.txt writes them when dyn_coupled_hp25 is built)");
 }
 #endif
 
