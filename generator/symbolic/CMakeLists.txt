@@ -4,6 +4,7 @@ add_library(mpcgen_symbolic STATIC
   cpp_literal.cpp
   cse_printer.cpp
   derivative_domain.cpp
+  double_evaluation.cpp
   exact_to_double.cpp
   expression_parser.cpp
   function_table.cpp

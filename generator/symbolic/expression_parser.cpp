@@ -1,6 +1,7 @@
 #include "expression_parser.h"
 
 #include "derivative_domain.h"
+#include "double_evaluation.h"
 #include "function_table.h"
 #include "number_scanner.h"
 
@@ -361,19 +362,14 @@ class Parser {
     return false;
   }
 
-  // e with every variable set to 0 and the named constants to their values, as a double (none if
-  // that is undefined, e.g. 1/u, or not a real number). Safe to evaluate: every power in e was
-  // bounded when it was parsed.
+  // e with every variable set to 0 and the named constants to their values, in doubles (none if
+  // that is undefined, e.g. 0^-1 or log(u), or not a real number; +-inf if it overflows).
   std::optional<double> value_with_variables_at_zero(const GiNaC::ex& e) const {
-    GiNaC::exmap zero;
+    GiNaC::exmap values = table_.constant_values;
     for (const auto& [name, symbol] : table_.symbols) {
-      if (!table_.constant_values.count(symbol)) zero[symbol] = 0;
+      if (!values.count(symbol)) values[symbol] = 0;
     }
-    try {
-      return constant_value(e.subs(zero), table_.constant_values);
-    } catch (const std::exception&) {
-      return std::nullopt;
-    }
+    return evaluate_in_doubles(e, values);
   }
 
   // GiNaC evaluates eagerly and throws on e.g. 1/0, log(0), tan(pi/2); report

@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(symbolic_test
   cpp_literal_test.cpp
   cse_printer_test.cpp
+  double_evaluation_test.cpp
   expression_parser_test.cpp
   units_test.cpp
 )

@@ -69,6 +69,23 @@ TEST_F(ExpressionParserTest, AConstantInAVariableExponentIsBoundedLikeAConstantP
   EXPECT_EQ(error.offset, 10u);  // its '^'
 }
 
+TEST_F(ExpressionParserTest, TheExponentsValueAtZeroIsBoundedToo) {
+  // abs() makes GiNaC expand 2^((u + 11^30)^2) into 2^(u^2) * 2^(2*11^30*u) * 2^(11^60), with the
+  // last factor exact: the exponent's value with the variables at 0 is bounded.
+  (void)parse_ok("abs(2^((x + 30)^2))");
+  const SourceError expanded = parse_error("abs(2^((x + 11^30)^2))");
+  EXPECT_NE(expanded.message.find("the constant part of the exponent gives a factor outside the double range"),
+            std::string::npos) << expanded.message;
+  EXPECT_EQ(expanded.offset, 5u);
+  // That value is computed in doubles: exactly, the tower's inner exponent is 2^(2^32) at 0, and
+  // evaluating it never ended.
+  const SourceError tower = parse_error("2^(((x+v+1)^v+1)^(((x+v+1)^v+1)^32)^32)^32)");
+  EXPECT_NE(tower.message.find("the constant part of the exponent gives a factor outside the double range"),
+            std::string::npos) << tower.message;
+  // A pole at 0 is no bound: 2^(1/x) has no constant factor to expand.
+  (void)parse_ok("2^(1/x) + 2^log(x)");
+}
+
 TEST_F(ExpressionParserTest, ExponentMayHaveASign) {
   EXPECT_TRUE(Same(parse_ok("2^-1"), GiNaC::numeric(1, 2)));
   EXPECT_TRUE(Same(parse_ok("2^-x^2"), GiNaC::pow(2, -GiNaC::pow(x, 2))));
