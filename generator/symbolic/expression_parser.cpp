@@ -386,6 +386,7 @@ class Parser {
       fail(offset, "cannot evaluate " + what + ": " + e.what());
     }
     if (check == RealCheck::kNeeded && contains_imaginary(result)) fail(offset, what + " gives a complex value here");
+    check_combined_exponent(offset, what, result);
     if (!table_.constant_values.empty() || exceeds_double_range(result)) {
       // The constants' values can make a divisor exactly 0 (v / (K*u - 3*u) with K = 3): GiNaC
       // throws while substituting them.
@@ -402,6 +403,29 @@ class Parser {
       }
     }
     return result;
+  }
+
+  // GiNaC merges powers of one base as it builds them, ((x + u)^32)^32 into (x + u)^1024 and
+  // (x + u)^32 * (x + u)^32 into (x + u)^64, past the bound check_power put on each: the merged
+  // exponent is bounded the same way (abs() expanding (x + 6*u + 1)^32768 never ended). Only the
+  // top level can merge, and every level passes through here once.
+  void check_combined_exponent(std::size_t offset, const std::string& what, const GiNaC::ex& result) const {
+    auto check = [&](const GiNaC::ex& factor) {
+      if (!GiNaC::is_a<GiNaC::power>(factor) || !GiNaC::is_a<GiNaC::numeric>(factor.op(1))) return;
+      if (constant_value(factor.op(0), table_.constant_values)) return;
+      const GiNaC::numeric& exponent = GiNaC::ex_to<GiNaC::numeric>(factor.op(1));
+      if (!exponent.is_real() || GiNaC::abs(exponent) <= kMaxVariablePowerExponent) return;
+      std::ostringstream shown;
+      shown << exponent;
+      fail(offset, what + " merges powers of one variable expression into exponent " + shown.str() +
+                       ", too large for a power of a variable expression (limit " +
+                       std::to_string(kMaxVariablePowerExponent) + "; its expansion would not end in reasonable time)");
+    };
+    if (GiNaC::is_a<GiNaC::mul>(result)) {
+      for (std::size_t i = 0; i < result.nops(); ++i) check(result.op(i));
+    } else {
+      check(result);
+    }
   }
 
   std::string known_symbols() const {

@@ -61,8 +61,8 @@ TEST_F(ExpressionParserTest, PowersWithVariableExponentsNestAtMostThreeDeep) {
 TEST_F(ExpressionParserTest, AConstantInAVariableExponentIsBoundedLikeAConstantPower) {
   // GiNaC expands a^(x + c) into a^x * a^c with a^c exact: abs() of 2.5e29^(x - 1.5e29) never ended.
   EXPECT_TRUE(Same(parse_ok("abs(2^(x - 100))"), GiNaC::abs(GiNaC::pow(2, x - 100))));
-  // The check reads the exponent's sum as it stands: expanding this exponent would never end.
-  (void)parse_ok("2^(((x+y+v+1)^32)^32)");
+  // The check reads the exponent's sum as it stands, without expanding it.
+  (void)parse_ok("2^((x+y+v+1)^32)");
   const SourceError error = parse_error("abs(2.5e29^(x - 1.5e29))");
   EXPECT_NE(error.message.find("the constant part of the exponent gives a factor outside the double range"),
             std::string::npos) << error.message;
@@ -77,13 +77,25 @@ TEST_F(ExpressionParserTest, TheExponentsValueAtZeroIsBoundedToo) {
   EXPECT_NE(expanded.message.find("the constant part of the exponent gives a factor outside the double range"),
             std::string::npos) << expanded.message;
   EXPECT_EQ(expanded.offset, 5u);
-  // That value is computed in doubles: exactly, the tower's inner exponent is 2^(2^32) at 0, and
-  // evaluating it never ended.
-  const SourceError tower = parse_error("2^(((x+v+1)^v+1)^(((x+v+1)^v+1)^32)^32)^32)");
+  // That value is computed in doubles: exactly, the exponent is 2^(2^32) at 0, an integer of 2^32
+  // bits, and raising 2 to it never ended.
+  const SourceError tower = parse_error("2^((x + 2)^(x + 2^32))");
   EXPECT_NE(tower.message.find("the constant part of the exponent gives a factor outside the double range"),
             std::string::npos) << tower.message;
   // A pole at 0 is no bound: 2^(1/x) has no constant factor to expand.
   (void)parse_ok("2^(1/x) + 2^log(x)");
+}
+
+TEST_F(ExpressionParserTest, PowersThatGiNaCMergesAreBoundedByTheirMergedExponent) {
+  // GiNaC builds ((x + u)^32)^32 as (x + u)^1024, and abs() of it expanded for minutes.
+  (void)parse_ok("((x + v)^4)^8 * (x + v)^-16");
+  const SourceError nested = parse_error("((x + v)^32)^32");
+  EXPECT_NE(nested.message.find("merges powers of one variable expression into exponent 1024"), std::string::npos)
+      << nested.message;
+  EXPECT_EQ(nested.offset, 12u);  // the outer '^'
+  const SourceError product = parse_error("abs((x + v)^32 * (x + v)^32)");
+  EXPECT_NE(product.message.find("into exponent 64"), std::string::npos) << product.message;
+  EXPECT_EQ(product.offset, 15u);  // the '*'
 }
 
 TEST_F(ExpressionParserTest, ExponentMayHaveASign) {
