@@ -2,6 +2,7 @@
 // located errors of malformed specs. The registry holds fake solvers: nothing is simulated.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -92,6 +93,31 @@ TEST(SweepSpec, CsvRoadsResolveAgainstTheSpecFolder) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(SweepSpec, CornerAndVehicleKeysReachTheJob) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mpcgen_sweep_spec_vehicle";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream car(dir / "car.yaml");
+    car << "mass: 1500\nyaw_inertia: 2500\nlf: 1.2\nlr: 1.4\ncf: 9e4\ncr: 9e4\nmu: 0.7\n";
+  }
+  const SweepSpec spec = parse_sweep_spec(
+      "grid:\n  variant: fake_kin_lat\n  corner_radius: [5, 10]\n  corner_angle: 180\n  vehicle: [bmw320i, car.yaml]\n",
+      (dir / "s.yaml").string(), fake_registry());
+  ASSERT_EQ(spec.jobs.size(), 4u);
+  const RunSettings& bmw10 = spec.jobs[2].settings;
+  EXPECT_EQ(bmw10.corner_radius, 10.0);
+  EXPECT_EQ(job_vehicle(bmw10).mass, 1093.3);
+  EXPECT_EQ(job_vehicle(spec.jobs[3].settings).mass, 1500.0);
+  EXPECT_EQ(spec.jobs[3].settings.vehicle_file, (dir / "car.yaml").string());
+  // 30 m in and out, and an arc of R (angle) with the 6 m transitions: R angle + 6 m between them.
+  EXPECT_NEAR(job_road(bmw10).length(), 60.0 + 10.0 * M_PI + 6.0, 0.05);
+  EXPECT_NEAR(job_road(spec.jobs[0].settings).length(), 60.0 + 5.0 * M_PI + 6.0, 0.05);
+  const std::string line = run_job_line(spec, 2, fake_registry());
+  EXPECT_NE(line.find("\"corner_radius\":10.0,\"corner_angle\":180.0,\"corner_spacing\":0.045,\"vehicle\":\"bmw320i\""),
+            std::string::npos) << line;
+  std::filesystem::remove_all(dir);
+}
+
 struct Malformed {
   const char* label;
   const char* text;
@@ -152,7 +178,13 @@ INSTANTIATE_TEST_SUITE_P(
         Malformed{"CruiseWithoutSpeed", "runs:\n  - {variant: fake_kin_lat, strategy: cruise}\n",
                   "bad.yaml:2:5: error: job 0 (fake_kin_lat, linear): the cruise strategy needs a cruise_speed"},
         Malformed{"TransitionLongerThanTheCorner", "runs:\n  - {variant: fake_kin_lat, transition: 900}\n",
-                  "bad.yaml:2:5: error: job 0 (fake_kin_lat, linear): transition 900 m: corner transitions are longer"},
+                  "bad.yaml:2:5: error: job 0 (fake_kin_lat, linear): corner of radius 7 m, 200 deg, transition 900 m: "
+                  "corner transitions are longer"},
+        Malformed{"UnknownVehicle", "runs:\n  - {variant: fake_kin_lat, vehicle: tesla}\n",
+                  "bad.yaml:2:38: error: vehicle 'tesla' is neither a preset (srx, f1tenth or bmw320i) nor a vehicle "
+                  "file that loads"},
+        Malformed{"ZeroCornerRadius", "runs:\n  - {variant: fake_kin_lat, corner_radius: 0}\n",
+                  "bad.yaml:2:44: error: 'corner_radius': '0' is outside (0, 1000]"},
         Malformed{"MissingRoadFile", "runs:\n  - {variant: fake_kin_lat, road: no_such_road.csv}\n",
                   "bad.yaml:2:35: error: road 'no_such_road.csv'"}),
     [](const testing::TestParamInfo<Malformed>& info) { return std::string(info.param.label); });

@@ -5,25 +5,36 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include "mpcgen/sim/road/centre_line_csv.h"
+#include "mpcgen/sim/sweep/indexed_jobs.h"
 #include "mpcgen/sim/control/closed_loop.h"
 #include "mpcgen/sim/report/run_log_csv.h"
 #include "mpcgen/sim/road/thesis_corner.h"
+#include "mpcgen/sim/vehicle/vehicle_file.h"
 
 namespace mpcgen::sim::sweep {
 
-Path job_road(const RunSettings& s) {
+CornerGeometry job_corner(const RunSettings& s) {
   CornerGeometry corner;
   corner.transition_length = s.transition;
-  return s.road == "corner" ? make_thesis_corner(corner) : load_centre_line_csv(s.road_file);
+  corner.radius = s.corner_radius;
+  corner.angle_deg = s.corner_angle;
+  corner.spacing = s.corner_spacing;
+  return corner;
+}
+
+Path job_road(const RunSettings& s) {
+  return s.road == "corner" ? make_thesis_corner(job_corner(s)) : load_centre_line_csv(s.road_file);
+}
+
+VehicleParams job_vehicle(const RunSettings& s) {
+  return s.vehicle_file.empty() ? vehicle_preset(s.vehicle) : load_vehicle_yaml(s.vehicle_file);
 }
 
 Scenario job_scenario(const RunSettings& s, const VehicleParams& params) {
@@ -47,7 +58,7 @@ std::string run_job_line(const SweepSpec& spec, std::size_t job, const VariantRe
     throw std::out_of_range("job " + std::to_string(job) + " does not exist: the sweep has " +
                             std::to_string(spec.jobs.size()) + " jobs (0-" + std::to_string(spec.jobs.size() - 1) + ")");
   const RunSettings& s = spec.jobs[job].settings;
-  const VehicleParams params;
+  const VehicleParams params = job_vehicle(s);
   const Path path = job_road(s);
   std::unique_ptr<Controller> controller = registry.create(s.variant);
   std::unique_ptr<Plant> plant = make_plant(parse_plant_kind(s.plant), params);
@@ -69,6 +80,10 @@ std::string run_job_line(const SweepSpec& spec, std::size_t job, const VariantRe
   line["cruise_speed"] = s.cruise_speed;
   line["profile_mu"] = s.profile_mu;
   line["transition"] = s.transition;
+  line["corner_radius"] = s.corner_radius;
+  line["corner_angle"] = s.corner_angle;
+  line["corner_spacing"] = s.corner_spacing;
+  line["vehicle"] = s.vehicle;
   line["offset"] = s.offset;
   line["max_time"] = s.max_time;
   line["accelerated_stages"] = s.accelerated_stages;
@@ -102,27 +117,18 @@ LocalRunResult run_jobs_locally(const SweepSpec& spec, const VariantRegistry& re
   LocalRunResult out;
   out.lines.resize(n);
   std::vector<std::string> errors(n);
-  const unsigned workers =
-      static_cast<unsigned>(std::min<std::size_t>(n, std::max(1u, threads > 0 ? threads : std::thread::hardware_concurrency())));
-  std::atomic<std::size_t> next{0};
   std::mutex done_mutex;
   std::size_t done = 0;
-  auto work = [&] {
-    for (std::size_t k = next++; k < n; k = next++) {
-      try {
-        out.lines[k] = run_job_line(spec, k, registry);
-      } catch (const std::exception& e) {
-        errors[k] = "job " + std::to_string(k) + ": " + e.what();
-      }
-      std::lock_guard<std::mutex> lock(done_mutex);
-      ++done;
-      if (on_done) on_done(done, n);
+  run_indexed_jobs(n, threads, [&](std::size_t k) {
+    try {
+      out.lines[k] = run_job_line(spec, k, registry);
+    } catch (const std::exception& e) {
+      errors[k] = "job " + std::to_string(k) + ": " + e.what();
     }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+    std::lock_guard<std::mutex> lock(done_mutex);
+    ++done;
+    if (on_done) on_done(done, n);
+  });
   for (std::string& e : errors)
     if (!e.empty()) out.errors.push_back(std::move(e));
   return out;

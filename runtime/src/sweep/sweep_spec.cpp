@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -14,6 +15,8 @@
 #include "mpcgen/sim/report/number_text.h"
 #include "mpcgen/sim/road/thesis_corner.h"
 #include "mpcgen/sim/sweep/spec_yaml.h"
+#include "mpcgen/sim/sweep/sweep_job.h"
+#include "mpcgen/sim/vehicle/vehicle_file.h"
 
 namespace mpcgen::sim::sweep {
 
@@ -44,6 +47,10 @@ const std::map<std::string, KeyRule>& key_rules() {
       {"cruise_speed", {K::kNumber, {}, 0.0, 100.0}},
       {"profile_mu", {K::kNumber, {}, 0.0, 3.0}},
       {"transition", {K::kNumber, {}, 0.0, 1000.0}},
+      {"corner_radius", {K::kNumber, {}, 0.0, 1000.0, true}},
+      {"corner_angle", {K::kNumber, {}, 0.0, 360.0, true}},
+      {"corner_spacing", {K::kNumber, {}, 0.0, 100.0, true}},
+      {"vehicle", {K::kText, {}}},
       {"offset", {K::kNumber, {}, -100.0, 100.0}},
       {"max_time", {K::kNumber, {}, 0.0, 1e5, true}},
       {"accelerated_stages", {K::kBoolean, {}}},
@@ -164,6 +171,7 @@ class SpecReader {
           fail(node, "'" + v.text + "' is not a " + (v.key == "variant" ? "variant of this build" : v.key) +
                          " (expected " + joined_words(choices) + ")");
         if (v.key == "road") check_road(v);
+        if (v.key == "vehicle") check_vehicle(v);
         break;
       }
       case KeyRule::Kind::kNumber: {
@@ -203,6 +211,22 @@ class SpecReader {
     resolved_roads_[v.text] = resolved;
   }
 
+  // A vehicle is a preset or a YAML file that loads (its own errors name the file's line).
+  void check_vehicle(Value& v) const {
+    const std::vector<std::string> presets = vehicle_preset_names();
+    if (std::find(presets.begin(), presets.end(), v.text) != presets.end()) return;
+    std::filesystem::path p(v.text);
+    if (p.is_relative()) p = std::filesystem::path(file_).parent_path() / p;
+    const std::string resolved = p.lexically_normal().string();
+    try {
+      load_vehicle_yaml(resolved);
+    } catch (const std::exception& e) {
+      fail_at(v.line, v.column, "vehicle '" + v.text + "' is neither a preset (" + joined_words(presets) +
+                                    ") nor a vehicle file that loads (" + resolved + "): " + e.what());
+    }
+    resolved_vehicles_[v.text] = resolved;
+  }
+
   void apply(RunSettings& s, const Value& v) const {
     if (v.key == "variant") s.variant = v.text;
     else if (v.key == "plant") s.plant = v.text;
@@ -216,6 +240,14 @@ class SpecReader {
     else if (v.key == "cruise_speed") s.cruise_speed = v.number;
     else if (v.key == "profile_mu") s.profile_mu = v.number;
     else if (v.key == "transition") s.transition = v.number;
+    else if (v.key == "corner_radius") s.corner_radius = v.number;
+    else if (v.key == "corner_angle") s.corner_angle = v.number;
+    else if (v.key == "corner_spacing") s.corner_spacing = v.number;
+    else if (v.key == "vehicle") {
+      s.vehicle = v.text;
+      const auto found = resolved_vehicles_.find(v.text);
+      s.vehicle_file = found == resolved_vehicles_.end() ? "" : found->second;
+    }
     else if (v.key == "offset") s.offset = v.number;
     else if (v.key == "max_time") s.max_time = v.number;
     else if (v.key == "accelerated_stages") s.accelerated_stages = v.boolean;
@@ -288,13 +320,14 @@ class SpecReader {
       fail_at(job.line, job.column, where + ": " + s.variant + " commands the acceleration: it runs the coupled strategy only");
     if (s.strategy == "cruise" && s.cruise_speed <= 0.0)
       fail_at(job.line, job.column, where + ": the cruise strategy needs a cruise_speed above 0");
-    if (s.road == "corner" && checked_transitions_.insert(s.transition).second) {  // once per length
-      CornerGeometry corner;
-      corner.transition_length = s.transition;
+    const std::vector<double> geometry{s.transition, s.corner_radius, s.corner_angle, s.corner_spacing};
+    if (s.road == "corner" && checked_corners_.insert(geometry).second) {  // once per geometry
       try {
-        make_thesis_corner(corner);
+        make_thesis_corner(job_corner(s));
       } catch (const std::exception& e) {
-        fail_at(job.line, job.column, where + ": transition " + number_text("%g", s.transition) + " m: " + e.what());
+        fail_at(job.line, job.column, where + ": corner of radius " + number_text("%g", s.corner_radius) + " m, " +
+                                          number_text("%g", s.corner_angle) + " deg, transition " +
+                                          number_text("%g", s.transition) + " m: " + e.what());
       }
     }
   }
@@ -306,15 +339,18 @@ class SpecReader {
   mutable std::set<std::string> checked_roads_;
   mutable std::map<std::string, std::string> resolved_roads_;
   mutable std::map<std::string, bool> commands_acceleration_;
-  mutable std::set<double> checked_transitions_;
+  mutable std::map<std::string, std::string> resolved_vehicles_;
+  mutable std::set<std::vector<double>> checked_corners_;
 };
 
 }  // namespace
 
 const std::vector<std::string>& run_keys() {
-  static const std::vector<std::string> keys{"variant",    "plant",  "road",     "strategy",   "profile",
-                                             "kinematic_heading", "speed", "cruise_speed", "profile_mu",
-                                             "transition", "offset", "max_time", "accelerated_stages"};
+  static const std::vector<std::string> keys{"variant",       "plant",         "road",           "strategy",
+                                             "profile",       "kinematic_heading", "speed",      "cruise_speed",
+                                             "profile_mu",    "transition",    "corner_radius",  "corner_angle",
+                                             "corner_spacing", "vehicle",      "offset",         "max_time",
+                                             "accelerated_stages"};
   return keys;
 }
 

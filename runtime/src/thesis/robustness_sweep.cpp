@@ -1,13 +1,12 @@
 #include "mpcgen/sim/thesis/robustness_sweep.h"
 
 #include <algorithm>
-#include <atomic>
 #include <sstream>
-#include <thread>
 
 #include "mpcgen/sim/report/number_text.h"
 #include "mpcgen/sim/report/run_log_csv.h"
 #include "mpcgen/sim/road/thesis_corner.h"
+#include "mpcgen/sim/sweep/indexed_jobs.h"
 
 namespace mpcgen::sim {
 namespace {
@@ -84,18 +83,10 @@ RobustnessSweep run_robustness_sweep(const VariantRegistry& registry, const Robu
   sweep.runs.resize(jobs.size());
   // Independent closed loops: one worker per core, each taking the next job; results land in job
   // order, so the report does not depend on the scheduling.
-  const unsigned workers = std::max(1u, grid.threads > 0 ? grid.threads : std::thread::hardware_concurrency());
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t k = next++; k < jobs.size(); k = next++) {
-      const Job& j = jobs[k];
-      sweep.runs[k] = run_one(registry, j.variant, j.plant, j.offset, j.speed, j.transition);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  sweep::run_indexed_jobs(jobs.size(), grid.threads, [&](std::size_t k) {
+    const Job& j = jobs[k];
+    sweep.runs[k] = run_one(registry, j.variant, j.plant, j.offset, j.speed, j.transition);
+  });
   return sweep;
 }
 

@@ -3,16 +3,15 @@
 #include <nlopt.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <memory>
 #include <stdexcept>
-#include <thread>
 
 #include "mpcgen/sim/control/closed_loop.h"
 #include "mpcgen/sim/report/number_text.h"
+#include "mpcgen/sim/sweep/indexed_jobs.h"
 #include "mpcgen/sim/sweep/sweep_job.h"
 #include "mpcgen/sim/vehicle/plant.h"
 
@@ -30,27 +29,19 @@ Evaluation ScenarioEvaluator::evaluate(const std::vector<double>& weights) const
   const std::size_t n = spec_.scenarios.jobs.size();
   std::vector<Indicators> results(n);
   std::vector<std::string> errors(n);
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t k = next++; k < n; k = next++) {
-      try {
-        const sweep::RunSettings& s = spec_.scenarios.jobs[k].settings;
-        const VehicleParams params;
-        std::unique_ptr<Controller> controller = registry_.create(s.variant);
-        std::unique_ptr<Plant> plant = make_plant(parse_plant_kind(s.plant), params);
-        Scenario scenario = sweep::job_scenario(s, params);
-        apply_weights(all, spec_.file, *controller, scenario.pi);
-        results[k] = run_closed_loop(roads_[k], *plant, *controller, scenario, params).indicators;
-      } catch (const std::exception& e) {
-        errors[k] = "scenario " + std::to_string(k) + ": " + e.what();
-      }
+  sweep::run_indexed_jobs(n, threads_, [&](std::size_t k) {
+    try {
+      const sweep::RunSettings& s = spec_.scenarios.jobs[k].settings;
+      const VehicleParams params = sweep::job_vehicle(s);
+      std::unique_ptr<Controller> controller = registry_.create(s.variant);
+      std::unique_ptr<Plant> plant = make_plant(parse_plant_kind(s.plant), params);
+      Scenario scenario = sweep::job_scenario(s, params);
+      apply_weights(all, spec_.file, *controller, scenario.pi);
+      results[k] = run_closed_loop(roads_[k], *plant, *controller, scenario, params).indicators;
+    } catch (const std::exception& e) {
+      errors[k] = "scenario " + std::to_string(k) + ": " + e.what();
     }
-  };
-  std::vector<std::thread> pool;
-  const unsigned workers = static_cast<unsigned>(std::min<std::size_t>(threads_, n));
-  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  });
   for (const std::string& e : errors)
     if (!e.empty()) throw std::runtime_error(e);
 

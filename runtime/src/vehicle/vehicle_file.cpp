@@ -8,7 +8,7 @@
 
 namespace mpcgen::sim {
 
-std::vector<std::string> vehicle_preset_names() { return {"srx", "f1tenth"}; }
+std::vector<std::string> vehicle_preset_names() { return {"srx", "f1tenth", "bmw320i"}; }
 
 VehicleParams vehicle_preset(const std::string& name) {
   if (name == "srx") return VehicleParams{};
@@ -25,6 +25,23 @@ VehicleParams vehicle_preset(const std::string& name) {
     p.mu = 1.0489;
     p.cf = p.mu * 4.718 * p.front_axle_load();
     p.cr = p.mu * 5.4562 * p.rear_axle_load();
+    return p;
+  }
+  if (name == "bmw320i") {
+    // CommonRoad vehicle models, vehicle 2 (M. Althoff, M. Koschi, S. Manzinger, "CommonRoad:
+    // Composable benchmarks for motion planning on roads", IEEE IV 2017): m = 1093.3 kg,
+    // Iz = 1791.6 kg m^2, lf = 1.156 m, lr = 1.422 m, and cornering stiffness coefficients
+    // C_Sf = C_Sr = 20.89 1/rad per newton of axle load at the models' tyre friction 1.048 (their
+    // single-track model's F = mu C_S Fz alpha), which with the static axle loads give cf and cr.
+    // The road keeps the thesis's friction (0.7).
+    VehicleParams p;
+    p.mass = 1093.3;
+    p.yaw_inertia = 1791.6;
+    p.lf = 1.156;
+    p.lr = 1.422;
+    const double tyre_mu = 1.048;
+    p.cf = tyre_mu * 20.89 * p.front_axle_load();
+    p.cr = tyre_mu * 20.89 * p.rear_axle_load();
     return p;
   }
   std::string known;

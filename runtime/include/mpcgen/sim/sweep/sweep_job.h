@@ -9,14 +9,18 @@
 #include <vector>
 
 #include "mpcgen/sim/control/closed_loop.h"
+#include "mpcgen/sim/road/thesis_corner.h"
 #include "mpcgen/sim/sweep/sweep_spec.h"
 #include "mpcgen/sim/control/variant_registry.h"
 
 namespace mpcgen::sim::sweep {
 
-// The road, and the scenario a single mpcsim command line with these settings drives (without
-// the log: every figure of a job comes from its indicators). Shared with the tuner.
+// The road, the car (plant, references and speed profile alike, as mpcsim --vehicle) and the
+// scenario a single mpcsim command line with these settings drives (without the log: every
+// figure of a job comes from its indicators). Shared with the tuner.
+CornerGeometry job_corner(const RunSettings& settings);  // when the road is "corner"
 Path job_road(const RunSettings& settings);
+VehicleParams job_vehicle(const RunSettings& settings);
 Scenario job_scenario(const RunSettings& settings, const VehicleParams& params);
 
 // The job's line, without the trailing newline. Throws what the closed loop throws.

@@ -24,7 +24,7 @@ class SpecError : public std::runtime_error {
 };
 
 // One run: what a single `mpcsim` command line takes (the keys are its long flags, `road` is
-// its --path, `speed` its --v-cap).
+// its --path, `speed` its --v-cap), and the corner's geometry, which mpcsim keeps fixed.
 struct RunSettings {
   std::string variant = "kin_lat_hp25";
   std::string plant = "linear";        // kinematic, linear, pacejka
@@ -37,6 +37,11 @@ struct RunSettings {
   double cruise_speed = 0.0;           // [m/s]; needed by the cruise strategy
   double profile_mu = 0.0;             // friction the profile assumes; 0: the road's
   double transition = 6.0;             // corner clothoid length [m]
+  double corner_radius = 7.0;          // the corner's arc [m] (road: corner)
+  double corner_angle = 200.0;         // how far the corner turns [deg]
+  double corner_spacing = 0.045;       // the corner's waypoint spacing [m]
+  std::string vehicle = "srx";         // a preset (vehicle_preset_names) or a vehicle YAML, as written
+  std::string vehicle_file;            // the YAML's path resolved against the spec's folder ("" for a preset)
   double offset = 0.0;                 // initial lateral offset, left positive [m]
   double max_time = 60.0;              // [s]
   bool accelerated_stages = false;

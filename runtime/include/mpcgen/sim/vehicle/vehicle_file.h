@@ -27,7 +27,8 @@ class VehicleFileError : public std::runtime_error {
 };
 
 // "srx": the Cadillac SRX of the thesis reproduction (VehicleParams' defaults);
-// "f1tenth": the 1:10 car of the F1TENTH gym (f1tenth_gym, f110_env.py default parameters).
+// "f1tenth": the 1:10 car of the F1TENTH gym (f1tenth_gym, f110_env.py default parameters);
+// "bmw320i": the BMW 320i of the CommonRoad vehicle models (vehicle 2) on the thesis's road.
 std::vector<std::string> vehicle_preset_names();
 VehicleParams vehicle_preset(const std::string& name);  // throws std::invalid_argument
 
