@@ -23,6 +23,7 @@ add_library(mpcgen_sim STATIC
   src/thesis/robustness_sweep.cpp
   src/thesis/thesis_conclusions.cpp
   src/thesis/thesis_report.cpp
+  src/thesis/thesis_sensitivity.cpp
   src/thesis/thesis_runs.cpp
   src/vehicle/plant.cpp
   src/vehicle/tyre_model.cpp

@@ -23,6 +23,7 @@
 #include "mpcgen/sim/road/track.h"
 #include "mpcgen/sim/vehicle/vehicle_file.h"
 #include "mpcgen/sim/thesis/thesis_report.h"
+#include "mpcgen/sim/thesis/thesis_sensitivity.h"
 #include "mpcgen/sim/control/variant_registry.h"
 #include "mpcgen/sim/tune/thesis_retune.h"
 #include "mpcgen/sim/tune/weights_file.h"
@@ -71,7 +72,7 @@ std::string link_from(const std::string& markdown, const std::string& file) {
 
 int run_thesis(const VariantRegistry& registry, const ReproductionSetup& setup, const std::string& markdown_file,
                const std::string& plots_prefix, const std::string& retuned_dir, const std::string& shown_retuned_dir,
-               const std::string& command) {
+               bool sensitivity, const std::string& command) {
   const auto start = std::chrono::steady_clock::now();
   ThesisReproduction rep = run_thesis_reproduction(registry, setup);
   if (!retuned_dir.empty()) mpcgen::sim::tune::run_retuned_table(rep, registry, retuned_dir, shown_retuned_dir);
@@ -79,6 +80,12 @@ int run_thesis(const VariantRegistry& registry, const ReproductionSetup& setup, 
   ReportContext context;
   context.command = command;
   context.machine = machine_description();
+  std::string sensitivity_text;
+  if (sensitivity) {
+    const ThesisSensitivity study = run_thesis_sensitivity(registry, setup, &std::cerr);
+    context.sensitivity_section = thesis_sensitivity_markdown(study);
+    sensitivity_text = thesis_sensitivity_text(study);
+  }
   if (!plots_prefix.empty()) {
     const std::filesystem::path dir = std::filesystem::path(plots_prefix + "x").parent_path();
     if (!dir.empty()) std::filesystem::create_directories(dir);
@@ -90,11 +97,15 @@ int run_thesis(const VariantRegistry& registry, const ReproductionSetup& setup, 
         links.push_back(link_from(markdown_file, file));
     }
   }
-  std::cout << thesis_reproduction_text(rep, conclusions);
+  std::cout << thesis_reproduction_text(rep, conclusions) << sensitivity_text;
   if (!markdown_file.empty()) {
-    std::ofstream out(markdown_file);
-    out << thesis_reproduction_markdown(rep, conclusions, context);
-    if (!out) throw std::runtime_error(markdown_file + ": cannot write");
+    const std::string temporary = markdown_file + ".tmp";
+    {
+      std::ofstream out(temporary);
+      out << thesis_reproduction_markdown(rep, conclusions, context);
+      if (!out) throw std::runtime_error(markdown_file + ": cannot write");
+    }
+    std::filesystem::rename(temporary, markdown_file);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   char elapsed[32];
@@ -174,6 +185,7 @@ int main(int argc, char** argv) {
   std::string strategy_name = "auto", profile_name = "vmax", heading_name = "course", log_file, markdown_file, plots_prefix;
   double cruise_speed = 0.0, v_cap = 10.0, profile_mu = 0.0, transition = CornerGeometry{}.transition_length, offset = 0.0, max_time = 60.0;
   bool list = false, no_header = false, thesis = false, robustness = false, accelerated_stages = false;
+  bool sensitivity = false;
   std::string vehicle_name = "srx", closure_name = "auto";
   double friction_margin = 0.85, spacing = TrackSettings{}.spacing, smoothing = 0.0;
   int laps = 1;
@@ -237,6 +249,9 @@ int main(int argc, char** argv) {
   app.add_flag("--thesis", thesis,
                "run every configuration of the thesis's Tables 6.5.1-7.4.1, print them beside the thesis's "
                "figures with a verdict on each of its conclusions");
+  app.add_flag("--sensitivity", sensitivity,
+               "with --thesis: also rerun the tables with each unknown assumption changed (corner, car, first-step "
+               "rate row, waypoint spacing) and search the set closest to the thesis's kinematic tables");
   app.add_flag("--robustness", robustness,
                "run every variant from initial offsets 0-0.9 m at 5-15 m/s through corners with 0-6 m transitions "
                "on the three plants and print the recoveries and the fastest applied steering");
@@ -275,6 +290,7 @@ int main(int argc, char** argv) {
         throw std::invalid_argument("--weights: " + weights_file + " holds weights of " + weights->variant +
                                     ", not of --variant " + variant);
     }
+    if (sensitivity && !thesis) throw std::invalid_argument("--sensitivity applies to --thesis only");
     if (retuned_option->count() > 0 && !thesis)
       throw std::invalid_argument("--retuned-weights applies to --thesis only");
     if (retuned_option->count() > 0 && retuned_dir != "none" && !std::filesystem::is_directory(retuned_dir))
@@ -300,7 +316,8 @@ int main(int argc, char** argv) {
       setup.heading = parse_kinematic_heading(heading_name);
       const bool no_retuning = retuned_dir == "none";
       return run_thesis(registry, setup, markdown_file, plots_prefix, no_retuning ? "" : retuned_dir,
-                        retuned_option->count() > 0 ? retuned_dir : "runtime/thesis/retuned", command_line(argc, argv));
+                        retuned_option->count() > 0 ? retuned_dir : "runtime/thesis/retuned", sensitivity,
+                        command_line(argc, argv));
     }
     std::unique_ptr<Controller> controller = registry.create(variant);
     if (deadline_option->count() > 0 && !controller->set_deadline_changes(deadline_changes))

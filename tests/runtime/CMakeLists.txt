@@ -13,6 +13,7 @@ add_executable(mpcgen_sim_tests
   test_robust_variants.cpp
   test_speed_profile.cpp
   test_thesis_runs.cpp
+  test_thesis_sensitivity.cpp
   test_tracks.cpp
   test_waypoint_finder.cpp
 )
@@ -32,11 +33,11 @@ add_test(NAME mpcsim.SingleThesisCornerRun
 set_tests_properties(mpcsim.SingleThesisCornerRun PROPERTIES
                      PASS_REGULAR_EXPRESSION "controller.*result\nkin_lat_hp25 +kinematic +cruise .* ok")
 add_test(NAME mpcsim.ThesisReproduction
-         COMMAND mpcsim --thesis --markdown ${CMAKE_CURRENT_BINARY_DIR}/thesis-reproduction.md
+         COMMAND mpcsim --thesis --sensitivity --markdown ${CMAKE_CURRENT_BINARY_DIR}/thesis-reproduction.md
                  --plots ${CMAKE_CURRENT_BINARY_DIR}/figures/)
 set_tests_properties(mpcsim.ThesisReproduction PROPERTIES
-                     PASS_REGULAR_EXPRESSION "mpcsim --thesis: [0-9]+ of [0-9]+ thesis configurations completed.*; with Table 7.3.1 retuned per speed: [0-9]+ of 30"
-                     TIMEOUT 180 COST 17)  # started early: ~17 s
+                     PASS_REGULAR_EXPRESSION "closest to the thesis's kinematic tables \\(of 360 sets\\): R [0-9]+ m[^\n]*\n\nmpcsim --thesis: [0-9]+ of [0-9]+ thesis configurations completed.*; with Table 7.3.1 retuned per speed: [0-9]+ of 30"
+                     TIMEOUT 300 COST 35)  # started early: ~35 s, most of it the sensitivity study's ~500 runs
 
 # Hostile command lines and roads: exit 1 with a message naming the flag or FILE:LINE, and a run
 # that made no control step is a failure (exit 2), not "ok".
@@ -50,6 +51,7 @@ mpcsim_expect(NanMaxTimeIsRejected 1 "--max-time: 'nan' is not a finite number" 
 mpcsim_expect(ZeroSpeedCapIsRejected 1 "--v-cap: '0' is outside" --v-cap 0)
 mpcsim_expect(NanCruiseSpeedIsRejected 1 "--cruise-speed: 'nan' is not a finite number" --cruise-speed nan)
 mpcsim_expect(InfiniteOffsetIsRejected 1 "--offset: 'inf' is not a finite number" --offset inf)
+mpcsim_expect(SensitivityNeedsThesis 1 "--sensitivity applies to --thesis only" --sensitivity)
 mpcsim_expect(RunWithoutControlStepFails 2 "FAIL\\(unfinished no control step\\)"
               -c kin_lat_hp25 -p kinematic --cruise-speed 10 -r ${CMAKE_CURRENT_SOURCE_DIR}/data/road_2m.csv)
 mpcsim_expect(BacktrackingRoadIsRejected 1 "road_backtracking.csv:4: error: the centre line turns back on itself"

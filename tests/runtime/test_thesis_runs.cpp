@@ -151,11 +151,11 @@ TEST(ThesisConclusions, ContraryNumbersAreNotConfirmedAndExplained) {
       EXPECT_FALSE(c.criteria.back().evaluated);
     }
   }
-  const std::string md = thesis_reproduction_markdown(rep, conclusions, ReportContext{"mpcsim --thesis", "", {}});
+  const std::string md = thesis_reproduction_markdown(rep, conclusions, ReportContext{"mpcsim --thesis", "", {}, ""});
   EXPECT_NE(md.find("| 7.1.2 | [Prediction horizon](#conclusion-7.1.2) | **partly confirmed** (2 of 5 criteria) |"),
             std::string::npos);
   EXPECT_NE(md.find("mean \\|v - vref\\|"), std::string::npos);  // pipes in table cells are escaped
-  EXPECT_EQ(md, thesis_reproduction_markdown(rep, conclusions, ReportContext{"mpcsim --thesis", "", {}}));
+  EXPECT_EQ(md, thesis_reproduction_markdown(rep, conclusions, ReportContext{"mpcsim --thesis", "", {}, ""}));
 }
 
 TEST(ThesisRuns, FiguresAreAFewRepresentativeRuns) {
@@ -198,7 +198,7 @@ TEST(ThesisReport, RetunedTableIsCountedBesideOneTuning) {
                       "to 15 m/s"),
             std::string::npos)
       << line;
-  const std::string md = thesis_reproduction_markdown(rep, conclusions, ReportContext{"mpcsim --thesis", "", {}});
+  const std::string md = thesis_reproduction_markdown(rep, conclusions, ReportContext{"mpcsim --thesis", "", {}, ""});
   EXPECT_NE(md.find("### Table 7.3.1 retuned per speed"), std::string::npos);
   EXPECT_NE(md.find("| dynamic, 15 m/s | `dyn_lat_hp25_runtime` | `` | 22.3 (22.3) | 85.6 (85.6)"), std::string::npos);
   for (const ConclusionResult& c : conclusions)

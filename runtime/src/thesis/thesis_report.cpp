@@ -59,9 +59,10 @@ namespace {
 const char* heading_name(KinematicHeading h) { return h == KinematicHeading::kYaw ? "yaw" : "course"; }
 
 RunResult drive(const VariantRegistry& variants, const std::string& variant, const Path& path, PlantKind plant_kind,
-                Scenario scenario, const VehicleParams& params) {
+                Scenario scenario, const ReproductionSetup& setup) {
+  const VehicleParams& params = setup.params;
   auto controller = variants.create(variant);
-  auto plant = make_plant(plant_kind, params);
+  auto plant = make_plant(plant_kind, setup.plant_params.value_or(params));
   scenario.record_log = true;
   return run_closed_loop(path, *plant, *controller, scenario, params);
 }
@@ -69,18 +70,22 @@ RunResult drive(const VariantRegistry& variants, const std::string& variant, con
 }  // namespace
 
 ThesisReproduction run_thesis_reproduction(const VariantRegistry& variants, const ReproductionSetup& setup,
-                                           std::ostream* progress, bool with_supplementary) {
+                                           std::ostream* progress, ReproductionParts parts) {
   ThesisReproduction rep;
   rep.setup = setup;
   const Path path = make_thesis_corner(setup.corner);
   for (const ThesisRun& run : thesis_runs()) {
+    if (!parts.tables.empty() && std::find(parts.tables.begin(), parts.tables.end(), run.table) == parts.tables.end())
+      continue;
     ThesisComparison c;
     c.run = &run;
-    c.built = variants.contains(run.variant);
+    const std::string variant =
+        setup.formulation.empty() ? run.variant : alternative_variant(run.variant, setup.formulation);
+    c.built = !variant.empty() && variants.contains(variant);
     if (c.built) {
       Scenario scenario = scenario_for(run, setup.params);
       scenario.kinematic_heading = setup.heading;
-      c.result = drive(variants, run.variant, path, run.plant, scenario, setup.params);
+      c.result = drive(variants, variant, path, run.plant, scenario, setup);
       if (progress) *progress << "Table " << run.table << "  " << indicator_table_row(c.result) << "\n";
     } else if (progress) {
       *progress << "Table " << run.table << "  " << run.variant << ": not built, skipped\n";
@@ -88,6 +93,7 @@ ThesisReproduction run_thesis_reproduction(const VariantRegistry& variants, cons
     rep.runs.push_back(std::move(c));
   }
   for (const std::string& formulation : alternative_formulations()) {
+    if (!parts.alternatives) break;
     for (const ThesisRun& run : thesis_runs()) {
       AlternativeComparison c;
       c.run = &run;
@@ -97,13 +103,13 @@ ThesisReproduction run_thesis_reproduction(const VariantRegistry& variants, cons
       if (c.built) {
         Scenario scenario = scenario_for(run, setup.params);
         scenario.kinematic_heading = setup.heading;
-        c.result = drive(variants, c.variant, path, run.plant, scenario, setup.params);
+        c.result = drive(variants, c.variant, path, run.plant, scenario, setup);
         if (progress) *progress << formulation << " " << run.table << "  " << indicator_table_row(c.result) << "\n";
       }
       rep.alternatives.push_back(std::move(c));
     }
   }
-  if (!with_supplementary) return rep;
+  if (!parts.supplementary) return rep;
   for (const SupplementaryRun& run : supplementary_runs()) {
     SupplementaryComparison c;
     c.run = &run;
@@ -123,7 +129,7 @@ ThesisReproduction run_thesis_reproduction(const VariantRegistry& variants, cons
       scenario.profile_settings.constant_speed = run.cruise_speed;
       scenario.kinematic_heading = c.heading;
       scenario.accelerated_stages = run.accelerated_stages;
-      c.result = drive(variants, run.variant, make_thesis_corner(corner), run.plant, scenario, setup.params);
+      c.result = drive(variants, run.variant, make_thesis_corner(corner), run.plant, scenario, setup);
       if (progress) *progress << run.group << "           " << indicator_table_row(c.result) << "\n";
     }
     rep.supplementary.push_back(std::move(c));
@@ -233,8 +239,7 @@ RetunedCount count_completed_retuned(const ThesisReproduction& rep) {
 
 namespace {
 
-// Ours: two decimals below 10, one above (our deviations are often millimetres).
-std::string num(double x) { return std::fabs(x) < 10.0 ? number_text("%.2f", x) : number_text("%.1f", x); }
+std::string num(double x) { return deviation_text(x); }
 // The thesis's figures as printed.
 std::string thesis_num(double x) { return thesis_figure_text(x); }
 
@@ -685,6 +690,7 @@ std::string thesis_reproduction_markdown(const ThesisReproduction& rep,
 
   // Assumptions.
   char buf[4096];
+  md += context.sensitivity_section;
   md += "\n## Assumptions\n\nThe thesis gives neither vehicle parameters nor the corner's geometry; these are "
         "ours (details in [simulator.md](simulator.md)).\n\n";
   std::snprintf(buf, sizeof buf,

@@ -13,4 +13,10 @@ inline std::string number_text(const char* printf_format, double value) {
   return buffer;
 }
 
+// A deviation in the thesis reports' style: two decimals below 10, one above (ours are often
+// millimetres).
+inline std::string deviation_text(double value) {
+  return number_text(value > -10.0 && value < 10.0 ? "%.2f" : "%.1f", value);
+}
+
 }  // namespace mpcgen::sim

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -18,9 +19,23 @@ namespace mpcgen::sim {
 
 // What every run of the reproduction shares beyond its ThesisRun.
 struct ReproductionSetup {
-  VehicleParams params;
+  VehicleParams params;  // the car the controllers were made for: references and speed profile
   CornerGeometry corner;
   KinematicHeading heading = KinematicHeading::kCourse;
+  // The car driven, when it is not `params` (the controllers' models stay those of their
+  // variants), and its name in reports (a vehicle preset's, e.g. "bmw320i").
+  std::optional<VehicleParams> plant_params;
+  std::string plant_name;
+  // "": the thesis's variants; an alternative formulation ("free first step"): every table run
+  // drives its counterpart (alternative_variant) instead.
+  std::string formulation;
+};
+
+// Which parts run_thesis_reproduction runs besides the table runs.
+struct ReproductionParts {
+  bool alternatives = true;
+  bool supplementary = true;
+  std::vector<std::string> tables;  // the table runs of these tables only ("7.1.2", ...); empty: all
 };
 
 struct ThesisComparison {
@@ -91,7 +106,7 @@ struct ThesisReproduction {
 
 // `progress`, if given, receives one line per finished run.
 ThesisReproduction run_thesis_reproduction(const VariantRegistry& variants, const ReproductionSetup& setup,
-                                           std::ostream* progress = nullptr, bool with_supplementary = true);
+                                           std::ostream* progress = nullptr, ReproductionParts parts = {});
 
 const ThesisComparison* find_comparison(const ThesisReproduction& rep, const std::string& table,
                                         const std::string& label);
@@ -155,6 +170,8 @@ struct ReportContext {
   std::string machine;  // CPU description for the timing caveat; empty: unknown
   // Image links per plotted run, relative to the markdown file.
   std::map<const ThesisRun*, std::vector<std::string>> plots;
+  // Placed before "Assumptions": the sensitivity study (thesis_sensitivity_markdown), or empty.
+  std::string sensitivity_section;
 };
 
 // docs/thesis-reproduction.md: the tables with the thesis's figures beside ours, the plots, the
