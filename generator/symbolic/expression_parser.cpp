@@ -110,6 +110,28 @@ int variable_exponent_nesting(const GiNaC::ex& e, const GiNaC::exmap& constant_v
   return deepest;
 }
 
+// An upper bound of the degree `e` has as a polynomial once expanded: sums take their largest
+// term's, products add, integer powers multiply; anything else that depends on a variable (a
+// function, a power with another exponent) counts as one new variable.
+double expanded_degree(const GiNaC::ex& e, const GiNaC::exmap& constant_values) {
+  if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e)) return 0;
+  if (GiNaC::is_a<GiNaC::symbol>(e)) return constant_values.count(e) ? 0 : 1;
+  if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+    const bool sum = GiNaC::is_a<GiNaC::add>(e);
+    double degree = 0;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const double d = expanded_degree(e.op(i), constant_values);
+      degree = sum ? std::max(degree, d) : degree + d;
+    }
+    return degree;
+  }
+  if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+      GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer()) {
+    return expanded_degree(e.op(0), constant_values) * std::fabs(GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_double());
+  }
+  return constant_value(e, constant_values) ? 0 : 1;
+}
+
 class Parser {
  public:
   Parser(const std::string& text, const SymbolTable& table) : text_(text), table_(table) {}
@@ -347,6 +369,12 @@ class Parser {
         shown << exponent;
         fail(offset, what + ": exponent " + shown.str() + " is too large for a power of a variable expression (limit " +
                          std::to_string(kMaxVariablePowerExponent) + "; its expansion would not end in reasonable time)");
+      }
+      const double degree = expanded_degree(base, table_.constant_values) * std::fabs(*e);
+      if (std::nearbyint(*e) == *e && degree > kMaxExpandedDegree) {
+        fail(offset, what + ": the power is a polynomial of degree " + std::to_string(static_cast<long long>(std::min(degree, 1e18))) +
+                         " once expanded (limit " + std::to_string(kMaxExpandedDegree) +
+                         "; its expansion would not end in reasonable time)");
       }
       return false;
     }

@@ -45,6 +45,11 @@ struct SymbolTable {
 // are expanded by the discretisation and differentiation into expressions that take minutes.
 constexpr int kMaxVariablePowerExponent = 32;
 
+// Largest degree accepted for a power of a polynomial expression once expanded: the degree of the
+// base times the exponent, ((x + 6*u + 1)^3 - 2)^32 being of degree 96. GiNaC expands the argument
+// of abs() and the discretisation expands too; ((x + u)^3 - 2)^32 nested once more held gigabytes.
+constexpr int kMaxExpandedDegree = 64;
+
 // Deepest nesting accepted of powers whose exponent depends on a state, input or parameter (a
 // tower such as 2^x^x^x: each level repeats the levels below it in its derivative, and a 98-character
 // tower of ten levels kept GiNaC's differentiation running for minutes). Models use one level (a^x,

@@ -90,12 +90,26 @@ TEST_F(ExpressionParserTest, PowersThatGiNaCMergesAreBoundedByTheirMergedExponen
   // GiNaC builds ((x + u)^32)^32 as (x + u)^1024, and abs() of it expanded for minutes.
   (void)parse_ok("((x + v)^4)^8 * (x + v)^-16");
   const SourceError nested = parse_error("((x + v)^32)^32");
-  EXPECT_NE(nested.message.find("merges powers of one variable expression into exponent 1024"), std::string::npos)
+  EXPECT_NE(nested.message.find("the power is a polynomial of degree 1024 once expanded (limit 64"), std::string::npos)
       << nested.message;
   EXPECT_EQ(nested.offset, 12u);  // the outer '^'
+  const SourceError merged = parse_error("(x + v)^-20 * (x + v)^-20");
+  EXPECT_NE(merged.message.find("merges powers of one variable expression into exponent -40"), std::string::npos)
+      << merged.message;
   const SourceError product = parse_error("abs((x + v)^32 * (x + v)^32)");
   EXPECT_NE(product.message.find("into exponent 64"), std::string::npos) << product.message;
   EXPECT_EQ(product.offset, 15u);  // the '*'
+}
+
+TEST_F(ExpressionParserTest, APowerOfAPolynomialIsBoundedByItsExpandedDegree) {
+  // Degree 3 * 32 = 96: nested once more inside abs(), GiNaC's expansion took gigabytes.
+  (void)parse_ok("((x + 6*v + 1)^2 - 2)^32 + (x*v + 1)^32");
+  const SourceError error = parse_error("abs(((x + 6*v + 1)^3 - 2)^32)");
+  EXPECT_NE(error.message.find("the power is a polynomial of degree 96 once expanded (limit 64"), std::string::npos)
+      << error.message;
+  EXPECT_EQ(error.offset, 25u);  // the outer '^'
+  // Other powers are atoms of the expansion: sin(x)^32 and (2^x + 1)^32 are of degree 32.
+  (void)parse_ok("(sin(x) + 1)^32 + (2^x + v)^32");
 }
 
 TEST_F(ExpressionParserTest, ExponentMayHaveASign) {
