@@ -1,12 +1,15 @@
 # mpcgen_description_variant(<output.yaml> FROM <description.yaml> NAME <name>
-#                            [PREDICTION <Hp>] [METHOD <solver.method>])
-# Writes a copy of a description under another name, with another prediction horizon and/or
-# solver.method: the tests and the horizon sweep solve the same problem with both QP methods and
-# at several horizons without a second copy of its model. The output is rewritten only when its
-# text changes (so the solver is not regenerated on every configure). A description whose
-# `name:`, `  prediction:` or `solver:` lines are not where this expects them is an error.
+#                            [PREDICTION <Hp>] [METHOD <solver.method>]
+#                            [CONSTANTS <constant> <value> ...])
+# Writes a copy of a description under another name, with another prediction horizon, another
+# solver.method and/or other values of model constants (`model.constants`, e.g. CONSTANTS m
+# "1093.3 kg" lf "1.156 m"): the tests and the horizon sweep solve the same problem with both QP
+# methods and at several horizons, and the thesis study drives another car, without a second copy
+# of the model. The output is rewritten only when its text changes (so the solver is not
+# regenerated on every configure). A description whose `name:`, `  prediction:`, `solver:` or
+# `    <constant>:` lines are not where this expects them is an error.
 function(mpcgen_description_variant output)
-  cmake_parse_arguments(ARG "" "FROM;NAME;PREDICTION;METHOD" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "FROM;NAME;PREDICTION;METHOD" "CONSTANTS" ${ARGN})
   if(NOT ARG_FROM OR NOT ARG_NAME)
     message(FATAL_ERROR "mpcgen_description_variant(${output}): FROM and NAME are required")
   endif()
@@ -39,6 +42,23 @@ function(mpcgen_description_variant output)
     endif()
     string(APPEND changes ", solver.method ${ARG_METHOD}")
   endif()
+  list(LENGTH ARG_CONSTANTS constant_values)
+  math(EXPR odd "${constant_values} % 2")
+  if(odd)
+    message(FATAL_ERROR "mpcgen_description_variant: CONSTANTS takes pairs <constant> <value>")
+  endif()
+  while(ARG_CONSTANTS)
+    list(POP_FRONT ARG_CONSTANTS constant value)
+    # The constant's line in model.constants (four spaces in), its comment kept.
+    string(REGEX MATCHALL "\n    ${constant}: [^\n]*" lines "${text}")
+    list(LENGTH lines found)
+    if(NOT found EQUAL 1)
+      message(FATAL_ERROR "mpcgen_description_variant: ${ARG_FROM} has ${found} lines '    ${constant}: ...' "
+                          "(expected one, in model.constants)")
+    endif()
+    string(REGEX REPLACE "\n    ${constant}: [^#\n]*[^#\n ]" "\n    ${constant}: ${value}" text "${text}")
+    string(APPEND changes ", ${constant} ${value}")
+  endwhile()
   file(RELATIVE_PATH source "${PROJECT_SOURCE_DIR}" "${ARG_FROM}")
   set(text "# Written by cmake/description_variants.cmake from ${source} (${changes}).${text}")
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${ARG_FROM}")

@@ -79,6 +79,28 @@ set(MPCGEN_SIM_OTHER_VARIANTS
   dyn_coupled_f1tenth
 )
 
+# The thesis's controllers made for a second car, the `bmw320i` vehicle preset (CommonRoad
+# vehicle 2, runtime/src/vehicle/vehicle_file.cpp), which `mpcsim --thesis --sensitivity` drives
+# as its "car" assumption: written at build time from examples/thesis/ with the car's constants
+# (cornering stiffness to seven digits of the preset's 1.048 * 20.89 per newton of axle load).
+set(MPCGEN_SECOND_CAR_KINEMATIC L "2.578 m")
+set(MPCGEN_SECOND_CAR_DYNAMIC m "1093.3 kg" Iz "1791.6 kg*m^2" lf "1.156 m" lr "1.422 m"
+    Cf "129516.4 N/rad" Cr "105289.0 N/rad")
+foreach(thesis_variant kin_lat_hp10 kin_lat_hp25 kin_lat_hp30 kin_coupled_hp25 dyn_lat_hp25 dyn_coupled_hp25)
+  set(name ${thesis_variant}_bmw320i)
+  if(thesis_variant MATCHES "^kin_")
+    set(constants ${MPCGEN_SECOND_CAR_KINEMATIC})
+  else()
+    set(constants ${MPCGEN_SECOND_CAR_DYNAMIC})
+  endif()
+  mpcgen_description_variant(${CMAKE_CURRENT_BINARY_DIR}/second_car/${name}.yaml
+                             FROM ${PROJECT_SOURCE_DIR}/examples/thesis/${thesis_variant}.yaml NAME ${name}
+                             CONSTANTS ${constants})
+  mpcgen_add_solver(mpcgen_solver_${name} DESCRIPTION ${CMAKE_CURRENT_BINARY_DIR}/second_car/${name}.yaml)
+  target_compile_options(mpcgen_solver_${name} PRIVATE -Wall -Wextra -Werror -fno-exceptions -fno-rtti)
+  list(APPEND MPCGEN_SIM_OTHER_VARIANTS ${name})
+endforeach()
+
 set(MPCGEN_SIM_VARIANT_INCLUDES "")
 set(MPCGEN_SIM_VARIANT_REGISTRATIONS "")
 foreach(variant IN LISTS MPCGEN_SIM_VARIANTS MPCGEN_SIM_OTHER_VARIANTS)

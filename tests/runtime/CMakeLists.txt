@@ -21,9 +21,11 @@ if(NOT TARGET Eigen3::Eigen)
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 endif()
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # test_plots.cpp reads the PNGs back
-target_link_libraries(mpcgen_sim_tests PRIVATE mpcgen_sim_variants Eigen3::Eigen PkgConfig::CAIRO GTest::gtest_main)
+target_link_libraries(mpcgen_sim_tests PRIVATE mpcgen_sim_variants Eigen3::Eigen PkgConfig::CAIRO nlohmann_json::nlohmann_json
+                      GTest::gtest_main)
 target_compile_options(mpcgen_sim_tests PRIVATE -Wall -Wextra)
-target_compile_definitions(mpcgen_sim_tests PRIVATE MPCGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(mpcgen_sim_tests PRIVATE MPCGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           MPCGEN_SECOND_CAR_SOLVERS="${PROJECT_BINARY_DIR}/runtime/mpcgen")
 gtest_discover_tests(mpcgen_sim_tests)
 
 # The README's commands: one closed loop on the thesis corner, and the whole thesis reproduction
@@ -36,7 +38,7 @@ add_test(NAME mpcsim.ThesisReproduction
          COMMAND mpcsim --thesis --sensitivity --markdown ${CMAKE_CURRENT_BINARY_DIR}/thesis-reproduction.md
                  --plots ${CMAKE_CURRENT_BINARY_DIR}/figures/)
 set_tests_properties(mpcsim.ThesisReproduction PROPERTIES
-                     PASS_REGULAR_EXPRESSION "closest to the thesis's kinematic tables \\(of 360 sets\\): R [0-9]+ m[^\n]*\n\nmpcsim --thesis: [0-9]+ of [0-9]+ thesis configurations completed.*; with Table 7.3.1 retuned per speed: [0-9]+ of 30"
+                     PASS_REGULAR_EXPRESSION "closest to the thesis's kinematic tables \\(of 270 sets\\): R [0-9]+ m[^\n]*\n\nmpcsim --thesis: [0-9]+ of [0-9]+ thesis configurations completed.*; with Table 7.3.1 retuned per speed: [0-9]+ of 30"
                      TIMEOUT 300 COST 35)  # started early: ~35 s, most of it the sensitivity study's ~500 runs
 
 # Hostile command lines and roads: exit 1 with a message naming the flag or FILE:LINE, and a run

@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <map>
+
+#include <nlohmann/json.hpp>
 
 #include "fake_solvers.h"
 #include "mpcgen/sim/thesis/thesis_sensitivity.h"
@@ -12,7 +16,7 @@ namespace {
 int changed_assumptions(const ReproductionSetup& a, const ReproductionSetup& b) {
   return (a.corner.radius != b.corner.radius) + (a.corner.angle_deg != b.corner.angle_deg) +
          (a.corner.transition_length != b.corner.transition_length) + (a.corner.spacing != b.corner.spacing) +
-         (a.formulation != b.formulation) + (a.plant_params.has_value() != b.plant_params.has_value());
+         (a.formulation != b.formulation) + (a.car != b.car);
 }
 
 TEST(ThesisSensitivity, EachSetChangesOneAssumption) {
@@ -30,7 +34,8 @@ TEST(ThesisSensitivity, EachSetChangesOneAssumption) {
   EXPECT_EQ(axes, (std::vector<std::string>{"corner radius", "corner angle", "easing length", "first-step rate row",
                                             "car", "waypoint spacing"}));
   const std::vector<AssumptionSet> grid = closest_set_grid(baseline);
-  EXPECT_EQ(grid.size(), 5u * 6u * 3u * 2u * 2u);
+  EXPECT_EQ(grid.size(), 5u * 6u * 3u * 3u);  // radius, easing, spacing, and SRX / SRX without the row / BMW
+  for (const AssumptionSet& g : grid) EXPECT_FALSE(!g.setup.car.empty() && !g.setup.formulation.empty()) << g.value;
 }
 
 TEST(ThesisSensitivity, TheSecondCarIsCommonRoadsBmw320i) {
@@ -41,6 +46,27 @@ TEST(ThesisSensitivity, TheSecondCarIsCommonRoadsBmw320i) {
   // Equal coefficients per newton of axle load make the linear bicycle neutral steer.
   EXPECT_NEAR(p.understeer_gradient(), 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(p.mu, VehicleParams{}.mu);  // the thesis's road
+}
+
+// The second car's controllers (written at build time by runtime/CMakeLists.txt) carry its
+// constants: their IR (<name>.json) against the preset the study drives.
+TEST(ThesisSensitivity, TheSecondCarsControllersAreMadeForIt) {
+  const VehicleParams p = vehicle_preset("bmw320i");
+  const std::map<std::string, double> expected{{"L", p.wheelbase()}, {"m", p.mass}, {"Iz", p.yaw_inertia},
+                                               {"lf", p.lf}, {"lr", p.lr}, {"Cf", p.cf}, {"Cr", p.cr}};
+  for (const char* variant : {"kin_lat_hp10", "kin_lat_hp25", "kin_lat_hp30", "kin_coupled_hp25", "dyn_lat_hp25",
+                              "dyn_coupled_hp25"}) {
+    const std::string name = std::string(variant) + "_bmw320i";
+    std::ifstream in(std::string(MPCGEN_SECOND_CAR_SOLVERS) + "/" + name + "/" + name + ".json");
+    ASSERT_TRUE(in) << name;
+    const nlohmann::json ir = nlohmann::json::parse(in);
+    ASSERT_FALSE(ir.at("constants").empty()) << name;
+    for (const auto& constant : ir.at("constants")) {
+      const std::string c = constant.at("name");
+      ASSERT_TRUE(expected.count(c)) << name << ": " << c;
+      EXPECT_NEAR(constant.at("value").get<double>(), expected.at(c), 1e-6 * expected.at(c)) << name << ": " << c;
+    }
+  }
 }
 
 ThesisComparison comparison(const ThesisRun& run, double dz, double zmax, double udev, bool fails) {

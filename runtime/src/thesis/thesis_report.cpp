@@ -62,7 +62,7 @@ RunResult drive(const VariantRegistry& variants, const std::string& variant, con
                 Scenario scenario, const ReproductionSetup& setup) {
   const VehicleParams& params = setup.params;
   auto controller = variants.create(variant);
-  auto plant = make_plant(plant_kind, setup.plant_params.value_or(params));
+  auto plant = make_plant(plant_kind, params);
   scenario.record_log = true;
   return run_closed_loop(path, *plant, *controller, scenario, params);
 }
@@ -79,8 +79,8 @@ ThesisReproduction run_thesis_reproduction(const VariantRegistry& variants, cons
       continue;
     ThesisComparison c;
     c.run = &run;
-    const std::string variant =
-        setup.formulation.empty() ? run.variant : alternative_variant(run.variant, setup.formulation);
+    std::string variant = setup.formulation.empty() ? run.variant : alternative_variant(run.variant, setup.formulation);
+    if (!variant.empty() && !setup.car.empty()) variant += "_" + setup.car;
     c.built = !variant.empty() && variants.contains(variant);
     if (c.built) {
       Scenario scenario = scenario_for(run, setup.params);

@@ -16,8 +16,8 @@ const char* const kFreeFirstStep = "free first step";
 const char* const kSecondCar = "bmw320i";
 
 void drive_second_car(ReproductionSetup& s) {
-  s.plant_params = vehicle_preset(kSecondCar);
-  s.plant_name = kSecondCar;
+  s.params = vehicle_preset(kSecondCar);
+  s.car = kSecondCar;
 }
 
 AssumptionSet changed(const ReproductionSetup& baseline, const std::string& axis, const std::string& value,
@@ -80,24 +80,25 @@ std::vector<AssumptionSet> closest_set_grid(const ReproductionSetup& baseline) {
   for (double radius : {5.0, 6.0, 7.0, 8.0, 10.0})
     for (double easing : {1.0, 2.0, 3.0, 4.0, 6.0, 9.0})
       for (double spacing : {0.02, 0.045, 0.1})
-        for (bool free_first_step : {false, true})
-          for (bool second_car : {false, true}) {
-            AssumptionSet set{"grid", "", baseline};
-            set.setup.corner.radius = radius;
-            set.setup.corner.transition_length = easing;
-            set.setup.corner.spacing = spacing;
-            if (free_first_step) set.setup.formulation = kFreeFirstStep;
-            if (second_car) drive_second_car(set.setup);
-            set.value = assumption_summary(set.setup);
-            grid.push_back(set);
-          }
+        for (int row_and_car = 0; row_and_car < 3; ++row_and_car) {
+          // The thesis car with and without the first-step row, and the second car with it (its
+          // controllers are built for the thesis formulation only).
+          AssumptionSet set{"grid", "", baseline};
+          set.setup.corner.radius = radius;
+          set.setup.corner.transition_length = easing;
+          set.setup.corner.spacing = spacing;
+          if (row_and_car == 1) set.setup.formulation = kFreeFirstStep;
+          if (row_and_car == 2) drive_second_car(set.setup);
+          set.value = assumption_summary(set.setup);
+          grid.push_back(set);
+        }
   return grid;
 }
 
 std::string assumption_summary(const ReproductionSetup& s) {
   return "R " + metres(s.corner.radius) + ", " + number_text("%g", s.corner.angle_deg) + "°, easing " +
          metres(s.corner.transition_length) + ", " + (s.formulation == kFreeFirstStep ? "free u0" : "rate row on u0") +
-         ", " + (!s.plant_params ? std::string("SRX") : s.plant_name == kSecondCar ? std::string("BMW 320i") : s.plant_name) + ", spacing " +
+         ", " + (s.car.empty() ? std::string("SRX") : s.car == kSecondCar ? std::string("BMW 320i") : s.car) + ", spacing " +
          metres(s.corner.spacing);
 }
 
@@ -234,9 +235,10 @@ std::string thesis_sensitivity_markdown(const ThesisSensitivity& s) {
       "step, nor its waypoint spacing ([Assumptions](#assumptions)). Here the table runs are driven again with one "
       "of those assumptions changed at a time, and every criterion of every conclusion is evaluated again (the "
       "retuned Table 7.3.1 is not rerun: its weights were tuned under the report's assumptions, so its two "
-      "criteria read n/a). The car is changed in the plant only: the controllers keep the SRX model they were "
-      "generated with, as a controller made for one car would drive another. The second car is the BMW 320i of "
-      "the CommonRoad vehicle models (vehicle 2: m = 1093 kg, Iz = 1792 kg m², lf = 1.156 m, lr = 1.422 m, "
+      "criteria read n/a). The second car is driven by the thesis's controllers generated for it (the "
+      "`<variant>_bmw320i` solvers, written at build time from `examples/thesis/` with its constants, "
+      "`runtime/CMakeLists.txt`), and its parameters give the references and the speed profile too. It is the "
+      "BMW 320i of the CommonRoad vehicle models (vehicle 2: m = 1093 kg, Iz = 1792 kg m², lf = 1.156 m, lr = 1.422 m, "
       "cornering stiffness " +
       number_text("%.3g", vehicle_preset(kSecondCar).cf) + " / " + number_text("%.3g", vehicle_preset(kSecondCar).cr) +
       " N/rad front / rear, neutral steer (equal coefficients per newton of axle load) against the SRX's understeer).\n\n"
@@ -283,8 +285,8 @@ std::string thesis_sensitivity_markdown(const ThesisSensitivity& s) {
                    [&](std::size_t a, std::size_t b) { return s.grid[a].distance < s.grid[b].distance; });
   double base_distance = kinematic_table_distance(base.rep);
   md += "\n### The assumption set closest to the thesis's kinematic tables\n\n"
-        "Tables 6.5.1 and 7.1.2 run the kinematic MPCs on the kinematic plant, where only the road, the horizon "
-        "and the rate row act; the thesis prints zmax 10.3 cm at Hp = 10 against 1.1 cm at Hp = 25 there, where "
+        "Tables 6.5.1 and 7.1.2 run the kinematic MPCs on the kinematic plant, where only the road, the horizon, "
+        "the rate row and the wheelbase act; the thesis prints zmax 10.3 cm at Hp = 10 against 1.1 cm at Hp = 25 there, where "
         "ours (the report's assumptions) are ";
   const ThesisComparison* b10 = find_comparison(base.rep, "7.1.2", "Hp = 10");
   const ThesisComparison* b25 = find_comparison(base.rep, "7.1.2", "Hp = 25");
@@ -292,7 +294,7 @@ std::string thesis_sensitivity_markdown(const ThesisSensitivity& s) {
                     : std::string("not built")) +
         ". A grid over " + std::to_string(s.grid.size()) +
         " assumption sets (corner radius 5, 6, 7, 8, 10 m × easing 1, 2, 3, 4, 6, 9 m × spacing 0.02, 0.045, 0.1 m "
-        "× rate row on u0 or not × SRX or BMW 320i; the 200° angle kept) is scored by the distance of those four "
+        "× the SRX with the rate row on u0 or without it, or the BMW 320i with it; the 200° angle kept) is scored by the distance of those four "
         "runs from the printed figures: the sum of |Δdz| + |Δzmax| [cm] + 10 |Δudev| [deg], " +
         number_text("%g", kFailedRunDistance) + " for a failed run. The report's assumptions score " +
         number_text("%.1f", base_distance) + ". " + shape_sentence(s) + " The closest five:\n\n"

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <map>
-#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -19,13 +18,12 @@ namespace mpcgen::sim {
 
 // What every run of the reproduction shares beyond its ThesisRun.
 struct ReproductionSetup {
-  VehicleParams params;  // the car the controllers were made for: references and speed profile
+  VehicleParams params;  // the car: plant, references and speed profile
   CornerGeometry corner;
   KinematicHeading heading = KinematicHeading::kCourse;
-  // The car driven, when it is not `params` (the controllers' models stay those of their
-  // variants), and its name in reports (a vehicle preset's, e.g. "bmw320i").
-  std::optional<VehicleParams> plant_params;
-  std::string plant_name;
+  // "": the thesis's car, whose controllers are the thesis's variants. Else the vehicle preset
+  // `params` holds (e.g. "bmw320i"): every run drives the counterpart made for it, "<variant>_<car>".
+  std::string car;
   // "": the thesis's variants; an alternative formulation ("free first step"): every table run
   // drives its counterpart (alternative_variant) instead.
   std::string formulation;

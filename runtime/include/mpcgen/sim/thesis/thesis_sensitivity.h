@@ -26,11 +26,12 @@ struct AssumptionSet {
 };
 
 // The report's assumptions, then each assumption changed alone (two values per axis where it
-// has a range): corner radius, corner angle, easing length, first-step rate row, car (the plant
-// is the BMW 320i preset, vehicle_preset("bmw320i")), waypoint spacing.
+// has a range): corner radius, corner angle, easing length, first-step rate row, car (the
+// bmw320i vehicle preset, driven by the thesis's controllers generated for it), waypoint spacing.
 std::vector<AssumptionSet> one_at_a_time_sets(const ReproductionSetup& baseline);
 
-// The closest-set grid: every combination of radius, easing, spacing, first-step row and car.
+// The closest-set grid: every combination of radius, easing and spacing, each with the thesis car
+// with and without the first-step row and with the second car (whose controllers keep the row).
 std::vector<AssumptionSet> closest_set_grid(const ReproductionSetup& baseline);
 
 // "R 7 m, 200°, easing 6 m, row on u0, SRX, 0.045 m": every assumption of a set, briefly.
