@@ -10,39 +10,41 @@ namespace mpcgen::sim {
 
 std::vector<std::string> vehicle_preset_names() { return {"srx", "f1tenth", "bmw320i"}; }
 
+namespace {
+
+// A car of a single-track model with F = mu C_S Fz alpha (CommonRoad's, f1tenth_gym's): cornering
+// stiffness coefficients per newton of axle load at the tyre friction `tyre_mu`, which with the
+// static axle loads give cf and cr. The road's friction stays VehicleParams' (the thesis's 0.7).
+VehicleParams single_track_car(double mass, double yaw_inertia, double lf, double lr, double tyre_mu, double c_sf,
+                               double c_sr) {
+  VehicleParams p;
+  p.mass = mass;
+  p.yaw_inertia = yaw_inertia;
+  p.lf = lf;
+  p.lr = lr;
+  p.cf = tyre_mu * c_sf * p.front_axle_load();
+  p.cr = tyre_mu * c_sr * p.rear_axle_load();
+  return p;
+}
+
+}  // namespace
+
 VehicleParams vehicle_preset(const std::string& name) {
   if (name == "srx") return VehicleParams{};
   if (name == "f1tenth") {
     // f1tenth_gym (github.com/f1tenth/f1tenth_gym, gym/f110_gym/envs/f110_env.py): m = 3.74 kg,
-    // I = 0.04712 kg m^2, lf = 0.15875 m, lr = 0.17145 m, mu = 1.0489, and cornering stiffness
-    // coefficients C_Sf = 4.718, C_Sr = 5.4562 [1/rad] per newton of axle load (its single-track
-    // model's F = mu C_S Fz alpha), which with the static axle loads give cf and cr below.
-    VehicleParams p;
-    p.mass = 3.74;
-    p.yaw_inertia = 0.04712;
-    p.lf = 0.15875;
-    p.lr = 0.17145;
+    // I = 0.04712 kg m^2, lf = 0.15875 m, lr = 0.17145 m, mu = 1.0489 (tyre and road), C_Sf = 4.718,
+    // C_Sr = 5.4562 1/rad.
+    VehicleParams p = single_track_car(3.74, 0.04712, 0.15875, 0.17145, 1.0489, 4.718, 5.4562);
     p.mu = 1.0489;
-    p.cf = p.mu * 4.718 * p.front_axle_load();
-    p.cr = p.mu * 5.4562 * p.rear_axle_load();
     return p;
   }
   if (name == "bmw320i") {
     // CommonRoad vehicle models, vehicle 2 (M. Althoff, M. Koschi, S. Manzinger, "CommonRoad:
     // Composable benchmarks for motion planning on roads", IEEE IV 2017): m = 1093.3 kg,
-    // Iz = 1791.6 kg m^2, lf = 1.156 m, lr = 1.422 m, and cornering stiffness coefficients
-    // C_Sf = C_Sr = 20.89 1/rad per newton of axle load at the models' tyre friction 1.048 (their
-    // single-track model's F = mu C_S Fz alpha), which with the static axle loads give cf and cr.
-    // The road keeps the thesis's friction (0.7).
-    VehicleParams p;
-    p.mass = 1093.3;
-    p.yaw_inertia = 1791.6;
-    p.lf = 1.156;
-    p.lr = 1.422;
-    const double tyre_mu = 1.048;
-    p.cf = tyre_mu * 20.89 * p.front_axle_load();
-    p.cr = tyre_mu * 20.89 * p.rear_axle_load();
-    return p;
+    // Iz = 1791.6 kg m^2, lf = 1.156 m, lr = 1.422 m, tyre friction 1.048, C_Sf = C_Sr = 20.89 1/rad;
+    // on the thesis's road.
+    return single_track_car(1093.3, 1791.6, 1.156, 1.422, 1.048, 20.89, 20.89);
   }
   std::string known;
   for (const std::string& n : vehicle_preset_names()) known += (known.empty() ? "" : ", ") + n;
