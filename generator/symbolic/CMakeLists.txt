@@ -1,6 +1,7 @@
 # Symbolic front end: expression and unit parsing, C++ printing with CSE.
 add_library(mpcgen_symbolic STATIC
   canonical_form.cpp
+  real_abs.cpp
   cpp_literal.cpp
   cse_printer.cpp
   derivative_domain.cpp

@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "real_abs.h"
 
 namespace mpcgen::symbolic {
 namespace {
@@ -22,7 +23,7 @@ const std::array<FunctionSpec, 15> kFunctions = {{
     {"exp", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::exp(a[0]); }},
     {"log", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::log(a[0]); }},
     {"sqrt", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::sqrt(a[0]); }},
-    {"abs", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::abs(a[0]); }},
+    {"abs", 1, [](const Args& a) -> GiNaC::ex { return real_abs(a[0]); }},  // real_abs.h: not GiNaC::abs
     {"pow", 2, [](const Args& a) -> GiNaC::ex { return GiNaC::pow(a[0], a[1]); }},
 }};
 

@@ -1,4 +1,5 @@
 #include "symbolic/expression_parser.h"
+#include "symbolic/real_abs.h"
 
 #include <gtest/gtest.h>
 
@@ -60,7 +61,7 @@ TEST_F(ExpressionParserTest, PowersWithVariableExponentsNestAtMostThreeDeep) {
 
 TEST_F(ExpressionParserTest, AConstantInAVariableExponentIsBoundedLikeAConstantPower) {
   // GiNaC expands a^(x + c) into a^x * a^c with a^c exact: abs() of 2.5e29^(x - 1.5e29) never ended.
-  EXPECT_TRUE(Same(parse_ok("abs(2^(x - 100))"), GiNaC::abs(GiNaC::pow(2, x - 100))));
+  EXPECT_TRUE(Same(parse_ok("abs(2^(x - 100))"), real_abs(GiNaC::pow(2, x - 100))));
   // The check reads the exponent's sum as it stands, without expanding it.
   (void)parse_ok("2^((x+y+v+1)^32)");
   const SourceError error = parse_error("abs(2.5e29^(x - 1.5e29))");
@@ -169,7 +170,7 @@ TEST_F(ExpressionParserTest, EveryFunctionBuildsTheGinacFunction) {
   EXPECT_TRUE(Same(parse_ok("exp(x)"), GiNaC::exp(x)));
   EXPECT_TRUE(Same(parse_ok("log(x)"), GiNaC::log(x)));
   EXPECT_TRUE(Same(parse_ok("sqrt(x)"), GiNaC::sqrt(x)));
-  EXPECT_TRUE(Same(parse_ok("abs(x)"), GiNaC::abs(x)));
+  EXPECT_TRUE(Same(parse_ok("abs(x)"), real_abs(x)));
   EXPECT_TRUE(Same(parse_ok("pow(x, 3)"), GiNaC::pow(x, 3)));
   EXPECT_TRUE(Same(parse_ok(" sin ( x + cos(y) ) "), GiNaC::sin(x + GiNaC::cos(y))));
 }
