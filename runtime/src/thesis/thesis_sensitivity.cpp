@@ -240,7 +240,7 @@ std::string thesis_sensitivity_markdown(const ThesisSensitivity& s) {
       "`runtime/CMakeLists.txt`), and its parameters give the references and the speed profile too. It is the "
       "BMW 320i of the CommonRoad vehicle models (vehicle 2: m = 1093 kg, Iz = 1792 kg m², lf = 1.156 m, lr = 1.422 m, "
       "cornering stiffness " +
-      number_text("%.3g", vehicle_preset(kSecondCar).cf) + " / " + number_text("%.3g", vehicle_preset(kSecondCar).cr) +
+      number_text("%.0f", vehicle_preset(kSecondCar).cf) + " / " + number_text("%.0f", vehicle_preset(kSecondCar).cr) +
       " N/rad front / rear, neutral steer (equal coefficients per newton of axle load) against the SRX's understeer).\n\n"
       "### One assumption at a time\n\n"
       "Completed of 30 (the thesis: 27), and the criteria met of those evaluated per conclusion.\n\n"
