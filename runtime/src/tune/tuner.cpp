@@ -19,7 +19,10 @@ namespace mpcgen::sim::tune {
 
 ScenarioEvaluator::ScenarioEvaluator(const TuneSpec& spec, const VariantRegistry& registry, unsigned threads)
     : spec_(spec), registry_(registry), threads_(std::max(1u, threads)) {
-  for (const sweep::SweepJob& job : spec.scenarios.jobs) roads_.push_back(sweep::job_road(job.settings));
+  for (const sweep::SweepJob& job : spec.scenarios.jobs) {
+    roads_.push_back(sweep::job_road(job.settings));
+    vehicles_.push_back(sweep::job_vehicle(job.settings));
+  }
 }
 
 Evaluation ScenarioEvaluator::evaluate(const std::vector<double>& weights) const {
@@ -32,7 +35,7 @@ Evaluation ScenarioEvaluator::evaluate(const std::vector<double>& weights) const
   sweep::run_indexed_jobs(n, threads_, [&](std::size_t k) {
     try {
       const sweep::RunSettings& s = spec_.scenarios.jobs[k].settings;
-      const VehicleParams params = sweep::job_vehicle(s);
+      const VehicleParams& params = vehicles_[k];
       std::unique_ptr<Controller> controller = registry_.create(s.variant);
       std::unique_ptr<Plant> plant = make_plant(parse_plant_kind(s.plant), params);
       Scenario scenario = sweep::job_scenario(s, params);

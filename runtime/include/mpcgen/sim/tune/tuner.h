@@ -35,7 +35,8 @@ class ScenarioEvaluator {
   const TuneSpec& spec_;
   const VariantRegistry& registry_;
   unsigned threads_;
-  std::vector<Path> roads_;  // per job, built once
+  std::vector<Path> roads_;              // per job, built once
+  std::vector<VehicleParams> vehicles_;  // per job, read once
 };
 
 struct TuneResult {
