@@ -195,11 +195,16 @@ class SpecReader {
   }
 
   // A CSV road must load (its own errors name the CSV's line); it is read once per file.
+  // A file named in the spec, relative to the spec's folder.
+  std::string resolved_path(const std::string& text) const {
+    std::filesystem::path p(text);
+    if (p.is_relative()) p = std::filesystem::path(file_).parent_path() / p;
+    return p.lexically_normal().string();
+  }
+
   void check_road(Value& v) const {
     if (v.text == "corner") return;
-    std::filesystem::path p(v.text);
-    if (p.is_relative()) p = std::filesystem::path(file_).parent_path() / p;
-    const std::string resolved = p.lexically_normal().string();
+    const std::string resolved = resolved_path(v.text);
     if (!checked_roads_.count(resolved)) {
       try {
         load_centre_line_csv(resolved);
@@ -211,13 +216,12 @@ class SpecReader {
     resolved_roads_[v.text] = resolved;
   }
 
-  // A vehicle is a preset or a YAML file that loads (its own errors name the file's line).
+  // A vehicle is a preset or a YAML file that loads (its own errors name the file's line); it is
+  // read once per name.
   void check_vehicle(Value& v) const {
     const std::vector<std::string> presets = vehicle_preset_names();
-    if (std::find(presets.begin(), presets.end(), v.text) != presets.end()) return;
-    std::filesystem::path p(v.text);
-    if (p.is_relative()) p = std::filesystem::path(file_).parent_path() / p;
-    const std::string resolved = p.lexically_normal().string();
+    if (std::find(presets.begin(), presets.end(), v.text) != presets.end() || resolved_vehicles_.count(v.text)) return;
+    const std::string resolved = resolved_path(v.text);
     try {
       load_vehicle_yaml(resolved);
     } catch (const std::exception& e) {
