@@ -1,28 +1,12 @@
 #include "double_evaluation.h"
 
+#include "function_table.h"
+
 #include <cmath>
 #include <string>
 
 namespace mpcgen::symbolic {
 namespace {
-
-std::optional<double> function_value(const std::string& name, double a, double b) {
-  if (name == "sin") return std::sin(a);
-  if (name == "cos") return std::cos(a);
-  if (name == "tan") return std::tan(a);
-  if (name == "asin") return std::asin(a);
-  if (name == "acos") return std::acos(a);
-  if (name == "atan") return std::atan(a);
-  if (name == "atan2") return std::atan2(a, b);
-  if (name == "sinh") return std::sinh(a);
-  if (name == "cosh") return std::cosh(a);
-  if (name == "tanh") return std::tanh(a);
-  if (name == "exp") return std::exp(a);
-  if (name == "log") return a == 0 ? std::nullopt : std::optional<double>(std::log(a));  // a pole, not an overflow
-  if (name == "sqrt") return std::sqrt(a);
-  if (name == "abs") return std::fabs(a);
-  return std::nullopt;
-}
 
 std::optional<double> evaluate(const GiNaC::ex& e, const GiNaC::exmap& symbol_values) {
   if (GiNaC::is_a<GiNaC::numeric>(e)) {
@@ -55,8 +39,11 @@ std::optional<double> evaluate(const GiNaC::ex& e, const GiNaC::exmap& symbol_va
   if (GiNaC::is_a<GiNaC::function>(e) && (e.nops() == 1 || e.nops() == 2)) {
     const std::optional<double> a = evaluate(e.op(0), symbol_values);
     const std::optional<double> b = e.nops() == 2 ? evaluate(e.op(1), symbol_values) : std::optional<double>(0.0);
-    if (!a || !b) return std::nullopt;
-    return function_value(GiNaC::ex_to<GiNaC::function>(e).get_name(), *a, *b);
+    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    const FunctionSpec* spec = find_function(name);
+    if (!a || !b || !spec || spec->arity != e.nops()) return std::nullopt;
+    if (name == "log" && *a == 0) return std::nullopt;  // a pole, not an overflow
+    return spec->in_doubles(*a, *b);
   }
   return std::nullopt;
 }

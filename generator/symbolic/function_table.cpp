@@ -1,6 +1,7 @@
 #include "function_table.h"
 
 #include <array>
+#include <cmath>
 
 #include "real_abs.h"
 
@@ -10,21 +11,36 @@ namespace {
 using Args = std::vector<GiNaC::ex>;
 
 const std::array<FunctionSpec, 15> kFunctions = {{
-    {"sin", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::sin(a[0]); }},
-    {"cos", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::cos(a[0]); }},
-    {"tan", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::tan(a[0]); }},
-    {"asin", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::asin(a[0]); }},
-    {"acos", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::acos(a[0]); }},
-    {"atan", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::atan(a[0]); }},
-    {"atan2", 2, [](const Args& a) -> GiNaC::ex { return GiNaC::atan2(a[0], a[1]); }},  // atan2(y, x)
-    {"sinh", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::sinh(a[0]); }},
-    {"cosh", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::cosh(a[0]); }},
-    {"tanh", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::tanh(a[0]); }},
-    {"exp", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::exp(a[0]); }},
-    {"log", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::log(a[0]); }},
-    {"sqrt", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::sqrt(a[0]); }},
-    {"abs", 1, [](const Args& a) -> GiNaC::ex { return real_abs(a[0]); }},  // real_abs.h: not GiNaC::abs
-    {"pow", 2, [](const Args& a) -> GiNaC::ex { return GiNaC::pow(a[0], a[1]); }},
+    {"sin", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::sin(a[0]); },
+     [](double a, double) { return std::sin(a); }},
+    {"cos", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::cos(a[0]); },
+     [](double a, double) { return std::cos(a); }},
+    {"tan", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::tan(a[0]); },
+     [](double a, double) { return std::tan(a); }},
+    {"asin", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::asin(a[0]); },
+     [](double a, double) { return std::asin(a); }},
+    {"acos", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::acos(a[0]); },
+     [](double a, double) { return std::acos(a); }},
+    {"atan", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::atan(a[0]); },
+     [](double a, double) { return std::atan(a); }},
+    {"atan2", 2, [](const Args& a) -> GiNaC::ex { return GiNaC::atan2(a[0], a[1]); },
+     [](double a, double b) { return std::atan2(a, b); }},  // atan2(y, x)
+    {"sinh", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::sinh(a[0]); },
+     [](double a, double) { return std::sinh(a); }},
+    {"cosh", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::cosh(a[0]); },
+     [](double a, double) { return std::cosh(a); }},
+    {"tanh", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::tanh(a[0]); },
+     [](double a, double) { return std::tanh(a); }},
+    {"exp", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::exp(a[0]); },
+     [](double a, double) { return std::exp(a); }},
+    {"log", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::log(a[0]); },
+     [](double a, double) { return std::log(a); }},
+    {"sqrt", 1, [](const Args& a) -> GiNaC::ex { return GiNaC::sqrt(a[0]); },
+     [](double a, double) { return std::sqrt(a); }},
+    {"abs", 1, [](const Args& a) -> GiNaC::ex { return real_abs(a[0]); },
+     [](double a, double) { return std::fabs(a); }},  // real_abs.h: not GiNaC::abs
+    {"pow", 2, [](const Args& a) -> GiNaC::ex { return GiNaC::pow(a[0], a[1]); },
+     [](double a, double b) { return std::pow(a, b); }},
 }};
 
 struct RejectedFunction {

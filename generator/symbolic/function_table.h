@@ -17,6 +17,7 @@ struct FunctionSpec {
   const char* name;
   std::size_t arity;
   GiNaC::ex (*build)(const std::vector<GiNaC::ex>& arguments);  // arguments.size() == arity
+  double (*in_doubles)(double a, double b);  // its <cmath> value at (a) or (a, b)
 };
 
 // nullptr if `name` is not a supported function.
