@@ -370,12 +370,7 @@ class Parser {
         fail(offset, what + ": exponent " + shown.str() + " is too large for a power of a variable expression (limit " +
                          std::to_string(kMaxVariablePowerExponent) + "; its expansion would not end in reasonable time)");
       }
-      const double degree = expanded_degree(base, table_.constant_values) * std::fabs(*e);
-      if (std::nearbyint(*e) == *e && degree > kMaxExpandedDegree) {
-        fail(offset, what + ": the power is a polynomial of degree " + std::to_string(static_cast<long long>(std::min(degree, 1e18))) +
-                         " once expanded (limit " + std::to_string(kMaxExpandedDegree) +
-                         "; its expansion would not end in reasonable time)");
-      }
+      check_expanded_degree(offset, what, base, *e);
       return false;
     }
     if (*b == 0 || std::fabs(*b) == 1) {
@@ -433,21 +428,36 @@ class Parser {
     return result;
   }
 
+  // A power of a variable expression with an integer exponent expands into a polynomial of
+  // degree deg(base) * |exponent|, bounded by kMaxExpandedDegree.
+  void check_expanded_degree(std::size_t offset, const std::string& what, const GiNaC::ex& base, double exponent) const {
+    if (std::nearbyint(exponent) != exponent) return;
+    const double degree = expanded_degree(base, table_.constant_values) * std::fabs(exponent);
+    if (degree <= kMaxExpandedDegree) return;
+    fail(offset, what + ": the power is a polynomial of degree " + std::to_string(static_cast<long long>(std::min(degree, 1e18))) +
+                     " once expanded (limit " + std::to_string(kMaxExpandedDegree) +
+                     "; its expansion would not end in reasonable time)");
+  }
+
   // GiNaC merges powers of one base as it builds them, ((x + u)^32)^32 into (x + u)^1024 and
-  // (x + u)^32 * (x + u)^32 into (x + u)^64, past the bound check_power put on each: the merged
-  // exponent is bounded the same way (abs() expanding (x + 6*u + 1)^32768 never ended). Only the
-  // top level can merge, and every level passes through here once.
+  // (x + u)^32 * (x + u)^32 into (x + u)^64, past the bounds check_power put on each: the merged
+  // power is bounded the same way, its exponent and its expanded degree (abs() expanding
+  // (x + 6*u + 1)^32768 never ended). Only the top level can merge, and every level passes through
+  // here once.
   void check_combined_exponent(std::size_t offset, const std::string& what, const GiNaC::ex& result) const {
     auto check = [&](const GiNaC::ex& factor) {
       if (!GiNaC::is_a<GiNaC::power>(factor) || !GiNaC::is_a<GiNaC::numeric>(factor.op(1))) return;
       if (constant_value(factor.op(0), table_.constant_values)) return;
       const GiNaC::numeric& exponent = GiNaC::ex_to<GiNaC::numeric>(factor.op(1));
-      if (!exponent.is_real() || GiNaC::abs(exponent) <= kMaxVariablePowerExponent) return;
-      std::ostringstream shown;
-      shown << exponent;
-      fail(offset, what + " merges powers of one variable expression into exponent " + shown.str() +
-                       ", too large for a power of a variable expression (limit " +
-                       std::to_string(kMaxVariablePowerExponent) + "; its expansion would not end in reasonable time)");
+      if (!exponent.is_real()) return;
+      if (GiNaC::abs(exponent) > kMaxVariablePowerExponent) {
+        std::ostringstream shown;
+        shown << exponent;
+        fail(offset, what + " merges powers of one variable expression into exponent " + shown.str() +
+                         ", too large for a power of a variable expression (limit " +
+                         std::to_string(kMaxVariablePowerExponent) + "; its expansion would not end in reasonable time)");
+      }
+      check_expanded_degree(offset, what, factor.op(0), exponent.to_double());
     };
     if (GiNaC::is_a<GiNaC::mul>(result)) {
       for (std::size_t i = 0; i < result.nops(); ++i) check(result.op(i));

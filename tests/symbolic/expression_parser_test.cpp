@@ -109,6 +109,10 @@ TEST_F(ExpressionParserTest, APowerOfAPolynomialIsBoundedByItsExpandedDegree) {
   EXPECT_NE(error.message.find("the power is a polynomial of degree 96 once expanded (limit 64"), std::string::npos)
       << error.message;
   EXPECT_EQ(error.offset, 25u);  // the outer '^'
+  // A merged power is held to the same degree: (x^3 + 1)^22, though each factor is below 64.
+  const SourceError merged = parse_error("(x^3 + 1)^20 * (x^3 + 1)^2");
+  EXPECT_NE(merged.message.find("the power is a polynomial of degree 66 once expanded (limit 64"), std::string::npos)
+      << merged.message;
   // Other powers are atoms of the expansion: sin(x)^32 and (2^x + 1)^32 are of degree 32.
   (void)parse_ok("(sin(x) + 1)^32 + (2^x + v)^32");
 }
