@@ -59,8 +59,7 @@ namespace {
 const char* heading_name(KinematicHeading h) { return h == KinematicHeading::kYaw ? "yaw" : "course"; }
 
 RunResult drive(const VariantRegistry& variants, const std::string& variant, const Path& path, PlantKind plant_kind,
-                Scenario scenario, const ReproductionSetup& setup) {
-  const VehicleParams& params = setup.params;
+                Scenario scenario, const VehicleParams& params) {
   auto controller = variants.create(variant);
   auto plant = make_plant(plant_kind, params);
   scenario.record_log = true;
@@ -85,7 +84,7 @@ ThesisReproduction run_thesis_reproduction(const VariantRegistry& variants, cons
     if (c.built) {
       Scenario scenario = scenario_for(run, setup.params);
       scenario.kinematic_heading = setup.heading;
-      c.result = drive(variants, variant, path, run.plant, scenario, setup);
+      c.result = drive(variants, variant, path, run.plant, scenario, setup.params);
       if (progress) *progress << "Table " << run.table << "  " << indicator_table_row(c.result) << "\n";
     } else if (progress) {
       *progress << "Table " << run.table << "  " << run.variant << ": not built, skipped\n";
@@ -103,7 +102,7 @@ ThesisReproduction run_thesis_reproduction(const VariantRegistry& variants, cons
       if (c.built) {
         Scenario scenario = scenario_for(run, setup.params);
         scenario.kinematic_heading = setup.heading;
-        c.result = drive(variants, c.variant, path, run.plant, scenario, setup);
+        c.result = drive(variants, c.variant, path, run.plant, scenario, setup.params);
         if (progress) *progress << formulation << " " << run.table << "  " << indicator_table_row(c.result) << "\n";
       }
       rep.alternatives.push_back(std::move(c));
@@ -129,7 +128,7 @@ ThesisReproduction run_thesis_reproduction(const VariantRegistry& variants, cons
       scenario.profile_settings.constant_speed = run.cruise_speed;
       scenario.kinematic_heading = c.heading;
       scenario.accelerated_stages = run.accelerated_stages;
-      c.result = drive(variants, run.variant, make_thesis_corner(corner), run.plant, scenario, setup);
+      c.result = drive(variants, run.variant, make_thesis_corner(corner), run.plant, scenario, setup.params);
       if (progress) *progress << run.group << "           " << indicator_table_row(c.result) << "\n";
     }
     rep.supplementary.push_back(std::move(c));

@@ -20,20 +20,6 @@ void drive_second_car(ReproductionSetup& s) {
   s.car = kSecondCar;
 }
 
-AssumptionSet changed(const ReproductionSetup& baseline, const std::string& axis, const std::string& value,
-                      void (*change)(ReproductionSetup&, double), double x) {
-  AssumptionSet set{axis, value, baseline};
-  change(set.setup, x);
-  return set;
-}
-
-void set_radius(ReproductionSetup& s, double x) { s.corner.radius = x; }
-void set_angle(ReproductionSetup& s, double x) { s.corner.angle_deg = x; }
-void set_easing(ReproductionSetup& s, double x) { s.corner.transition_length = x; }
-void set_spacing(ReproductionSetup& s, double x) { s.corner.spacing = x; }
-void set_free_first_step(ReproductionSetup& s, double) { s.formulation = kFreeFirstStep; }
-void set_second_car(ReproductionSetup& s, double) { drive_second_car(s); }
-
 std::string metres(double x) { return number_text("%g", x) + " m"; }
 
 std::string indicators_cell(const ThesisComparison* c) {
@@ -59,19 +45,34 @@ SensitivityCase run_case(const VariantRegistry& variants, const AssumptionSet& s
   return c;
 }
 
-bool kinematic_table(const std::string& table) { return table == "6.5.1" || table == "7.1.2"; }
+// Tables 6.5.1 and 7.1.2: the kinematic MPCs on the kinematic plant, what the closest set is scored on.
+const std::vector<std::string>& kinematic_tables() {
+  static const std::vector<std::string> tables{"6.5.1", "7.1.2"};
+  return tables;
+}
+bool kinematic_table(const std::string& table) {
+  return std::find(kinematic_tables().begin(), kinematic_tables().end(), table) != kinematic_tables().end();
+}
 
 }  // namespace
 
 std::vector<AssumptionSet> one_at_a_time_sets(const ReproductionSetup& baseline) {
   std::vector<AssumptionSet> sets{{"", "", baseline}};
-  for (double r : {5.0, 10.0}) sets.push_back(changed(baseline, "corner radius", metres(r), set_radius, r));
+  auto changed = [&](const std::string& axis, const std::string& value, auto change) {
+    AssumptionSet set{axis, value, baseline};
+    change(set.setup);
+    sets.push_back(set);
+  };
+  for (double r : {5.0, 10.0}) changed("corner radius", metres(r), [r](ReproductionSetup& s) { s.corner.radius = r; });
   for (double a : {190.0, 230.0})
-    sets.push_back(changed(baseline, "corner angle", number_text("%g", a) + "°", set_angle, a));
-  for (double e : {3.0, 10.0}) sets.push_back(changed(baseline, "easing length", metres(e), set_easing, e));
-  sets.push_back(changed(baseline, "first-step rate row", "left out (free first step)", set_free_first_step, 0));
-  sets.push_back(changed(baseline, "car", "BMW 320i (CommonRoad 2)", set_second_car, 0));
-  for (double d : {0.02, 0.1}) sets.push_back(changed(baseline, "waypoint spacing", metres(d), set_spacing, d));
+    changed("corner angle", number_text("%g", a) + "°", [a](ReproductionSetup& s) { s.corner.angle_deg = a; });
+  for (double e : {3.0, 10.0})
+    changed("easing length", metres(e), [e](ReproductionSetup& s) { s.corner.transition_length = e; });
+  changed("first-step rate row", "left out (free first step)",
+          [](ReproductionSetup& s) { s.formulation = kFreeFirstStep; });
+  changed("car", "BMW 320i (CommonRoad 2)", drive_second_car);
+  for (double d : {0.02, 0.1})
+    changed("waypoint spacing", metres(d), [d](ReproductionSetup& s) { s.corner.spacing = d; });
   return sets;
 }
 
@@ -126,7 +127,7 @@ ThesisSensitivity run_thesis_sensitivity(const VariantRegistry& variants, const 
                                          const std::vector<AssumptionSet>& grid, std::ostream* progress) {
   ThesisSensitivity out;
   const ReproductionParts tables_only{false, false, {}};
-  const ReproductionParts kinematic_tables{false, false, {"6.5.1", "7.1.2"}};
+  const ReproductionParts kinematic_runs{false, false, kinematic_tables()};
   std::mutex progress_mutex;
   auto report = [&](const std::string& line) {
     if (!progress) return;
@@ -142,7 +143,7 @@ ThesisSensitivity run_thesis_sensitivity(const VariantRegistry& variants, const 
   });
   out.grid.resize(grid.size());
   sweep::run_indexed_jobs(grid.size(), 0, [&](std::size_t k) {
-    const ThesisReproduction rep = run_thesis_reproduction(variants, grid[k].setup, nullptr, kinematic_tables);
+    const ThesisReproduction rep = run_thesis_reproduction(variants, grid[k].setup, nullptr, kinematic_runs);
     GridPoint& p = out.grid[k];
     p.set = grid[k];
     p.distance = kinematic_table_distance(rep);
