@@ -17,4 +17,10 @@ namespace mpcgen::symbolic {
 // never ends; no library evaluates a GiNaC tree in floating point without building it first.
 std::optional<double> evaluate_in_doubles(const GiNaC::ex& e, const GiNaC::exmap& symbol_values);
 
+// True if some part of `e` that has a value in doubles (with `symbol_values` as above) overflows
+// to +-inf, e.g. exp(1000) or the exp(2^47) inside x*exp(-exp(2^47)). GiNaC's floats have no
+// exponent limit, so its evalf would compute such a part, and the exp() around it can then need
+// an integer of terabytes; this test, in doubles, is how callers know evalf is safe.
+bool has_part_beyond_double_range(const GiNaC::ex& e, const GiNaC::exmap& symbol_values);
+
 }  // namespace mpcgen::symbolic

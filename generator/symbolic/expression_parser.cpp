@@ -86,7 +86,8 @@ bool exceeds_double_range(const GiNaC::ex& e) {
 namespace {
 
 // The value of a constant expression as a double, if it is one (after substituting the
-// named constants); evalf is safe here because every power inside was already bounded.
+// named constants); evalf is safe here because every part of e was already checked to stay in
+// the double range (Parser::evaluate).
 std::optional<double> constant_value(const GiNaC::ex& e, const GiNaC::exmap& constant_values) {
   const GiNaC::ex value = e.subs(constant_values).evalf();
   if (!GiNaC::is_a<GiNaC::numeric>(value)) return std::nullopt;
@@ -409,6 +410,11 @@ class Parser {
       fail(offset, "cannot evaluate " + what + ": " + e.what());
     }
     if (check == RealCheck::kNeeded && contains_imaginary(result)) fail(offset, what + " gives a complex value here");
+    // Before any evalf below: GiNaC's floats have no exponent limit, so evaluating
+    // exp(-exp(2^47)) would first build exp(2^47) and then need an integer of terabytes.
+    if (has_part_beyond_double_range(result, table_.constant_values)) {
+      fail(offset, what + " gives a value outside the double range");
+    }
     check_combined_exponent(offset, what, result);
     if (!table_.constant_values.empty() || exceeds_double_range(result)) {
       // The constants' values can make a divisor exactly 0 (v / (K*u - 3*u) with K = 3): GiNaC

@@ -1,13 +1,14 @@
 // Fuzz target: the expression parser (generator/symbolic) on one line of maths, then the
 // derivatives the generator takes (by every symbol). Parse errors must point into the text and
-// never be internal; a parsed expression must hold only finite real numbers with the constant
-// K = 3 substituted, and differentiating it must not throw.
+// never be internal; a parsed expression must hold only finite real numbers, and no part whose
+// value overflows a double, with the constant K = 3 substituted, and differentiating it must not throw.
 #include <cstddef>
 #include <cstdint>
 #include <exception>
 #include <string>
 
 #include "fuzz_check.h"
+#include "symbolic/double_evaluation.h"
 #include "symbolic/expression_parser.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -28,7 +29,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // at K = 3): the generator reports those at the dynamics entry (fuzz_description checks
     // that). Taking them must not throw.
     for (const GiNaC::realsymbol& s : {x, v, u}) (void)parsed.expression.diff(s);
-    if (mpcgen::symbolic::exceeds_double_range(parsed.expression.subs(table.constant_values)))
+    if (mpcgen::symbolic::exceeds_double_range(parsed.expression.subs(table.constant_values)) ||
+        mpcgen::symbolic::has_part_beyond_double_range(parsed.expression, table.constant_values))
       mpcgen_fuzz::finding("accepted an expression with a number outside the double range");
   } catch (const std::exception& e) {
     mpcgen_fuzz::finding(std::string("differentiating a parsed expression threw: ") + e.what());

@@ -40,5 +40,14 @@ TEST_F(DoubleEvaluationTest, ATowerThatIsHugeExactlyEndsAsInfinity) {
   EXPECT_EQ(evaluate_in_doubles(tower, {{x, 0}}), std::numeric_limits<double>::infinity());
 }
 
+TEST_F(DoubleEvaluationTest, APartBeyondTheDoubleRangeIsFoundInsideAnyExpression) {
+  const GiNaC::realsymbol y("y");
+  // exp(-exp(1000)) is 0 in doubles, but its part exp(1000) overflows; y has no value.
+  EXPECT_TRUE(has_part_beyond_double_range(y * GiNaC::exp(-GiNaC::exp(1000)), values));
+  EXPECT_TRUE(has_part_beyond_double_range(y + GiNaC::cosh(k * 100), values));  // cosh(300 pi)
+  EXPECT_FALSE(has_part_beyond_double_range(y * GiNaC::exp(700) + GiNaC::exp(-1000), values));
+  EXPECT_FALSE(has_part_beyond_double_range(1 / (x - GiNaC::numeric(1, 2)), values));  // a pole is no overflow
+}
+
 }  // namespace
 }  // namespace mpcgen::symbolic

@@ -87,6 +87,23 @@ TEST_F(ExpressionParserTest, TheExponentsValueAtZeroIsBoundedToo) {
   (void)parse_ok("2^(1/x) + 2^log(x)");
 }
 
+TEST_F(ExpressionParserTest, EveryConstantPartStaysInTheDoubleRange) {
+  // exp(1000) is a finite float to GiNaC, but no double: rejected at the function that makes it.
+  const SourceError exp_error = parse_error("x*exp(1000)");
+  EXPECT_NE(exp_error.message.find("'exp(...)' gives a value outside the double range"), std::string::npos) << exp_error.message;
+  EXPECT_EQ(exp_error.offset, 2u);
+  const SourceError cosh_error = parse_error("cosh(L*400)*v");
+  EXPECT_NE(cosh_error.message.find("'cosh(...)' gives a value outside the double range"), std::string::npos)
+      << cosh_error.message;
+  // Found by fuzz_expression: 2^exp(2^1.95) is 2.1e14, and evaluating exp(-exp(2^(...))) in
+  // GiNaC's floats asked for a 40 TB integer. Its inner exp() is now the error.
+  const SourceError tower = parse_error("x^-exp(-exp(2^exp(2^1.95)))");
+  EXPECT_NE(tower.message.find("'exp(...)' gives a value outside the double range"), std::string::npos) << tower.message;
+  EXPECT_EQ(tower.offset, 8u);  // the inner exp
+  // Large but finite constants, and those that underflow, are kept.
+  EXPECT_TRUE(Same(parse_ok("exp(700)*x + exp(-1000)*y"), GiNaC::exp(700) * x + GiNaC::exp(-1000) * y));
+}
+
 TEST_F(ExpressionParserTest, PowersThatGiNaCMergesAreBoundedByTheirMergedExponent) {
   // GiNaC builds ((x + u)^32)^32 as (x + u)^1024, and abs() of it expanded for minutes.
   (void)parse_ok("((x + v)^4)^8 * (x + v)^-16");
