@@ -2,7 +2,7 @@
 """Two mpcbench builds side by side: alternating runs of the same command, one Markdown table.
 
     runtime/bench/side_by_side.py --baseline OLD/mpcbench --candidate build/runtime/bench/mpcbench \
-        --rounds 5 -- --variant kin_lat_hp25 --variant dyn_coupled_hp25 --no-ipopt --no-footprint
+        --rounds 5 [--statistic p99] -- --variant kin_lat_hp25 --variant dyn_coupled_hp25 --no-ipopt --no-footprint
 
 Shared machines change speed between runs (here the same binary gives up to 2x different times),
 so a single pair of runs compares little. Each round runs both builds back to back, in an order
@@ -22,7 +22,7 @@ import tempfile
 PHASES = (("solve_qp_warm", "QP warm"), ("step_warm", "step warm"))
 
 
-def run_once(binary, arguments, json_path):
+def run_once(binary, arguments, json_path, statistic):
     command = [binary, *arguments, "--json", json_path]
     done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     if done.returncode != 0:
@@ -30,7 +30,7 @@ def run_once(binary, arguments, json_path):
     with open(json_path, encoding="utf-8") as f:
         report = json.load(f)
     unit = (report.get("calibration") or {}).get("eigen_cholesky_solve_median_us")
-    medians = {v["variant"]: {p: v["time_us"][p]["median"] for p, _ in PHASES} for v in report["variants"]}
+    medians = {v["variant"]: {p: v["time_us"][p][statistic] for p, _ in PHASES} for v in report["variants"]}
     iterations = {v["variant"]: v["iterations"]["warm"] for v in report["variants"]}
     return medians, iterations, unit
 
@@ -44,6 +44,8 @@ def main():
     parser.add_argument("--baseline", required=True, help="the mpcbench binary to compare against")
     parser.add_argument("--candidate", required=True, help="the mpcbench binary of the change")
     parser.add_argument("--rounds", type=int, default=5, help="alternating rounds (default 5)")
+    parser.add_argument("--statistic", choices=("median", "p99"), default="median",
+                        help="which statistic of each run's per-QP times to compare (default median)")
     parser.add_argument("mpcbench_arguments", nargs=argparse.REMAINDER,
                         help="after --: the arguments both builds get (e.g. --variant NAME --no-ipopt)")
     args = parser.parse_args()
@@ -62,13 +64,14 @@ def main():
             order = ("baseline", "candidate") if r % 2 == 0 else ("candidate", "baseline")
             for build in order:
                 binary = args.baseline if build == "baseline" else args.candidate
-                runs[build].append(run_once(binary, forwarded, os.path.join(work, f"{build}-{r}.json")))
+                runs[build].append(run_once(binary, forwarded, os.path.join(work, f"{build}-{r}.json"), args.statistic))
                 print(f"side_by_side: round {r + 1}/{args.rounds}: {build} done", file=sys.stderr)
 
     variants = [v for v in runs["baseline"][0][0] if v in runs["candidate"][0][0]]
     calibrated = all(run[2] for build in runs.values() for run in build)
     print(f"`{os.path.basename(args.candidate)}` (candidate) against `{args.baseline}` (baseline), "
-          f"{args.rounds} alternating rounds of `mpcbench {' '.join(forwarded)}`; medians in µs.\n")
+          f"{args.rounds} alternating rounds of `mpcbench {' '.join(forwarded)}`; "
+          f"{'medians' if args.statistic == 'median' else 'p99s'} over each run's QPs, in µs.\n")
     header = "| variant | phase | baseline, per round | candidate, per round | median of the round ratios |"
     if calibrated:
         header += " median ratio in same-run units |"
@@ -89,9 +92,10 @@ def main():
             print(row)
     for v in variants:
         b_it, c_it = runs["baseline"][0][1][v], runs["candidate"][0][1][v]
-        if (b_it["median"], b_it["max"]) != (c_it["median"], c_it["max"]):
-            print(f"\nNote: {v}'s warm iterations differ: baseline median {b_it['median']:g} max {b_it['max']:g}, "
-                  f"candidate median {c_it['median']:g} max {c_it['max']:g}.")
+        keys = ("median", "mean", "p99", "max")
+        if any(b_it[k] != c_it[k] for k in keys):
+            shown = lambda it: ", ".join(f"{k} {it[k]:.3g}" for k in keys)
+            print(f"\nNote: {v}'s warm iterations differ: baseline {shown(b_it)}; candidate {shown(c_it)}.")
 
 
 if __name__ == "__main__":

@@ -26,6 +26,13 @@ add_test(NAME mpcbench.SideBySideTable
                  --variant kin_lat_hp10 --max-time 2 --no-ipopt --no-footprint)
 set_tests_properties(mpcbench.SideBySideTable PROPERTIES
                      PASS_REGULAR_EXPRESSION "\\| kin_lat_hp10 \\| step warm \\| [0-9.e+]+ \\| [0-9.e+]+ \\| [0-9.]+ \\| [0-9.]+ \\|")
+# --statistic p99 compares each run's p99 instead, and says so.
+add_test(NAME mpcbench.SideBySideP99
+         COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/runtime/bench/side_by_side.py --statistic p99
+                 --baseline $<TARGET_FILE:mpcbench> --candidate $<TARGET_FILE:mpcbench> --rounds 1 --
+                 --variant kin_lat_hp10 --max-time 2 --no-ipopt --no-footprint)
+set_tests_properties(mpcbench.SideBySideP99 PROPERTIES
+                     PASS_REGULAR_EXPRESSION "p99s over each run's QPs, in µs.*\\| kin_lat_hp10 \\| step warm \\| [0-9.e+]+ \\| [0-9.e+]+ \\| [0-9.]+ \\|")
 add_test(NAME mpcbench.SideBySideRejectsAMissingBinary
          COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/runtime/bench/side_by_side.py
                  --baseline ${CMAKE_CURRENT_BINARY_DIR}/no-such-mpcbench --candidate $<TARGET_FILE:mpcbench>)
