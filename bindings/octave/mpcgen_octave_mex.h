@@ -5,7 +5,8 @@
 //             B (nx x nu x Hp), c (Hp x nx); omitted uref, u_prev and c are zero; for solvers
 //             with run-time data, data: a struct of RuntimeData fields (docs/emitted-api.md), each
 //             stages x per_stage (a vector for one value), omitted ones the description's.
-//   settings  optional struct: tolerance, max_iterations, warm_start, deadline_changes (omitted: the description's).
+//   settings  optional struct: tolerance, max_iterations, warm_start, deadline_changes, shift_warm_start
+//             (omitted: the description's).
 //   u         Hp x nu, apply u(1, :).
 //   info      struct: status ('optimal', ...), status_code, iterations, active_constraints,
 //             objective, primal_residual, dual_residual, z ((Hp+1) x nx), slack, invalid_input.
@@ -165,6 +166,7 @@ void mex_function(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
     settings.max_iterations = static_cast<int>(scalar_setting(prhs[1], "max_iterations", settings.max_iterations));
     settings.warm_start = scalar_setting(prhs[1], "warm_start", settings.warm_start ? 1.0 : 0.0) != 0.0;
     settings.deadline_changes = static_cast<int>(scalar_setting(prhs[1], "deadline_changes", settings.deadline_changes));
+    settings.shift_warm_start = scalar_setting(prhs[1], "shift_warm_start", settings.shift_warm_start ? 1.0 : 0.0) != 0.0;
   }
   typename Traits::Info info{};
   const typename Traits::Status status = Traits::solve(input, settings, workspace, solution, info);

@@ -222,7 +222,8 @@ void define_module(py::module_& m) {
       .def_readwrite("tolerance", &Settings::tolerance)
       .def_readwrite("max_iterations", &Settings::max_iterations)
       .def_readwrite("warm_start", &Settings::warm_start)
-      .def_readwrite("deadline_changes", &Settings::deadline_changes);
+      .def_readwrite("deadline_changes", &Settings::deadline_changes)
+      .def_readwrite("shift_warm_start", &Settings::shift_warm_start);
 
   py::class_<Result>(m, "Result", py::module_local())  // one C++ type shared by every solver module
       .def_readonly("status", &Result::status)

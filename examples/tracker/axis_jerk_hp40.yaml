@@ -35,4 +35,4 @@ constraints:
 solver:
   tolerance: 1e-9
   max_iterations: 2000
-  warm_start: true
+  warm_start: shifted  # measured in docs/benchmarks.md ("Shifted warm start")

@@ -512,7 +512,7 @@ const char* to_string(InvalidInput reason) {
   return "unknown";
 }
 
-Settings default_settings() { return { 1e-09, 1000, true, 0 }; }
+Settings default_settings() { return { 1e-09, 1000, true, 0, false }; }
 
 void reset(Workspace& ws) {
 

@@ -114,21 +114,25 @@ constexpr Span state_row_span(int i, int slack) {
   return {slack >= 0 ? slack : kNumSlacks, variable_of(control_step_of(i - 1), 0) + kNumInputs};
 }
 
-// visit(row, span, soft) for every constraint set's row, in row order; a soft row also fills
-// row + 1 with the same span (the two sides need opposite slack signs).
+// visit(row, span, soft, shifted) for every constraint set's row, in row order; a soft row also
+// fills row + 1 with the same span (the two sides need opposite slack signs). `shifted` is the
+// same row one stage earlier, which takes this row's place one sampling period later (−1 where
+// there is none; a terminal row is its own), for the shifted warm start.
 template <class Visit>
 constexpr void for_each_row(Visit&& visit) {
   (void)visit;  // a problem without rows never calls it
   for (int j = 0; j < kControlHorizon; ++j) {
     const int base = 0 + j * 1;
-    (void)base;
-    visit(base + 0, input_row_span(j, true, -1), false);
+    const int shifted_base = j > 0 ? base - 1 : -1;
+    (void)base; (void)shifted_base;
+    visit(base + 0, input_row_span(j, true, -1), false, shifted_base < 0 ? -1 : shifted_base + 0);
   }
   for (int i = 1; i <= kHorizon; ++i) {
     const int base = 100 + (i - 1) * 4;
-    (void)base;
-    visit(base + 0, state_row_span(i, 0), true);
-    visit(base + 2, state_row_span(i, 0), true);
+    const int shifted_base = i > 1 ? base - 4 : -1;
+    (void)base; (void)shifted_base;
+    visit(base + 0, state_row_span(i, 0), true, shifted_base < 0 ? -1 : shifted_base + 0);
+    visit(base + 2, state_row_span(i, 0), true, shifted_base < 0 ? -1 : shifted_base + 2);
   }
 }
 
@@ -136,7 +140,7 @@ constexpr void for_each_row(Visit&& visit) {
 constexpr bool visits_every_row_once() {
   int next = 0;
   bool in_order = true;
-  for_each_row([&next, &in_order](int row, Span, bool soft) {
+  for_each_row([&next, &in_order](int row, Span, bool soft, int) {
     in_order = in_order && row == next;
     next = row + (soft ? 2 : 1);
   });
@@ -147,8 +151,29 @@ static_assert(kVisitsEveryRow, "the row layout must cover every QP row exactly o
 
 constexpr int count_row_values() {
   int values = 0;
-  for_each_row([&values](int, Span span, bool soft) { values += (soft ? 2 : 1) * (span.end - span.begin); });
+  for_each_row([&values](int, Span span, bool soft, int) { values += (soft ? 2 : 1) * (span.end - span.begin); });
   return values > 0 ? values : 1;
+}
+
+// The map of the shifted warm start (Settings::shift_warm_start): QP group g (rows 0 …
+// kNumConstraints − 1, then the variables) to the same row or variable one stage earlier, the
+// one that holds its place one sampling period later; −1 where there is none, and a slack is its
+// own.
+struct ShiftedGroups {
+  int group[kNumConstraints + kNumVariables];
+};
+constexpr ShiftedGroups shifted_groups() {
+  ShiftedGroups s{};
+  for (int g = 0; g < kNumConstraints + kNumVariables; ++g) s.group[g] = -1;
+  for_each_row([&s](int row, Span, bool soft, int shifted) {
+    s.group[row] = shifted;
+    if (soft) s.group[row + 1] = shifted < 0 ? -1 : shifted + 1;
+  });
+  for (int v = 0; v < kNumSlacks; ++v) s.group[kNumConstraints + v] = kNumConstraints + v;
+  for (int k = 1; k < kControlHorizon; ++k) {
+    for (int q = 0; q < kNumInputs; ++q) s.group[kNumConstraints + variable_of(k, q)] = kNumConstraints + variable_of(k - 1, q);
+  }
+  return s;
 }
 }  // namespace layout
 
@@ -228,6 +253,8 @@ struct Settings {
   int max_iterations;  // interior-point iterations per QP
   bool warm_start;     // unused: an interior-point method starts from its own central point
   int deadline_changes;  // > 0: deadline mode, at most this many interior-point iterations, then kDeadline
+  // unused: an interior-point method has no active set to carry
+  bool shift_warm_start;
 };
 Settings default_settings();
 

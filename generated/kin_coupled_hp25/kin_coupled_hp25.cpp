@@ -161,6 +161,7 @@ constexpr Scalar rate_scale(int) { return Scalar(1); }
 constexpr Scalar control_step_weight(int k) { return Scalar(k == kControlHorizon - 1 ? kHorizon - kControlHorizon + 1 : 1); }
 
 using Qp = qp::DenseQp<kNumVariables, kNumConstraints, kNumRowValues, kSoftRows>;
+constexpr layout::ShiftedGroups kShiftedGroups = layout::shifted_groups();  // Settings::shift_warm_start
 
 // A constraint lower <= a.x <= upper, or with a slack s: a.x - s <= upper and a.x + s >= lower.
 // `value` is the row's value at x = 0; the caller has written the coefficients a into `row`
@@ -352,7 +353,7 @@ const char* to_string(InvalidInput reason) {
   return "unknown";
 }
 
-Settings default_settings() { return { 1e-09, 1000, true, 0 }; }
+Settings default_settings() { return { 1e-09, 1000, true, 0, false }; }
 
 void reset(Workspace& ws) {
   qp::qp_reset(ws.qp_workspace);
@@ -417,7 +418,7 @@ void condense(const Input& in, Workspace& ws) {
   for (int t = 0; t < Qp::kTriangle; ++t) q.H[t] = Scalar(0);  // the stored (upper) triangle
   // Row spans, then their storage (zeroed). The layout visits every row (layout::kVisitsEveryRow),
   // and input_row / state_row below set the bounds of each.
-  layout::for_each_row([&q](int row, layout::Span span, bool soft) {
+  layout::for_each_row([&q](int row, layout::Span span, bool soft, int) {
     for (int r = row; r <= row + (soft ? 1 : 0); ++r) {
       q.row_begin[r] = span.begin;
       q.row_end[r] = span.end;
@@ -611,6 +612,8 @@ Status solve(const Input& in, const Settings& settings, Workspace& ws, Solution&
   status = solve_qp(settings, ws, info);
   if (status == Status::kDeadline) deadline_fallback(in, ws, info);
   recover(in, ws, sol, info);
+  // One solve() per sampling period: the next one's stage i is this one's stage i + 1.
+  if (settings.warm_start && settings.shift_warm_start) qp::qp_shift_warm_start(ws.qp, ws.qp_workspace, kShiftedGroups.group);
   ws.has_previous_plan = status == Status::kOptimal || status == Status::kDeadline;
   for (int i = 0; i < kHorizon; ++i) {
     for (int u = 0; u < kNumInputs; ++u) ws.previous_plan[i][u] = sol.u[i][u];

@@ -358,7 +358,7 @@ const char* to_string(InvalidInput reason) {
   return "unknown";
 }
 
-Settings default_settings() { return { 1e-09, 1000, true, 0 }; }
+Settings default_settings() { return { 1e-09, 1000, true, 0, false }; }
 
 void reset(Workspace& ws) {
   qp::qp_reset(ws.qp_workspace);
@@ -423,7 +423,7 @@ void condense(const Input& in, Workspace& ws) {
   for (int t = 0; t < Qp::kTriangle; ++t) q.H[t] = Scalar(0);  // the stored (upper) triangle
   // Row spans, then their storage (zeroed). The layout visits every row (layout::kVisitsEveryRow),
   // and input_row / state_row below set the bounds of each.
-  layout::for_each_row([&q](int row, layout::Span span, bool soft) {
+  layout::for_each_row([&q](int row, layout::Span span, bool soft, int) {
     for (int r = row; r <= row + (soft ? 1 : 0); ++r) {
       q.row_begin[r] = span.begin;
       q.row_end[r] = span.end;

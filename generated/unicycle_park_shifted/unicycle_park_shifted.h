@@ -102,19 +102,23 @@ constexpr Span state_row_span(int i, int slack) {
   return {slack >= 0 ? slack : kNumSlacks, variable_of(control_step_of(i - 1), 0) + kNumInputs};
 }
 
-// visit(row, span, soft) for every constraint set's row, in row order; a soft row also fills
-// row + 1 with the same span (the two sides need opposite slack signs).
+// visit(row, span, soft, shifted) for every constraint set's row, in row order; a soft row also
+// fills row + 1 with the same span (the two sides need opposite slack signs). `shifted` is the
+// same row one stage earlier, which takes this row's place one sampling period later (−1 where
+// there is none; a terminal row is its own), for the shifted warm start.
 template <class Visit>
 constexpr void for_each_row(Visit&& visit) {
   (void)visit;  // a problem without rows never calls it
   for (int j = 0; j < kControlHorizon; ++j) {
     const int base = 0 + j * 0;
-    (void)base;
+    const int shifted_base = j > 0 ? base - 0 : -1;
+    (void)base; (void)shifted_base;
 
   }
   for (int i = 1; i <= kHorizon; ++i) {
     const int base = 0 + (i - 1) * 0;
-    (void)base;
+    const int shifted_base = i > 1 ? base - 0 : -1;
+    (void)base; (void)shifted_base;
 
   }
 }
@@ -123,7 +127,7 @@ constexpr void for_each_row(Visit&& visit) {
 constexpr bool visits_every_row_once() {
   int next = 0;
   bool in_order = true;
-  for_each_row([&next, &in_order](int row, Span, bool soft) {
+  for_each_row([&next, &in_order](int row, Span, bool soft, int) {
     in_order = in_order && row == next;
     next = row + (soft ? 2 : 1);
   });
@@ -134,8 +138,29 @@ static_assert(kVisitsEveryRow, "the row layout must cover every QP row exactly o
 
 constexpr int count_row_values() {
   int values = 0;
-  for_each_row([&values](int, Span span, bool soft) { values += (soft ? 2 : 1) * (span.end - span.begin); });
+  for_each_row([&values](int, Span span, bool soft, int) { values += (soft ? 2 : 1) * (span.end - span.begin); });
   return values > 0 ? values : 1;
+}
+
+// The map of the shifted warm start (Settings::shift_warm_start): QP group g (rows 0 …
+// kNumConstraints − 1, then the variables) to the same row or variable one stage earlier, the
+// one that holds its place one sampling period later; −1 where there is none, and a slack is its
+// own.
+struct ShiftedGroups {
+  int group[kNumConstraints + kNumVariables];
+};
+constexpr ShiftedGroups shifted_groups() {
+  ShiftedGroups s{};
+  for (int g = 0; g < kNumConstraints + kNumVariables; ++g) s.group[g] = -1;
+  for_each_row([&s](int row, Span, bool soft, int shifted) {
+    s.group[row] = shifted;
+    if (soft) s.group[row + 1] = shifted < 0 ? -1 : shifted + 1;
+  });
+  for (int v = 0; v < kNumSlacks; ++v) s.group[kNumConstraints + v] = kNumConstraints + v;
+  for (int k = 1; k < kControlHorizon; ++k) {
+    for (int q = 0; q < kNumInputs; ++q) s.group[kNumConstraints + variable_of(k, q)] = kNumConstraints + variable_of(k - 1, q);
+  }
+  return s;
 }
 }  // namespace layout
 
@@ -215,6 +240,9 @@ struct Settings {
   int max_iterations;  // active-set changes per solve
   bool warm_start;     // start from the previous solve's active set
   int deadline_changes;  // > 0: deadline mode, at most this many active-set changes, then kDeadline
+  // with warm_start: after each solve, move the remembered active set one stage on (a bound
+  // active at stage i now is likely active at stage i − 1 next period); for one solve() per period
+  bool shift_warm_start;
 };
 Settings default_settings();
 
@@ -379,7 +407,9 @@ namespace qp {
 //     of A over their structural spans only, and a few vectors. No heap.
 //   • Natural warm start: consecutive MPC problems have nearly the same active set; letting the
 //     previous active set decide which violated constraint enters first keeps the method a
-//     correct GI iteration while removing most of the partial steps and drops.
+//     correct GI iteration while removing most of the partial steps and drops. With
+//     qp_shift_warm_start the remembered set is moved one stage on first, for horizons where
+//     bands of stages are active together (measured in docs/benchmarks.md).
 //   • Bounds (the most frequent constraints in MPC: input limits) cost O(n) per evaluation, and
 //     condensed rows only their nonzero span (rate rows are two-element differences).
 //
@@ -1754,6 +1784,32 @@ struct QpDualActiveSet {
     else clear_saturation(ws);
     return status;
   }
+
+  // The warm start moved one stage on (see qp_shift_warm_start): each remembered id, and each
+  // saturated soft side, to the same side of group shifted_group[g]; those mapped to −1 are dropped.
+  static void shift_warm_start(Workspace& ws, const int* shifted_group) {
+    if (ws.previous_count <= 0 || ws.previous_count > N) return;
+    int kept = 0;
+    for (int a = 0; a < ws.previous_count; ++a) {
+      const int id = ws.previous_active[a];
+      if (id < 0 || id >= (kSoftRows ? 2 : 1) * kReversed) continue;
+      const int group = shifted_group[group_of(id)];
+      if (group < 0) continue;
+      ws.previous_active[kept++] = (is_reversed(id) ? kReversed : 0) + 2 * group + side_of(id);
+    }
+    ws.previous_count = kept;
+    if constexpr (kSoftRows) {
+      // Row by row in the shift's direction (to a lower row), so that no saturation is read after
+      // it was overwritten; a row that no row moves to starts unsaturated.
+      int moved[Workspace::kSoftSlots];
+      for (int g = 0; g < M; ++g) moved[g] = 0;
+      for (int g = 0; g < M; ++g) {
+        const int to = shifted_group[g];
+        if (to >= 0 && to < M) moved[to] = ws.saturated[g];
+      }
+      for (int g = 0; g < M; ++g) ws.saturated[g] = moved[g];
+    }
+  }
 };
 
 // Forget the warm-start active set (and clear the workspace).
@@ -1763,6 +1819,15 @@ void qp_reset(QpWorkspace<N, M, S>& ws) {
   ws.previous_count = 0;
   for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
   for (int g = 0; g < QpWorkspace<N, M, S>::kSoftSlots; ++g) ws.saturated[g] = 0;
+}
+
+// Warm start for the next sampling period's QP, whose stage i is this one's stage i + 1: a side
+// active (or a soft side saturated) on group g now is likely active on shifted_group[g] then (the
+// same row or input one stage earlier; −1 where there is none). Only the order in which violated
+// constraints enter changes, so the result is the same; call it once between two periods.
+template <int N, int M, int K, bool S>
+void qp_shift_warm_start(const DenseQp<N, M, K, S>&, QpWorkspace<N, M, S>& ws, const int (&shifted_group)[M + N]) {
+  QpDualActiveSet<N, M, K, S>::shift_warm_start(ws, shifted_group);
 }
 
 // Solve the QP. `ws` must have been qp_reset() once before its first use.

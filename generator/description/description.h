@@ -123,6 +123,8 @@ struct SolverOptions {
   double tolerance = 1e-9;
   int max_iterations = 200;
   bool warm_start = true;
+  // warm_start: shifted: the remembered active set moved one stage on after each solve.
+  bool shift_warm_start = false;
   Precision precision = Precision::kDouble;
   Linearization linearization = Linearization::kReference;
   QpMethod method = QpMethod::kCondensedActiveSet;

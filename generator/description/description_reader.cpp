@@ -723,7 +723,7 @@ class Reader {
       if (iterations < 1 || iterations > 100000) throw DescriptionError(text_location_of(file_, n), "expected 'solver.max_iterations' between 1 and 100000, got '" + n.Scalar() + "'");
       s.max_iterations = static_cast<int>(iterations);
     }
-    if (solver.has("warm_start")) s.warm_start = boolean(file_, solver.get("warm_start"), "solver.warm_start");
+    if (solver.has("warm_start")) read_warm_start(solver.get("warm_start"), d);
     if (solver.has("precision")) {
       const YAML::Node n = solver.get("precision");
       const std::string p = scalar(file_, n, "solver.precision");
@@ -733,6 +733,33 @@ class Reader {
     }
     read_linearization(solver, d);
     if (solver.has("method")) read_method(solver.get("method"), d);
+    check_warm_start(solver, d);
+  }
+
+  // solver.warm_start: true, false, or shifted (true, with the remembered active set moved one
+  // stage on after each solve). Shifting needs one active set per stage: the condensed method
+  // without move blocking (checked in check_warm_start, once method and horizon are known).
+  void read_warm_start(const YAML::Node& n, Description& d) {
+    const std::string value = scalar(file_, n, "solver.warm_start");
+    bool on = false;
+    if (value == "shifted") {
+      on = true;
+      d.solver.shift_warm_start = true;
+    } else if (!YAML::convert<bool>::decode(n, on)) {
+      throw DescriptionError(text_location_of(file_, n), "expected 'solver.warm_start' to be true, false or shifted, got '" + value + "'");
+    }
+    d.solver.warm_start = on;
+  }
+
+  void check_warm_start(const Mapping& solver, const Description& d) {
+    if (!d.solver.shift_warm_start) return;
+    const SourceLocation where = text_location_of(file_, solver.get("warm_start"));
+    if (d.solver.method != QpMethod::kCondensedActiveSet) {
+      throw DescriptionError(where, "'solver.warm_start: shifted' needs 'solver.method: condensed_active_set'; an interior-point method has no active set to carry");
+    }
+    if (!d.blocks.empty()) {
+      throw DescriptionError(where, "'solver.warm_start: shifted' needs one input move per stage; with 'horizon.blocks' a control step is not one stage");
+    }
   }
 
   // solver.method: the condensed dense active-set method or the Riccati interior-point method on

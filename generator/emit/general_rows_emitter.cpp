@@ -113,21 +113,26 @@ class Writer {
       out.push_back("  (void)base;");
       for (const auto& r : ir_.general_first_rows) {
         out.push_back("  visit(base + " + str(r.local_row) + ", general_row_span(0, false, true, " + str(r.slack) + "), " +
-                      flag(r.slack >= 0) + ");");
+                      flag(r.slack >= 0) + ", -1);");
       }
       out.push_back("}");
       out.push_back("for (int i = 1; i < kHorizon; ++i) {");
       out.push_back("  const int base = " + str(ir_.general_rows_offset + ir_.general_first_rows_count) + " + (i - 1) * " +
                     str(ir_.general_rows_per_stage) + ";");
+      // Stage 1's rows have no row one stage earlier: stage 0 keeps only the rows with input columns.
+      out.push_back("  const int shifted_base = i > 1 ? base - " + str(ir_.general_rows_per_stage) + " : -1;");
+      out.push_back("  (void)shifted_base;");
       for (const auto& r : ir_.general_rows) {
         out.push_back("  visit(base + " + str(r.local_row) + ", general_row_span(i, " + flag(!r.states.empty()) + ", " +
-                      flag(!r.inputs.empty()) + ", " + str(r.slack) + "), " + flag(r.slack >= 0) + ");");
+                      flag(!r.inputs.empty()) + ", " + str(r.slack) + "), " + flag(r.slack >= 0) +
+                      ", shifted_base < 0 ? -1 : shifted_base + " + str(r.local_row) + ");");
       }
       out.push_back("}");
     }
     for (const auto& r : ir_.terminal_rows) {
-      out.push_back("visit(" + str(ir_.terminal_rows_offset + r.local_row) + ", state_row_span(kHorizon, " + str(r.slack) + "), " +
-                    flag(r.slack >= 0) + ");  // on z_Hp");
+      const std::string row = str(ir_.terminal_rows_offset + r.local_row);
+      out.push_back("visit(" + row + ", state_row_span(kHorizon, " + str(r.slack) + "), " + flag(r.slack >= 0) + ", " + row +
+                    ");  // on z_Hp, shifted to itself");
     }
   }
 

@@ -197,6 +197,7 @@ class Emitter {
     t.set("tolerance", literal(d_.solver.tolerance));
     t.set("max_iterations", std::to_string(d_.solver.max_iterations));
     t.set("warm_start", flag(d_.solver.warm_start));
+    t.set("shift_warm_start", flag(d_.solver.shift_warm_start));
     t.set("general_functions", lines_list(general_.functions));
     t.set("column_at_step", lines_list(general_.column_at_step));
     t.set("column_at_stage", lines_list(general_.column_at_stage));

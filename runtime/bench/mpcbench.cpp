@@ -157,6 +157,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-footprint", no_footprint, "skip the footprint table");
   app.add_flag("--no-compile-time", no_compile_time, "footprint without timing the compiler");
   app.add_flag("--list", list, "list the solvers this build has and exit");
+  std::string shift_warm_start;
+  app.add_option("--shift-warm-start", shift_warm_start,
+                 "on or off: override each solver's Settings::shift_warm_start (default: its description's solver.warm_start)")
+      ->check(CLI::IsMember({"on", "off"}));
   long long stress = 0;
   std::uint64_t seed = 1;
   std::string stress_failures;
@@ -256,6 +260,7 @@ int main(int argc, char** argv) {
     options.analyse.ipopt_every = no_ipopt ? -1 : ipopt_every;
     options.analyse.ipopt_target = ipopt_qps;
     options.analyse.dump_every = dump_every;
+    options.analyse.shift_warm_start = shift_warm_start.empty() ? -1 : shift_warm_start == "on" ? 1 : 0;
 
     std::vector<VariantReport> reports;
     std::vector<VariantReport> stability_reports;

@@ -138,7 +138,9 @@
 //     of A over their structural spans only, and a few vectors. No heap.
 //   • Natural warm start: consecutive MPC problems have nearly the same active set; letting the
 //     previous active set decide which violated constraint enters first keeps the method a
-//     correct GI iteration while removing most of the partial steps and drops.
+//     correct GI iteration while removing most of the partial steps and drops. With
+//     qp_shift_warm_start the remembered set is moved one stage on first, for horizons where
+//     bands of stages are active together (measured in docs/benchmarks.md).
 //   • Bounds (the most frequent constraints in MPC: input limits) cost O(n) per evaluation, and
 //     condensed rows only their nonzero span (rate rows are two-element differences).
 //
@@ -1513,6 +1515,32 @@ struct QpDualActiveSet {
     else clear_saturation(ws);
     return status;
   }
+
+  // The warm start moved one stage on (see qp_shift_warm_start): each remembered id, and each
+  // saturated soft side, to the same side of group shifted_group[g]; those mapped to −1 are dropped.
+  static void shift_warm_start(Workspace& ws, const int* shifted_group) {
+    if (ws.previous_count <= 0 || ws.previous_count > N) return;
+    int kept = 0;
+    for (int a = 0; a < ws.previous_count; ++a) {
+      const int id = ws.previous_active[a];
+      if (id < 0 || id >= (kSoftRows ? 2 : 1) * kReversed) continue;
+      const int group = shifted_group[group_of(id)];
+      if (group < 0) continue;
+      ws.previous_active[kept++] = (is_reversed(id) ? kReversed : 0) + 2 * group + side_of(id);
+    }
+    ws.previous_count = kept;
+    if constexpr (kSoftRows) {
+      // Row by row in the shift's direction (to a lower row), so that no saturation is read after
+      // it was overwritten; a row that no row moves to starts unsaturated.
+      int moved[Workspace::kSoftSlots];
+      for (int g = 0; g < M; ++g) moved[g] = 0;
+      for (int g = 0; g < M; ++g) {
+        const int to = shifted_group[g];
+        if (to >= 0 && to < M) moved[to] = ws.saturated[g];
+      }
+      for (int g = 0; g < M; ++g) ws.saturated[g] = moved[g];
+    }
+  }
 };
 
 // Forget the warm-start active set (and clear the workspace).
@@ -1522,6 +1550,15 @@ void qp_reset(QpWorkspace<N, M, S>& ws) {
   ws.previous_count = 0;
   for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
   for (int g = 0; g < QpWorkspace<N, M, S>::kSoftSlots; ++g) ws.saturated[g] = 0;
+}
+
+// Warm start for the next sampling period's QP, whose stage i is this one's stage i + 1: a side
+// active (or a soft side saturated) on group g now is likely active on shifted_group[g] then (the
+// same row or input one stage earlier; −1 where there is none). Only the order in which violated
+// constraints enter changes, so the result is the same; call it once between two periods.
+template <int N, int M, int K, bool S>
+void qp_shift_warm_start(const DenseQp<N, M, K, S>&, QpWorkspace<N, M, S>& ws, const int (&shifted_group)[M + N]) {
+  QpDualActiveSet<N, M, K, S>::shift_warm_start(ws, shifted_group);
 }
 
 // Solve the QP. `ws` must have been qp_reset() once before its first use.

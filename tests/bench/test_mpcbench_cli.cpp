@@ -196,6 +196,19 @@ TEST(MpcbenchCli, StressFlagsAreValidated) {
   EXPECT_NE(unknown.out.find("--variant: unknown solver 'no_such_solver'"), std::string::npos) << unknown.out;
 }
 
+// --shift-warm-start overrides the description's choice for the warm replay, and takes on or off only.
+TEST(MpcbenchCli, ShiftWarmStartIsOnOrOff) {
+  const Result off = run("--variant axis_jerk_hp40 --max-time 1 --no-ipopt --no-footprint --shift-warm-start off");
+  ASSERT_EQ(off.code, 0) << off.out;
+  EXPECT_NE(off.out.find("| axis_jerk_hp40 | point-to-point moves | 40, 120 |"), std::string::npos) << off.out;
+  const Result on = run("--variant kin_lat_hp10 --max-time 1 --no-ipopt --no-footprint --shift-warm-start on");
+  ASSERT_EQ(on.code, 0) << on.out;
+  EXPECT_NE(on.out.find("(shifted warm start)"), std::string::npos) << on.out;
+  const Result bad = run("--variant kin_lat_hp10 --shift-warm-start sideways");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.out.find("--shift-warm-start"), std::string::npos) << bad.out;
+}
+
 TEST(MpcbenchCli, StressIsDeterministicInItsSeed) {
   const Result a = run("--stress 25 --seed 5 --variant kin_lat_hp10");
   const Result b = run("--stress 25 --seed 5 --variant kin_lat_hp10");
@@ -242,12 +255,14 @@ TEST(MpcbenchCli, AxisTrackerPointToPointRunAgreesWithIpopt) {
   const fs::path json_file = dir / "report.json";
   const Result r = run("--variant axis_jerk_hp40 --max-time 6 --ipopt-qps 12 --no-footprint --json " + json_file.string());
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("| axis_jerk_hp40 | point-to-point moves | 40, 120 | 120 |"), std::string::npos) << r.out;
+  // The example asks for the shifted warm start (solver.warm_start: shifted), and the warm replay uses it.
+  EXPECT_NE(r.out.find("| axis_jerk_hp40 | point-to-point moves (shifted warm start) | 40, 120 | 120 |"), std::string::npos) << r.out;
   const nlohmann::json j = nlohmann::json::parse(read(json_file));
   const nlohmann::json& v = j.at("variants").at(0);
   EXPECT_EQ(v["run"]["table"], "point-to-point");
   EXPECT_TRUE(v["run"]["completed"].get<bool>()) << "a solve of the recorded run was not optimal";
   EXPECT_EQ(v["qps"], 120);  // 6 s at Ts = 50 ms
+  EXPECT_TRUE(v["shift_warm_start"].get<bool>());
   EXPECT_EQ(v["nonoptimal"]["warm"], 0);
   EXPECT_EQ(v["nonoptimal"]["cold"], 0);
   EXPECT_GE(v["iterations"]["cold"]["max"].get<double>(), 20) << "the moves must make bounds active together";

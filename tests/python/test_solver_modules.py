@@ -92,6 +92,9 @@ class SolverModuleTest(unittest.TestCase):
         result = solver.solve(**inputs(step))
         self.assertEqual(result.status, double_integrator.Status.max_iterations)
         self.assertEqual(result.iterations, 1)
+        self.assertFalse(solver.settings.shift_warm_start)  # the description's warm_start: true
+        solver.settings.shift_warm_start = True
+        self.assertTrue(solver.settings.shift_warm_start)
 
     def test_reset_forgets_the_warm_start(self):
         steps = RECORDING["double_integrator"]

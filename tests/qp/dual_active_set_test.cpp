@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "dual_active_set_host.h"
 #include "ipopt_qp.h"
@@ -498,6 +499,63 @@ void run_warm_sequence(std::uint64_t seed, int steps) {
   EXPECT_LT(warm_total, cold_total);
   EXPECT_LE(warm_worse, (steps - 1) / 10);
 }
+
+// ---- (d') shifted warm start (qp_shift_warm_start) ------------------------------------------------
+
+// Bounds only, x = clip(−f, ±1): upper bounds active on x₀ and x₁, the lower one on x₂. Moved one
+// "stage" on (group g to g − 1), the upper side of x₁ lands on x₀ and the lower one of x₂ on x₁;
+// x₀'s has no place and is dropped.
+TEST(DualActiveSetShiftedWarmStart, MovesEachSideToItsGroupsImage) {
+  Problem<3, 0> p;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i; j < 3; ++j) p.qp.h(i, j) = i == j ? 1 : 0;
+    p.qp.lb[i] = -1;
+    p.qp.ub[i] = 1;
+  }
+  p.qp.f[0] = p.qp.f[1] = -5;
+  p.qp.f[2] = 5;
+  qp_host::qp_pack_rows(p.qp);
+  ASSERT_EQ(qp_host::qp_solve(p.qp, settings(1e-10, 100, true), p.ws, p.result), qp_host::QpStatus::kOptimal);
+  ASSERT_EQ(p.ws.previous_count, 3);
+  const int to_earlier[3] = {-1, 0, 1};
+  qp_host::qp_shift_warm_start(p.qp, p.ws, to_earlier);
+  ASSERT_EQ(p.ws.previous_count, 2);
+  std::vector<int> ids(p.ws.previous_active, p.ws.previous_active + 2);
+  std::sort(ids.begin(), ids.end());
+  // id = 2·group + side (0 lower, 1 upper): the upper side of x₀ and the lower side of x₁.
+  EXPECT_EQ(ids, (std::vector<int>{2 * 0 + 1, 2 * 1 + 0}));
+}
+
+// Only the order in which violated constraints enter changes: from any moved active set, even a
+// scrambled one, the warm solve of each QP of a drifting sequence ends where a cold one does.
+template <int N, int M>
+void run_shifted_sequence(std::uint64_t seed, int steps) {
+  RandomQpOptions o;
+  o.n = N;
+  o.m = M;
+  Eigen::VectorXd xhat;
+  const RefQp base = qp_testing::random_mpc_qp(seed, o, &xhat);
+  std::mt19937_64 rng(seed + 5);
+  auto cold = std::make_unique<Problem<N, M>>();
+  auto warm = std::make_unique<Problem<N, M>>();
+  int scrambled[M + N];
+  for (int g = 0; g < M + N; ++g) scrambled[g] = g % 5 == 0 ? -1 : (7 * g + 3) % (M + N);
+  RefQp ref = base;
+  for (int s = 0; s < steps; ++s) {
+    qp_testing::drift_step(ref, xhat, base.f, rng);
+    qp_host::qp_reset(cold->ws);
+    ASSERT_EQ(solve_fixed(ref, *cold, settings(1e-10, 1000, false)), qp_host::QpStatus::kOptimal);
+    ASSERT_EQ(solve_fixed(ref, *warm, settings(1e-10, 1000, true)), qp_host::QpStatus::kOptimal) << "step " << s;
+    for (int i = 0; i < N; ++i) EXPECT_NEAR(warm->result.x[i], cold->result.x[i], 1e-9) << "step " << s;
+    qp_host::qp_shift_warm_start(warm->qp, warm->ws, scrambled);
+    for (int a = 0; a < warm->ws.previous_count; ++a) {
+      ASSERT_GE(warm->ws.previous_active[a], 0);
+      ASSERT_LT(warm->ws.previous_active[a], 2 * (M + N));
+    }
+  }
+}
+
+TEST(DualActiveSetShiftedWarmStart, AnyMovedSetGivesTheColdSolution) { run_shifted_sequence<25, 60>(7300, 30); }
 
 TEST(DualActiveSetWarmStart, SameSolutionFewerIterations10) { run_warm_sequence<10, 24>(7000, 40); }
 TEST(DualActiveSetWarmStart, SameSolutionFewerIterations25) { run_warm_sequence<25, 60>(7100, 40); }

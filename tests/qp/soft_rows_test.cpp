@@ -106,6 +106,43 @@ TEST(QpSoftRows, SaturatedRowsWithHardBound) {
   EXPECT_NEAR(p.result.y_rows[1], 2.5, 1e-12);
 }
 
+// The shifted warm start moves saturations with their rows: row 1's saturation to row 0, and
+// row 1 (which no row moves to) starts unsaturated. The warm solve from there still ends at the
+// penalised problem's solution.
+TEST(QpSoftRows, ShiftedWarmStartMovesSaturations) {
+  SoftProblem<1, 2> p;
+  p.qp.h(0, 0) = 1;
+  p.qp.f[0] = -5;
+  p.qp.lb[0] = -1e20;
+  p.qp.ub[0] = 1e20;
+  for (int r = 0; r < 2; ++r) {
+    p.qp.row_begin[r] = 0;
+    p.qp.row_end[r] = 1;
+  }
+  qp_host::qp_pack_rows(p.qp);
+  p.qp.coefficient(0, 0) = p.qp.coefficient(1, 0) = 1;
+  p.qp.lbA[0] = p.qp.lbA[1] = -1e20;
+  // min ½x² − 5x + 10·max(0, x − 3) + max(0, x − 1): x = 3, where 3 − 5 + 1 + y₀ = 0 gives
+  // y₀ = 1 ≤ 10 on row 0, and row 1 is violated with its multiplier at its cap ρ₁ = 1.
+  p.qp.ubA[0] = 3;
+  p.qp.ubA[1] = 1;
+  p.qp.row_penalty[0] = 10;
+  p.qp.row_penalty[1] = 1;
+  ASSERT_EQ(p.solve(true), qp_host::QpStatus::kOptimal);
+  EXPECT_NEAR(p.result.x[0], 3, 1e-12);
+  ASSERT_EQ(p.ws.saturated[0], 0);
+  ASSERT_EQ(p.ws.saturated[1], 2);  // the upper side of row 1
+  const int to_earlier[3] = {-1, 0, -1};
+  qp_host::qp_shift_warm_start(p.qp, p.ws, to_earlier);
+  EXPECT_EQ(p.ws.saturated[0], 2);
+  EXPECT_EQ(p.ws.saturated[1], 0);
+  // Row 0 now starts saturated although its penalty holds it: the solve ends that saturation.
+  ASSERT_EQ(p.solve(true), qp_host::QpStatus::kOptimal);
+  EXPECT_NEAR(p.result.x[0], 3, 1e-12);
+  EXPECT_NEAR(p.result.y_rows[0], 1, 1e-12);
+  EXPECT_NEAR(p.result.y_rows[1], 1, 1e-12);
+}
+
 // A saturation that must end: warm started from a solve where the row was violated, the
 // next problem has its minimiser inside; the reversal enters and the saturation ends.
 TEST(QpSoftRows, WarmStartedSaturationEnds) {

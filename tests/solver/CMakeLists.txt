@@ -164,6 +164,13 @@ add_executable(constraint_rows_test constraint_rows_test.cpp)
 target_link_libraries(constraint_rows_test PRIVATE ${constraint_row_solvers} mpcgen_mpc_reference GTest::gtest_main)
 gtest_discover_tests(constraint_rows_test DISCOVERY_TIMEOUT 60)
 
+# The shifted warm start's map of QP rows and variables one stage earlier, on every kind of row.
+add_executable(shifted_warm_start_test shifted_warm_start_test.cpp)
+target_link_libraries(shifted_warm_start_test PRIVATE test_solver_general_rows test_solver_terminal_rows
+                                                      test_solver_soft_rows_per_row mpcgen_solver_kin_lat_hp25_free
+                                                      mpcgen_solver_dyn_coupled_hp25 mpcgen_solver_axis_jerk_hp40 GTest::gtest_main)
+gtest_discover_tests(shifted_warm_start_test DISCOVERY_TIMEOUT 60)
+
 # The racing example in closed loop on a track-coordinate plant with curves.
 if(TARGET mpcgen_solver_racing_ltv)
   add_executable(racing_closed_loop_test racing_closed_loop_test.cpp)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iterator>
+#include <vector>
 
 #include "axis_jerk_hp40.h"
 #include "mpcbench/point_to_point.h"
@@ -30,7 +31,17 @@ AxisState advance(const AxisState& x, double s, double t) {
           x.a + x.j * t + s * t2 / 2, x.j + s * t};
 }
 
-TEST(AxisTrackerClosedLoop, SettlesOnEveryTargetWithinTheBounds) {
+// One controller step of the moves: the plant after it, the snap applied and the QP's changes.
+struct Step {
+  AxisState x;
+  double snap;
+  int iterations;
+  bool optimal;
+};
+
+// Every step of the point-to-point moves with the given settings; `hold_ends` (if given) gets
+// the index of each move's last step.
+std::vector<Step> drive_moves(const T::Settings& settings, std::vector<std::size_t>* hold_ends = nullptr) {
   static T::Workspace ws{};
   static T::Input in{};
   T::Solution sol{};
@@ -40,9 +51,7 @@ TEST(AxisTrackerClosedLoop, SettlesOnEveryTargetWithinTheBounds) {
   const double ts = static_cast<double>(T::kSamplingTime);
   const int steps_per_target = static_cast<int>(std::lround(mpcbench::kPointToPointHold / ts));
   AxisState x;
-  int not_optimal = 0, most_iterations = 0;
-  double largest_v = 0, largest_a = 0, largest_j = 0, largest_snap = 0;
-  double worst_position = 0, worst_velocity = 0, worst_acceleration = 0;  // at the end of each hold
+  std::vector<Step> steps;
   for (double target : mpcbench::kPointToPointTargets) {
     for (int k = 0; k < steps_per_target; ++k) {
       for (int i = 0; i <= T::kHorizon; ++i) in.zref[i][st::p] = target;
@@ -50,17 +59,34 @@ TEST(AxisTrackerClosedLoop, SettlesOnEveryTargetWithinTheBounds) {
       in.x0[st::v] = x.v;
       in.x0[st::a] = x.a;
       in.x0[st::j] = x.j;
-      not_optimal += T::solve(in, T::default_settings(), ws, sol, info) != T::Status::kOptimal;
-      most_iterations = std::max(most_iterations, info.iterations);
+      const bool optimal = T::solve(in, settings, ws, sol, info) == T::Status::kOptimal;
       const double snap = sol.u[0][0];
       in.u_prev[0] = snap;
       x = advance(x, snap, ts);
-      largest_v = std::max(largest_v, std::fabs(x.v));
-      largest_a = std::max(largest_a, std::fabs(x.a));
-      largest_j = std::max(largest_j, std::fabs(x.j));
-      largest_snap = std::max(largest_snap, std::fabs(snap));
+      steps.push_back({x, snap, info.iterations, optimal});
     }
-    worst_position = std::max(worst_position, std::fabs(x.p - target));
+    if (hold_ends != nullptr) hold_ends->push_back(steps.size() - 1);
+  }
+  return steps;
+}
+
+TEST(AxisTrackerClosedLoop, SettlesOnEveryTargetWithinTheBounds) {
+  std::vector<std::size_t> hold_ends;
+  const std::vector<Step> steps = drive_moves(T::default_settings(), &hold_ends);
+  int not_optimal = 0, most_iterations = 0;
+  double largest_v = 0, largest_a = 0, largest_j = 0, largest_snap = 0;
+  double worst_position = 0, worst_velocity = 0, worst_acceleration = 0;  // at the end of each hold
+  for (const Step& step : steps) {
+    not_optimal += step.optimal ? 0 : 1;
+    most_iterations = std::max(most_iterations, step.iterations);
+    largest_v = std::max(largest_v, std::fabs(step.x.v));
+    largest_a = std::max(largest_a, std::fabs(step.x.a));
+    largest_j = std::max(largest_j, std::fabs(step.x.j));
+    largest_snap = std::max(largest_snap, std::fabs(step.snap));
+  }
+  for (std::size_t m = 0; m < hold_ends.size(); ++m) {
+    const AxisState& x = steps[hold_ends[m]].x;
+    worst_position = std::max(worst_position, std::fabs(x.p - mpcbench::kPointToPointTargets[m]));
     worst_velocity = std::max(worst_velocity, std::fabs(x.v));
     worst_acceleration = std::max(worst_acceleration, std::fabs(x.a));
   }
@@ -82,6 +108,28 @@ TEST(AxisTrackerClosedLoop, SettlesOnEveryTargetWithinTheBounds) {
   EXPECT_LE(largest_snap, kSnapLimit + 1e-6);
   EXPECT_GE(largest_v, kVelocityLimit - 1e-3) << "the long moves must run at the velocity bound";
   EXPECT_GE(largest_a, kAccelerationLimit - 1e-3) << "and at the acceleration bound";
+}
+
+
+// Settings::shift_warm_start (the example's solver.warm_start: shifted) only changes the order in
+// which the QP's constraints enter: the moves are the same to rounding, with fewer active-set
+// changes than from the previous solve's set as it stands.
+TEST(AxisTrackerClosedLoop, ShiftedWarmStartGivesTheSameMovesWithFewerChanges) {
+  T::Settings same = T::default_settings(), shifted = T::default_settings();
+  ASSERT_TRUE(shifted.warm_start && shifted.shift_warm_start) << "examples/tracker/axis_jerk_hp40.yaml asks for it";
+  same.shift_warm_start = false;
+  const std::vector<Step> a = drive_moves(same), b = drive_moves(shifted);
+  ASSERT_EQ(a.size(), b.size());
+  long changes_same = 0, changes_shifted = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_TRUE(a[k].optimal && b[k].optimal) << "step " << k;
+    EXPECT_NEAR(a[k].snap, b[k].snap, 1e-6 * (1 + std::fabs(a[k].snap))) << "step " << k;
+    changes_same += a[k].iterations;
+    changes_shifted += b[k].iterations;
+  }
+  std::printf("[ axis_jerk_hp40 ] active-set changes over the moves: %ld from the previous set, %ld shifted\n",
+              changes_same, changes_shifted);
+  EXPECT_LT(changes_shifted, changes_same);
 }
 
 }  // namespace

@@ -99,8 +99,8 @@ std::string markdown_report(const MachineInfo& mi, const std::vector<VariantRepo
         "step cold | iterations warm (med / max) | iterations cold (med / max) |\n";
   md << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const auto& r : reports) {
-    md << "| " << r.variant << " | " << r.table << " " << r.label << (r.completed ? "" : " (**failed**)") << " | "
-       << r.n << ", " << r.m << " | " << r.steps << " | " << mmm(r.linearize) << " | " << mmm(r.condense) << " | "
+    md << "| " << r.variant << " | " << r.table << " " << r.label << (r.shift_warm_start ? " (shifted warm start)" : "")
+       << (r.completed ? "" : " (**failed**)") << " | " << r.n << ", " << r.m << " | " << r.steps << " | " << mmm(r.linearize) << " | " << mmm(r.condense) << " | "
        << mmm(r.qp_warm) << " | " << mmm(r.step_warm) << " | "
        << fmt("%.1f", r.step_warm.median > 0 ? r.step_warm.max / r.step_warm.median : 0) << " | " << mmm(r.qp_cold)
        << " | " << mmm(r.step_cold) << " | " << fmt("%.0f", r.iterations_warm.median) << " / "
@@ -180,6 +180,7 @@ std::string json_report(const MachineInfo& mi, const std::vector<VariantReport>&
     v["iterations"] = {{"warm", stats_json(r.iterations_warm)}, {"cold", stats_json(r.iterations_cold)}};
     v["nonoptimal"] = {{"warm", r.nonoptimal_warm}, {"cold", r.nonoptimal_cold}};
     v["max_cold_warm_dx"] = r.max_cold_warm_dx;
+    v["shift_warm_start"] = r.shift_warm_start;
     v["ipopt"] = {{"every", r.ipopt_every},
                   {"count", r.ipopt_count},
                   {"not_ok", r.ipopt_failures},

@@ -1,5 +1,5 @@
-# expect: 19:15: expected 'solver.warm_start' to be true or false, got 'sometimes'
-# defect: warm_start must be true or false
+# expect: 19:15: expected 'solver.warm_start' to be true, false or shifted, got 'sometimes'
+# defect: warm_start must be true, false or shifted
 name: malformed_case
 model:
   states: [x, v]

@@ -248,6 +248,8 @@ struct AnalyseOptions {
   double ipopt_tolerance = 1e-12;
   std::string dump_dir;     // non-empty: write qp_NNNNNN.txt, .stages.txt and .sol.txt here
   int dump_every = 1;
+  // Settings::shift_warm_start for the warm replay: -1 the description's, 0 off, 1 on.
+  int shift_warm_start = -1;
 };
 
 template <class Traits>
@@ -273,7 +275,9 @@ VariantReport analyse_inputs(const std::vector<typename Traits::Input>& inputs, 
   auto cws = std::make_unique<Workspace>();
   Traits::reset(*ws);
   Traits::reset(*cws);
-  const auto settings = Traits::default_settings();
+  auto settings = Traits::default_settings();
+  if (opt.shift_warm_start >= 0) settings.shift_warm_start = opt.shift_warm_start == 1;
+  rep.shift_warm_start = settings.warm_start && settings.shift_warm_start;
   typename Traits::Solution sol{}, csol{};
   typename Traits::Info info{}, cinfo{};
   const std::string manifest = opt.dump_dir.empty() ? std::string() : manifest_block(Traits::kName);
@@ -306,9 +310,10 @@ VariantReport analyse_inputs(const std::vector<typename Traits::Input>& inputs, 
       for (int k = 0; k < 6; ++k) best[k] = std::min(best[k], d[k]);
     }
     // A solver linearised at its previous plan (solver.linearization: shifted) keeps that plan in
-    // the workspace from solve() itself, not from the phases: advance it the way the closed loop
-    // did, so the next QP is linearised where it was recorded.
-    if constexpr (linearizes_at_plan<Workspace>::value) {
+    // the workspace from solve() itself, not from the phases, and so does the shifted warm start
+    // its active set: advance it the way the closed loop did, so that the next QP is linearised
+    // where it was recorded and starts from the active set the closed loop carried.
+    if (linearizes_at_plan<Workspace>::value || rep.shift_warm_start) {
       *ws = *snapshot;
       Traits::solve(in, settings, *ws, sol, info);
     }

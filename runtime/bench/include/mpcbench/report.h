@@ -29,6 +29,7 @@ struct VariantReport {
   int steps = 0;           // QPs recorded (controller calls)
   bool completed = false;  // the closed loop drove the road without failure (indicators)
   int repeats = 0;         // timing repetitions per QP (minimum kept)
+  bool shift_warm_start = false;  // the warm replay moved the active set one stage on per QP
 
   // Per-QP minimum over the repetitions, in microseconds.
   Stats check, linearize, condense, qp_warm, qp_cold, recover, step_warm, step_cold;
