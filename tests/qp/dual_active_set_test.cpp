@@ -465,8 +465,11 @@ TEST(DualActiveSetRandom, BoundsOnly) {
 
 // ---- (d) warm start ----------------------------------------------------------------------------
 
+// A drifting sequence of QPs, each solved cold and warm, with the same solution. `moved` (if
+// given) moves the remembered active set after each warm solve (qp_shift_warm_start), which may
+// make the warm start worse but never its result.
 template <int N, int M>
-void run_warm_sequence(std::uint64_t seed, int steps) {
+void run_warm_sequence(std::uint64_t seed, int steps, const int (*moved)[M + N] = nullptr) {
   RandomQpOptions o;
   o.n = N;
   o.m = M;
@@ -491,13 +494,43 @@ void run_warm_sequence(std::uint64_t seed, int steps) {
       warm_total += warm->result.iterations;
       warm_worse += warm->result.iterations > cold->result.iterations ? 1 : 0;
     }
+    if (moved != nullptr) {
+      qp_host::qp_shift_warm_start(warm->qp, warm->ws, *moved);
+      for (int a = 0; a < warm->ws.previous_count; ++a) {
+        ASSERT_GE(warm->ws.previous_active[a], 0);
+        ASSERT_LT(warm->ws.previous_active[a], 2 * (M + N));
+      }
+    }
   }
+  if (moved != nullptr) return;  // a scrambled preference need not beat a cold start
   std::printf("[ stats    ] warm start n=%d m=%d: %d steps, cold iterations %d, warm iterations %d, "
               "warm worse in %d steps\n", N, M, steps - 1, cold_total, warm_total, warm_worse);
   // The preference order is a heuristic (any violated constraint keeps GI correct), so a single
   // step may occasionally need more iterations; over the sequence warm start must clearly win.
   EXPECT_LT(warm_total, cold_total);
   EXPECT_LE(warm_worse, (steps - 1) / 10);
+}
+
+TEST(DualActiveSetWarmStart, SameSolutionFewerIterations10) { run_warm_sequence<10, 24>(7000, 40); }
+TEST(DualActiveSetWarmStart, SameSolutionFewerIterations25) { run_warm_sequence<25, 60>(7100, 40); }
+TEST(DualActiveSetWarmStart, SameSolutionFewerIterations50) { run_warm_sequence<50, 120>(7200, 40); }
+
+TEST(DualActiveSetWarmStart, ResetForgetsActiveSet) {
+  RandomQpOptions o;
+  o.n = 25;
+  o.m = 60;
+  const RefQp ref = qp_testing::random_mpc_qp(7300, o);
+  auto p = std::make_unique<Problem<25, 60>>();
+  ASSERT_EQ(solve_fixed(ref, *p, settings(1e-10, 1000, true)), qp_host::QpStatus::kOptimal);
+  const int cold_iterations = p->result.iterations;
+  EXPECT_GT(p->ws.previous_count, 0);
+  ASSERT_EQ(solve_fixed(ref, *p, settings(1e-10, 1000, true)), qp_host::QpStatus::kOptimal);
+  EXPECT_GE(p->result.iterations, p->result.active_count);  // every active constraint is added
+  EXPECT_LT(p->result.iterations, cold_iterations);         // but fewer are dropped again
+  qp_host::qp_reset(p->ws);
+  EXPECT_EQ(p->ws.previous_count, 0);
+  ASSERT_EQ(solve_fixed(ref, *p, settings(1e-10, 1000, true)), qp_host::QpStatus::kOptimal);
+  EXPECT_EQ(p->result.iterations, cold_iterations);
 }
 
 // ---- (d') shifted warm start (qp_shift_warm_start) ------------------------------------------------
@@ -528,55 +561,11 @@ TEST(DualActiveSetShiftedWarmStart, MovesEachSideToItsGroupsImage) {
 
 // Only the order in which violated constraints enter changes: from any moved active set, even a
 // scrambled one, the warm solve of each QP of a drifting sequence ends where a cold one does.
-template <int N, int M>
-void run_shifted_sequence(std::uint64_t seed, int steps) {
-  RandomQpOptions o;
-  o.n = N;
-  o.m = M;
-  Eigen::VectorXd xhat;
-  const RefQp base = qp_testing::random_mpc_qp(seed, o, &xhat);
-  std::mt19937_64 rng(seed + 5);
-  auto cold = std::make_unique<Problem<N, M>>();
-  auto warm = std::make_unique<Problem<N, M>>();
+TEST(DualActiveSetShiftedWarmStart, AnyMovedSetGivesTheColdSolution) {
+  constexpr int N = 25, M = 60;
   int scrambled[M + N];
   for (int g = 0; g < M + N; ++g) scrambled[g] = g % 5 == 0 ? -1 : (7 * g + 3) % (M + N);
-  RefQp ref = base;
-  for (int s = 0; s < steps; ++s) {
-    qp_testing::drift_step(ref, xhat, base.f, rng);
-    qp_host::qp_reset(cold->ws);
-    ASSERT_EQ(solve_fixed(ref, *cold, settings(1e-10, 1000, false)), qp_host::QpStatus::kOptimal);
-    ASSERT_EQ(solve_fixed(ref, *warm, settings(1e-10, 1000, true)), qp_host::QpStatus::kOptimal) << "step " << s;
-    for (int i = 0; i < N; ++i) EXPECT_NEAR(warm->result.x[i], cold->result.x[i], 1e-9) << "step " << s;
-    qp_host::qp_shift_warm_start(warm->qp, warm->ws, scrambled);
-    for (int a = 0; a < warm->ws.previous_count; ++a) {
-      ASSERT_GE(warm->ws.previous_active[a], 0);
-      ASSERT_LT(warm->ws.previous_active[a], 2 * (M + N));
-    }
-  }
-}
-
-TEST(DualActiveSetShiftedWarmStart, AnyMovedSetGivesTheColdSolution) { run_shifted_sequence<25, 60>(7300, 30); }
-
-TEST(DualActiveSetWarmStart, SameSolutionFewerIterations10) { run_warm_sequence<10, 24>(7000, 40); }
-TEST(DualActiveSetWarmStart, SameSolutionFewerIterations25) { run_warm_sequence<25, 60>(7100, 40); }
-TEST(DualActiveSetWarmStart, SameSolutionFewerIterations50) { run_warm_sequence<50, 120>(7200, 40); }
-
-TEST(DualActiveSetWarmStart, ResetForgetsActiveSet) {
-  RandomQpOptions o;
-  o.n = 25;
-  o.m = 60;
-  const RefQp ref = qp_testing::random_mpc_qp(7300, o);
-  auto p = std::make_unique<Problem<25, 60>>();
-  ASSERT_EQ(solve_fixed(ref, *p, settings(1e-10, 1000, true)), qp_host::QpStatus::kOptimal);
-  const int cold_iterations = p->result.iterations;
-  EXPECT_GT(p->ws.previous_count, 0);
-  ASSERT_EQ(solve_fixed(ref, *p, settings(1e-10, 1000, true)), qp_host::QpStatus::kOptimal);
-  EXPECT_GE(p->result.iterations, p->result.active_count);  // every active constraint is added
-  EXPECT_LT(p->result.iterations, cold_iterations);         // but fewer are dropped again
-  qp_host::qp_reset(p->ws);
-  EXPECT_EQ(p->ws.previous_count, 0);
-  ASSERT_EQ(solve_fixed(ref, *p, settings(1e-10, 1000, true)), qp_host::QpStatus::kOptimal);
-  EXPECT_EQ(p->result.iterations, cold_iterations);
+  run_warm_sequence<N, M>(7300, 30, &scrambled);
 }
 
 // ---- (e) infeasible ------------------------------------------------------------------------------
