@@ -1804,8 +1804,8 @@ struct QpDualActiveSet {
     }
     ws.previous_count = kept;
     if constexpr (kSoftRows) {
-      // Row by row in the shift's direction (to a lower row), so that no saturation is read after
-      // it was overwritten; a row that no row moves to starts unsaturated.
+      // Through a copy, since a row's saturation moves onto a row whose own is still to move; a
+      // row that no row moves to starts unsaturated.
       int moved[Workspace::kSoftSlots];
       for (int g = 0; g < M; ++g) moved[g] = 0;
       for (int g = 0; g < M; ++g) {
