@@ -285,8 +285,10 @@ bool hessian_is_singular(const Qp& q, Scalar eps, Scalar* U) {
 // Proximal-point steps (iterative refinement of the regularisation): x_{k+1} minimises
 // 1/2 x'(H + eps I)x + (f - eps x_k)'x, the QP's objective plus eps/2 |x - x_k|^2, over the same
 // constraints, from x_0 = 0, each solve warm-started from the last active set. A fixed point
-// solves the QP itself; the steps stop when x moves by less than the tolerance. On return ws.qp
-// holds the original H and f, and ws.qp_result the objective and iterations of the original QP.
+// solves the QP itself; the steps stop when x moves by less than the tolerance. They are taken
+// only when H has a direction of curvature below eps / 10 (or the QP alone failed numerically);
+// otherwise the QP is solved once as it stands. On return ws.qp holds the original H and f, and
+// ws.qp_result the objective and iterations of the original QP.
 qp::QpStatus solve_regularised(const qp::QpSettings& settings, Workspace& ws, Info& info) {
   Qp& q = ws.qp;
   Scalar scale = Scalar(0);
@@ -296,6 +298,17 @@ qp::QpStatus solve_regularised(const qp::QpSettings& settings, Workspace& ws, In
   const Scalar rounding = sizeof(Scalar) == sizeof(double) ? Scalar(2e-14) : Scalar(1e-5);
   const Scalar tolerance = std::fmax(settings.tolerance > Scalar(0) ? settings.tolerance : Scalar(1e-9), rounding);
   info.hessian_singular = hessian_is_singular(q, eps, ws.singularity_factor);
+  info.proximal_steps = 0;
+  int iterations = 0;
+  if (!info.hessian_singular) {
+    // H is positive definite after all (R = 0 with a weight S on the input changes, or Q and the
+    // dynamics reaching every input): one solve of the QP itself, which its final KKT check
+    // certifies. Only if that solve fails numerically (H too ill-conditioned for it) do the
+    // proximal steps take over, with the rest of the budget.
+    const qp::QpStatus direct = qp::qp_solve(q, settings, ws.qp_workspace, ws.qp_result);
+    if (direct != qp::QpStatus::kNumericalFailure) return direct;
+    iterations = ws.qp_result.iterations;
+  }
   for (int r = 0; r < kNumVariables; ++r) {
     ws.proximal_linear[r] = q.f[r];
     ws.proximal_diagonal[r] = q.h(r, r);
@@ -304,9 +317,7 @@ qp::QpStatus solve_regularised(const qp::QpSettings& settings, Workspace& ws, In
   }
   qp::QpSettings step_settings = settings;
   qp::QpStatus status = qp::QpStatus::kOptimal;
-  int iterations = 0;
   Scalar step = Scalar(0), size = Scalar(0);
-  info.proximal_steps = 0;
   while (info.proximal_steps < kMaxProximalSteps) {
     for (int r = 0; r < kNumVariables; ++r) q.f[r] = ws.proximal_linear[r] - eps * ws.proximal_center[r];
     step_settings.max_iterations = settings.max_iterations - iterations;  // one budget for the whole solve

@@ -32,8 +32,9 @@
 //   minimise 1/2 x'Hx + f'x  subject to  lbA <= A x <= ubA,  lb <= x <= ub;
 //   the MPC cost is the QP objective plus a constant (Info::objective reports the MPC cost).
 // Solved by a Goldfarb-Idnani dual active-set method, warm-started from the previous active set.
-// R is only semidefinite, so H may be singular: the QP is solved with H + eps I, eps = 1e-8 max_i H_ii,
-// and refined by proximal-point steps until x stops moving (Info::hessian_singular, Info::proximal_steps).
+// R is only semidefinite, so H may be singular: if it is, the QP is solved with H + eps I, eps = 1e-8 max_i H_ii,
+// and refined by proximal-point steps until x stops moving (Info::hessian_singular, Info::proximal_steps);
+// if a Cholesky factorisation finds no curvature below eps / 10, the QP is solved as it stands.
 #ifndef MPCGEN_AXIS_JERK_HP40_H
 #define MPCGEN_AXIS_JERK_HP40_H
 
@@ -265,9 +266,10 @@ struct Info {
   Scalar primal_residual;  // largest constraint violation
   Scalar dual_residual;    // largest stationarity error
   InvalidInput invalid_input;  // why the status is kInvalidInput (kNone otherwise)
-  // R is only semidefinite: the QP is regularised and refined by proximal-point steps.
+  // R is only semidefinite: unless H turns out positive definite (then the QP is solved as it
+  // stands), it is regularised and refined by proximal-point steps.
   bool hessian_singular;   // H has a flat direction (curvature below 1e-9 max H_ii): the solution may not be unique
-  int proximal_steps;      // regularised QP solves (iterations counts all of them)
+  int proximal_steps;      // regularised QP solves, 0 when H was positive definite (iterations counts all of them)
 };
 
 // The dense QP solver of the condensed QP (templates/qp/dual_active_set.inc).

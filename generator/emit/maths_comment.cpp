@@ -213,9 +213,10 @@ std::vector<std::string> maths_comment(const ProblemIR& ir) {
   add("  the MPC cost is the QP objective plus a constant (Info::objective reports the MPC cost).");
   add("Solved by a Goldfarb-Idnani dual active-set method, warm-started from the previous active set.");
   if (d.R_singular) {
-    add(std::string("R is only semidefinite, so H may be singular: the QP is solved with H + eps I, eps = ") +
+    add(std::string("R is only semidefinite, so H may be singular: if it is, the QP is solved with H + eps I, eps = ") +
         (d.solver.precision == Precision::kFloat ? "1e-3" : "1e-8") + " max_i H_ii,");
-    add("and refined by proximal-point steps until x stops moving (Info::hessian_singular, Info::proximal_steps).");
+    add("and refined by proximal-point steps until x stops moving (Info::hessian_singular, Info::proximal_steps);");
+    add("if a Cholesky factorisation finds no curvature below eps / 10, the QP is solved as it stands.");
   }
   return out;
 }

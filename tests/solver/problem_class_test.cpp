@@ -250,6 +250,8 @@ TYPED_TEST(ProblemClassTest, SolutionsMatchIpoptOnTheDenseFormulation) {
     ASSERT_EQ(status, T::Status::kOptimal) << "trial " << trial << ": " << T::to_string(status);
     if constexpr (std::is_same_v<T, tracker_r0::Traits>) {
       EXPECT_FALSE(info.hessian_singular) << "trial " << trial;
+      // H is positive definite: the QP is solved as it stands, without proximal steps.
+      EXPECT_EQ(info.proximal_steps, 0) << "trial " << trial;
       most_proximal_steps = std::max(most_proximal_steps, info.proximal_steps);
     }
 
