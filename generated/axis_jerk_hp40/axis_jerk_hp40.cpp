@@ -286,7 +286,7 @@ bool hessian_is_singular(const Qp& q, Scalar eps, Scalar* U) {
 // 1/2 x'(H + eps I)x + (f - eps x_k)'x, the QP's objective plus eps/2 |x - x_k|^2, over the same
 // constraints, from x_0 = 0, each solve warm-started from the last active set. A fixed point
 // solves the QP itself; the steps stop when x moves by less than the tolerance. They are taken
-// only when H has a direction of curvature below eps / 10 (or the QP alone failed numerically);
+// only when H has a Cholesky pivot below eps / 10 (or the QP alone failed numerically);
 // otherwise the QP is solved once as it stands. On return ws.qp holds the original H and f, and
 // ws.qp_result the objective and iterations of the original QP.
 qp::QpStatus solve_regularised(const qp::QpSettings& settings, Workspace& ws, Info& info) {
@@ -297,18 +297,20 @@ qp::QpStatus solve_regularised(const qp::QpSettings& settings, Workspace& ws, In
   // The steps' own rounding (about 100 machine epsilons) bounds how still x can get.
   const Scalar rounding = sizeof(Scalar) == sizeof(double) ? Scalar(2e-14) : Scalar(1e-5);
   const Scalar tolerance = std::fmax(settings.tolerance > Scalar(0) ? settings.tolerance : Scalar(1e-9), rounding);
-  info.hessian_singular = hessian_is_singular(q, eps, ws.singularity_factor);
   info.proximal_steps = 0;
-  int iterations = 0;
-  if (!info.hessian_singular) {
-    // H is positive definite after all (R = 0 with a weight S on the input changes, or Q and the
-    // dynamics reaching every input): one solve of the QP itself, which its final KKT check
-    // certifies. Only if that solve fails numerically (H too ill-conditioned for it) do the
-    // proximal steps take over, with the rest of the budget.
-    const qp::QpStatus direct = qp::qp_solve(q, settings, ws.qp_workspace, ws.qp_result);
-    if (direct != qp::QpStatus::kNumericalFailure) return direct;
-    iterations = ws.qp_result.iterations;
-  }
+  // First the QP as it stands, its factorisation held to the singularity test's pivot floor: if
+  // every pivot of H's Cholesky factor exceeds eps / 10, H is positive definite after all (R = 0
+  // with a weight S on the input changes, or Q and the dynamics reaching every input), and the
+  // solve, certified by its final KKT check, is the answer. Otherwise (a pivot below the floor, or
+  // a numerical failure later) the singularity test decides Info::hessian_singular and the
+  // proximal steps take over with the rest of the budget.
+  qp::QpSettings direct_settings = settings;
+  direct_settings.pivot_floor = Scalar(0.1) * eps;
+  const qp::QpStatus direct = qp::qp_solve(q, direct_settings, ws.qp_workspace, ws.qp_result);
+  info.hessian_singular = false;
+  if (direct != qp::QpStatus::kNumericalFailure) return direct;
+  int iterations = ws.qp_result.iterations;
+  info.hessian_singular = hessian_is_singular(q, eps, ws.singularity_factor);
   for (int r = 0; r < kNumVariables; ++r) {
     ws.proximal_linear[r] = q.f[r];
     ws.proximal_diagonal[r] = q.h(r, r);
@@ -653,7 +655,7 @@ void condense(const Input& in, Workspace& ws) {
 }
 
 Status solve_qp(const Settings& settings, Workspace& ws, Info& info) {
-  qp::QpSettings qs{settings.tolerance, settings.max_iterations, settings.warm_start};
+  qp::QpSettings qs{settings.tolerance, settings.max_iterations, settings.warm_start, Scalar(0)};
   const bool deadline = settings.deadline_changes > 0;
   if (deadline && settings.deadline_changes < qs.max_iterations) qs.max_iterations = settings.deadline_changes;
   const qp::QpStatus status = solve_regularised(qs, ws, info);

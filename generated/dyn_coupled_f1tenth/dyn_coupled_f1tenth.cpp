@@ -619,7 +619,7 @@ void condense(const Input& in, Workspace& ws) {
 }
 
 Status solve_qp(const Settings& settings, Workspace& ws, Info& info) {
-  qp::QpSettings qs{settings.tolerance, settings.max_iterations, settings.warm_start};
+  qp::QpSettings qs{settings.tolerance, settings.max_iterations, settings.warm_start, Scalar(0)};
   const bool deadline = settings.deadline_changes > 0;
   if (deadline && settings.deadline_changes < qs.max_iterations) qs.max_iterations = settings.deadline_changes;
   const qp::QpStatus status = qp::qp_solve(ws.qp, qs, ws.qp_workspace, ws.qp_result);

@@ -434,7 +434,8 @@ namespace qp {
 //                     and its Farkas certificate holds (n_p − N r vanishes to rounding and the
 //                     combined bounds leave a gap beyond the rounding of its sum, see
 //                     infeasibility_certified), or some lower bound exceeds its upper bound.
-//   kNumericalFailure H not positive definite (Cholesky pivot ≤ ε_piv·Hᵢᵢ), NaN/Inf in data,
+//   kNumericalFailure H not positive definite (Cholesky pivot ≤ ε_piv·Hᵢᵢ, or ≤ pivot_floor when
+//                     that is set), NaN/Inf in data,
 //                     a row layout that does not fit (see qp_pack_rows), a final point whose
 //                     KKT residuals miss the tolerance (it is never called optimal), or an
 //                     infeasibility the certificate does not confirm (never called infeasible).
@@ -449,6 +450,7 @@ struct QpSettings {
   Scalar tolerance;     // accepted constraint violation (absolute); <= 0 selects a default
   int max_iterations;   // maximum number of add + drop steps
   bool warm_start;      // prefer the previous active set when choosing violated constraints
+  Scalar pivot_floor;   // > 0: also a Cholesky pivot of H at or below this (absolute) is kNumericalFailure
 };
 
 // min ½xᵀHx + fᵀx  s.t.  lbA ≤ A x ≤ ubA,  lb ≤ x ≤ ub.
@@ -848,11 +850,11 @@ struct QpDualActiveSet {
   // later row is read and written once per panel (a rank-4 update). The textbook dot-product forms are
   // several times slower here: their inner loops are reductions (a serial chain of additions the
   // compiler may not reorder) or update one row over and over (each pass waits for the last).
-  static bool finish_factor_row(const Scalar* H, Scalar* U, int k) {
+  static bool finish_factor_row(const Scalar* H, Scalar* U, int k, Scalar floor) {
     Scalar* u = upper_row(U, k);
     const Scalar h = upper_row(H, k)[k];
     const Scalar pivot = u[k];
-    if (!(pivot > kPivot * abs(h)) || !(h > Scalar(0))) return false;
+    if (!(pivot > kPivot * abs(h)) || !(pivot > floor) || !(h > Scalar(0))) return false;
     const Scalar diagonal = std::sqrt(pivot);
     const Scalar inverse = Scalar(1) / diagonal;
     u[k] = diagonal;
@@ -868,7 +870,8 @@ struct QpDualActiveSet {
     ws.Jt[m][m] = inverse_pivot;
   }
 
-  static bool factorize(const Scalar* H, Workspace& ws) {
+  // `floor`: QpSettings::pivot_floor, or 0.
+  static bool factorize(const Scalar* H, Workspace& ws, Scalar floor = Scalar(0)) {
     constexpr int kPanel = 4;  // pivots per pass over the later rows
     Scalar* U = ws.R;
     for (int t = 0; t < Qp::kTriangle; ++t) U[t] = H[t];
@@ -882,7 +885,7 @@ struct QpDualActiveSet {
           const Scalar l = up[k];
           for (int j = k; j < N; ++j) uk[j] -= l * up[j];
         }
-        if (!finish_factor_row(H, U, k)) return false;
+        if (!finish_factor_row(H, U, k, floor)) return false;
       }
       if constexpr (N > kPanel) {  // (later rows exist only after a full panel)
         if (k1 < N) {
@@ -1618,7 +1621,7 @@ struct QpDualActiveSet {
                       const Scalar (&grad)[N], Scalar tol, bool sides_hold) {
     // Every side within its own tolerance, the stopping test of choose() (a bound on the largest
     // |bound| alone would let a row scaled by 1e-8 be violated by all it is worth).
-    const QpSettings scan{settings.tolerance, settings.max_iterations, false};
+    const QpSettings scan{settings.tolerance, settings.max_iterations, false, settings.pivot_floor};
     if (!sides_hold && choose(qp, scan, ws, tol) >= 0) return false;
     // choose() skips the active sides; they must hold with equality (complementarity: a side
     // that carries a multiplier of 1e10 a little inside its bound is as wrong as a violated one).
@@ -1748,7 +1751,7 @@ struct QpDualActiveSet {
       ws.active_count = 0;
       for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
       const Objective objective = subproblem(qp, ws);
-      if (!factorize(objective.H, ws)) {
+      if (!factorize(objective.H, ws, settings.pivot_floor)) {
         clear_saturation(ws);
         fallback_point(qp, ws);
         report(qp, ws, 0, false, result);

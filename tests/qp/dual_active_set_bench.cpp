@@ -70,7 +70,7 @@ std::unique_ptr<Fixed<N, M>> to_fixed_set(const std::vector<RefQp>& set) {
 template <int N, int M>
 void BM_DualActiveSetCold(benchmark::State& state) {
   auto fx = to_fixed_set<N, M>(random_set<N, M>(100 + N));
-  const qp_host::QpSettings settings{1e-9, 1000, false};
+  const qp_host::QpSettings settings{1e-9, 1000, false, 0};
   size_t k = 0;
   double iterations = 0, active = 0, solves = 0;
   for (auto _ : state) {
@@ -90,7 +90,7 @@ void BM_DualActiveSetCold(benchmark::State& state) {
 template <int N, int M>
 void BM_DualActiveSetWarm(benchmark::State& state) {
   auto fx = to_fixed_set<N, M>(drifting_sequence<N, M>(200 + N, 64));
-  const qp_host::QpSettings settings{1e-9, 1000, true};
+  const qp_host::QpSettings settings{1e-9, 1000, true, 0};
   size_t k = 0;
   double iterations = 0, active = 0, solves = 0;
   for (auto _ : state) {
@@ -110,7 +110,7 @@ void BM_DualActiveSetWarm(benchmark::State& state) {
 template <int N, int M>
 void BM_DualActiveSetSequenceCold(benchmark::State& state) {  // same sequence, no warm start
   auto fx = to_fixed_set<N, M>(drifting_sequence<N, M>(200 + N, 64));
-  const qp_host::QpSettings settings{1e-9, 1000, false};
+  const qp_host::QpSettings settings{1e-9, 1000, false, 0};
   size_t k = 0;
   double iterations = 0, solves = 0;
   for (auto _ : state) {

@@ -29,7 +29,7 @@ struct Problem {
 qp_host::QpStatus solve(const RefQp& ref, Problem& p) {
   qp_testing::to_fixed<kN, kM>(ref, p.qp);
   qp_host::qp_reset(p.ws);
-  return qp_host::qp_solve(p.qp, qp_host::QpSettings{1e-9, 1000, false}, p.ws, p.result);
+  return qp_host::qp_solve(p.qp, qp_host::QpSettings{1e-9, 1000, false, 0}, p.ws, p.result);
 }
 
 RefQp random_qp(std::uint64_t seed) {

@@ -45,7 +45,7 @@ struct ProblemF {
 };
 
 qp_host::QpSettings settings(double tol = 1e-10, int max_iterations = 1000, bool warm = false) {
-  return qp_host::QpSettings{tol, max_iterations, warm};
+  return qp_host::QpSettings{tol, max_iterations, warm, 0};
 }
 
 template <int N, int M, class Result>
@@ -656,6 +656,27 @@ TEST(DualActiveSetStatus, IndefiniteHessianIsNumericalFailure) {
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(std::isfinite(r.result.x[i]));
 }
 
+// QpSettings::pivot_floor: a positive definite H whose Cholesky factor has a pivot at or below
+// the floor is refused as not positive definite (the semidefinite-R solvers' singularity test);
+// without the floor the same QP is solved, to x = −H⁻¹f inside the box.
+TEST(DualActiveSetStatus, PivotFloorRefusesASmallPivot) {
+  RefQp ref = empty_qp(2, 0);
+  ref.H << 1, 0, 0, 1e-6;
+  ref.f << -0.5, -1e-7;
+  ref.lb.setConstant(-1);
+  ref.ub.setConstant(1);
+  Problem<2, 0> plain, floored, above;
+  ASSERT_EQ(solve_fixed(ref, plain, settings()), qp_host::QpStatus::kOptimal);
+  EXPECT_NEAR(plain.result.x[0], 0.5, 1e-12);
+  EXPECT_NEAR(plain.result.x[1], 0.1, 1e-9);
+  qp_host::QpSettings s = settings();
+  s.pivot_floor = 1e-5;  // above the second pivot, 1e-6
+  EXPECT_EQ(solve_fixed(ref, floored, s), qp_host::QpStatus::kNumericalFailure);
+  for (int i = 0; i < 2; ++i) EXPECT_TRUE(std::isfinite(floored.result.x[i]));
+  s.pivot_floor = 1e-7;  // below it
+  EXPECT_EQ(solve_fixed(ref, above, s), qp_host::QpStatus::kOptimal);
+}
+
 // ---- (g) iteration limit --------------------------------------------------------------------------
 
 TEST(DualActiveSetStatus, MaxIterationsKeepsLastIterate) {
@@ -691,7 +712,7 @@ void check_float(std::uint64_t seed) {
   auto pf = std::make_unique<ProblemF<N, M>>();
   ASSERT_EQ(solve_fixed(ref, *pd, settings()), qp_host::QpStatus::kOptimal);
   to_fixed<N, M>(ref, pf->qp);
-  const qp_host_float::QpSettings sf{1e-5f, 1000, false};
+  const qp_host_float::QpSettings sf{1e-5f, 1000, false, 0};
   ASSERT_EQ(qp_host_float::qp_solve(pf->qp, sf, pf->ws, pf->result), qp_host_float::QpStatus::kOptimal)
       << "seed " << seed;
   double scale = 1.0, err = 0.0;

@@ -25,7 +25,7 @@ struct SoftProblem {
     for (int r = 0; r < M; ++r) qp.row_penalty[r] = qp.row_quadratic[r] = 0;
   }
   qp_host::QpStatus solve(bool warm = false) {
-    return qp_host::qp_solve(qp, qp_host::QpSettings{1e-10, 1000, warm}, ws, result);
+    return qp_host::qp_solve(qp, qp_host::QpSettings{1e-10, 1000, warm, 0}, ws, result);
   }
 };
 
