@@ -265,23 +265,6 @@ inline void apply_terminal(const Workspace& ws, const Scalar* x, Scalar* y) {
 constexpr Scalar kProximalWeight = sizeof(Scalar) == sizeof(double) ? Scalar(1e-8) : Scalar(1e-3);
 constexpr int kMaxProximalSteps = 50;
 
-// Whether H has a direction of curvature below eps / 10: a Cholesky pivot is an upper bound on
-// the smallest eigenvalue (it is one of a Schur complement's), so a small pivot proves one.
-bool hessian_is_singular(const Qp& q, Scalar eps, Scalar* U) {
-  for (int t = 0; t < Qp::kTriangle; ++t) U[t] = q.H[t];
-  for (int k = 0; k < kNumVariables; ++k) {
-    const Scalar pivot = U[Qp::upper_index(k, k)];
-    if (!(pivot > Scalar(0.1) * eps)) return true;
-    const Scalar inverse = Scalar(1) / std::sqrt(pivot);
-    for (int c = k; c < kNumVariables; ++c) U[Qp::upper_index(k, c)] *= inverse;
-    for (int r = k + 1; r < kNumVariables; ++r) {
-      const Scalar factor = U[Qp::upper_index(k, r)];
-      for (int c = r; c < kNumVariables; ++c) U[Qp::upper_index(r, c)] -= factor * U[Qp::upper_index(k, c)];
-    }
-  }
-  return false;
-}
-
 // Proximal-point steps (iterative refinement of the regularisation): x_{k+1} minimises
 // 1/2 x'(H + eps I)x + (f - eps x_k)'x, the QP's objective plus eps/2 |x - x_k|^2, over the same
 // constraints, from x_0 = 0, each solve warm-started from the last active set. A fixed point
@@ -298,19 +281,22 @@ qp::QpStatus solve_regularised(const qp::QpSettings& settings, Workspace& ws, In
   const Scalar rounding = sizeof(Scalar) == sizeof(double) ? Scalar(2e-14) : Scalar(1e-5);
   const Scalar tolerance = std::fmax(settings.tolerance > Scalar(0) ? settings.tolerance : Scalar(1e-9), rounding);
   info.proximal_steps = 0;
-  // First the QP as it stands, its factorisation held to the singularity test's pivot floor: if
-  // every pivot of H's Cholesky factor exceeds eps / 10, H is positive definite after all (R = 0
-  // with a weight S on the input changes, or Q and the dynamics reaching every input), and the
-  // solve, certified by its final KKT check, is the answer. Otherwise (a pivot below the floor, or
-  // a numerical failure later) the singularity test decides Info::hessian_singular and the
-  // proximal steps take over with the rest of the budget.
+  // The singularity test: H has a direction of curvature below eps / 10 if a pivot of its
+  // Cholesky factor is at or below that floor (a pivot is an upper bound on the smallest
+  // eigenvalue: it is one of a Schur complement's). First the QP as it stands, its factorisation
+  // held to that floor: if it passes, H is positive definite after all (R = 0 with a weight S on
+  // the input changes, or Q and the dynamics reaching every input), and the solve, certified by
+  // its final KKT check, is the answer. Otherwise (a pivot at the floor, or a numerical failure
+  // later) the same factorisation decides Info::hessian_singular and the proximal steps take over
+  // with the rest of the budget.
+  const Scalar pivot_floor = Scalar(0.1) * eps;
   qp::QpSettings direct_settings = settings;
-  direct_settings.pivot_floor = Scalar(0.1) * eps;
+  direct_settings.pivot_floor = pivot_floor;
   const qp::QpStatus direct = qp::qp_solve(q, direct_settings, ws.qp_workspace, ws.qp_result);
   info.hessian_singular = false;
   if (direct != qp::QpStatus::kNumericalFailure) return direct;
   int iterations = ws.qp_result.iterations;
-  info.hessian_singular = hessian_is_singular(q, eps, ws.singularity_factor);
+  info.hessian_singular = !qp::qp_factorizes(q, pivot_floor, ws.qp_workspace);
   for (int r = 0; r < kNumVariables; ++r) {
     ws.proximal_linear[r] = q.f[r];
     ws.proximal_diagonal[r] = q.h(r, r);

@@ -1836,6 +1836,14 @@ void qp_shift_warm_start(const DenseQp<N, M, K, S>&, QpWorkspace<N, M, S>& ws, c
   QpDualActiveSet<N, M, K, S>::shift_warm_start(ws, shifted_group);
 }
 
+// Whether H's Cholesky factorisation succeeds with every pivot above `pivot_floor` (the test of
+// QpSettings::pivot_floor, on H alone). It uses the factor storage of `ws`, which every qp_solve
+// rebuilds; the warm start is kept.
+template <int N, int M, int K, bool S>
+bool qp_factorizes(const DenseQp<N, M, K, S>& qp, Scalar pivot_floor, QpWorkspace<N, M, S>& ws) {
+  return QpDualActiveSet<N, M, K, S>::factorize(qp.H, ws, pivot_floor);
+}
+
 // Solve the QP. `ws` must have been qp_reset() once before its first use.
 template <int N, int M, int K, bool S>
 QpStatus qp_solve(const DenseQp<N, M, K, S>& qp, const QpSettings& settings, QpWorkspace<N, M, S>& ws,
