@@ -91,7 +91,8 @@ SolverStorage solver_storage(const ProblemIR& ir) {
   Layout workspace;  // Workspace
   workspace.add(H * static_cast<std::size_t>(std::max(ir.A.num_variable, 1) + std::max(ir.B.num_variable, 1)) +
                     H * z + H * u + 3 * (H + 1) * z + H * u * z + 1 +
-                    (ir.description.terminal_riccati_stages > 0 ? z * z : 0),  // terminal_weight
+                    (ir.description.terminal_riccati_stages > 0 ? z * z : 0) +  // terminal_weight
+                    (ir.description.R_singular ? 3 * static_cast<std::size_t>(n) : 0),  // proximal_linear, _diagonal, _center
                 f);
   if (ir.description.solver.linearizes_at_point()) {  // linearization_z, linearization_u, has_linearization_point
     workspace.add(H * (z + u), f);

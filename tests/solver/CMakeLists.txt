@@ -37,7 +37,7 @@ target_link_libraries(mpcgen_mpc_reference PUBLIC Eigen3::Eigen mpcgen_ipopt_ref
 set(solver_test_solvers "")
 foreach(name double_integrator dyn_coupled_hp25 dyn_coupled_robust dyn_lat_hp25 kin_coupled_hp25 kin_lat_hp10
              kin_lat_hp25 kin_lat_hp30 kin_lat_robust kin_lat_robust_riccati kin_coupled_robust dyn_lat_robust unicycle
-             unicycle_park_shifted axis_riccati_tail dyn_coupled_hp25_free kin_lat_hp25_float kin_lat_hp25_free)
+             unicycle_park_shifted axis_riccati_tail axis_jerk_hp40 dyn_coupled_hp25_free kin_lat_hp25_float kin_lat_hp25_free)
   list(APPEND solver_test_solvers mpcgen_solver_${name})
 endforeach()
 # A sanitizer build keeps the tests of status handling, deadlines and terminal weights and leaves

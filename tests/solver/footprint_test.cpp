@@ -23,4 +23,10 @@ TYPED_TEST(FootprintTest, ManifestFootprintIsTheCompiledWorkspace) {
   EXPECT_LE(T::kNumRowValues, std::max(T::kNumConstraints, 1) * T::kNumVariables);
 }
 
+// A solver with R only semidefinite carries the proximal steps' buffers too.
+TEST(FootprintSemidefiniteR, ManifestFootprintIsTheCompiledWorkspace) {
+  const nlohmann::json footprint = solver_access::manifest(axis_jerk_hp40::kName)["footprint"];
+  EXPECT_EQ(footprint["workspace_bytes"].get<std::size_t>(), sizeof(axis_jerk_hp40::Workspace));
+}
+
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "axis_jerk_hp40.h"  // R only semidefinite: its footprint (FootprintSemidefiniteR)
 #include "double_integrator.h"
 #include "dyn_coupled_hp25.h"
 #include "dyn_coupled_robust.h"
