@@ -895,15 +895,18 @@ struct QpDualActiveSet {
     return true;
   }
 
-  // |v| ≤ the largest finite value is false exactly for ±∞ and NaN. Written as a comparison
-  // without an early exit it vectorises (std::isfinite in a loop does not), and valid data, the
-  // usual case, is read to the end anyway.
-  static constexpr Scalar kLargestFinite =
-      Scalar(sizeof(Scalar) <= 4 ? 3.4028234663852886e+38 : 1.7976931348623157e+308);  // FLT_MAX, DBL_MAX
+  // v·0 is ±0 for a finite v and NaN for ±∞ and NaN, so the products' sum is NaN exactly when
+  // a value is not finite. Eight independent partial sums, without an early exit: a comparison
+  // accumulated in one bool (or std::isfinite in a loop) makes each value wait for the previous
+  // one (docs/benchmarks.md, "The finiteness check"); valid data, the usual case, is read to the
+  // end anyway.
   static bool all_finite(const Scalar* v, int n) {
-    bool finite = true;
-    for (int k = 0; k < n; ++k) finite &= abs(v[k]) <= kLargestFinite;
-    return finite;
+    Scalar s[8] = {};
+    int k = 0;
+    for (; k + 8 <= n; k += 8)
+      for (int j = 0; j < 8; ++j) s[j] += v[k + j] * Scalar(0);
+    for (; k < n; ++k) s[0] += v[k] * Scalar(0);
+    return !is_nan(((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7])));
   }
 
   static bool data_is_valid(const Qp& qp) {

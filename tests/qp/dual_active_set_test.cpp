@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <random>
 #include <vector>
@@ -654,6 +655,63 @@ TEST(DualActiveSetStatus, IndefiniteHessianIsNumericalFailure) {
   Problem<3, 1> r;
   EXPECT_EQ(solve_fixed(ref, r, settings()), qp_host::QpStatus::kNumericalFailure);
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(std::isfinite(r.result.x[i]));
+}
+
+// The finiteness check reads every stored value: a NaN, +∞ or −∞ in any entry of H's triangle,
+// of f or of a row's coefficients (rows of 13 values: the check's blocks of eight and its tail)
+// makes the solve a numerical failure with a finite x; the same QP without it is optimal.
+template <class P, class S, class Settings>
+void expect_each_non_finite_value_refused(const RefQp& ref, const Settings& s) {
+  constexpr int kOptimal = 0, kNumericalFailure = 3;  // QpStatus of either instantiation
+  auto clean = std::make_unique<P>();
+  qp_testing::to_fixed<13, 3>(ref, clean->qp);
+  ASSERT_EQ(static_cast<int>(qp_solve(clean->qp, s, clean->ws, clean->result)), kOptimal);
+  const S bad[] = {std::numeric_limits<S>::quiet_NaN(), std::numeric_limits<S>::infinity(),
+                   -std::numeric_limits<S>::infinity()};
+  int refused = 0, tried = 0;
+  // `values`: the array to spoil, one entry at a time, in a fresh copy of the clean QP.
+  auto spoil_each = [&](auto values, int count) {
+    for (int k = 0; k < count; ++k)
+      for (S v : bad) {
+        auto p = std::make_unique<P>();
+        p->qp = clean->qp;
+        values(p->qp)[k] = v;
+        ++tried;
+        if (static_cast<int>(qp_solve(p->qp, s, p->ws, p->result)) == kNumericalFailure) ++refused;
+        for (int i = 0; i < 13; ++i) EXPECT_TRUE(std::isfinite(static_cast<double>(p->result.x[i])));
+      }
+  };
+  spoil_each([](auto& qp) { return qp.H; }, P::Qp::kTriangle);
+  spoil_each([](auto& qp) { return qp.f; }, 13);
+  spoil_each([](auto& qp) { return qp.a; }, 3 * 13);
+  EXPECT_EQ(tried, 3 * (91 + 13 + 39));
+  EXPECT_EQ(refused, tried);
+}
+
+TEST(DualActiveSetStatus, EveryNonFiniteValueIsRefused) {
+  RandomQpOptions o;
+  o.n = 13;
+  o.m = 3;
+  RefQp ref = qp_testing::random_mpc_qp(4242, o);
+  ref.A = Eigen::MatrixXd::Constant(3, 13, 0.5) + Eigen::MatrixXd::Identity(3, 13);  // dense rows
+  ref.lbA.setConstant(-kInf);
+  ref.ubA = Eigen::VectorXd::Constant(3, 10.0);
+  struct Double {
+    using Qp = qp_host::DenseQp<13, 3>;
+    Qp qp;
+    qp_host::QpWorkspace<13, 3> ws;
+    qp_host::QpResult<13, 3> result;
+    Double() { qp_host::qp_reset(ws); }
+  };
+  struct Float {
+    using Qp = qp_host_float::DenseQp<13, 3>;
+    Qp qp;
+    qp_host_float::QpWorkspace<13, 3> ws;
+    qp_host_float::QpResult<13, 3> result;
+    Float() { qp_host_float::qp_reset(ws); }
+  };
+  expect_each_non_finite_value_refused<Double, double>(ref, settings());
+  expect_each_non_finite_value_refused<Float, float>(ref, qp_host_float::QpSettings{1e-5f, 1000, false, 0});
 }
 
 // QpSettings::pivot_floor: a positive definite H whose Cholesky factor has a pivot at or below
