@@ -73,6 +73,8 @@ constexpr bool kLinearModel = false;
 // solver.method: false = the condensed QP by the dual active-set method, true = the stage-wise QP
 // by the Riccati interior-point method (no warm start; iterations are interior-point steps).
 constexpr bool kStagewiseMethod = true;
+// Settings::shift_warm_start takes effect (the condensed method without horizon.blocks).
+constexpr bool kShiftsWarmStart = false;
 
 namespace state {
 constexpr int X = 0;
@@ -1997,6 +1999,7 @@ struct Traits {
   static Scalar stage_duration(int i) { return kStageDuration[i]; }
   static constexpr bool kLinearModel = dyn_coupled_hp100_ipm::kLinearModel;
   static constexpr bool kStagewiseMethod = dyn_coupled_hp100_ipm::kStagewiseMethod;
+  static constexpr bool kShiftsWarmStart = dyn_coupled_hp100_ipm::kShiftsWarmStart;
   static const char* state_name(int i) { return kStateNames[i]; }
   static const char* input_name(int i) { return kInputNames[i]; }
   static const char* parameter_name(int i) { return kParameterNames[i]; }

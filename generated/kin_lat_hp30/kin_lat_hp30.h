@@ -65,6 +65,8 @@ constexpr bool kLinearModel = false;
 // solver.method: false = the condensed QP by the dual active-set method, true = the stage-wise QP
 // by the Riccati interior-point method (no warm start; iterations are interior-point steps).
 constexpr bool kStagewiseMethod = false;
+// Settings::shift_warm_start takes effect (the condensed method without horizon.blocks).
+constexpr bool kShiftsWarmStart = true;
 
 namespace state {
 constexpr int X = 0;
@@ -1928,6 +1930,7 @@ struct Traits {
   static Scalar stage_duration(int i) { return kStageDuration[i]; }
   static constexpr bool kLinearModel = kin_lat_hp30::kLinearModel;
   static constexpr bool kStagewiseMethod = kin_lat_hp30::kStagewiseMethod;
+  static constexpr bool kShiftsWarmStart = kin_lat_hp30::kShiftsWarmStart;
   static const char* state_name(int i) { return kStateNames[i]; }
   static const char* input_name(int i) { return kInputNames[i]; }
   static const char* parameter_name(int i) { return kParameterNames[i]; }

@@ -62,6 +62,8 @@ constexpr bool kLinearModel = false;
 // solver.method: false = the condensed QP by the dual active-set method, true = the stage-wise QP
 // by the Riccati interior-point method (no warm start; iterations are interior-point steps).
 constexpr bool kStagewiseMethod = false;
+// Settings::shift_warm_start takes effect (the condensed method without horizon.blocks).
+constexpr bool kShiftsWarmStart = true;
 // solver.linearization: at the previous solution shifted by one stage (true) or at the reference.
 constexpr bool kShiftedLinearization = true;
 constexpr int kSqpIterations = 1;  // QP solves per solve(), re-linearised at each solution
@@ -1933,6 +1935,7 @@ struct Traits {
   static Scalar stage_duration(int i) { return kStageDuration[i]; }
   static constexpr bool kLinearModel = unicycle_park_shifted::kLinearModel;
   static constexpr bool kStagewiseMethod = unicycle_park_shifted::kStagewiseMethod;
+  static constexpr bool kShiftsWarmStart = unicycle_park_shifted::kShiftsWarmStart;
   static const char* state_name(int i) { return kStateNames[i]; }
   static const char* input_name(int i) { return kInputNames[i]; }
   static const char* parameter_name(int i) { return kParameterNames[i]; }

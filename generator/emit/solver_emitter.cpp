@@ -65,6 +65,8 @@ class Emitter {
     t.set("condensed_method", section(!stagewise));
     t.set("stagewise_method", section(stagewise));
     t.set("stagewise_flag", flag(stagewise));
+    // Settings::shift_warm_start acts only where an active set is carried stage by stage.
+    t.set("shifts_warm_start", flag(!stagewise && !ir_.move_blocking));
     t.set("condensed_semidefinite", section(!stagewise && d_.R_singular));
     bool carries_previous = d_.S.size > 0 || ir_.control_horizon < ir_.horizon || ir_.move_blocking;
     for (const auto& r : ir_.input_rows) carries_previous = carries_previous || r.is_rate;

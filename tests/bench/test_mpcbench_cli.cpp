@@ -204,6 +204,13 @@ TEST(MpcbenchCli, ShiftWarmStartIsOnOrOff) {
   const Result on = run("--variant kin_lat_hp10 --max-time 1 --no-ipopt --no-footprint --shift-warm-start on");
   ASSERT_EQ(on.code, 0) << on.out;
   EXPECT_NE(on.out.find("(shifted warm start)"), std::string::npos) << on.out;
+  // A solver that carries no active set stage by stage ignores the setting and is not labelled
+  // shifted: move blocking (kin_coupled_robust's horizon.blocks; kShiftsWarmStart is false).
+  const Result ignored =
+      run("--variant kin_coupled_robust --max-time 1 --no-ipopt --no-footprint --no-compile-time --shift-warm-start on");
+  ASSERT_EQ(ignored.code, 0) << ignored.out;
+  EXPECT_NE(ignored.out.find("| kin_coupled_robust | "), std::string::npos) << ignored.out;
+  EXPECT_EQ(ignored.out.find("(shifted warm start)"), std::string::npos) << ignored.out;
   const Result bad = run("--variant kin_lat_hp10 --shift-warm-start sideways");
   EXPECT_NE(bad.code, 0);
   EXPECT_NE(bad.out.find("--shift-warm-start"), std::string::npos) << bad.out;

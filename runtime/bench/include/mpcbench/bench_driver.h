@@ -277,7 +277,9 @@ VariantReport analyse_inputs(const std::vector<typename Traits::Input>& inputs, 
   Traits::reset(*cws);
   auto settings = Traits::default_settings();
   if (opt.shift_warm_start >= 0) settings.shift_warm_start = opt.shift_warm_start == 1;
-  rep.shift_warm_start = settings.warm_start && settings.shift_warm_start;
+  // Only a solver whose QP carries its active set stage by stage shifts it (kShiftsWarmStart);
+  // the others ignore the setting, and their runs are not labelled as shifted.
+  rep.shift_warm_start = Traits::kShiftsWarmStart && settings.warm_start && settings.shift_warm_start;
   typename Traits::Solution sol{}, csol{};
   typename Traits::Info info{}, cinfo{};
   const std::string manifest = opt.dump_dir.empty() ? std::string() : manifest_block(Traits::kName);
