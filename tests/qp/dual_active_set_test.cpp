@@ -681,7 +681,7 @@ void expect_each_non_finite_value_refused(const RefQp& ref, const Settings& s) {
         for (int i = 0; i < 13; ++i) EXPECT_TRUE(std::isfinite(static_cast<double>(p->result.x[i])));
       }
   };
-  spoil_each([](auto& qp) { return qp.H; }, P::Qp::kTriangle);
+  spoil_each([](auto& qp) { return qp.H; }, 13 * 14 / 2);
   spoil_each([](auto& qp) { return qp.f; }, 13);
   spoil_each([](auto& qp) { return qp.a; }, 3 * 13);
   EXPECT_EQ(tried, 3 * (91 + 13 + 39));
@@ -696,22 +696,8 @@ TEST(DualActiveSetStatus, EveryNonFiniteValueIsRefused) {
   ref.A = Eigen::MatrixXd::Constant(3, 13, 0.5) + Eigen::MatrixXd::Identity(3, 13);  // dense rows
   ref.lbA.setConstant(-kInf);
   ref.ubA = Eigen::VectorXd::Constant(3, 10.0);
-  struct Double {
-    using Qp = qp_host::DenseQp<13, 3>;
-    Qp qp;
-    qp_host::QpWorkspace<13, 3> ws;
-    qp_host::QpResult<13, 3> result;
-    Double() { qp_host::qp_reset(ws); }
-  };
-  struct Float {
-    using Qp = qp_host_float::DenseQp<13, 3>;
-    Qp qp;
-    qp_host_float::QpWorkspace<13, 3> ws;
-    qp_host_float::QpResult<13, 3> result;
-    Float() { qp_host_float::qp_reset(ws); }
-  };
-  expect_each_non_finite_value_refused<Double, double>(ref, settings());
-  expect_each_non_finite_value_refused<Float, float>(ref, qp_host_float::QpSettings{1e-5f, 1000, false, 0});
+  expect_each_non_finite_value_refused<Problem<13, 3>, double>(ref, settings());
+  expect_each_non_finite_value_refused<ProblemF<13, 3>, float>(ref, qp_host_float::QpSettings{1e-5f, 1000, false, 0});
 }
 
 // QpSettings::pivot_floor: a positive definite H whose Cholesky factor has a pivot at or below
