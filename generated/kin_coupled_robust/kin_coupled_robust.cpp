@@ -218,7 +218,6 @@ using Qp = qp::DenseQp<kNumVariables, kNumConstraints, kNumRowValues, kSoftRows>
   q.coefficient(base + 0, col) = ws.column[i][0];
   q.coefficient(base + 2, col) = ws.column[i][1];
 }
-
 // H[(l, v)][col] += 2 block_v for the stored (upper) triangle: entries with (l, v) >= col.
 [[maybe_unused]] void add_to_hessian(Qp& q, int l, int col, const Scalar* block) {
   for (int v = 0; v < kNumInputs; ++v) {
@@ -472,12 +471,13 @@ void condense(const Input& in, Workspace& ws) {
   }
   ws.objective_constant = constant;
 
-  // Hessian, one column (k, u) at a time: the column of the prediction matrix forward, and
-  // H[(l, v)][(k, u)] = 2 sum_{j: step(j) = l} (B_j' adjoint_{j+1})_v with its adjoint. A column
-  // driven only at step k has adjoint_{j+1} = W_{j+1} column_{j+1}, so its entries come from the
-  // gains G_j = B_j' W_{j+1} in the same forward pass; the column of a step held beyond Hc is
-  // driven at every later stage too and takes the backward pass.
+  // Hessian: H[(l, v)][(k, u)] = 2 sum_{j: step(j) = l} (B_j' adjoint_{j+1})_v with the adjoint of
+  // column (k, u) of the prediction matrix. A column driven only at step k has adjoint_{j+1} =
+  // W_{j+1} column_{j+1}, so its entries come from the gains G_j = B_j' W_{j+1} as the column goes
+  // forward; the column of a step held beyond Hc is driven at every later stage too and takes
+  // the backward pass.
   cost_to_go_gains(ws);
+  // One column (k, u) at a time.
   for (int k = 0; k < kControlHorizon; ++k) {
     // Block k drives stages first .. first_stage_of(k + 1) - 1: a block of several stages is held
     // (its column is driven at each of them) and takes the backward pass.
@@ -522,7 +522,6 @@ void condense(const Input& in, Workspace& ws) {
       }
     }
   }
-
   // Soft-constraint slacks: linear (exact) plus quadratic penalty, s >= 0.
   q.h(0, 0) = Scalar(2) * Scalar(1000.0);
   q.f[0] = Scalar(1e+05);

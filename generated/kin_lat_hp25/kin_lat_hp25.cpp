@@ -201,13 +201,20 @@ constexpr layout::ShiftedGroups kShiftedGroups = layout::shifted_groups();  // S
   bound_row(q, row, slack, lower, upper, value);
 }
 
-[[maybe_unused]] void state_row_coefficients(const Workspace& ws, Qp& q, int i, int col) {
+// The state rows of stage i (>= 1), every column at once: columns kNumSlacks .. variable_of(i, 0) - 1
+// (the inputs of steps 0 .. i-1) are in each row's span, stored contiguously.
+[[maybe_unused]] void stage_row_coefficients(const Workspace& ws, Qp& q, int i) {
   const int base = 25 + (i - 1) * 4;
-  (void)ws; (void)q; (void)base; (void)col;
-  q.coefficient(base + 0, col) = ws.column[i][0];
-  q.coefficient(base + 2, col) = ws.column[i][1];
+  (void)ws; (void)q; (void)base;
+  {
+    Scalar* row = q.a + q.row_start[base + 0] - q.row_begin[base + 0];
+    for (int col = kNumSlacks; col < variable_of(i, 0); ++col) row[col] = ws.columns[col][0];
+  }
+  {
+    Scalar* row = q.a + q.row_start[base + 2] - q.row_begin[base + 2];
+    for (int col = kNumSlacks; col < variable_of(i, 0); ++col) row[col] = ws.columns[col][1];
+  }
 }
-
 // H[(l, v)][col] += 2 block_v for the stored (upper) triangle: entries with (l, v) >= col.
 [[maybe_unused]] void add_to_hessian(Qp& q, int l, int col, const Scalar* block) {
   for (int v = 0; v < kNumInputs; ++v) {
@@ -216,11 +223,18 @@ constexpr layout::ShiftedGroups kShiftedGroups = layout::shifted_groups();  // S
   }
 }
 
-// The Hessian entries of column `col` at stage j of its forward pass: 2 G_j column_{j+1}.
-[[maybe_unused]] void add_hessian_entries(const Workspace& ws, Qp& q, int j, int col) {
-  Scalar block[kNumInputs];
-  for (int v = 0; v < kNumInputs; ++v) block[v] = dot_states(ws.cost_gain[j][v], ws.column[j + 1]);
-  add_to_hessian(q, control_step_of(j), col, block);
+// The Hessian entries 2 G_j column_{j+1} of stage j, for every column up to step j's own: the
+// gains, doubled (exactly) once, serve all of them. Entry (row, col) is stored for row >= col.
+[[maybe_unused]] void stage_hessian_entries(const Workspace& ws, Qp& q, int j) {
+  Scalar gain[kNumInputs][kNumStates];
+  for (int v = 0; v < kNumInputs; ++v)
+    for (int s = 0; s < kNumStates; ++s) gain[v][s] = Scalar(2) * ws.cost_gain[j][v][s];
+  const int first_row = variable_of(j, 0);
+  for (int col = kNumSlacks; col < variable_of(j + 1, 0); ++col) {
+    Scalar* h = q.H + Qp::upper_index(col, col) - col;  // row col of the stored triangle
+    for (int v = 0; v < kNumInputs; ++v)
+      if (first_row + v >= col) h[first_row + v] += dot_states(gain[v], ws.columns[col]);
+  }
 }
 
 
@@ -461,45 +475,35 @@ void condense(const Input& in, Workspace& ws) {
   }
   ws.objective_constant = constant;
 
-  // Hessian, one column (k, u) at a time: the column of the prediction matrix forward, and
-  // H[(l, v)][(k, u)] = 2 sum_{j: step(j) = l} (B_j' adjoint_{j+1})_v with its adjoint. A column
-  // driven only at step k has adjoint_{j+1} = W_{j+1} column_{j+1}, so its entries come from the
-  // gains G_j = B_j' W_{j+1} in the same forward pass; the column of a step held beyond Hc is
-  // driven at every later stage too and takes the backward pass.
+  // Hessian: H[(l, v)][(k, u)] = 2 sum_{j: step(j) = l} (B_j' adjoint_{j+1})_v with the adjoint of
+  // column (k, u) of the prediction matrix. A column driven only at step k has adjoint_{j+1} =
+  // W_{j+1} column_{j+1}, so its entries come from the gains G_j = B_j' W_{j+1} as the column goes
+  // forward; the column of a step held beyond Hc is driven at every later stage too and takes
+  // the backward pass.
   cost_to_go_gains(ws);
+  // Stage by stage (each step drives one stage; no general or terminal rows): at stage i every
+  // column driven so far moves through A_i, step i's columns start as B_i e_u, and stage i + 1's
+  // state rows and stage i's Hessian entries take all of them. The columns' recurrences are
+  // independent work, where one column at a time waits on each stage's product.
+  for (int i = 0; i < kHorizon; ++i) {
+    for (int col = kNumSlacks; col < variable_of(i, 0); ++col) {
+      Scalar moved[kNumStates];
+      apply_A(ws.A[i], ws.columns[col], moved);
+      for (int s = 0; s < kNumStates; ++s) ws.columns[col][s] = moved[s];
+    }
+    for (int u = 0; u < kNumInputs; ++u) {
+      Scalar unit[kNumInputs] = {};
+      unit[u] = Scalar(1);
+      apply_B(ws.B[i], unit, ws.columns[variable_of(i, u)]);
+    }
+    stage_row_coefficients(ws, q, i + 1);
+    stage_hessian_entries(ws, q, i);
+  }
   for (int k = 0; k < kControlHorizon; ++k) {
-    const bool held = k == kControlHorizon - 1 && kControlHorizon < kHorizon;
     for (int u = 0; u < kNumInputs; ++u) {
       const int col = variable_of(k, u);
       Scalar unit[kNumInputs] = {};
       unit[u] = Scalar(1);
-      apply_B(ws.B[k], unit, ws.column[k + 1]);
-      state_row_coefficients(ws, q, k + 1, col);
-      if (!held) add_hessian_entries(ws, q, k, col);
-      for (int i = k + 1; i < kHorizon; ++i) {
-        apply_A(ws.A[i], ws.column[i], ws.column[i + 1]);
-        if (control_step_of(i) == k) {
-          Scalar driven[kNumStates];
-          apply_B(ws.B[i], unit, driven);
-          for (int s = 0; s < kNumStates; ++s) ws.column[i + 1][s] += driven[s];
-        }
-        state_row_coefficients(ws, q, i + 1, col);
-        if (!held) add_hessian_entries(ws, q, i, col);
-      }
-      if (held) {
-        apply_terminal(ws, ws.column[kHorizon], ws.adjoint[kHorizon]);
-        for (int i = kHorizon - 1; i > k; --i) {
-          Scalar weighted[kNumStates];
-          apply_Q(ws.column[i], weighted);
-          apply_At(ws.A[i], ws.adjoint[i + 1], ws.adjoint[i]);
-          for (int s = 0; s < kNumStates; ++s) ws.adjoint[i][s] += stage_weight(i) * weighted[s];
-        }
-        for (int j = k; j < kHorizon; ++j) {
-          Scalar block[kNumInputs];
-          apply_Bt(ws.B[j], ws.adjoint[j + 1], block);
-          add_to_hessian(q, control_step_of(j), col, block);
-        }
-      }
       Scalar weight[kNumInputs];
       apply_R(unit, weight);
       for (int v = 0; v < kNumInputs; ++v) {
@@ -508,7 +512,6 @@ void condense(const Input& in, Workspace& ws) {
       }
     }
   }
-
   // Soft-constraint slacks: linear (exact) plus quadratic penalty, s >= 0.
   q.h(0, 0) = Scalar(2) * Scalar(1000.0);
   q.f[0] = Scalar(1e+05);

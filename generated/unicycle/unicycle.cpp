@@ -235,7 +235,6 @@ constexpr signed char kRowSoftSet[kNumConstraints] = { 0, 0, 0, 0, 0, 0, 0, 0, 0
   (void)ws; (void)q; (void)base; (void)col;
   q.coefficient(base + 0, col) = ws.column[i][3];
 }
-
 // H[(l, v)][col] += 2 block_v for the stored (upper) triangle: entries with (l, v) >= col.
 [[maybe_unused]] void add_to_hessian(Qp& q, int l, int col, const Scalar* block) {
   for (int v = 0; v < kNumInputs; ++v) {
@@ -499,12 +498,13 @@ void condense(const Input& in, Workspace& ws) {
   }
   ws.objective_constant = constant;
 
-  // Hessian, one column (k, u) at a time: the column of the prediction matrix forward, and
-  // H[(l, v)][(k, u)] = 2 sum_{j: step(j) = l} (B_j' adjoint_{j+1})_v with its adjoint. A column
-  // driven only at step k has adjoint_{j+1} = W_{j+1} column_{j+1}, so its entries come from the
-  // gains G_j = B_j' W_{j+1} in the same forward pass; the column of a step held beyond Hc is
-  // driven at every later stage too and takes the backward pass.
+  // Hessian: H[(l, v)][(k, u)] = 2 sum_{j: step(j) = l} (B_j' adjoint_{j+1})_v with the adjoint of
+  // column (k, u) of the prediction matrix. A column driven only at step k has adjoint_{j+1} =
+  // W_{j+1} column_{j+1}, so its entries come from the gains G_j = B_j' W_{j+1} as the column goes
+  // forward; the column of a step held beyond Hc is driven at every later stage too and takes
+  // the backward pass.
   cost_to_go_gains(ws);
+  // One column (k, u) at a time.
   for (int k = 0; k < kControlHorizon; ++k) {
     const bool held = k == kControlHorizon - 1 && kControlHorizon < kHorizon;
     for (int u = 0; u < kNumInputs; ++u) {
@@ -546,7 +546,6 @@ void condense(const Input& in, Workspace& ws) {
       }
     }
   }
-
   // Soft-constraint slacks: linear (exact) plus quadratic penalty, s >= 0.
   q.h(0, 0) = Scalar(2) * Scalar(100.0);
   q.f[0] = Scalar(10000.0);

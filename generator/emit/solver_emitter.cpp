@@ -9,6 +9,7 @@
 #include "emit/maths_comment.h"
 #include "emit/number_format.h"
 #include "emit/runtime_data.h"
+#include "emit/storage.h"
 #include "emit/template_renderer.h"
 #include "version.h"
 
@@ -250,6 +251,12 @@ class Emitter {
     t.set("step_starts", int_list(ir_.step_start));
     t.set("step_of_stage", int_list(ir_.step_of));
     t.set("column_stage", ir_.move_blocking ? "first" : "k");
+    // The condensing's columns stage by stage (all of them through A_i at once) where every input
+    // step is one stage and no general or terminal row takes per-column coefficients; else one
+    // column at a time (storage.cpp counts the buffer either way).
+    const bool stage_major = stage_major_columns(ir_);
+    t.set("stage_major_columns", section(stage_major));
+    t.set("column_major_columns", section(!stage_major));
   }
 
   // Stages of unequal duration (ProblemIR::stage_durations): cost weight dt_i / Ts per stage, the

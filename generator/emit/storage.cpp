@@ -88,9 +88,10 @@ SolverStorage solver_storage(const ProblemIR& ir) {
   qp_result.add(static_cast<std::size_t>(n + row_slots + n), f);
   qp_result.add(2, i4);
   qp_result.add(3, f);
+  const std::size_t columns = stage_major_columns(ir) ? static_cast<std::size_t>(n) * z : (H + 1) * z;
   Layout workspace;  // Workspace
   workspace.add(H * static_cast<std::size_t>(std::max(ir.A.num_variable, 1) + std::max(ir.B.num_variable, 1)) +
-                    H * z + H * u + 3 * (H + 1) * z + H * u * z + 1 +
+                    H * z + H * u + 2 * (H + 1) * z + columns + H * u * z + 1 +
                     (ir.description.terminal_riccati_stages > 0 ? z * z : 0) +  // terminal_weight
                     (ir.description.R_singular ? 3 * static_cast<std::size_t>(n) : 0),  // proximal_linear, _diagonal, _center
                 f);
@@ -105,6 +106,10 @@ SolverStorage solver_storage(const ProblemIR& ir) {
   workspace.add(1, 1);      // has_previous_plan
   s.workspace_bytes = workspace.size();
   return s;
+}
+
+bool stage_major_columns(const ProblemIR& ir) {
+  return !ir.move_blocking && ir.control_horizon == ir.horizon && !ir.has_general() && !ir.has_terminal();
 }
 
 }  // namespace mpcgen

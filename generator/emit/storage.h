@@ -21,6 +21,12 @@ struct SolverStorage {
 
 SolverStorage solver_storage(const ProblemIR& ir);
 
+// Whether the condensing moves its prediction-matrix columns stage by stage (all columns driven
+// so far through A_i at once, Workspace::columns) rather than one column at a time
+// (Workspace::column): where each input step drives one stage and no general or terminal row
+// takes coefficients column by column.
+bool stage_major_columns(const ProblemIR& ir);
+
 // The span [begin, end) of QP row entries for one input-row spec at control step j and one
 // state-row spec at stage i (the same rule as layout:: in the emitted header).
 int input_row_values(const ProblemIR& ir, const InputRowSpec& spec, int j);
