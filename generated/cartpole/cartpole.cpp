@@ -627,6 +627,23 @@ Status linearize(const Input& in, Workspace& ws) {
   return Status::kOptimal;
 }
 
+namespace {
+// The input weight's entries of column (k, u): 2 R, weighted by the stages step k drives.
+[[maybe_unused]] void add_input_weight_entries(const Input& in, Qp& q, int k, int u) {
+  (void)in; (void)q;
+  const int col = variable_of(k, u);
+  (void)col;
+  Scalar unit[kNumInputs] = {};
+  unit[u] = Scalar(1);
+  Scalar weight[kNumInputs];
+  apply_R(unit, weight);
+  for (int v = 0; v < kNumInputs; ++v) {
+    const int row = variable_of(k, v);
+    if (row >= col) q.H[Qp::upper_index(col, row)] += Scalar(2) * control_step_weight(k) * weight[v];
+  }
+}
+}  // namespace
+
 void condense(const Input& in, Workspace& ws) {
   Qp& q = ws.qp;
   for (int r = 0; r < kNumVariables; ++r) {
@@ -719,19 +736,8 @@ void condense(const Input& in, Workspace& ws) {
     stage_row_coefficients(ws, q, i + 1);
     stage_hessian_entries(ws, q, i);
   }
-  for (int k = 0; k < kControlHorizon; ++k) {
-    for (int u = 0; u < kNumInputs; ++u) {
-      const int col = variable_of(k, u);
-      Scalar unit[kNumInputs] = {};
-      unit[u] = Scalar(1);
-      Scalar weight[kNumInputs];
-      apply_R(unit, weight);
-      for (int v = 0; v < kNumInputs; ++v) {
-        const int row = variable_of(k, v);
-        if (row >= col) q.H[Qp::upper_index(col, row)] += Scalar(2) * control_step_weight(k) * weight[v];
-      }
-    }
-  }
+  for (int k = 0; k < kControlHorizon; ++k)
+    for (int u = 0; u < kNumInputs; ++u) add_input_weight_entries(in, q, k, u);
   // Soft-constraint slacks: linear (exact) plus quadratic penalty, s >= 0.
 
 

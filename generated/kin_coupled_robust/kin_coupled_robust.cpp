@@ -412,6 +412,23 @@ Status linearize(const Input& in, Workspace& ws) {
   return Status::kOptimal;
 }
 
+namespace {
+// The input weight's entries of column (k, u): 2 R, weighted by the stages step k drives.
+[[maybe_unused]] void add_input_weight_entries(const Input& in, Qp& q, int k, int u) {
+  (void)in; (void)q;
+  const int col = variable_of(k, u);
+  (void)col;
+  Scalar unit[kNumInputs] = {};
+  unit[u] = Scalar(1);
+  Scalar weight[kNumInputs];
+  apply_R(unit, weight);
+  for (int v = 0; v < kNumInputs; ++v) {
+    const int row = variable_of(k, v);
+    if (row >= col) q.H[Qp::upper_index(col, row)] += Scalar(2) * control_step_weight(k) * weight[v];
+  }
+}
+}  // namespace
+
 void condense(const Input& in, Workspace& ws) {
   Qp& q = ws.qp;
   for (int r = 0; r < kNumVariables; ++r) {
@@ -514,12 +531,7 @@ void condense(const Input& in, Workspace& ws) {
           add_to_hessian(q, control_step_of(j), col, block);
         }
       }
-      Scalar weight[kNumInputs];
-      apply_R(unit, weight);
-      for (int v = 0; v < kNumInputs; ++v) {
-        const int row = variable_of(k, v);
-        if (row >= col) q.H[Qp::upper_index(col, row)] += Scalar(2) * control_step_weight(k) * weight[v];
-      }
+      add_input_weight_entries(in, q, k, u);
     }
   }
   // Soft-constraint slacks: linear (exact) plus quadratic penalty, s >= 0.
