@@ -1624,7 +1624,8 @@ struct QpDualActiveSet {
                       const Scalar (&grad)[N], Scalar tol, bool sides_hold) {
     // Every side within its own tolerance, the stopping test of choose() (a bound on the largest
     // |bound| alone would let a row scaled by 1e-8 be violated by all it is worth).
-    const QpSettings scan{settings.tolerance, settings.max_iterations, false, settings.pivot_floor};
+    QpSettings scan = settings;
+    scan.warm_start = false;
     if (!sides_hold && choose(qp, scan, ws, tol) >= 0) return false;
     // choose() skips the active sides; they must hold with equality (complementarity: a side
     // that carries a multiplier of 1e10 a little inside its bound is as wrong as a violated one).

@@ -66,8 +66,11 @@ class Emitter {
     t.set("condensed_method", section(!stagewise));
     t.set("stagewise_method", section(stagewise));
     t.set("stagewise_flag", flag(stagewise));
-    // Settings::shift_warm_start acts only where an active set is carried stage by stage.
-    t.set("shifts_warm_start", flag(!stagewise && !ir_.move_blocking));
+    // Settings::shift_warm_start acts only where an active set is carried stage by stage: the
+    // header's flag and the code that shifts (the map, the call after each solve) follow one rule.
+    const bool shifts = !stagewise && !ir_.move_blocking;
+    t.set("shifts_warm_start", flag(shifts));
+    t.set("shifting_warm_start", section(shifts));
     t.set("condensed_semidefinite", section(!stagewise && d_.R_singular));
     bool carries_previous = d_.S.size > 0 || ir_.control_horizon < ir_.horizon || ir_.move_blocking;
     for (const auto& r : ir_.input_rows) carries_previous = carries_previous || r.is_rate;
