@@ -80,9 +80,13 @@ SolverStorage solver_storage(const ProblemIR& ir) {
   qp.add(static_cast<std::size_t>(s.hessian_values + n + s.row_values + 2 * row_slots + 2 * n), f);
   qp.add(static_cast<std::size_t>(3 * row_slots), i4);
   qp.add(static_cast<std::size_t>(2 * soft_slots), f);
+  // QpWorkspace::kLazyReflectors (templates/qp/dual_active_set.inc, LAZY J), at least one slot.
+  const int lazy_slots = n >= 24 ? 2 : 1;
   Layout qp_workspace;  // QpWorkspace<N, M, kSoftRows>
-  qp_workspace.add(static_cast<std::size_t>(s.j_values + s.r_values + 8 * n), f);
-  qp_workspace.add(static_cast<std::size_t>(n + 1 + (m + n) + n + 1 + soft_slots), i4);
+  qp_workspace.add(static_cast<std::size_t>(s.j_values + s.r_values + 8 * n + lazy_slots * n + lazy_slots +
+                                            lazy_slots * (lazy_slots + 1) / 2),
+                   f);
+  qp_workspace.add(static_cast<std::size_t>(n + 1 + (m + n) + n + 1 + 2 * lazy_slots + 1 + soft_slots), i4);
   qp_workspace.add(static_cast<std::size_t>((soft ? n : 1) + (soft ? s.hessian_values : 1)), f);
   Layout qp_result;  // QpResult<N, M>
   qp_result.add(static_cast<std::size_t>(n + row_slots + n), f);

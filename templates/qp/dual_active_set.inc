@@ -77,6 +77,19 @@
 //   Cost per step: O(n²) for d, z and the update of J, O(q²) for r. A general row costs only
 //   its structural span [row_begin, row_end); a bound costs O(n) (d is a column of Jt).
 //
+//   LAZY J (n ≥ 24). Forming L⁻¹ costs n³/6 multiply-adds, as much as the Cholesky factor
+//   itself, yet most warm-started solves add one or two constraints and stop. So J starts
+//   implicit: Q = P₀D₀P₁D₁ with the Householder reflections Pₖ = I − βₖvₖvₖᵀ of the additions
+//   (and Dₖ the sign flip of column qₖ), and every product goes through the factor instead:
+//        d = Jᵀn = Qᵀ(L⁻¹n),   z = J₂d₂ = L⁻ᵀ(Q[0; d₂]),   x = −L⁻ᵀL⁻¹f,
+//   triangular solves of n²/2 (from the normal's first nonzero for L⁻¹n) plus O(n) per
+//   reflection, while R lives in R_lazy and U = Lᵀ stays in R. The third addition or the first
+//   drop (whose Givens rotations act on J itself) forms Jt = D₁P₁D₀P₀L⁻¹ and goes on as above.
+//   Two reflections at most: each further implicit step costs about n² more than an explicit
+//   one, and forming J then costs n² per reflection more than the explicit updates would have,
+//   so more of them slowed the solves with many changes (docs/benchmarks.md, "J formed only when
+//   needed"). Below n = 24, L⁻¹ is cheap and J is always explicit.
+//
 //   Final refinement. With 𝒜 fixed the KKT system is linear and (J, R) factorises it:
 //        δx = −J₂J₂ᵀ ρ_d − J₁R⁻ᵀ ρ_p,   δu = R⁻¹(−R⁻ᵀ ρ_p + J₁ᵀ ρ_d),
 //   for residuals ρ_d = H x + f − N u and ρ_p = Nᵀx − b_𝒜. One or two such steps remove the
@@ -240,9 +253,10 @@ struct QpWorkspace {
   static constexpr int kSoftSlots = kSoftRows && M > 0 ? M : 1;
   static constexpr int kSoftVectors = kSoftRows ? N : 1;
   static constexpr int kSoftTriangle = kSoftRows ? kTriangle : 1;
-  Scalar Jt[N][N];        // Jᵀ: row i is column i of J = L⁻ᵀQ
+  Scalar Jt[N][N];        // Jᵀ: row i is column i of J = L⁻ᵀQ (once formed, see LAZY J)
   // R (upper triangular, active_count columns) column by column: Rᵢⱼ (i ≤ j) at j(j+1)/2 + i.
-  // While factorising it holds U = Lᵀ row by row instead (DenseQp::upper_index).
+  // While factorising, and while J is implicit, it holds U = Lᵀ row by row instead
+  // (DenseQp::upper_index, 1/Lᵢᵢ on the diagonal).
   Scalar R[kTriangle];
   Scalar x[N];            // current primal iterate
   Scalar u[N];            // multipliers (≥ 0) of the active constraints, in R order
@@ -252,11 +266,22 @@ struct QpWorkspace {
   Scalar work[N];         // scratch (residuals)
   Scalar x_trial[N];      // refinement candidate
   Scalar u_trial[N];      // refinement candidate
+  // J held as L⁻ᵀ·P₀D₀·…·P_{t−1}D_{t−1} until it is needed whole (see LAZY J): reflector k is
+  // Pₖ = I − βₖvₖvₖᵀ on entries reflector_start[k] … n−1, Dₖ negates entry reflector_start[k]
+  // where reflector_flip[k]. Meanwhile R holds U = Lᵀ and the active set's R is in R_lazy.
+  static constexpr int kLazyReflectors = N >= 24 ? 2 : 0;
+  static constexpr int kLazySlots = kLazyReflectors > 0 ? kLazyReflectors : 1;
+  Scalar reflector[kLazySlots][N];
+  Scalar reflector_beta[kLazySlots];
+  Scalar R_lazy[kLazySlots * (kLazySlots + 1) / 2];
   int active[N];          // constraint ids of the active set, in R order
   int active_count;
   int group_side[kGroups];  // 0 inactive, 1 lower side active, 2 upper side active
   int previous_active[N];   // final active set of the last solve (warm start)
   int previous_count;       // -1 or 0: no warm start available
+  int reflector_start[kLazySlots];
+  int reflector_flip[kLazySlots];
+  int lazy_count;  // reflectors in use; −1: J is explicit in Jt
   // Soft rows only: the sides saturated at the end of the last solve (0 none, 1 lower, 2 upper),
   // which the next solve starts from; the effective linear term f_eff and, once a row with a
   // quadratic weight saturates, the effective Hessian H_eff of the current saturation.
@@ -379,8 +404,9 @@ struct QpDualActiveSet {
   static const Scalar* upper_row(const Scalar* packed, int i) { return packed + Qp::upper_index(i, i) - i; }
   static Scalar* upper_row(Scalar* packed, int i) { return packed + Qp::upper_index(i, i) - i; }
   // Column j of R (rows 0 … j).
-  static const Scalar* r_column(const Workspace& ws, int j) { return ws.R + j * (j + 1) / 2; }
-  static Scalar* r_column(Workspace& ws, int j) { return ws.R + j * (j + 1) / 2; }
+  static bool lazy(const Workspace& ws) { return Workspace::kLazyReflectors > 0 && ws.lazy_count >= 0; }
+  static const Scalar* r_column(const Workspace& ws, int j) { return (lazy(ws) ? ws.R_lazy : ws.R) + j * (j + 1) / 2; }
+  static Scalar* r_column(Workspace& ws, int j) { return (lazy(ws) ? ws.R_lazy : ws.R) + j * (j + 1) / 2; }
 
   // --- constraint primitives ---------------------------------------------------------------
 
@@ -567,8 +593,9 @@ struct QpDualActiveSet {
     return true;
   }
 
-  // H = L Lᵀ, then Jt = L⁻¹, i.e. J = L⁻ᵀ. ws.R holds U = Lᵀ as scratch (row-packed upper
-  // triangle, the layout of H), so both loops are "right-looking": once a row is final it
+  // H = L Lᵀ into U = Lᵀ in ws.R (row-packed upper triangle, the layout of H, with 1/Lᵢᵢ on the
+  // diagonal: every later use multiplies by it), then, unless J stays lazy, Jt = L⁻¹, i.e.
+  // J = L⁻ᵀ (invert_factor). Both loops are "right-looking": once a row is final it
   // updates every later row with a contiguous axpy, and pivots are taken four at a time so each
   // later row is read and written once per panel (a rank-4 update). The textbook dot-product forms are
   // several times slower here: their inner loops are reductions (a serial chain of additions the
@@ -580,21 +607,32 @@ struct QpDualActiveSet {
     if (!(pivot > kPivot * abs(h)) || !(pivot > floor) || !(h > Scalar(0))) return false;
     const Scalar diagonal = std::sqrt(pivot);
     const Scalar inverse = Scalar(1) / diagonal;
-    u[k] = diagonal;
+    u[k] = inverse;
     for (int j = k + 1; j < N; ++j) u[j] *= inverse;
     return true;
   }
 
-  // Row m of X = L⁻¹ from its accumulated updates: divide by L[m][m].
-  static void finish_inverse_row(Workspace& ws, Scalar diagonal, int m) {
+  // Row m of X = L⁻¹ from its accumulated updates: times 1/L[m][m].
+  static void finish_inverse_row(Workspace& ws, Scalar inverse_pivot, int m) {
     if (m < 0 || m >= N) return;  // cannot happen; keeps indices provable
-    const Scalar inverse_pivot = Scalar(1) / diagonal;
     for (int k = 0; k < m; ++k) ws.Jt[m][k] *= inverse_pivot;
     ws.Jt[m][m] = inverse_pivot;
   }
 
-  // `floor`: QpSettings::pivot_floor, or 0.
+  // `floor`: QpSettings::pivot_floor, or 0. J starts lazy when the QP is large enough for
+  // reflectors (see LAZY J), else explicit.
   static bool factorize(const Scalar* H, Workspace& ws, Scalar floor = Scalar(0)) {
+    ws.lazy_count = -1;
+    if (!cholesky(H, ws, floor)) return false;
+    if constexpr (Workspace::kLazyReflectors > 0) {
+      ws.lazy_count = 0;
+    } else {
+      invert_factor(ws);
+    }
+    return true;
+  }
+
+  static bool cholesky(const Scalar* H, Workspace& ws, Scalar floor) {
     constexpr int kPanel = 4;  // pivots per pass over the later rows
     Scalar* U = ws.R;
     for (int t = 0; t < Qp::kTriangle; ++t) U[t] = H[t];
@@ -622,8 +660,15 @@ struct QpDualActiveSet {
         }
       }
     }
-    // X = L⁻¹ (lower triangular, row p nonzero in columns 0 … p): X[i][:] −= L[i][p] X[p][:] for
-    // every i > p once row p is final, with L[i][p] = U[p][i]; again a panel of rows at a time.
+    return true;
+  }
+
+  // Jt = X = L⁻¹ from U in ws.R (lower triangular, row p nonzero in columns 0 … p):
+  // X[i][:] −= L[i][p] X[p][:] for every i > p once row p is final, with L[i][p] = U[p][i];
+  // again a panel of rows at a time.
+  static void invert_factor(Workspace& ws) {
+    constexpr int kPanel = 4;
+    const Scalar* U = ws.R;
     for (int i = 0; i < N; ++i)
       for (int k = 0; k < N; ++k) ws.Jt[i][k] = Scalar(0);
     for (int m0 = 0; m0 < N; m0 += kPanel) {
@@ -652,11 +697,147 @@ struct QpDualActiveSet {
         }
       }
     }
-    return true;
+  }
+
+  // --- lazy J: products with J = L⁻ᵀQ without forming it (see LAZY J) ---------------------
+
+  // v ← L⁻¹v (forward substitution by columns of L, i.e. rows of U); v is zero before `begin`.
+  // Four columns at a time: their 4×4 block first, then one rank-4 pass over the later entries
+  // (one column at a time, each step would wait on the last one's update of the next entry).
+  static void solve_lower(const Workspace& ws, Scalar* v, int begin) {
+    int p = begin < 0 ? 0 : begin;
+    if constexpr (N >= 4) {
+      for (; p + 4 <= N; p += 4) {
+        const Scalar *u0 = upper_row(ws.R, p), *u1 = upper_row(ws.R, p + 1);
+        const Scalar *u2 = upper_row(ws.R, p + 2), *u3 = upper_row(ws.R, p + 3);
+        const Scalar y0 = v[p] * u0[p];
+        const Scalar y1 = (v[p + 1] - u0[p + 1] * y0) * u1[p + 1];
+        const Scalar y2 = (v[p + 2] - u0[p + 2] * y0 - u1[p + 2] * y1) * u2[p + 2];
+        const Scalar y3 = (v[p + 3] - u0[p + 3] * y0 - u1[p + 3] * y1 - u2[p + 3] * y2) * u3[p + 3];
+        v[p] = y0;
+        v[p + 1] = y1;
+        v[p + 2] = y2;
+        v[p + 3] = y3;
+        for (int i = p + 4; i < N; ++i) v[i] -= (u0[i] * y0 + u1[i] * y1) + (u2[i] * y2 + u3[i] * y3);
+      }
+    }
+    for (; p < N; ++p) {
+      const Scalar* up = upper_row(ws.R, p);
+      const Scalar yp = v[p] * up[p];
+      v[p] = yp;
+      for (int i = p + 1; i < N; ++i) v[i] -= up[i] * yp;
+    }
+  }
+
+  // v ← L⁻ᵀv = U⁻¹v (back substitution by rows of U). Four rows at a time from the bottom: their
+  // products with the known entries are four independent sums, then their 4×4 block.
+  static void solve_upper(const Workspace& ws, Scalar* v) {
+    int i = N - 1;
+    const int tail = N % 4;  // the bottom rows, one at a time
+    for (int t = 0; t < tail; ++t, --i) {
+      const Scalar* ui = upper_row(ws.R, i);
+      Scalar s = Scalar(0);
+      for (int j = i + 1; j < N; ++j) s += ui[j] * v[j];
+      v[i] = (v[i] - s) * ui[i];
+    }
+    if constexpr (N >= 4) {
+      for (; i >= 3; i -= 4) {
+        const int a = i - 3;
+        const Scalar *u0 = upper_row(ws.R, a), *u1 = upper_row(ws.R, a + 1);
+        const Scalar *u2 = upper_row(ws.R, a + 2), *u3 = upper_row(ws.R, a + 3);
+        Scalar s0 = Scalar(0), s1 = Scalar(0), s2 = Scalar(0), s3 = Scalar(0);
+        for (int j = a + 4; j < N; ++j) {
+          const Scalar vj = v[j];
+          s0 += u0[j] * vj;
+          s1 += u1[j] * vj;
+          s2 += u2[j] * vj;
+          s3 += u3[j] * vj;
+        }
+        const Scalar x3 = (v[a + 3] - s3) * u3[a + 3];
+        const Scalar x2 = (v[a + 2] - s2 - u2[a + 3] * x3) * u2[a + 2];
+        const Scalar x1 = (v[a + 1] - s1 - u1[a + 2] * x2 - u1[a + 3] * x3) * u1[a + 1];
+        const Scalar x0 = (v[a] - s0 - u0[a + 1] * x1 - u0[a + 2] * x2 - u0[a + 3] * x3) * u0[a];
+        v[a] = x0;
+        v[a + 1] = x1;
+        v[a + 2] = x2;
+        v[a + 3] = x3;
+      }
+    }
+  }
+
+  // v ← Pₖv = v − βₖvₖ(vₖᵀv) over entries reflector_start[k] … n−1.
+  static void reflect(const Workspace& ws, int k, Scalar* v) {
+    const int start = ws.reflector_start[k];
+    const Scalar* w = ws.reflector[k];
+    Scalar s0 = Scalar(0), s1 = Scalar(0);
+    int i = start;
+    for (; i + 2 <= N; i += 2) {
+      s0 += w[i] * v[i];
+      s1 += w[i + 1] * v[i + 1];
+    }
+    for (; i < N; ++i) s0 += w[i] * v[i];
+    const Scalar scale = ws.reflector_beta[k] * (s0 + s1);
+    if (!(abs(scale) > Scalar(0))) return;
+    for (int j = start; j < N; ++j) v[j] -= scale * w[j];
+  }
+
+  // v ← Qᵀv = D_{t−1}P_{t−1} … D₀P₀ v
+  static void apply_qt(const Workspace& ws, Scalar* v) {
+    for (int k = 0; k < ws.lazy_count; ++k) {
+      reflect(ws, k, v);
+      if (ws.reflector_flip[k]) v[ws.reflector_start[k]] = -v[ws.reflector_start[k]];
+    }
+  }
+
+  // v ← Qv = P₀D₀ … P_{t−1}D_{t−1} v
+  static void apply_q(const Workspace& ws, Scalar* v) {
+    for (int k = ws.lazy_count - 1; k >= 0; --k) {
+      if (ws.reflector_flip[k]) v[ws.reflector_start[k]] = -v[ws.reflector_start[k]];
+      reflect(ws, k, v);
+    }
+  }
+
+  // Form Jt = Qᵀ L⁻¹ and move the active set's R into ws.R: J is explicit from here on. Uses
+  // ws.x_trial as scratch (free outside refinement).
+  static void materialize(Workspace& ws) {
+    if (!lazy(ws)) return;
+    invert_factor(ws);
+    Scalar* combination = ws.x_trial;
+    for (int k = 0; k < ws.lazy_count; ++k) {  // Jt ← DₖPₖ Jt, rows start … n−1
+      const int start = ws.reflector_start[k];
+      const Scalar* w = ws.reflector[k];
+      const Scalar beta = ws.reflector_beta[k];
+      if (abs(beta) > Scalar(0)) {
+        for (int c = 0; c < N; ++c) combination[c] = Scalar(0);
+        for (int i = start; i < N; ++i) {
+          const Scalar wi = w[i];
+          if (!(abs(wi) > Scalar(0))) continue;
+          for (int c = 0; c < N; ++c) combination[c] += wi * ws.Jt[i][c];  // vₖᵀJt
+        }
+        for (int i = start; i < N; ++i) {
+          const Scalar scale = beta * w[i];
+          if (!(abs(scale) > Scalar(0))) continue;
+          for (int c = 0; c < N; ++c) ws.Jt[i][c] -= scale * combination[c];
+        }
+      }
+      if (ws.reflector_flip[k])
+        for (int c = 0; c < N; ++c) ws.Jt[start][c] = -ws.Jt[start][c];
+    }
+    // q = lazy_count ≤ kLazySlots here (each implicit step is an addition); the bound keeps it provable
+    const int q = active_size(ws) < Workspace::kLazySlots ? active_size(ws) : Workspace::kLazySlots;
+    for (int t = 0; t < q * (q + 1) / 2; ++t) ws.R[t] = ws.R_lazy[t];
+    ws.lazy_count = -1;
   }
 
   // x = −H⁻¹f = −J Jᵀ f = −Σᵢ (Jtᵢ·f) Jtᵢ
   static void unconstrained_minimizer(const Scalar* f, Workspace& ws) {
+    if (lazy(ws)) {  // x = −L⁻ᵀL⁻¹f
+      for (int k = 0; k < N; ++k) ws.x[k] = f[k];
+      solve_lower(ws, ws.x, 0);
+      solve_upper(ws, ws.x);
+      for (int k = 0; k < N; ++k) ws.x[k] = -ws.x[k];
+      return;
+    }
     for (int k = 0; k < N; ++k) ws.x[k] = Scalar(0);
     for (int i = 0; i < N; ++i) {
       Scalar w = Scalar(0);
@@ -755,6 +936,21 @@ struct QpDualActiveSet {
   static void compute_d(const Qp& qp, Workspace& ws, int id) {
     const int group = group_of(id);
     const Scalar sign = normal_sign(id);
+    if (lazy(ws)) {  // d = Qᵀ(L⁻¹n_p), the substitution from the normal's first nonzero
+      for (int i = 0; i < N; ++i) ws.d[i] = Scalar(0);
+      int begin = 0;
+      if (is_row(group)) {
+        const Row row = row_of(qp, group);
+        for (int t = 0; t < row.length; ++t) ws.d[row.begin + t] = sign * row.values[t];
+        begin = row.begin;
+      } else {
+        begin = group - M;
+        ws.d[begin] = sign;
+      }
+      solve_lower(ws, ws.d, begin);
+      apply_qt(ws, ws.d);
+      return;
+    }
     if (is_row(group)) {
       const Row row = row_of(qp, group);
       multiply_rows(ws.Jt, 0, N, row.begin, row.length, row.values, ws.d);
@@ -768,6 +964,12 @@ struct QpDualActiveSet {
 
   static void compute_z(Workspace& ws) {
     const int q = ws.active_count;
+    if (lazy(ws)) {  // z = L⁻ᵀQ[0; d₂]
+      for (int k = 0; k < N; ++k) ws.z[k] = k < q ? Scalar(0) : ws.d[k];
+      apply_q(ws, ws.z);
+      solve_upper(ws, ws.z);
+      return;
+    }
     for (int k = 0; k < N; ++k) ws.z[k] = Scalar(0);
     for (int i = q; i < N; ++i) {
       const Scalar di = ws.d[i];
@@ -846,7 +1048,19 @@ struct QpDualActiveSet {
     if (!(sigma > Scalar(0))) return false;
     const Scalar dq = ws.d[q];
     const Scalar sign = dq < Scalar(0) ? Scalar(-1) : Scalar(1);
-    if (q + 1 < N) {
+    if (lazy(ws) && ws.lazy_count == Workspace::kLazyReflectors) materialize(ws);
+    if (lazy(ws)) {  // keep P (and the flip) as reflector lazy_count instead of applying it
+      const int k = ws.lazy_count;
+      ws.reflector_start[k] = q;
+      ws.reflector_beta[k] = Scalar(0);
+      if (q + 1 < N) {
+        ws.reflector_beta[k] = Scalar(1) / (sigma * (sigma + abs(dq)));
+        ws.reflector[k][q] = dq + sign * sigma;
+        for (int i = q + 1; i < N; ++i) ws.reflector[k][i] = ws.d[i];
+      }
+      ws.reflector_flip[k] = (q + 1 < N ? sign > Scalar(0) : dq < Scalar(0)) ? 1 : 0;
+      ws.lazy_count = k + 1;
+    } else if (q + 1 < N) {
       const Scalar beta = Scalar(1) / (sigma * (sigma + abs(dq)));
       Scalar* w = ws.z;  // becomes J₂v
       for (int k = 0; k < N; ++k) w[k] += sign * sigma * ws.Jt[q][k];
@@ -859,7 +1073,7 @@ struct QpDualActiveSet {
     }
     // Column q of J now maps n_p to −sign·σ (to d_q itself when it is the last column): make it +σ.
     const bool flip = q + 1 < N ? sign > Scalar(0) : dq < Scalar(0);
-    if (flip)
+    if (flip && !lazy(ws))
       for (int k = 0; k < N; ++k) ws.Jt[q][k] = -ws.Jt[q][k];
     ws.d[q] = sigma;
     for (int i = q + 1; i < N; ++i) ws.d[i] = Scalar(0);
@@ -880,6 +1094,7 @@ struct QpDualActiveSet {
   static void drop_constraint(Workspace& ws, int l) {
     const int q = ws.active_count;
     if (q <= 0 || q > N || l < 0 || l >= q) return;  // cannot happen; keeps indices provable
+    materialize(ws);  // the rotations act on J itself
     ws.group_side[group_of(ws.active[l])] = 0;
     for (int j = l; j < q - 1; ++j) {
       ws.active[j] = ws.active[j + 1];
@@ -1203,16 +1418,28 @@ struct QpDualActiveSet {
       // w₁ = R⁻ᵀ(−ρ_p) into d[0..q); w₂ = −J₂ᵀρ_d into d[q..n)
       for (int a = 0; a < q; ++a) ws.d[a] = -rp[a];
       solve_rt(ws, ws.d, ws.d);
-      multiply_rows(ws.Jt, q, N, 0, N, rd, ws.d);
-      for (int i = q; i < N; ++i) ws.d[i] = -ws.d[i];
-      // δx = J w
-      for (int k = 0; k < N; ++k) ws.x_trial[k] = ws.x[k];
-      for (int i = 0; i < N; ++i) {
-        const Scalar wi = ws.d[i];
-        for (int k = 0; k < N; ++k) ws.x_trial[k] += wi * ws.Jt[i][k];
+      if (lazy(ws)) {
+        for (int k = 0; k < N; ++k) ws.z[k] = rd[k];
+        solve_lower(ws, ws.z, 0);
+        apply_qt(ws, ws.z);  // z = Jᵀρ_d
+        for (int i = q; i < N; ++i) ws.d[i] = -ws.z[i];
+        for (int k = 0; k < N; ++k) ws.x_trial[k] = ws.d[k];
+        apply_q(ws, ws.x_trial);
+        solve_upper(ws, ws.x_trial);  // J w
+        for (int k = 0; k < N; ++k) ws.x_trial[k] += ws.x[k];
+      } else {
+        multiply_rows(ws.Jt, q, N, 0, N, rd, ws.d);
+        for (int i = q; i < N; ++i) ws.d[i] = -ws.d[i];
+        // δx = J w
+        for (int k = 0; k < N; ++k) ws.x_trial[k] = ws.x[k];
+        for (int i = 0; i < N; ++i) {
+          const Scalar wi = ws.d[i];
+          for (int k = 0; k < N; ++k) ws.x_trial[k] += wi * ws.Jt[i][k];
+        }
+        // J₁ᵀρ_d
+        multiply_rows(ws.Jt, 0, q, 0, N, rd, ws.z);
       }
       // δu = R⁻¹(w₁ + J₁ᵀρ_d)
-      multiply_rows(ws.Jt, 0, q, 0, N, rd, ws.z);
       for (int a = 0; a < q; ++a) ws.z[a] += ws.d[a];
       solve_r(ws, ws.z, ws.z);
       bool signs_ok = true;
@@ -1555,6 +1782,7 @@ template <int N, int M, bool S>
 void qp_reset(QpWorkspace<N, M, S>& ws) {
   ws.active_count = 0;
   ws.previous_count = 0;
+  ws.lazy_count = -1;
   for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
   for (int g = 0; g < QpWorkspace<N, M, S>::kSoftSlots; ++g) ws.saturated[g] = 0;
 }

@@ -464,6 +464,104 @@ TEST(DualActiveSetRandom, BoundsOnly) {
   print_stats("n=25 bounds only", st);
 }
 
+// J stays implicit (L⁻ᵀ times at most two reflectors, LAZY J in the header) while a solve only
+// adds constraints, at most two; the third addition or the first drop forms it. QPs whose
+// QPs cut to end with 0 … 5 active rows, half of them warm-started from the previous one (so
+// that some drop a side the warm start added): every one must agree with Ipopt, and each path
+// must be taken.
+TEST(DualActiveSetLazyJ, ImplicitAndFormedJGiveTheReferenceSolution) {
+  constexpr int N = 30, M = 60;
+  static_assert(qp_host::QpWorkspace<N, M>::kLazyReflectors == 2, "this size starts with J implicit");
+  auto p = std::make_unique<Problem<N, M>>();
+  int ended_implicit[3] = {0, 0, 0}, formed_by_additions = 0, formed_by_a_drop = 0;
+  for (int t = 0; t < test_instances(240); ++t) {
+    RandomQpOptions o;
+    o.n = N;
+    o.m = M;
+    const std::uint64_t seed = 9100 + static_cast<std::uint64_t>(t);
+    Eigen::VectorXd feasible;
+    RefQp ref = qp_testing::random_mpc_qp(seed, o, &feasible);
+    // Every row loose at the unconstrained minimiser x* and at the generator's feasible point x̂,
+    // except t % 6 rows, cut from x* halfway or nine tenths of the way towards x̂ (so x̂ stays
+    // feasible; the deeper cuts make the first constraints added leave again); no box bounds.
+    const Eigen::VectorXd unconstrained = -ref.H.llt().solve(ref.f);
+    const Eigen::VectorXd at_minimiser = ref.A * unconstrained, at_feasible = ref.A * feasible;
+    // Every third instance also keeps the generator's box (around x̂) on a few variables.
+    const Eigen::VectorXd box_lower = ref.lb, box_upper = ref.ub;
+    ref.lb.setConstant(-kInf);
+    ref.ub.setConstant(kInf);
+    for (int c = 0; t % 3 == 0 && c < 1 + t % 4; ++c) {
+      const int k = (t + 11 * c) % N;
+      ref.lb[k] = box_lower[k];
+      ref.ub[k] = box_upper[k];
+    }
+    for (int j = 0; j < M; ++j) {
+      ref.lbA[j] = std::min(at_minimiser[j], at_feasible[j]) - 10.0;
+      ref.ubA[j] = std::max(at_minimiser[j], at_feasible[j]) + 10.0;
+    }
+    std::mt19937_64 pick(seed);
+    const int first = static_cast<int>(pick() % M);
+    for (int c = 0; c < t % 6; ++c) {
+      const int j = (first + 7 * c) % M;  // distinct rows
+      const double depth = t % 12 < 6 ? 0.5 : 0.9;
+      const double cut = at_minimiser[j] + depth * (at_feasible[j] - at_minimiser[j]);
+      if (at_minimiser[j] > at_feasible[j]) ref.ubA[j] = cut;
+      else ref.lbA[j] = cut;
+    }
+    const IpoptQpResult r = solve_with_ipopt(ref);
+    ASSERT_TRUE(r.ok) << "Ipopt failed, seed " << seed << " status " << r.ipopt_status;
+    // Every other solve warm-starts from the previous instance's active set, whose sides need
+    // not be active here: the way to drops while J is still implicit.
+    const bool warm = t % 2 == 1;
+    if (!warm) qp_host::qp_reset(p->ws);
+    ASSERT_EQ(solve_fixed(ref, *p, settings(1e-10, 1000, warm)), qp_host::QpStatus::kOptimal) << "seed " << seed;
+    Eigen::VectorXd x, yr, yb;
+    result_vectors<N, M>(p->result, M, x, yr, yb);
+    EXPECT_LE((x - r.x).lpNorm<Eigen::Infinity>(), r.polished ? 1e-8 : 1e-6) << "seed " << seed;
+    const KktResiduals k = kkt_residuals(ref, x, yr, yb);
+    EXPECT_LE(k.max(), 1e-8) << "seed " << seed;
+    // Each step adds or drops one constraint: no drop happened iff the steps equal the additions.
+    const int active = p->result.active_count, steps = p->result.iterations;
+    const bool only_additions = steps == active;
+    EXPECT_EQ(p->ws.lazy_count >= 0, only_additions && active <= 2) << "seed " << seed;
+    if (p->ws.lazy_count >= 0) ++ended_implicit[active];
+    else if (only_additions) ++formed_by_additions;
+    else ++formed_by_a_drop;
+  }
+  std::printf("[ lazy J   ] ended implicit with 0/1/2 active: %d/%d/%d, formed by a third addition: %d, "
+              "by a drop: %d\n", ended_implicit[0], ended_implicit[1], ended_implicit[2], formed_by_additions,
+              formed_by_a_drop);
+  if (test_instances(240) == 240) {
+    for (int a = 0; a < 3; ++a) EXPECT_GT(ended_implicit[a], 0) << a << " active";
+    EXPECT_GT(formed_by_additions, 0);
+  }
+}
+
+// A drop while J is implicit. min ½(x₀² + 100x₁² + Σ_{k≥2} x_k²) s.t. x₀ ≥ 1 (A), x₀ + 10x₁ ≥ 10
+// (B): A is the more violated at x = 0 (distance 1 against 10/√101) and enters first; adding B
+// then drives A's multiplier to zero (with both active it would be 1 − 9 = −8), so A leaves and
+// the optimum is B's alone: x₀ = λ, 100x₁ = 10λ, λ + λ = 10, i.e. x = (5, 0.5, 0, …), u_B = 5.
+TEST(DualActiveSetLazyJ, ADropFormsJAndGivesTheAnalyticOptimum) {
+  constexpr int N = 30, M = 60;
+  RefQp ref = empty_qp(N, M);
+  ref.H(1, 1) = 100;
+  ref.A(0, 0) = 1;
+  ref.lbA[0] = 1;
+  ref.A(1, 0) = 1;
+  ref.A(1, 1) = 10;
+  ref.lbA[1] = 10;
+  auto p = std::make_unique<Problem<N, M>>();
+  ASSERT_EQ(solve_fixed(ref, *p, settings()), qp_host::QpStatus::kOptimal);
+  EXPECT_EQ(p->result.iterations, 3);  // add A, the partial step that drops it, add B
+  EXPECT_EQ(p->result.active_count, 1);
+  EXPECT_EQ(p->ws.lazy_count, -1);  // the drop formed J
+  EXPECT_NEAR(p->result.x[0], 5.0, 1e-13);
+  EXPECT_NEAR(p->result.x[1], 0.5, 1e-14);
+  for (int k = 2; k < N; ++k) EXPECT_EQ(p->result.x[k], 0.0) << k;
+  EXPECT_NEAR(p->result.y_rows[1], -5.0, 1e-12);  // lower side active: y = −u
+  EXPECT_EQ(p->result.y_rows[0], 0.0);
+}
+
 // ---- (d) warm start ----------------------------------------------------------------------------
 
 // A drifting sequence of QPs, each solved cold and warm, with the same solution. `moved` (if
