@@ -366,7 +366,8 @@ namespace qp {
 //        d = Jᵀn = Qᵀ(L⁻¹n),   z = J₂d₂ = L⁻ᵀ(Q[0; d₂]),   x = −L⁻ᵀL⁻¹f,
 //   triangular solves of n²/2 (from the normal's first nonzero for L⁻¹n) plus O(n) per
 //   reflection, while R lives in R_lazy and U = Lᵀ stays in R. The third addition or the first
-//   drop (whose Givens rotations act on J itself) forms Jt = D₁P₁D₀P₀L⁻¹ and goes on as above.
+//   drop (whose Givens rotations act on J itself) forms Jt = D₁P₁D₀P₀L⁻¹ and goes on as above;
+//   a warm start from more than two sides forms J at once.
 //   Two reflections at most: each further implicit step costs about n² more than an explicit
 //   one, and forming J then costs n² per reflection more than the explicit updates would have,
 //   so more of them slowed the solves with many changes (docs/benchmarks.md, "J formed only when
@@ -901,16 +902,14 @@ struct QpDualActiveSet {
     ws.Jt[m][m] = inverse_pivot;
   }
 
-  // `floor`: QpSettings::pivot_floor, or 0. J starts lazy when the QP is large enough for
-  // reflectors (see LAZY J), else explicit.
-  static bool factorize(const Scalar* H, Workspace& ws, Scalar floor = Scalar(0)) {
+  // `floor`: QpSettings::pivot_floor, or 0. `expected_additions`: how many constraints the
+  // solve will add at least (the warm start's, or those refactorize re-adds). J starts implicit
+  // when the QP is large enough for reflectors and they would not run out at once (LAZY J).
+  static bool factorize(const Scalar* H, Workspace& ws, Scalar floor = Scalar(0), int expected_additions = 0) {
     ws.lazy_count = -1;
     if (!cholesky(H, ws, floor)) return false;
-    if constexpr (Workspace::kLazyReflectors > 0) {
-      ws.lazy_count = 0;
-    } else {
-      invert_factor(ws);
-    }
+    if (Workspace::kLazyReflectors > 0 && expected_additions <= Workspace::kLazyReflectors) ws.lazy_count = 0;
+    else invert_factor(ws);
     return true;
   }
 
@@ -1441,8 +1440,8 @@ struct QpDualActiveSet {
   // u: factorise H_eff, then append the active normals in order (each one Householder step).
   static bool refactorize(const Qp& qp, Workspace& ws) {
     const Objective objective = subproblem(qp, ws);
-    if (!factorize(objective.H, ws)) return false;
     const int q = active_size(ws);
+    if (!factorize(objective.H, ws, Scalar(0), q)) return false;
     ws.active_count = 0;
     for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
     for (int a = 0; a < q; ++a) {
@@ -1984,7 +1983,9 @@ struct QpDualActiveSet {
       ws.active_count = 0;
       for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
       const Objective objective = subproblem(qp, ws);
-      if (!factorize(objective.H, ws, settings.pivot_floor)) {
+      // A warm start with more sides than reflections would form J within its first steps.
+      const int expected_additions = settings.warm_start ? ws.previous_count : 0;
+      if (!factorize(objective.H, ws, settings.pivot_floor, expected_additions)) {
         clear_saturation(ws);
         fallback_point(qp, ws);
         report(qp, ws, 0, false, result);

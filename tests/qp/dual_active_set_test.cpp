@@ -466,14 +466,14 @@ TEST(DualActiveSetRandom, BoundsOnly) {
 
 // J stays implicit (L⁻ᵀ times at most two reflectors, LAZY J in the header) while a solve only
 // adds constraints, at most two; the third addition or the first drop forms it. QPs whose
-// QPs cut to end with 0 … 5 active rows, half of them warm-started from the previous one (so
-// that some drop a side the warm start added): every one must agree with Ipopt, and each path
-// must be taken.
+// A warm start from more than two sides forms J at once. QPs cut to end with 0 … 5 active rows,
+// half of them warm-started from the previous one: every one must agree with Ipopt, and each
+// path must be taken.
 TEST(DualActiveSetLazyJ, ImplicitAndFormedJGiveTheReferenceSolution) {
   constexpr int N = 30, M = 60;
   static_assert(qp_host::QpWorkspace<N, M>::kLazyReflectors == 2, "this size starts with J implicit");
   auto p = std::make_unique<Problem<N, M>>();
-  int ended_implicit[3] = {0, 0, 0}, formed_by_additions = 0, formed_by_a_drop = 0;
+  int ended_implicit[3] = {0, 0, 0}, formed_by_additions = 0, formed_by_a_drop = 0, formed_at_once = 0;
   for (int t = 0; t < test_instances(240); ++t) {
     RandomQpOptions o;
     o.n = N;
@@ -510,10 +510,10 @@ TEST(DualActiveSetLazyJ, ImplicitAndFormedJGiveTheReferenceSolution) {
     }
     const IpoptQpResult r = solve_with_ipopt(ref);
     ASSERT_TRUE(r.ok) << "Ipopt failed, seed " << seed << " status " << r.ipopt_status;
-    // Every other solve warm-starts from the previous instance's active set, whose sides need
-    // not be active here: the way to drops while J is still implicit.
+    // Every other solve warm-starts from the previous instance's active set.
     const bool warm = t % 2 == 1;
     if (!warm) qp_host::qp_reset(p->ws);
+    const bool warm_from_many = warm && p->ws.previous_count > 2;  // J is formed at once
     ASSERT_EQ(solve_fixed(ref, *p, settings(1e-10, 1000, warm)), qp_host::QpStatus::kOptimal) << "seed " << seed;
     Eigen::VectorXd x, yr, yb;
     result_vectors<N, M>(p->result, M, x, yr, yb);
@@ -523,17 +523,19 @@ TEST(DualActiveSetLazyJ, ImplicitAndFormedJGiveTheReferenceSolution) {
     // Each step adds or drops one constraint: no drop happened iff the steps equal the additions.
     const int active = p->result.active_count, steps = p->result.iterations;
     const bool only_additions = steps == active;
-    EXPECT_EQ(p->ws.lazy_count >= 0, only_additions && active <= 2) << "seed " << seed;
+    EXPECT_EQ(p->ws.lazy_count >= 0, only_additions && active <= 2 && !warm_from_many) << "seed " << seed;
     if (p->ws.lazy_count >= 0) ++ended_implicit[active];
+    else if (warm_from_many) ++formed_at_once;
     else if (only_additions) ++formed_by_additions;
     else ++formed_by_a_drop;
   }
   std::printf("[ lazy J   ] ended implicit with 0/1/2 active: %d/%d/%d, formed by a third addition: %d, "
-              "by a drop: %d\n", ended_implicit[0], ended_implicit[1], ended_implicit[2], formed_by_additions,
-              formed_by_a_drop);
+              "by a drop: %d, at once (warm start from more than two sides): %d\n", ended_implicit[0],
+              ended_implicit[1], ended_implicit[2], formed_by_additions, formed_by_a_drop, formed_at_once);
   if (test_instances(240) == 240) {
     for (int a = 0; a < 3; ++a) EXPECT_GT(ended_implicit[a], 0) << a << " active";
     EXPECT_GT(formed_by_additions, 0);
+    EXPECT_GT(formed_at_once, 0);
   }
 }
 
