@@ -953,7 +953,7 @@ struct QpDualActiveSet {
   // Jt = X = L⁻¹ from U in ws.R (lower triangular, row p nonzero in columns 0 … p):
   // X[i][:] −= L[i][p] X[p][:] for every i > p once row p is final, with L[i][p] = U[p][i];
   // again a panel of rows at a time.
-  [[gnu::noinline]] static void invert_factor(Workspace& ws) {
+  static void invert_factor(Workspace& ws) {
     constexpr int kPanel = 4;
     const Scalar* U = ws.R;
     for (int i = 0; i < N; ++i)
@@ -987,14 +987,11 @@ struct QpDualActiveSet {
   }
 
   // --- lazy J: products with J = L⁻ᵀQ without forming it (see LAZY J) ---------------------
-  // [[gnu::noinline]] (ignored by compilers that do not know it) on the loops with several
-  // callers: inlined at each, they made every solver 0.3–0.6 s slower to compile, for no time
-  // the solve could measure (one call per product of n²/2 multiply-adds).
 
   // v ← L⁻¹v (forward substitution by columns of L, i.e. rows of U); v is zero before `begin`.
   // Four columns at a time: their 4×4 block first, then one rank-4 pass over the later entries
   // (one column at a time, each step would wait on the last one's update of the next entry).
-  [[gnu::noinline]] static void solve_lower(const Workspace& ws, Scalar* v, int begin) {
+  static void solve_lower(const Workspace& ws, Scalar* v, int begin) {
     int p = begin < 0 ? 0 : begin;
     if constexpr (N >= 4) {
       for (; p + 4 <= N; p += 4) {
@@ -1021,7 +1018,7 @@ struct QpDualActiveSet {
 
   // v ← L⁻ᵀv = U⁻¹v (back substitution by rows of U). Four rows at a time from the bottom: their
   // products with the known entries are four independent sums, then their 4×4 block.
-  [[gnu::noinline]] static void solve_upper(const Workspace& ws, Scalar* v) {
+  static void solve_upper(const Workspace& ws, Scalar* v) {
     int i = N - 1;
     const int tail = N % 4;  // the bottom rows, one at a time
     for (int t = 0; t < tail; ++t, --i) {
@@ -1089,7 +1086,7 @@ struct QpDualActiveSet {
 
   // Form Jt = Qᵀ L⁻¹ and move the active set's R into ws.R: J is explicit from here on. Uses
   // ws.x_trial as scratch (free outside refinement).
-  [[gnu::noinline]] static void materialize(Workspace& ws) {
+  static void materialize(Workspace& ws) {
     if (!lazy(ws)) return;
     invert_factor(ws);
     Scalar* combination = ws.x_trial;
