@@ -678,8 +678,9 @@ struct QpDualActiveSet {
   // Row i of a row-packed upper triangle (H, or U while factorising), indexable by column k ≥ i.
   static const Scalar* upper_row(const Scalar* packed, int i) { return packed + Qp::upper_index(i, i) - i; }
   static Scalar* upper_row(Scalar* packed, int i) { return packed + Qp::upper_index(i, i) - i; }
-  // Column j of R (rows 0 … j).
+  // J not formed yet (LAZY J): R is then in R_lazy.
   static bool lazy(const Workspace& ws) { return Workspace::kLazyReflectors > 0 && ws.lazy_count >= 0; }
+  // Column j of R (rows 0 … j).
   static const Scalar* r_column(const Workspace& ws, int j) { return (lazy(ws) ? ws.R_lazy : ws.R) + j * (j + 1) / 2; }
   static Scalar* r_column(Workspace& ws, int j) { return (lazy(ws) ? ws.R_lazy : ws.R) + j * (j + 1) / 2; }
 
