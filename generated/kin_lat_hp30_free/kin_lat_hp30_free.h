@@ -1074,6 +1074,20 @@ struct QpDualActiveSet {
     }
   }
 
+  // Jt ← P Jt for P = I − βvvᵀ with v zero before `start`, given the combination w = vᵀJt of its
+  // rows (J v): rows start … n−1 take −βvᵢw. add_constraint and materialize both reflect this way.
+  static void reflect_jt_rows(Workspace& ws, int start, Scalar beta, const Scalar* v, const Scalar* w) {
+    for (int i = start; i < N; ++i) {
+      const Scalar scale = beta * v[i];
+      if (!(abs(scale) > Scalar(0))) continue;
+      for (int k = 0; k < N; ++k) ws.Jt[i][k] -= scale * w[k];
+    }
+  }
+
+  static void negate_jt_row(Workspace& ws, int i) {
+    for (int k = 0; k < N; ++k) ws.Jt[i][k] = -ws.Jt[i][k];
+  }
+
   // Form Jt = Qᵀ L⁻¹ and move the active set's R into ws.R: J is explicit from here on. Uses
   // ws.x_trial as scratch (free outside refinement).
   static void materialize(Workspace& ws) {
@@ -1091,14 +1105,9 @@ struct QpDualActiveSet {
           if (!(abs(wi) > Scalar(0))) continue;
           for (int c = 0; c < N; ++c) combination[c] += wi * ws.Jt[i][c];  // vₖᵀJt
         }
-        for (int i = start; i < N; ++i) {
-          const Scalar scale = beta * w[i];
-          if (!(abs(scale) > Scalar(0))) continue;
-          for (int c = 0; c < N; ++c) ws.Jt[i][c] -= scale * combination[c];
-        }
+        reflect_jt_rows(ws, start, beta, w, combination);
       }
-      if (ws.reflector_flip[k])
-        for (int c = 0; c < N; ++c) ws.Jt[start][c] = -ws.Jt[start][c];
+      if (ws.reflector_flip[k]) negate_jt_row(ws, start);
     }
     // q = lazy_count ≤ kLazySlots here (each implicit step is an addition); the bound keeps it provable
     const int q = active_size(ws) < Workspace::kLazySlots ? active_size(ws) : Workspace::kLazySlots;
@@ -1215,16 +1224,8 @@ struct QpDualActiveSet {
     const Scalar sign = normal_sign(id);
     if (lazy(ws)) {  // d = Qᵀ(L⁻¹n_p), the substitution from the normal's first nonzero
       for (int i = 0; i < N; ++i) ws.d[i] = Scalar(0);
-      int begin = 0;
-      if (is_row(group)) {
-        const Row row = row_of(qp, group);
-        for (int t = 0; t < row.length; ++t) ws.d[row.begin + t] = sign * row.values[t];
-        begin = row.begin;
-      } else {
-        begin = group - M;
-        ws.d[begin] = sign;
-      }
-      solve_lower(ws, ws.d, begin);
+      add_normal(qp, id, Scalar(1), ws.d);
+      solve_lower(ws, ws.d, is_row(group) ? row_of(qp, group).begin : group - M);
       apply_qt(ws, ws.d);
       return;
     }
@@ -1325,33 +1326,28 @@ struct QpDualActiveSet {
     if (!(sigma > Scalar(0))) return false;
     const Scalar dq = ws.d[q];
     const Scalar sign = dq < Scalar(0) ? Scalar(-1) : Scalar(1);
+    const bool reflects = q + 1 < N;  // (the last column has nothing below d_q to zero)
+    const Scalar beta = reflects ? Scalar(1) / (sigma * (sigma + abs(dq))) : Scalar(0);
+    // Column q of J then maps n_p to −sign·σ (to d_q itself when it is the last column): make it +σ.
+    const bool flip = reflects ? sign > Scalar(0) : dq < Scalar(0);
     if (lazy(ws) && ws.lazy_count == Workspace::kLazyReflectors) materialize(ws);
-    if (lazy(ws)) {  // keep P (and the flip) as reflector lazy_count instead of applying it
+    if (lazy(ws)) {  // keep P and the flip as reflector lazy_count instead of applying them
       const int k = ws.lazy_count;
       ws.reflector_start[k] = q;
-      ws.reflector_beta[k] = Scalar(0);
-      if (q + 1 < N) {
-        ws.reflector_beta[k] = Scalar(1) / (sigma * (sigma + abs(dq)));
-        ws.reflector[k][q] = dq + sign * sigma;
-        for (int i = q + 1; i < N; ++i) ws.reflector[k][i] = ws.d[i];
-      }
-      ws.reflector_flip[k] = (q + 1 < N ? sign > Scalar(0) : dq < Scalar(0)) ? 1 : 0;
+      ws.reflector_beta[k] = beta;
+      ws.reflector[k][q] = reflects ? dq + sign * sigma : dq;
+      for (int i = q + 1; i < N; ++i) ws.reflector[k][i] = ws.d[i];
+      ws.reflector_flip[k] = flip ? 1 : 0;
       ws.lazy_count = k + 1;
-    } else if (q + 1 < N) {
-      const Scalar beta = Scalar(1) / (sigma * (sigma + abs(dq)));
-      Scalar* w = ws.z;  // becomes J₂v
-      for (int k = 0; k < N; ++k) w[k] += sign * sigma * ws.Jt[q][k];
-      ws.d[q] = dq + sign * sigma;  // d₂ becomes v
-      for (int i = q; i < N; ++i) {
-        const Scalar scale = beta * ws.d[i];
-        if (!(abs(scale) > Scalar(0))) continue;
-        for (int k = 0; k < N; ++k) ws.Jt[i][k] -= scale * w[k];
+    } else {
+      if (reflects) {
+        Scalar* w = ws.z;  // becomes J₂v
+        for (int k = 0; k < N; ++k) w[k] += sign * sigma * ws.Jt[q][k];
+        ws.d[q] = dq + sign * sigma;  // d₂ becomes v
+        reflect_jt_rows(ws, q, beta, ws.d, w);
       }
+      if (flip) negate_jt_row(ws, q);
     }
-    // Column q of J now maps n_p to −sign·σ (to d_q itself when it is the last column): make it +σ.
-    const bool flip = q + 1 < N ? sign > Scalar(0) : dq < Scalar(0);
-    if (flip && !lazy(ws))
-      for (int k = 0; k < N; ++k) ws.Jt[q][k] = -ws.Jt[q][k];
     ws.d[q] = sigma;
     for (int i = q + 1; i < N; ++i) ws.d[i] = Scalar(0);
     Scalar* column = r_column(ws, q);
