@@ -62,9 +62,10 @@ constexpr Scalar kStageDuration[kHorizon] = { 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1,
 constexpr bool kUniformStages = true;
 constexpr bool kLinearModel = true;
 // solver.method: false = the condensed QP by the dual active-set method, true = the stage-wise QP
-// by the Riccati interior-point method (no warm start; iterations are interior-point steps).
+// by the Riccati interior-point method (iterations are interior-point steps; a warm start that
+// solves the last active set first takes none).
 constexpr bool kStagewiseMethod = false;
-// Settings::shift_warm_start takes effect (the condensed method without horizon.blocks).
+// Settings::shift_warm_start takes effect (the stage-wise method, or the condensed one without horizon.blocks).
 constexpr bool kShiftsWarmStart = true;
 
 namespace state {

@@ -515,7 +515,7 @@ const char* to_string(InvalidInput reason) {
 Settings default_settings() { return { 1e-09, 1000, true, 0, false }; }
 
 void reset(Workspace& ws) {
-
+  ws.ocp_workspace.has_warm = false;
   ws.has_previous_plan = false;
 }
 
@@ -683,7 +683,7 @@ void assemble_stages(const Input& in, Workspace& ws) {
 }
 
 Status solve_qp(const Settings& settings, Workspace& ws, Info& info) {
-  ocp::OcpSettings os{settings.tolerance, settings.max_iterations};
+  ocp::OcpSettings os{settings.tolerance, settings.max_iterations, settings.warm_start, settings.shift_warm_start};
   const bool deadline = settings.deadline_changes > 0;
   if (deadline && settings.deadline_changes < os.max_iterations) os.max_iterations = settings.deadline_changes;
   const ocp::OcpStatus status = ocp::ocp_solve(ws.ocp, os, ws.ocp_workspace, ws.ocp_result);

@@ -737,8 +737,8 @@ class Reader {
   }
 
   // solver.warm_start: true, false, or shifted (true, with the remembered active set moved one
-  // stage on after each solve). Shifting needs one active set per stage: the condensed method
-  // without move blocking (checked in check_warm_start, once method and horizon are known).
+  // stage on). Shifting needs one active set per stage: the stage-wise method, or the condensed
+  // method without move blocking (checked in check_warm_start, once method and horizon are known).
   void read_warm_start(const YAML::Node& n, Description& d) {
     const std::string value = scalar(file_, n, "solver.warm_start");
     bool on = false;
@@ -754,10 +754,7 @@ class Reader {
   void check_warm_start(const Mapping& solver, const Description& d) {
     if (!d.solver.shift_warm_start) return;
     const SourceLocation where = text_location_of(file_, solver.get("warm_start"));
-    if (d.solver.method != QpMethod::kCondensedActiveSet) {
-      throw DescriptionError(where, "'solver.warm_start: shifted' needs 'solver.method: condensed_active_set'; an interior-point method has no active set to carry");
-    }
-    if (!d.blocks.empty()) {
+    if (d.solver.method == QpMethod::kCondensedActiveSet && !d.blocks.empty()) {
       throw DescriptionError(where, "'solver.warm_start: shifted' needs one input move per stage; with 'horizon.blocks' a control step is not one stage");
     }
   }

@@ -66,11 +66,12 @@ class Emitter {
     t.set("condensed_method", section(!stagewise));
     t.set("stagewise_method", section(stagewise));
     t.set("stagewise_flag", flag(stagewise));
-    // Settings::shift_warm_start acts only where an active set is carried stage by stage: the
-    // header's flag and the code that shifts (the map, the call after each solve) follow one rule.
-    const bool shifts = !stagewise && !ir_.move_blocking;
-    t.set("shifts_warm_start", flag(shifts));
-    t.set("shifting_warm_start", section(shifts));
+    // Settings::shift_warm_start acts where an active set is carried stage by stage: the
+    // stage-wise method's rows, or the condensed QP's groups without move blocking. The header's
+    // flag and the condensed code that shifts (the map, the call after each solve) follow one rule.
+    const bool condensed_shifts = !stagewise && !ir_.move_blocking;
+    t.set("shifts_warm_start", flag(stagewise || condensed_shifts));
+    t.set("shifting_warm_start", section(condensed_shifts));
     t.set("condensed_semidefinite", section(!stagewise && d_.R_singular));
     bool carries_previous = d_.S.size > 0 || ir_.control_horizon < ir_.horizon || ir_.move_blocking;
     for (const auto& r : ir_.input_rows) carries_previous = carries_previous || r.is_rate;

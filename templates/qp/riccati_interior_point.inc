@@ -114,6 +114,20 @@
 //   OcpResult::polished tells which point was returned. Cost: one factorisation and a few LQ
 //   solves per attempt, O(N).
 //
+// WARM START (double only; OcpSettings::warm_start)
+//   Closed-loop QPs change little from one sampling period to the next, and so does their active
+//   set. An optimal solve keeps its active set (the polish's modes and multipliers, or the
+//   interior point's classified as above when no polish was accepted). The next solve first
+//   solves the equality-constrained problem on that set, as the polish does (factorisation of
+//   H + ϱG_AᵀG_A, the method of multipliers from the kept multipliers), and corrects the set at
+//   most kWarmCorrections times by the polish's primal-dual rule (negative multipliers leave,
+//   violated sides enter). The first point that passes the KKT tests of TERMINATION is the result
+//   (OcpResult::warm; no interior-point iteration); otherwise the interior point starts from its
+//   central point as without a warm start, the attempt's cost added (OcpResult::warm_rounds). With
+//   shift_warm_start the kept set moves one stage on first (row i of stage k takes stage k + 1's;
+//   the last stage and the terminal rows keep theirs), for problems whose stage k is the last
+//   period's stage k + 1. A failed solve forgets the set.
+//
 // STRUCTURE: detected once per solve and skipped in the factorisation, the solves and the
 //   residuals: the zero rows and columns of every A_k and the zero rows of every B_k (the emitted
 //   problems' carried inputs: A = [A_model 0; 0 0], B = 0 on held stages), and the zero
@@ -141,8 +155,10 @@ constexpr Scalar kOcpInfinity = Scalar(1e20);  // |bound| >= this: the side does
 enum class OcpStatus { kOptimal, kMaxIterations, kInfeasible, kNumericalFailure };
 
 struct OcpSettings {
-  Scalar tolerance;    // relative KKT tolerance (see TERMINATION); <= 0 selects the default
-  int max_iterations;  // predictor-corrector iterations
+  Scalar tolerance;       // relative KKT tolerance (see TERMINATION); <= 0 selects the default
+  int max_iterations;     // predictor-corrector iterations
+  bool warm_start;        // try the last solve's active set first (see WARM START)
+  bool shift_warm_start;  // with warm_start: that set moved one stage on (stage k takes k + 1's)
 };
 
 // N stages k = 0..N-1 with state x_k (NX; x_0 given) and input u_k (NU); terminal state x_N.
@@ -175,6 +191,8 @@ struct OcpResult {
   Scalar primal_residual;  // max violation of dynamics, hard and slack-relaxed rows, g >= 0
   Scalar dual_residual;    // ‖Lagrangian gradient‖∞
   bool polished;           // the point is the active-set polish of the interior-point iterate (see POLISH)
+  bool warm;               // the point is the active-set solve of the warm start (no interior point)
+  int warm_rounds;         // active sets tried by the warm start (0: none)
 };
 
 // One constraint row's interior-point state; sides 0 = lower, 1 = upper (zero if absent).
@@ -226,6 +244,13 @@ struct OcpWorkspace {
   Scalar alpha;  // the last step length (the polish reads the last step's rates off it)
   bool has_equality;  // some hard row has lower = upper (the step length rule differs)
   int pairs;  // m: number of complementarity pairs
+  // Warm start: the active set of the last optimal solve (modes and multipliers as the polish
+  // keeps them), valid while has_warm.
+  signed char warm_mode[kRows][2];
+  Scalar warm_base[kRows][2];
+  bool warm_g_active[kNg];
+  Scalar warm_lamg[kNg];
+  bool has_warm;
 };
 
 // Implementation details, gathered in a class template: only the API above is at namespace scope.
@@ -1120,7 +1145,8 @@ struct OcpInteriorPoint {
     for (int j = 0; j < Workspace::kNg; ++j) ws.g[j] = Scalar(0);
   }
 
-  static bool initial_point(const Problem& qp, Workspace& ws) {
+  // x = (x₀, 0, …), u = y = g = 0, every slack and multiplier 1, the steps zero; counts the pairs.
+  static void reset_iterate(const Problem& qp, Workspace& ws) {
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < NX; ++i) {
         ws.x[k][i] = k == 0 ? qp.x0[i] : Scalar(0);
@@ -1136,6 +1162,10 @@ struct OcpInteriorPoint {
       value = Scalar(1);
       if (multiplier) ++ws.pairs;
     });
+  }
+
+  static bool initial_point(const Problem& qp, Workspace& ws) {
+    reset_iterate(qp, ws);
     // One affine full step from there.
     (void)residuals(qp, ws);
     weights(qp, ws);
@@ -1403,10 +1433,8 @@ struct OcpInteriorPoint {
   // The polished point in the interior point's form (slacks t = max(c, 0), multipliers clipped to
   // their sign, soft sides' v and λ_v), and its KKT measures.
   static Measures polish_point(const Problem& qp, Workspace& ws) {
-    for (int j = 0; j < NG; ++j) {
-      ws.g[j] = max(ws.g[j], Scalar(0));
-      ws.lamg[j] = ws.g_active[j] ? max(ws.lamg_base[j], Scalar(0)) : Scalar(0);
-    }
+    Scalar side_sum[Workspace::kNg] = {};  // Σλ of the sides each g_j relaxes
+    for (int j = 0; j < NG; ++j) ws.g[j] = ws.g_active[j] ? Scalar(0) : max(ws.g[j], Scalar(0));
     for (int k = 0; k <= N; ++k) {
       const Scalar* uk = k < N ? ws.u[k] : ws.x[k];
       for (int i = 0; i < rows_at(k); ++i) {
@@ -1430,9 +1458,17 @@ struct OcpInteriorPoint {
           } else {
             st.lam[s] = st.mode[s] == kActive ? max(st.base[s], Scalar(0)) : Scalar(0);
           }
+          if (rw.kind == Kind::kSlack) side_sum[rw.slack] += st.lam[s];
           st.t[s] = max(c, Scalar(0));
         }
       }
+    }
+    // An active g_j = 0 takes its multiplier from its own stationarity row, Hg·0 + fg − Σλ − λ_g = 0,
+    // exactly: the method of multipliers' estimate carries ϱ·(rounding of g), which with ϱ = 1e7·Hg
+    // is above the dual tolerance. (A negative one makes the correction free g_j.)
+    for (int j = 0; j < NG; ++j) {
+      if (ws.g_active[j]) ws.lamg_base[j] = qp.fg[j] - side_sum[j];
+      ws.lamg[j] = ws.g_active[j] ? max(ws.lamg_base[j], Scalar(0)) : Scalar(0);
     }
     return residuals(qp, ws);
   }
@@ -1506,6 +1542,83 @@ struct OcpInteriorPoint {
   }
 
   static OcpStatus solve(const Problem& qp, const OcpSettings& settings, Workspace& ws, Result& res) {
+    res.warm = false;
+    res.warm_rounds = 0;
+    const OcpStatus status = solve_checked(qp, settings, ws, res);
+    remember_active_set(qp, ws, res, status);
+    return status;
+  }
+
+  // --- warm start (see WARM START) --------------------------------------------------------------
+  static constexpr int kWarmCorrections = 2;  // active-set corrections before the interior point takes over
+
+  // The kept active set as the polish's modes and multipliers (moved one stage on with `shift`).
+  static void load_warm_set(const Problem& qp, Workspace& ws, bool shift) {
+    for (int j = 0; j < NG; ++j) {
+      ws.g_active[j] = ws.warm_g_active[j];
+      ws.lamg_base[j] = ws.g_active[j] ? ws.warm_lamg[j] : Scalar(0);
+    }
+    for (int k = 0; k <= N; ++k) {
+      const int from = shift && k + 1 < N ? k + 1 : k;
+      for (int i = 0; i < rows_at(k); ++i) {
+        const Row rw = row(qp, ws, k, i);
+        OcpRowState& st = ws.rows[row_index(k, i)];
+        for (int s = 0; s < 2; ++s) {
+          signed char mode = finite_bound(rw.bound[s]) ? ws.warm_mode[row_index(from, i)][s] : static_cast<signed char>(kInactive);
+          if (mode == kViolated && rw.kind != Kind::kSoft) mode = kActive;  // (a row made hard since)
+          st.mode[s] = mode;
+          st.base[s] = mode == kActive ? ws.warm_base[row_index(from, i)][s] : mode == kViolated ? rw.penalty : Scalar(0);
+          if (rw.kind == Kind::kSoft) {
+            st.v[s] = Scalar(0);
+            st.lamv[s] = rw.penalty - st.base[s];
+          }
+        }
+      }
+    }
+  }
+
+  // The equality-constrained solve on the kept active set, corrected at most kWarmCorrections
+  // times; true (with the point in res) when a point passes the KKT tests.
+  static bool warm_solve(const Problem& qp, const OcpSettings& settings, Workspace& ws, Result& res, Scalar tol) {
+    reset_iterate(qp, ws);
+    load_warm_set(qp, ws, settings.shift_warm_start);
+    for (int round = 0; round <= kWarmCorrections; ++round) {
+      res.warm_rounds = round + 1;
+      if (!polish_factorize(qp, ws) || !polish_iterate(qp, ws, false)) return false;
+      const Measures pm = polish_point(qp, ws);
+      if (!pm.finite || !iterate_finite(ws)) return false;
+      // Accepted only as the solution of its active set: no side would change (no negative
+      // multiplier, no violated inactive side). The KKT tests alone let a side with a small wrong-
+      // signed multiplier pass, clipped to zero, when the dual residual's scale is large (6.4e-7
+      // off the condensed plans on dyn_coupled_hp100's tube rows).
+      if (polish_correct(qp, ws, tol)) continue;
+      if (!converged(pm, tol)) return false;
+      finish(qp, ws, res, 0, pm.dual);
+      res.warm = true;
+      return true;
+    }
+    return false;
+  }
+
+  // After a solve: an optimal one keeps its active set for the next warm start (the accepted
+  // polish's or warm solve's, else the interior point's classified); any other forgets it.
+  static void remember_active_set(const Problem& qp, Workspace& ws, const Result& res, OcpStatus status) {
+    ws.has_warm = kPolish && status == OcpStatus::kOptimal;
+    if (!ws.has_warm) return;
+    if (!res.polished && !res.warm) polish_classify(qp, ws);
+    for (int j = 0; j < NG; ++j) {
+      ws.warm_g_active[j] = ws.g_active[j];
+      ws.warm_lamg[j] = ws.lamg_base[j];
+    }
+    for (int r = 0; r < N * NC + NCN; ++r) {
+      for (int s = 0; s < 2; ++s) {
+        ws.warm_mode[r][s] = ws.rows[r].mode[s];
+        ws.warm_base[r][s] = ws.rows[r].base[s];
+      }
+    }
+  }
+
+  static OcpStatus solve_checked(const Problem& qp, const OcpSettings& settings, Workspace& ws, Result& res) {
     structure(qp, ws);  // (first: every row product, even finish()'s, reads the rows' nonzeros)
     if (!data_valid(qp, ws)) {
       zero_iterate(qp, ws);
@@ -1519,6 +1632,7 @@ struct OcpInteriorPoint {
       finish(qp, ws, res, 0, kOcpInfinity);
       return OcpStatus::kInfeasible;
     }
+    if (kPolish && settings.warm_start && ws.has_warm && warm_solve(qp, settings, ws, res, tol)) return OcpStatus::kOptimal;
     if (!initial_point(qp, ws)) {
       finish(qp, ws, res, 0, kOcpInfinity);
       return OcpStatus::kNumericalFailure;

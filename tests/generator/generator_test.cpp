@@ -80,7 +80,7 @@ TEST(Determinism, StagewiseMethodGivesIdenticalBytes) {
   const std::string& header = first.files().at("dyn_coupled_hp25.h");
   const std::string& source_file = first.files().at("dyn_coupled_hp25.cpp");
   EXPECT_NE(header.find("constexpr bool kStagewiseMethod = true;"), std::string::npos);
-  EXPECT_NE(header.find("constexpr bool kShiftsWarmStart = false;"), std::string::npos) << "no active set to shift";
+  EXPECT_NE(header.find("constexpr bool kShiftsWarmStart = true;"), std::string::npos) << "the rows' active set can shift";
   EXPECT_NE(header.find("ocp::Ocp<kHorizon, kStageStates"), std::string::npos);
   EXPECT_EQ(header.find("qp::DenseQp"), std::string::npos) << "a stage-wise solver carries no condensed QP";
   EXPECT_NE(source_file.find("void assemble_stages(const Input& in, Workspace& ws)"), std::string::npos);

@@ -79,8 +79,8 @@ std::unique_ptr<C> make_case() {
 }
 
 template <class C>
-Status solve(C& c, double tol = 1e-9, int max_iterations = 100) {
-  return ocp_host::ocp::ocp_solve(c.p, ocp_host::ocp::OcpSettings{tol, max_iterations}, c.ws, c.res);
+Status solve(C& c, double tol = 1e-9, int max_iterations = 100, bool warm_start = false, bool shift = false) {
+  return ocp_host::ocp::ocp_solve(c.p, ocp_host::ocp::OcpSettings{tol, max_iterations, warm_start, shift}, c.ws, c.res);
 }
 
 // --- the dense equivalent -----------------------------------------------------------------
@@ -667,7 +667,7 @@ TEST(RiccatiInteriorPoint, FloatSolvesSmallProblem) {
   copy(f->p.fg, c->p.fg);
   std::memcpy(f->p.slack, c->p.slack, sizeof(c->p.slack));
   std::memcpy(f->p.slackN, c->p.slackN, sizeof(c->p.slackN));
-  const auto st = ocp_host_float::ocp::ocp_solve(f->p, ocp_host_float::ocp::OcpSettings{1e-5f, 100}, f->ws, f->res);
+  const auto st = ocp_host_float::ocp::ocp_solve(f->p, ocp_host_float::ocp::OcpSettings{1e-5f, 100, false, false}, f->ws, f->res);
   ASSERT_EQ(st, ocp_host_float::ocp::OcpStatus::kOptimal);
   double err = 0, size = 0;
   for (int k = 0; k <= N; ++k)
@@ -735,6 +735,124 @@ TEST(RiccatiInteriorPoint, LongHorizonConverges) {
   const auto first = c->res;
   ASSERT_EQ(solve(*c), Status::kOptimal);
   expect_same_result<N, NX, NU, 0>(first, c->res);
+}
+
+// --- warm start (see WARM START) ----------------------------------------------------------
+
+// A receding-horizon sequence: each problem's x_0 is the last one's x_1 under its first input plus
+// a disturbance, with input bounds, a tube row on x_0 relaxed by a shared slack, a soft row and a
+// terminal box. Solved warm (the last solve's active set first; shifted or not) and cold in
+// separate workspaces: the warm solves must match Ipopt as the polished cold ones do, and most of
+// them must come from the warm start's active-set solve, without an interior-point iteration.
+void run_receding_horizon(bool shift) {
+  constexpr int N = 30, NX = 4, NU = 2, NC = 4, NCN = 2, NG = 1;
+  auto warm = make_case<DCase<N, NX, NU, NC, NCN, NG>>();
+  Rng rng(91);
+  random_lq(*warm, rng, 1.02, false);
+  input_bounds(*warm, 0.3);
+  for (int k = 0; k < N; ++k) {
+    warm->p.C[k][2][0] = 1;  // tube |x_0| ≤ 0.6, relaxed by g_0
+    warm->p.lower[k][2] = -0.6;
+    warm->p.upper[k][2] = 0.6;
+    warm->p.slack[k][2] = 0;
+    warm->p.C[k][3][1] = 1;  // soft x_1 ≤ 0.5, penalty 3
+    warm->p.upper[k][3] = 0.5;
+    warm->p.penalty[k][3] = 3;
+  }
+  for (int i = 0; i < NCN; ++i) {
+    warm->p.CN[i][i] = 1;
+    warm->p.lowerN[i] = -1;
+    warm->p.upperN[i] = 1;
+  }
+  warm->p.Hg[0] = 20;
+  warm->p.fg[0] = 2;
+  for (int i = 0; i < NX; ++i) warm->p.x0[i] = 1.5 * (i % 2 ? -1 : 1);
+  auto cold = make_case<DCase<N, NX, NU, NC, NCN, NG>>();
+  int warm_solves = 0, fallbacks = 0, active_steps = 0;
+  const int steps = test_instances(40);
+  for (int step = 0; step < steps; ++step) {
+    cold->p = warm->p;
+    ASSERT_EQ(solve(*warm, 1e-9, 100, true, shift), Status::kOptimal) << "step " << step;
+    ASSERT_EQ(solve(*cold), Status::kOptimal) << "step " << step;
+    const std::string what = "step " + std::to_string(step);
+    expect_matches_ipopt(*warm, warm->res.warm || warm->res.polished ? 1e-9 : 1e-6, what.c_str());
+    if (warm->res.warm) {
+      ++warm_solves;
+      EXPECT_EQ(warm->res.iterations, 0) << what;
+      EXPECT_GE(warm->res.warm_rounds, 1) << what;
+      EXPECT_LE(warm->res.primal_residual, 1e-12) << what;
+    } else if (step > 0) {
+      ++fallbacks;
+      EXPECT_GE(warm->res.warm_rounds, 1) << what << ": a kept set was not tried";
+    }
+    if (step == 0) EXPECT_EQ(warm->res.warm_rounds, 0) << "nothing kept before the first solve";
+    // The same optimum as the cold solve (both exact solutions of one active set when polished).
+    for (int k = 0; k < N; ++k)
+      for (int a = 0; a < NU; ++a)
+        EXPECT_NEAR(warm->res.u[k][a], cold->res.u[k][a], warm->res.warm && cold->res.polished ? 1e-9 : 1e-6) << what;
+    for (int k = 0; k < N; ++k)
+      for (int a = 0; a < NU; ++a) active_steps += std::fabs(std::fabs(warm->res.u[k][a]) - 0.3) < 1e-9 && k == 0;
+    // Next problem: x_0 ← x_1 plus a disturbance (the same dynamics and constraints).
+    double x1[NX];
+    for (int i = 0; i < NX; ++i) {
+      x1[i] = warm->p.b[0][i] + 0.05 * rng.uniform();
+      for (int j = 0; j < NX; ++j) x1[i] += warm->p.A[0][i][j] * warm->p.x0[j];
+      for (int a = 0; a < NU; ++a) x1[i] += warm->p.B[0][i][a] * warm->res.u[0][a];
+    }
+    for (int i = 0; i < NX; ++i) warm->p.x0[i] = x1[i];
+  }
+  std::printf("[ receding horizon%s ] %d of %d solves from the warm start, %d fell back to the interior point, "
+              "an input bound active at stage 0 in %d\n", shift ? ", shifted" : "", warm_solves, steps, fallbacks, active_steps);
+  EXPECT_GE(warm_solves, steps / 2) << "the warm start rarely gives the solution";
+  EXPECT_GT(active_steps, 0) << "no input bound active: the sequence does not test active sets";
+}
+
+TEST(RiccatiInteriorPointWarmStart, RecedingHorizonMatchesIpoptAndTheColdSolves) { run_receding_horizon(false); }
+TEST(RiccatiInteriorPointWarmStart, ShiftedSetMatchesIpoptAndTheColdSolves) { run_receding_horizon(true); }
+
+// A kept active set from another problem (the inputs at their other bounds, a soft row added): the corrections
+// or, failing them, the interior point must still give the optimum; and a failed solve forgets
+// the set.
+TEST(RiccatiInteriorPointWarmStart, WrongSetStillGivesTheOptimum) {
+  constexpr int N = 20, NX = 4, NU = 2, NC = 3, NCN = 0, NG = 0;
+  int corrected = 0, fell_back = 0;
+  for (unsigned seed : {11u, 12u, 13u, 14u, 15u, 16u}) {
+    auto c = make_case<DCase<N, NX, NU, NC, NCN, NG>>();
+    Rng rng(seed);
+    random_lq(*c, rng, 1.05);
+    input_bounds(*c, 0.2);
+    for (int k = 0; k < N; ++k) {
+      c->p.r[k][0] = 5;  // pushes u_0 to its lower bound at every stage
+      c->p.r[k][1] = -5;
+    }
+    ASSERT_EQ(solve(*c, 1e-9, 100, true), Status::kOptimal) << "seed " << seed;
+    ASSERT_TRUE(c->ws.has_warm);
+    for (int k = 0; k < N; ++k) {
+      c->p.r[k][0] = -5 + (k % 3);  // now towards the other bounds, some stages inside
+      c->p.r[k][1] = 5 - 2 * (k % 2);
+      c->p.C[k][2][0] = 1;  // and a soft x_0 ≤ 0.4 (x_0 itself may be above it)
+      c->p.upper[k][2] = 0.4;
+      c->p.penalty[k][2] = 1;
+    }
+    ASSERT_EQ(solve(*c, 1e-9, 100, true), Status::kOptimal) << "seed " << seed;
+    EXPECT_GE(c->res.warm_rounds, 1);
+    expect_matches_ipopt(*c, c->res.warm || c->res.polished ? 1e-9 : 1e-6, ("seed " + std::to_string(seed)).c_str());
+    corrected += c->res.warm;
+    fell_back += !c->res.warm;
+  }
+  std::printf("[ wrong set ] %d corrected by the warm start, %d solved by the interior point\n", corrected, fell_back);
+  // A failed solve (infeasible: lower > upper on a hard row) forgets the kept set.
+  auto c = make_case<DCase<N, NX, NU, NC, NCN, NG>>();
+  Rng rng(17);
+  random_lq(*c, rng, 1.0);
+  input_bounds(*c, 0.2);
+  ASSERT_EQ(solve(*c, 1e-9, 100, true), Status::kOptimal);
+  ASSERT_TRUE(c->ws.has_warm);
+  c->p.lower[3][0] = 0.5;
+  c->p.upper[3][0] = 0.1;
+  EXPECT_EQ(solve(*c, 1e-9, 100, true), Status::kInfeasible);
+  EXPECT_FALSE(c->ws.has_warm);
+  EXPECT_EQ(c->res.warm_rounds, 0) << "the infeasible rows are found before any warm attempt";
 }
 
 }  // namespace

@@ -45,7 +45,8 @@ HorizonSweepRow replay(const std::vector<Input>& inputs, int passes, std::vector
   auto sol = std::make_unique<typename T::Solution>();
   typename T::Info info{};
   const typename T::Settings settings = T::default_settings();
-  std::vector<double> best(inputs.size(), 1e300), iterations(inputs.size(), 0);
+  std::vector<double> best(inputs.size(), 1e300), iterations(inputs.size(), 0), warm_rounds(inputs.size(), 0);
+  int warm_solves = 0;
   plans.assign(inputs.size(), {});
   HorizonSweepRow row;
   for (int pass = 0; pass < passes; ++pass) {
@@ -60,6 +61,10 @@ HorizonSweepRow replay(const std::vector<Input>& inputs, int passes, std::vector
       best[k] = std::min(best[k], micros(start, end));
       not_optimal += status != T::Status::kOptimal;
       iterations[k] = info.iterations;
+      if constexpr (T::kStagewiseMethod) {
+        warm_rounds[k] = ws->ocp_result.warm_rounds;
+        if (pass == 0) warm_solves += ws->ocp_result.warm;
+      }
       if (pass == 0) {
         for (int i = 0; i < T::kHorizon; ++i)
           for (int q = 0; q < T::kNumInputs; ++q) plans[k].push_back(static_cast<double>(sol->u[i][q]));
@@ -73,6 +78,10 @@ HorizonSweepRow replay(const std::vector<Input>& inputs, int passes, std::vector
   row.steps = static_cast<int>(inputs.size());
   row.step_us = compute_stats(best);
   row.iterations = compute_stats(iterations);
+  if constexpr (T::kStagewiseMethod) {
+    row.warm_solves = warm_solves;
+    row.warm_rounds = compute_stats(warm_rounds);
+  }
   row.workspace_bytes = sizeof(typename T::Workspace);
   return row;
 }
@@ -111,13 +120,19 @@ std::string horizon_sweep_markdown(const std::vector<HorizonSweepRow>& rows, con
   std::ostringstream out;
   out << "# " << command << "\n\n"
       << "| Hp | method | variant | steps | not optimal | step median µs | p99 µs | p99/median | iterations median / max | "
-         "sizeof(Workspace) KiB | max |Δu| vs condensed |\n"
-      << "| ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
-  char line[512];
+         "warm-start solves | warm active sets median / max | sizeof(Workspace) KiB | max |Δu| vs condensed |\n"
+      << "| ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  char line[512], warm[64], rounds[64];
   for (const auto& r : rows) {
-    std::snprintf(line, sizeof line, "| %d | %s | %s | %d | %d | %.1f | %.1f | %.2f | %.0f / %.0f | %.1f | %.1e |\n", r.horizon,
-                  r.method.c_str(), r.variant.c_str(), r.steps, r.not_optimal, r.step_us.median, r.step_us.p99,
-                  r.step_us.p99 / r.step_us.median, r.iterations.median, r.iterations.max,
+    std::snprintf(warm, sizeof warm, "—");
+    std::snprintf(rounds, sizeof rounds, "—");
+    if (r.warm_solves >= 0) {
+      std::snprintf(warm, sizeof warm, "%d", r.warm_solves);
+      std::snprintf(rounds, sizeof rounds, "%.0f / %.0f", r.warm_rounds.median, r.warm_rounds.max);
+    }
+    std::snprintf(line, sizeof line, "| %d | %s | %s | %d | %d | %.1f | %.1f | %.2f | %.0f / %.0f | %s | %s | %.1f | %.1e |\n",
+                  r.horizon, r.method.c_str(), r.variant.c_str(), r.steps, r.not_optimal, r.step_us.median, r.step_us.p99,
+                  r.step_us.p99 / r.step_us.median, r.iterations.median, r.iterations.max, warm, rounds,
                   static_cast<double>(r.workspace_bytes) / 1024.0, r.max_input_difference);
     out << line;
   }

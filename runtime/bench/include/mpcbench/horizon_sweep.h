@@ -22,6 +22,8 @@ struct HorizonSweepRow {
   Stats step_us;               // solve() per step: each step's fastest of the passes
   Stats iterations;            // active-set changes / interior-point iterations per step
   std::size_t workspace_bytes = 0;
+  int warm_solves = -1;        // stage-wise: steps solved by the warm start's active-set solve (-1: condensed)
+  Stats warm_rounds;           // stage-wise: active sets the warm start tried per step
   double max_input_difference = 0;  // largest |u_i - u_i of the condensed method| over the plans (0 for it)
 };
 
