@@ -254,7 +254,7 @@ struct Input {
 struct Settings {
   Scalar tolerance;    // on the scaled KKT residuals (stationarity, feasibility, complementarity)
   int max_iterations;  // interior-point iterations per QP
-  bool warm_start;     // first solve the previous solve's active set (corrected twice at most), the interior point only if that fails
+  bool warm_start;     // first solve the previous solve's active set (in double; corrected up to 7 times), the interior point only if that fails
   int deadline_changes;  // > 0: deadline mode, at most this many interior-point iterations, then kDeadline
   // with warm_start: move that active set one stage on first (row i of stage k takes stage k + 1's); for one solve() per period
   bool shift_warm_start;
@@ -400,11 +400,17 @@ struct Info {
 //   set. An optimal solve keeps its active set (the polish's modes and multipliers, or the
 //   interior point's classified as above when no polish was accepted). The next solve first
 //   solves the equality-constrained problem on that set, as the polish does (factorisation of
-//   H + ϱG_AᵀG_A, the method of multipliers from the kept multipliers), and corrects the set at
-//   most kWarmCorrections times by the polish's primal-dual rule (negative multipliers leave,
-//   violated sides enter). The first point that passes the KKT tests of TERMINATION is the result
-//   (OcpResult::warm; no interior-point iteration); otherwise the interior point starts from its
-//   central point as without a warm start, the attempt's cost added (OcpResult::warm_rounds). With
+//   H + ϱG_AᵀG_A, the method of multipliers from the kept multipliers). After two of its solves
+//   the multipliers' signs and the sides' values are known well enough: if a side would change by
+//   the polish's primal-dual rule (negative multipliers leave, violated sides enter), the set is
+//   corrected and solved again, at most kWarmCorrections times; if none would, the solve goes on
+//   to rounding level. The point is the result (OcpResult::warm; no interior-point iteration) when
+//   it passes the KKT tests of TERMINATION and still no side would change (the KKT tests alone
+//   pass a wrong-signed multiplier clipped to zero when the dual residual's scale is large).
+//   Otherwise the interior point starts from its central point as without a warm start, the
+//   attempt's cost added (OcpResult::warm_rounds); also as soon as a correction changes more
+//   than 2c + 2 sides after one that changed c: the rule then swings between large sets (tens of
+//   sides on dyn_coupled_hp100's tube rows) instead of converging. With
 //   shift_warm_start the kept set moves one stage on first (row i of stage k takes stage k + 1's;
 //   the last stage and the terminal rows keep theirs), for problems whose stage k is the last
 //   period's stage k + 1. A failed solve forgets the set.
@@ -1601,14 +1607,15 @@ struct OcpInteriorPoint {
 
   // One correction of the active set at a rejected polished point (a primal-dual active-set
   // step): active sides with a negative multiplier leave, violated inactive sides enter, soft
-  // sides move between violated and active by their multiplier and value. False if none changes.
-  static bool polish_correct(const Problem& qp, Workspace& ws, Scalar tol) {
-    bool changed = false;
+  // sides move between violated and active by their multiplier and value. Returns the number of
+  // changes (0: the set stands).
+  static int polish_correct(const Problem& qp, Workspace& ws, Scalar tol) {
+    int changed = 0;
     for (int j = 0; j < NG; ++j) {
       if (ws.g_active[j] ? ws.lamg_base[j] < Scalar(0) : ws.g[j] < -tol) {
         ws.g_active[j] = !ws.g_active[j];
         ws.lamg_base[j] = Scalar(0);
-        changed = true;
+        ++changed;
       }
     }
     for (int k = 0; k <= N; ++k) {
@@ -1634,7 +1641,7 @@ struct OcpInteriorPoint {
           } else if (rw.kind == Kind::kSoft && st.mode[s] == kViolated && c > slackness) {
             st.mode[s] = kActive;
           }
-          changed = changed || st.mode[s] != before;
+          changed += st.mode[s] != before;
         }
       }
     }
@@ -1643,7 +1650,11 @@ struct OcpInteriorPoint {
 
   // The method of multipliers' iterations (see above). With t = 0 (and v = 0 off the violated
   // soft sides), residuals() leaves c(z) of every side in rp and r_d for the multipliers in lam.
-  static bool polish_iterate(const Problem& qp, Workspace& ws, bool early) {
+  // With limit < kPolishIterations it stops after that many solves, *pending set unless it had
+  // already converged, stalled or given up (the caller may go on with another call).
+  static bool polish_iterate(const Problem& qp, Workspace& ws, bool early, int limit = kPolishIterations,
+                             bool* pending = nullptr) {
+    if (pending) *pending = false;
     const Scalar rhog = kPolishPenalty * hessian_scale(qp);  // (the penalty of g_j = 0)
     Scalar last_violation = kOcpInfinity;
     for (int iteration = 0;; ++iteration) {
@@ -1688,7 +1699,10 @@ struct OcpInteriorPoint {
       if (iteration > 0 && violation <= Scalar(10) * kEpsilon * (Scalar(1) + ms.primal_scale) &&
           ms.dual <= Scalar(1000) * kEpsilon * (Scalar(1) + ms.dual_scale))
         return true;
-      if (iteration >= kPolishIterations) return true;
+      if (iteration >= limit) {
+        if (pending) *pending = limit < kPolishIterations;
+        return true;
+      }
       // An active set that cannot be met (the violation stalls): given up, left to the correction.
       // At convergence only if it stalls far from rounding level: one that stalls near it goes
       // on, the multipliers still improving (stopping there left plans 2e-8 off on the
@@ -1831,7 +1845,8 @@ struct OcpInteriorPoint {
   }
 
   // --- warm start (see WARM START) --------------------------------------------------------------
-  static constexpr int kWarmCorrections = 2;  // active-set corrections before the interior point takes over
+  static constexpr int kWarmCorrections = 7;  // active-set corrections before the interior point takes over
+  static constexpr int kWarmSignIterations = 2;  // method-of-multipliers solves before a set is corrected
 
   // The kept active set as the polish's modes and multipliers (moved one stage on with `shift`).
   static void load_warm_set(const Problem& qp, Workspace& ws, bool shift) {
@@ -1863,15 +1878,26 @@ struct OcpInteriorPoint {
   static bool warm_solve(const Problem& qp, const OcpSettings& settings, Workspace& ws, Result& res, Scalar tol) {
     reset_iterate(qp, ws);
     load_warm_set(qp, ws, settings.shift_warm_start);
+    int last_changes = 0;
     for (int round = 0; round <= kWarmCorrections; ++round) {
       res.warm_rounds = round + 1;
-      if (!polish_factorize(qp, ws) || !polish_iterate(qp, ws, false)) return false;
+      if (!polish_factorize(qp, ws)) return false;
+      // Two solves give the set's solution and multipliers well enough for their signs (the
+      // method of multipliers with ϱ = 1e7·scale); a set that changes goes on from there, cheaply.
+      bool pending = false;
+      if (!polish_iterate(qp, ws, false, kWarmSignIterations, &pending)) return false;
+      const int changes = polish_correct(qp, ws, tol);
+      if (changes > 0) {
+        if (round > 0 && changes > 2 * last_changes + 2) return false;  // oscillating (see WARM START)
+        last_changes = changes;
+        continue;
+      }
+      if (pending && !polish_iterate(qp, ws, false)) return false;
       const Measures pm = polish_point(qp, ws);
       if (!pm.finite || !iterate_finite(ws)) return false;
       // Accepted only as the solution of its active set: no side would change (no negative
-      // multiplier, no violated inactive side). The KKT tests alone let a side with a small wrong-
-      // signed multiplier pass, clipped to zero, when the dual residual's scale is large (6.4e-7
-      // off the condensed plans on dyn_coupled_hp100's tube rows).
+      // multiplier, no violated inactive side). Without this test plans 6.4e-7 off the condensed
+      // method's passed on dyn_coupled_hp100's tube rows.
       if (polish_correct(qp, ws, tol)) continue;
       if (!converged(pm, tol)) return false;
       finish(qp, ws, res, 0, pm.dual);

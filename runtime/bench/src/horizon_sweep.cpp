@@ -38,13 +38,20 @@ const mpcgen::sim::ThesisRun& dyn_coupled_corner_run() {
 
 // Replays `inputs` through solver T in closed-loop order (warm start as the loop had it), `passes`
 // times from a reset workspace; each step keeps its fastest time. plans[k] receives step k's plan.
+// `start` selects the stage-wise warm start: the description's (kDescription), none (kCold), or the last active
+// set moved one stage on (kShifted).
+enum class Start { kDescription, kCold, kShifted };
+
 template <class T, class Input>
-HorizonSweepRow replay(const std::vector<Input>& inputs, int passes, std::vector<std::vector<double>>& plans) {
+HorizonSweepRow replay(const std::vector<Input>& inputs, int passes, std::vector<std::vector<double>>& plans,
+                       Start start = Start::kDescription) {
   auto in = std::make_unique<typename T::Input>();
   auto ws = std::make_unique<typename T::Workspace>();
   auto sol = std::make_unique<typename T::Solution>();
   typename T::Info info{};
-  const typename T::Settings settings = T::default_settings();
+  typename T::Settings settings = T::default_settings();
+  if (start == Start::kCold) settings.warm_start = false;
+  if (start == Start::kShifted) settings.warm_start = settings.shift_warm_start = true;
   std::vector<double> best(inputs.size(), 1e300), iterations(inputs.size(), 0), warm_rounds(inputs.size(), 0);
   int warm_solves = 0;
   plans.assign(inputs.size(), {});
@@ -74,6 +81,8 @@ HorizonSweepRow replay(const std::vector<Input>& inputs, int passes, std::vector
   }
   row.variant = T::kName;
   row.method = T::kStagewiseMethod ? "Riccati interior point" : "condensed active set";
+  if (T::kStagewiseMethod && start == Start::kCold) row.method += ", no warm start";
+  if (T::kStagewiseMethod && start == Start::kShifted) row.method += ", shifted warm start";
   row.horizon = T::kHorizon;
   row.steps = static_cast<int>(inputs.size());
   row.step_us = compute_stats(best);
@@ -93,11 +102,14 @@ void sweep_horizon(int passes, double max_time, std::vector<HorizonSweepRow>& ro
                                                     {}, max_time);
   std::vector<std::vector<double>> condensed_plans, stagewise_plans;
   rows.push_back(replay<Condensed>(inputs, passes, condensed_plans));
-  HorizonSweepRow stagewise = replay<Stagewise>(inputs, passes, stagewise_plans);
-  for (std::size_t k = 0; k < inputs.size(); ++k)
-    for (std::size_t v = 0; v < condensed_plans[k].size(); ++v)
-      stagewise.max_input_difference = std::max(stagewise.max_input_difference, std::fabs(condensed_plans[k][v] - stagewise_plans[k][v]));
-  rows.push_back(stagewise);
+  // The stage-wise method as described (its warm start), without a warm start, and shifted.
+  for (const Start start : {Start::kDescription, Start::kCold, Start::kShifted}) {
+    HorizonSweepRow stagewise = replay<Stagewise>(inputs, passes, stagewise_plans, start);
+    for (std::size_t k = 0; k < inputs.size(); ++k)
+      for (std::size_t v = 0; v < condensed_plans[k].size(); ++v)
+        stagewise.max_input_difference = std::max(stagewise.max_input_difference, std::fabs(condensed_plans[k][v] - stagewise_plans[k][v]));
+    rows.push_back(stagewise);
+  }
 }
 
 }  // namespace
@@ -143,7 +155,8 @@ std::string horizon_sweep_markdown(const std::vector<HorizonSweepRow>& rows, con
       if (r.method == method && r.horizon == horizon) return &r;
     return nullptr;
   };
-  for (const char* method : {"condensed active set", "Riccati interior point"}) {
+  for (const char* method : {"condensed active set", "Riccati interior point", "Riccati interior point, no warm start",
+                             "Riccati interior point, shifted warm start"}) {
     for (const auto& [from, to] : {std::pair<int, int>{25, 100}, std::pair<int, int>{100, 200}}) {
       const HorizonSweepRow *a = at(method, from), *b = at(method, to);
       if (!a || !b) continue;
