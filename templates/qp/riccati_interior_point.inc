@@ -1614,9 +1614,10 @@ struct OcpInteriorPoint {
       if (pending && !polish_iterate(qp, ws, false)) return false;
       const Measures pm = polish_point(qp, ws);
       if (!pm.finite || !iterate_finite(ws)) return false;
-      // Accepted only as the solution of its active set: no side would change (no negative
-      // multiplier, no violated inactive side). Without this test plans 6.4e-7 off the condensed
-      // method's passed on dyn_coupled_hp100's tube rows.
+      // Accepted only as the solution of its active set: still no side would change at the
+      // converged point (a guard: the check after two solves caught every wrong set of the
+      // horizon sweep; the KKT tests alone, before that check existed, passed plans 6.4e-7 off
+      // the condensed method's on dyn_coupled_hp100).
       if (polish_correct(qp, ws, tol)) continue;
       if (!converged(pm, tol)) return false;
       finish(qp, ws, res, 0, pm.dual);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <string>
 #include <stdexcept>
 #include <utility>
 
@@ -114,16 +115,18 @@ void sweep_horizon(int passes, double max_time, std::vector<HorizonSweepRow>& ro
 
 }  // namespace
 
-std::vector<HorizonSweepRow> run_horizon_sweep(int passes, double max_time) {
+std::vector<HorizonSweepRow> run_horizon_sweep(int passes, double max_time, int only_horizon) {
   std::vector<HorizonSweepRow> rows;
-  sweep_horizon<dyn_coupled_hp25::Traits, dyn_coupled_hp25_ipm::Traits>(passes, max_time, rows);
-  sweep_horizon<dyn_coupled_hp50::Traits, dyn_coupled_hp50_ipm::Traits>(passes, max_time, rows);
-  sweep_horizon<dyn_coupled_hp100::Traits, dyn_coupled_hp100_ipm::Traits>(passes, max_time, rows);
-  sweep_horizon<dyn_coupled_hp200::Traits, dyn_coupled_hp200_ipm::Traits>(passes, max_time, rows);
+  const auto wanted = [only_horizon](int horizon) { return only_horizon == 0 || only_horizon == horizon; };
+  if (wanted(25)) sweep_horizon<dyn_coupled_hp25::Traits, dyn_coupled_hp25_ipm::Traits>(passes, max_time, rows);
+  if (wanted(50)) sweep_horizon<dyn_coupled_hp50::Traits, dyn_coupled_hp50_ipm::Traits>(passes, max_time, rows);
+  if (wanted(100)) sweep_horizon<dyn_coupled_hp100::Traits, dyn_coupled_hp100_ipm::Traits>(passes, max_time, rows);
+  if (wanted(200)) sweep_horizon<dyn_coupled_hp200::Traits, dyn_coupled_hp200_ipm::Traits>(passes, max_time, rows);
+  if (rows.empty()) throw std::runtime_error("the horizon sweep has Hp = 25, 50, 100 and 200, not " + std::to_string(only_horizon));
   return rows;
 }
 #else
-std::vector<HorizonSweepRow> run_horizon_sweep(int, double) {
+std::vector<HorizonSweepRow> run_horizon_sweep(int, double, int) {
   throw std::runtime_error("this build has no horizon-sweep solvers (runtime/bench/CMakeLists.txt writes them when dyn_coupled_hp25 is built)");
 }
 #endif

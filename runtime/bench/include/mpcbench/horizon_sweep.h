@@ -28,8 +28,11 @@ struct HorizonSweepRow {
 };
 
 // passes >= 1: the closed loop is replayed that many times and each step keeps its fastest time.
-// max_time > 0 shortens the closed loops. Throws std::runtime_error when this build lacks the solvers.
-std::vector<HorizonSweepRow> run_horizon_sweep(int passes, double max_time);
+// max_time > 0 shortens the closed loops; only_horizon > 0 runs that horizon alone. Rows per
+// horizon: the condensed method, then the stage-wise one warm-started as described, without a
+// warm start, and with the shifted warm start. Throws std::runtime_error when this build lacks
+// the solvers or has no such horizon.
+std::vector<HorizonSweepRow> run_horizon_sweep(int passes, double max_time, int only_horizon = 0);
 std::string horizon_sweep_markdown(const std::vector<HorizonSweepRow>& rows, const std::string& command);
 
 }  // namespace mpcbench
