@@ -403,17 +403,18 @@ struct Info {
 //   H + ϱG_AᵀG_A, the method of multipliers from the kept multipliers). After two of its solves
 //   the multipliers' signs and the sides' values are known well enough: if a side would change by
 //   the polish's primal-dual rule (negative multipliers leave, violated sides enter), the set is
-//   corrected and solved again, at most kWarmCorrections times; if none would, the solve goes on
-//   to rounding level. The point is the result (OcpResult::warm; no interior-point iteration) when
-//   it passes the KKT tests of TERMINATION and still no side would change (the KKT tests alone
-//   pass a wrong-signed multiplier clipped to zero when the dual residual's scale is large).
-//   Otherwise the interior point starts from its central point as without a warm start, the
-//   attempt's cost added (OcpResult::warm_rounds); also as soon as a correction changes more
-//   than 2c + 2 sides after one that changed c: the rule then swings between large sets (tens of
-//   sides on dyn_coupled_hp100's tube rows) instead of converging. With
-//   shift_warm_start the kept set moves one stage on first (row i of stage k takes stage k + 1's;
-//   the last stage and the terminal rows keep theirs), for problems whose stage k is the last
-//   period's stage k + 1. A failed solve forgets the set.
+//   corrected and solved again; if none would, the solve goes on to rounding level. The point is
+//   the result (OcpResult::warm; no interior-point iteration) when it passes the KKT tests of
+//   TERMINATION and still no side would change (the KKT tests alone pass a wrong-signed
+//   multiplier clipped to zero when the dual residual's scale is large). Otherwise the interior
+//   point starts from its central point as without a warm start, the attempt's cost added
+//   (OcpResult::warm_rounds sets were tried): after min(kWarmCorrections + 1, max_iterations)
+//   sets, each about an interior-point iteration's work, or as soon as a correction changes more
+//   than 2c + 2 sides after one that changed c (the rule then swings between large sets, tens of
+//   sides on dyn_coupled_hp100's tube rows, instead of converging). With shift_warm_start the
+//   kept set moves one stage on first (row i of stage k takes stage k + 1's; the last stage and
+//   the terminal rows keep theirs), for problems whose stage k is the last period's stage k + 1.
+//   A failed solve forgets the set.
 //
 // STRUCTURE: detected once per solve and skipped in the factorisation, the solves and the
 //   residuals: the zero rows and columns of every A_k and the zero rows of every B_k (the emitted
@@ -1879,7 +1880,10 @@ struct OcpInteriorPoint {
     reset_iterate(qp, ws);
     load_warm_set(qp, ws, settings.shift_warm_start);
     int last_changes = 0;
-    for (int round = 0; round <= kWarmCorrections; ++round) {
+    // Each tried set costs about what an interior-point iteration does (one factorisation and a
+    // few solves), so max_iterations (the deadline) bounds their number too.
+    const int sets = settings.max_iterations < kWarmCorrections + 1 ? settings.max_iterations : kWarmCorrections + 1;
+    for (int round = 0; round < sets; ++round) {
       res.warm_rounds = round + 1;
       if (!polish_factorize(qp, ws)) return false;
       // Two solves give the set's solution and multipliers well enough for their signs (the

@@ -168,6 +168,46 @@ TEST(StagewiseDeadline, FallbackHoldsTheInputBoundsAndRates) {
   EXPECT_GE(deadlines, test_instances(40) / 2);
 }
 
+// The warm start (Settings::warm_start): the same QP again is answered by its own active set with
+// no interior-point iteration and the same plan; reset() and warm_start = false leave the
+// interior point alone.
+TEST(StagewiseWarmStart, SameQpAnsweredByItsSetResetAndSettingForgetIt) {
+  using T = dyn_coupled_hp25_ipm::Traits;
+  static T::Workspace ws{};
+  T::Solution first{}, again{};
+  T::Info info{};
+  T::reset(ws);
+  std::mt19937 rng(12);
+  scenario::Knobs knobs;
+  knobs.max_previous_input_offset = 0.005;
+  int compared = 0;
+  for (int trial = 0; trial < test_instances(10); ++trial) {
+    scenario::Builder<T> b;
+    b.build(rng, knobs);
+    T::Settings settings = T::default_settings();
+    ASSERT_TRUE(settings.warm_start) << "examples/thesis/dyn_coupled_hp25.yaml asks for it";
+    T::reset(ws);
+    EXPECT_FALSE(ws.ocp_workspace.has_warm);
+    if (T::solve(b.input, settings, ws, first, info) != T::Status::kOptimal) continue;
+    ++compared;
+    EXPECT_EQ(ws.ocp_result.warm_rounds, 0) << "nothing kept after reset()";
+    EXPECT_GT(info.iterations, 0);
+    ASSERT_TRUE(ws.ocp_workspace.has_warm);
+    ASSERT_EQ(T::solve(b.input, settings, ws, again, info), T::Status::kOptimal);
+    EXPECT_TRUE(ws.ocp_result.warm) << "trial " << trial << ": the QP's own active set did not answer it";
+    EXPECT_EQ(ws.ocp_result.warm_rounds, 1) << "trial " << trial;
+    EXPECT_EQ(info.iterations, 0) << "trial " << trial;
+    for (int i = 0; i < T::kHorizon; ++i)
+      for (int q = 0; q < T::kNumInputs; ++q)
+        EXPECT_NEAR(again.u[i][q], first.u[i][q], 1e-9 * (1 + std::fabs(first.u[i][q]))) << "u_" << i << "[" << q << "]";
+    settings.warm_start = false;
+    ASSERT_EQ(T::solve(b.input, settings, ws, again, info), T::Status::kOptimal);
+    EXPECT_EQ(ws.ocp_result.warm_rounds, 0) << "warm_start = false tried the kept set";
+    EXPECT_GT(info.iterations, 0);
+  }
+  EXPECT_GE(compared, test_instances(10) / 2);
+}
+
 // Bad input is refused before the QP; a hard rate row the previous input cannot meet within the
 // input bounds leaves an infeasible QP, which must not be reported optimal.
 TEST(StagewiseStatus, BadInputAndInfeasibleRows) {
