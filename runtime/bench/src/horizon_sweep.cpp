@@ -5,8 +5,8 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
-#include <string>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "mpcbench/bench_driver.h"
