@@ -10,14 +10,18 @@
 #include <vector>
 
 #include "mpcbench/horizon_sweep.h"
+#include "test_instances.h"
 
 namespace mpcbench {
 namespace {
 
 TEST(HorizonSweep, StagewisePlansAtHp100MatchTheCondensedMethodWarmColdAndShifted) {
+  // The whole corner (966 steps); under the sanitizer step (MPCGEN_TEST_INSTANCE_DIVISOR) its
+  // first 3 s (300 steps, a tenth of them still left to the interior point by the warm start).
+  const bool reduced = test_instances(100) < 100;
   std::vector<HorizonSweepRow> rows;
   try {
-    rows = run_horizon_sweep(1, 0.0, 100);
+    rows = run_horizon_sweep(1, reduced ? 3.0 : 0.0, 100);
   } catch (const std::runtime_error& e) {
     GTEST_SKIP() << e.what();
   }
@@ -27,7 +31,7 @@ TEST(HorizonSweep, StagewisePlansAtHp100MatchTheCondensedMethodWarmColdAndShifte
     std::printf("[ %s ] %d steps, %d from the warm start, max |du| against the condensed plans %.1e\n", r.method.c_str(),
                 r.steps, r.warm_solves, r.max_input_difference);
     EXPECT_EQ(r.horizon, 100);
-    EXPECT_GT(r.steps, 500) << r.method;
+    EXPECT_GT(r.steps, reduced ? 200 : 500) << r.method;
     EXPECT_EQ(r.not_optimal, 0) << r.method;
     EXPECT_LE(r.max_input_difference, 5e-9) << r.method << ": plans off the condensed method's";
   }
