@@ -133,7 +133,7 @@
 //   sides on dyn_coupled_hp100's tube rows, instead of converging). With shift_warm_start the
 //   kept set moves one stage on first (row i of stage k takes stage k + 1's; the last stage and
 //   the terminal rows keep theirs), for problems whose stage k is the last period's stage k + 1.
-//   A failed solve forgets the set.
+//   A failed solve forgets the set, and so does a solve without warm_start.
 //
 // STRUCTURE: detected once per solve and skipped in the factorisation, the solves and the
 //   residuals: the zero rows and columns of every A_k and the zero rows of every B_k (the emitted
@@ -1560,7 +1560,7 @@ struct OcpInteriorPoint {
     res.warm = false;
     res.warm_rounds = 0;
     const OcpStatus status = solve_checked(qp, settings, ws, res);
-    remember_active_set(qp, ws, res, status);
+    remember_active_set(qp, settings, ws, res, status);
     return status;
   }
 
@@ -1631,10 +1631,12 @@ struct OcpInteriorPoint {
     return false;
   }
 
-  // After a solve: an optimal one keeps its active set for the next warm start (the accepted
-  // polish's or warm solve's, else the interior point's classified); any other forgets it.
-  static void remember_active_set(const Problem& qp, Workspace& ws, const Result& res, OcpStatus status) {
-    ws.has_warm = kPolish && status == OcpStatus::kOptimal;
+  // After a solve with warm_start: an optimal one keeps its active set for the next warm start
+  // (the accepted polish's or warm solve's, else the interior point's classified); any other
+  // solve forgets it (without warm_start nothing is kept: the copy would be work for nothing).
+  static void remember_active_set(const Problem& qp, const OcpSettings& settings, Workspace& ws, const Result& res,
+                                  OcpStatus status) {
+    ws.has_warm = kPolish && settings.warm_start && status == OcpStatus::kOptimal;
     if (!ws.has_warm) return;
     if (!res.polished && !res.warm) polish_classify(qp, ws);
     for (int j = 0; j < NG; ++j) {

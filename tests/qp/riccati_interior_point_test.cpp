@@ -790,8 +790,7 @@ void run_receding_horizon(bool shift) {
     for (int k = 0; k < N; ++k)
       for (int a = 0; a < NU; ++a)
         EXPECT_NEAR(warm->res.u[k][a], cold->res.u[k][a], warm->res.warm && cold->res.polished ? 1e-9 : 1e-6) << what;
-    for (int k = 0; k < N; ++k)
-      for (int a = 0; a < NU; ++a) active_steps += std::fabs(std::fabs(warm->res.u[k][a]) - 0.3) < 1e-9 && k == 0;
+    for (int a = 0; a < NU; ++a) active_steps += std::fabs(std::fabs(warm->res.u[0][a]) - 0.3) < 1e-9;
     // Next problem: x_0 ← x_1 plus a disturbance (the same dynamics and constraints).
     double x1[NX];
     for (int i = 0; i < NX; ++i) {
@@ -810,9 +809,9 @@ void run_receding_horizon(bool shift) {
 TEST(RiccatiInteriorPointWarmStart, RecedingHorizonMatchesIpoptAndTheColdSolves) { run_receding_horizon(false); }
 TEST(RiccatiInteriorPointWarmStart, ShiftedSetMatchesIpoptAndTheColdSolves) { run_receding_horizon(true); }
 
-// A kept active set from another problem (the inputs at their other bounds, a soft row added): the corrections
-// or, failing them, the interior point must still give the optimum; and a failed solve forgets
-// the set.
+// A kept active set from another problem (the inputs at their other bounds, a soft row added):
+// the corrections or, failing them, the interior point must still give the optimum; and a failed
+// solve forgets the set.
 TEST(RiccatiInteriorPointWarmStart, WrongSetStillGivesTheOptimum) {
   constexpr int N = 20, NX = 4, NU = 2, NC = 3, NCN = 0, NG = 0;
   int corrected = 0, fell_back = 0;

@@ -39,8 +39,8 @@ const mpcgen::sim::ThesisRun& dyn_coupled_corner_run() {
 
 // Replays `inputs` through solver T in closed-loop order (warm start as the loop had it), `passes`
 // times from a reset workspace; each step keeps its fastest time. plans[k] receives step k's plan.
-// `start` selects the stage-wise warm start: the description's (kDescription), none (kCold), or the last active
-// set moved one stage on (kShifted).
+// `start` selects the stage-wise warm start: the description's (kDescription), none (kCold), or
+// the last active set moved one stage on (kShifted).
 enum class Start { kDescription, kCold, kShifted };
 
 template <class T, class Input>
@@ -153,17 +153,19 @@ std::string horizon_sweep_markdown(const std::vector<HorizonSweepRow>& rows, con
   }
   // Each method's growth from Hp = 25 to 100 (the measure of linear scaling: x4 for a
   // linear method) and from 100 to 200.
-  const auto at = [&rows](const char* method, int horizon) -> const HorizonSweepRow* {
+  const auto at = [&rows](const std::string& method, int horizon) -> const HorizonSweepRow* {
     for (const auto& r : rows)
       if (r.method == method && r.horizon == horizon) return &r;
     return nullptr;
   };
-  for (const char* method : {"condensed active set", "Riccati interior point", "Riccati interior point, no warm start",
-                             "Riccati interior point, shifted warm start"}) {
+  std::vector<std::string> methods;  // in the order the rows have them
+  for (const auto& r : rows)
+    if (std::find(methods.begin(), methods.end(), r.method) == methods.end()) methods.push_back(r.method);
+  for (const std::string& method : methods) {
     for (const auto& [from, to] : {std::pair<int, int>{25, 100}, std::pair<int, int>{100, 200}}) {
       const HorizonSweepRow *a = at(method, from), *b = at(method, to);
       if (!a || !b) continue;
-      std::snprintf(line, sizeof line, "\n%s, Hp = %d -> %d: step median x%.2f, workspace x%.2f", method, from, to,
+      std::snprintf(line, sizeof line, "\n%s, Hp = %d -> %d: step median x%.2f, workspace x%.2f", method.c_str(), from, to,
                     b->step_us.median / a->step_us.median,
                     static_cast<double>(b->workspace_bytes) / static_cast<double>(a->workspace_bytes));
       out << line;
