@@ -74,6 +74,10 @@
 //     3. predictor (affine) step: r_c = tλ; α_aff = largest step in [0, 1] keeping t, λ ≥ 0;
 //        μ_aff = (t + α_aff Δt)ᵀ(λ + α_aff Δλ)/m, centring σ = (μ_aff/μ)³;
 //     4. corrector: r_c = tλ + Δt_affΔλ_aff − σμ, same factorisation;
+//     4a. if the primal and dual tests below hold and the corrector's step (5.) would raise μ,
+//        it is replaced by the centring step
+//        r_c = tλ − σμ without the second-order term (Mehrotra's heuristic can stall or cycle when
+//        the predictor is blocked early: Cartis 2009; Salahi, Peng & Terlaky 2007 safeguard σ);
 //     5. one step length α = min(1, τ·α_max), τ = max(0.998, 1 − μ) (0.998 with equality rows),
 //        for primal and dual alike.
 //   Start (Mehrotra's heuristic): z = 0, y = 0, t = λ = 1, g = v = 1; one affine full step; then
@@ -566,9 +570,11 @@ struct OcpInteriorPoint {
     ms.finite = finite(ms.primal) && finite(ms.dual) && finite(ms.mu) && finite(ms.farkas) && finite(ms.farkas_gap);
     return ms;
   }
+  static bool feasible(const Measures& ms, Scalar tol) {  // the primal and dual tests of TERMINATION
+    return ms.primal <= tol * (Scalar(1) + ms.primal_scale) && ms.dual <= tol * (Scalar(1) + ms.dual_scale);
+  }
   static bool converged(const Measures& ms, Scalar tol) {
-    return ms.primal <= tol * (Scalar(1) + ms.primal_scale) && ms.dual <= tol * (Scalar(1) + ms.dual_scale) &&
-           ms.gap_sum <= tol * (Scalar(1) + abs(ms.objective));
+    return feasible(ms, tol) && ms.gap_sum <= tol * (Scalar(1) + abs(ms.objective));
   }
   static bool infeasible(const Measures& ms, Scalar tol) {
     return ms.primal > tol * (Scalar(1) + ms.primal_scale) && ms.farkas_gap > Scalar(0) &&
@@ -947,13 +953,13 @@ struct OcpInteriorPoint {
     return {sig, -(rw.penalty - st.lam[s] - st.lamv[s]) - w_s - w_v, sig + sig_v};
   }
 
-  // The complementarity right-hand sides r_c = tλ (predictor) or tλ + ΔtΔλ − σμ (corrector, with
-  // the predictor's step still in the step arrays), and the linear terms of the LQ system,
-  // r_d + Gᵀw (rows eliminated), and of g.
+  // The complementarity right-hand sides r_c = tλ − σμ (predictor with σμ = 0, or the centring
+  // step) or tλ + ΔtΔλ − σμ (corrector, with the predictor's step still in the step arrays), and
+  // the linear terms of the LQ system, r_d + Gᵀw (rows eliminated), and of g.
   static void linear_terms(const Problem& qp, Workspace& ws, bool corrector, Scalar sigma_mu) {
     Scalar side_sum[Workspace::kNg] = {};  // Σw of the sides of each g_j
     for (int j = 0; j < NG; ++j) {
-      ws.rcg[j] = ws.g[j] * ws.lamg[j] + (corrector ? ws.dg[j] * ws.dlamg[j] - sigma_mu : Scalar(0));
+      ws.rcg[j] = ws.g[j] * ws.lamg[j] + (corrector ? ws.dg[j] * ws.dlamg[j] - sigma_mu : -sigma_mu);
       ws.lin_g[j] = ws.rd_g[j] + ws.rcg[j] / ws.g[j];
     }
     for (int k = 0; k <= N; ++k) {
@@ -968,9 +974,9 @@ struct OcpInteriorPoint {
         Scalar e = Scalar(0);
         for (int s = 0; s < 2; ++s) {
           if (!finite_bound(rw.bound[s])) continue;
-          st.rc[s] = st.t[s] * st.lam[s] + (corrector ? st.dt[s] * st.dlam[s] - sigma_mu : Scalar(0));
+          st.rc[s] = st.t[s] * st.lam[s] + (corrector ? st.dt[s] * st.dlam[s] - sigma_mu : -sigma_mu);
           if (rw.kind == Kind::kSoft)
-            st.rcv[s] = st.v[s] * st.lamv[s] + (corrector ? st.dv[s] * st.dlamv[s] - sigma_mu : Scalar(0));
+            st.rcv[s] = st.v[s] * st.lamv[s] + (corrector ? st.dv[s] * st.dlamv[s] - sigma_mu : -sigma_mu);
           Scalar w = (st.rc[s] + st.lam[s] * st.rp[s]) / st.t[s];
           if (rw.kind == Kind::kSoft) {
             const SoftSide ss = soft_side(rw, st, s);
@@ -1709,7 +1715,8 @@ struct OcpInteriorPoint {
       if (ok) ok = newton_step(qp, ws, false, Scalar(0), alpha_max, ws.pairs == 0);  // predictor (Δy only if final)
       if (ok && ws.pairs > 0) {
         const Scalar ratio = ms.mu > Scalar(0) ? min(trial_mu(qp, ws, alpha_max) / ms.mu, Scalar(1)) : Scalar(0);
-        ok = newton_step(qp, ws, true, ratio * ratio * ratio * ms.mu, alpha_max);  // corrector
+        const Scalar sigma_mu = ratio * ratio * ratio * ms.mu;
+        ok = newton_step(qp, ws, true, sigma_mu, alpha_max);  // corrector
         // Fraction to the boundary 0.998, closer (1 − μ) once μ is small, except with equality
         // rows (see kEqualityRelaxation): both sides of one have slacks within 2ε_eq of zero, so
         // their Σ = λ/t is large from the start, and 1 − μ lets it reach 1e20 and more in one step;
@@ -1717,6 +1724,16 @@ struct OcpInteriorPoint {
         // equalities and bounds) then leave P indefinite in Qe − SeᵀRe⁻¹Se.
         const Scalar tau = ws.has_equality ? kFractionToBoundary : max(kFractionToBoundary, Scalar(1) - ms.mu);
         alpha = min(Scalar(1), tau * alpha_max);
+        // A corrector that would raise μ once the primal and dual tests hold: the predictor was
+        // blocked early and its second-order term ΔtΔλ, that of a full step, is far off;
+        // Mehrotra's method can cycle on it (seen on axis_jerk_hp40's moves: μ up tenfold every
+        // fourth iteration, for 2000 iterations). The step is then the centring step alone,
+        // r_c = tλ − σμ (see Iteration, 4a). (Not before: there μ may rise as the residuals
+        // fall, and on an infeasible problem the multipliers must grow for the certificate.)
+        if (ok && feasible(ms, tol) && trial_mu(qp, ws, alpha) > ms.mu) {
+          ok = newton_step(qp, ws, false, sigma_mu, alpha_max);
+          alpha = min(Scalar(1), tau * alpha_max);
+        }
       }
       if (!ok) {
         if (converged_at >= 0) return OcpStatus::kOptimal;
