@@ -105,7 +105,9 @@ add_library(mpcgen_bench STATIC
   src/nmpc_solver.cpp
   src/stress.cpp
   src/stress_run.cpp
+  src/method_replay.cpp
   src/horizon_sweep.cpp
+  src/axis_methods.cpp
   $<TARGET_OBJECTS:mpcgen_bench_variants>
   ${CMAKE_CURRENT_BINARY_DIR}/bench_registry.cpp
 )
@@ -148,6 +150,15 @@ if(TARGET mpcgen_solver_dyn_coupled_hp25)
       target_link_libraries(mpcgen_bench PUBLIC mpcbench_solver_${name})
     endforeach()
   endforeach()
+endif()
+# The axis tracker's stage-wise twin (src/axis_methods.cpp): its description with the other QP method.
+if(TARGET mpcgen_solver_axis_jerk_hp40)
+  mpcgen_description_variant(${CMAKE_CURRENT_BINARY_DIR}/axis_methods/axis_jerk_hp40_ipm.yaml
+                             FROM ${PROJECT_SOURCE_DIR}/examples/tracker/axis_jerk_hp40.yaml NAME axis_jerk_hp40_ipm
+                             METHOD riccati_interior_point)
+  mpcgen_add_solver(mpcbench_solver_axis_jerk_hp40_ipm DESCRIPTION ${CMAKE_CURRENT_BINARY_DIR}/axis_methods/axis_jerk_hp40_ipm.yaml)
+  target_compile_options(mpcbench_solver_axis_jerk_hp40_ipm PRIVATE -Wall -Wextra -Werror -Wshadow -fno-exceptions -fno-rtti)
+  target_link_libraries(mpcgen_bench PUBLIC mpcbench_solver_axis_jerk_hp40_ipm)
 endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
 target_compile_definitions(mpcgen_bench PRIVATE

@@ -19,6 +19,7 @@
 
 #include "mpcbench/bench_driver.h"
 #include "mpcbench/calibration.h"
+#include "mpcbench/axis_methods.h"
 #include "mpcbench/horizon_sweep.h"
 #include "mpcgen/sim/sweep/sweep_job.h"
 #include "mpcbench/stress_run.h"
@@ -174,14 +175,23 @@ int main(int argc, char** argv) {
   int sweep_passes = 3;
   auto* sweep_option = app.add_flag("--horizon-sweep", horizon_sweep,
                                     "dyn_coupled at Hp = 25, 50, 100, 200 with both QP methods (docs/benchmarks.md)");
-  app.add_option("--sweep-passes", sweep_passes, "with --horizon-sweep: replays of each closed loop (each step keeps its fastest)")
-      ->check(CLI::PositiveNumber)
-      ->needs(sweep_option);
+  bool axis_methods = false;
+  app.add_flag("--axis-methods", axis_methods,
+                                   "the axis tracker's point-to-point moves with both QP methods, warm and cold (docs/benchmarks.md)")
+                          ->excludes(sweep_option);
+  app.add_option("--sweep-passes", sweep_passes,
+                 "with --horizon-sweep or --axis-methods: replays of each run (each step keeps its fastest)")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
-  if (horizon_sweep) {
+  if (app.count("--sweep-passes") > 0 && !horizon_sweep && !axis_methods) {
+    std::cerr << "mpcbench: --sweep-passes needs --horizon-sweep or --axis-methods\n";
+    return 1;
+  }
+  if (horizon_sweep || axis_methods) {
     try {
-      const auto rows = run_horizon_sweep(sweep_passes, max_time);
-      const std::string report = horizon_sweep_markdown(rows, command_line(argc, argv));
+      const auto rows = horizon_sweep ? run_horizon_sweep(sweep_passes, max_time) : run_axis_methods(sweep_passes, max_time);
+      const std::string report = horizon_sweep ? horizon_sweep_markdown(rows, command_line(argc, argv))
+                                               : method_rows_markdown(rows, command_line(argc, argv));
       std::cout << report;
       if (!markdown_file.empty()) mpcgen::sim::sweep::write_file_atomically(markdown_file, report);
       int not_optimal = 0;

@@ -19,7 +19,7 @@ TEST(HorizonSweep, StagewisePlansAtHp100MatchTheCondensedMethodWarmColdAndShifte
   // The whole corner (966 steps); under the sanitizer step (MPCGEN_TEST_INSTANCE_DIVISOR) its
   // first 3 s (300 steps, a tenth of them still left to the interior point by the warm start).
   const bool reduced = test_instances(100) < 100;
-  std::vector<HorizonSweepRow> rows;
+  std::vector<MethodRow> rows;
   try {
     rows = run_horizon_sweep(1, reduced ? 3.0 : 0.0, 100);
   } catch (const std::runtime_error& e) {

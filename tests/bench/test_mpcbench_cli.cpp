@@ -196,6 +196,23 @@ TEST(MpcbenchCli, StressFlagsAreValidated) {
   EXPECT_NE(unknown.out.find("--variant: unknown solver 'no_such_solver'"), std::string::npos) << unknown.out;
 }
 
+// The method comparisons run one at a time, and their passes need one of them.
+TEST(MpcbenchCli, MethodComparisonFlagsAreValidated) {
+  const Result both = run("--axis-methods --horizon-sweep");
+  EXPECT_NE(both.code, 0);
+  EXPECT_NE(both.out.find("excludes"), std::string::npos) << both.out;
+  const Result passes_alone = run("--sweep-passes 2");
+  EXPECT_NE(passes_alone.code, 0);
+  EXPECT_NE(passes_alone.out.find("--sweep-passes needs --horizon-sweep or --axis-methods"), std::string::npos) << passes_alone.out;
+  const Result zero = run("--axis-methods --sweep-passes 0");
+  EXPECT_NE(zero.code, 0);
+  EXPECT_NE(zero.out.find("--sweep-passes"), std::string::npos) << zero.out;
+  const Result axis = run("--axis-methods --sweep-passes 1 --max-time 2");
+  ASSERT_EQ(axis.code, 0) << axis.out;
+  EXPECT_NE(axis.out.find("| 40 | Riccati interior point, cold (reset every step) | axis_jerk_hp40_ipm | 40 | 0 |"), std::string::npos)
+      << axis.out;
+}
+
 // --shift-warm-start overrides the description's choice for the warm replay, and takes on or off only.
 TEST(MpcbenchCli, ShiftWarmStartIsOnOrOff) {
   const Result off = run("--variant axis_jerk_hp40 --max-time 1 --no-ipopt --no-footprint --shift-warm-start off");

@@ -5,34 +5,21 @@
 // stage-wise Riccati interior-point method of examples/long_horizon/).
 #pragma once
 
-#include <cstddef>
 #include <string>
 #include <vector>
 
-#include "mpcbench/report.h"
+#include "mpcbench/method_replay.h"
 
 namespace mpcbench {
-
-struct HorizonSweepRow {
-  std::string variant;
-  std::string method;          // "condensed active set" / "Riccati interior point"
-  int horizon = 0;
-  int steps = 0;               // closed-loop steps replayed
-  int not_optimal = 0;
-  Stats step_us;               // solve() per step: each step's fastest of the passes
-  Stats iterations;            // active-set changes / interior-point iterations per step
-  std::size_t workspace_bytes = 0;
-  int warm_solves = -1;        // stage-wise: steps solved by the warm start's active-set solve (-1: condensed)
-  Stats warm_rounds;           // stage-wise: active sets the warm start tried per step
-  double max_input_difference = 0;  // largest |u_i - u_i of the condensed method| over the plans (0 for it)
-};
 
 // passes >= 1: the closed loop is replayed that many times and each step keeps its fastest time.
 // max_time > 0 shortens the closed loops; only_horizon > 0 runs that horizon alone. Rows per
 // horizon: the condensed method, then the stage-wise one warm-started as described, without a
 // warm start, and with the shifted warm start. Throws std::runtime_error when this build lacks
 // the solvers or has no such horizon.
-std::vector<HorizonSweepRow> run_horizon_sweep(int passes, double max_time, int only_horizon = 0);
-std::string horizon_sweep_markdown(const std::vector<HorizonSweepRow>& rows, const std::string& command);
+std::vector<MethodRow> run_horizon_sweep(int passes, double max_time, int only_horizon = 0);
+// method_rows_markdown's table, then each method's growth in step median and workspace from
+// Hp = 25 to 100 and from 100 to 200.
+std::string horizon_sweep_markdown(const std::vector<MethodRow>& rows, const std::string& command);
 
 }  // namespace mpcbench
