@@ -389,6 +389,9 @@ struct Info {
 //   solve with the Riccati factorisation of H + ϱG_AᵀG_A (factorised once), z ← argmin of the
 //   augmented Lagrangian, λ ← λ − ϱc_A(z), until c_A and r_d are at rounding level (at most 8;
 //   given up when c_A stops shrinking, at convergence only while c_A is above 1e-8 relative).
+//   The multipliers carry about ϱ·(the rounding of c_A), above the dual tolerance where curvature
+//   lies far below the scale (R = 0 and a small input-change weight): a point that fails the dual
+//   test alone is solved again on the same set with ϱ/100 (one more factorisation).
 //   The polished point (t = max(c, 0), multipliers clipped to their sign) is accepted only if the
 //   KKT tests above hold at it and its KKT error is below the interior point's; else one
 //   active-set correction (sides with λ < 0 leave, violated sides enter) and another try, twice at
@@ -409,8 +412,9 @@ struct Info {
 //   the polish's primal-dual rule (negative multipliers leave, violated sides enter), the set is
 //   corrected and solved again; if none would, the solve goes on to rounding level. The point is
 //   the result (OcpResult::warm; no interior-point iteration) when it passes the KKT tests of
-//   TERMINATION and still no side would change (the KKT tests alone pass a wrong-signed
-//   multiplier clipped to zero when the dual residual's scale is large). Otherwise the interior
+//   TERMINATION (after POLISH's retry with ϱ/100 if the dual test alone fails) and still no side
+//   would change (the KKT tests alone pass a wrong-signed multiplier clipped to zero when the
+//   dual residual's scale is large). Otherwise the interior
 //   point starts from its central point as without a warm start, the attempt's cost added
 //   (OcpResult::warm_rounds sets were tried): after min(kWarmCorrections + 1, max_iterations)
 //   sets, each about an interior-point iteration's work, or as soon as a correction changes more
@@ -1580,8 +1584,8 @@ struct OcpInteriorPoint {
 
   // Penalties of the active sides and the factorisation of H + ϱ G_AᵀG_A; the slacks t = 0 (and
   // v = 0 off the violated soft sides) so that residuals() leaves c(z) in rp.
-  static bool polish_factorize(const Problem& qp, Workspace& ws) {
-    const Scalar rho0 = kPolishPenalty * hessian_scale(qp);
+  static bool polish_factorize(const Problem& qp, Workspace& ws, Scalar penalty = kPolishPenalty) {
+    const Scalar rho0 = penalty * hessian_scale(qp);
     for (int j = 0; j < NG; ++j) {
       ws.gdiag[j] = qp.Hg[j] + (ws.g_active[j] ? rho0 : Scalar(0));
       ws.lamg[j] = ws.lamg_base[j];
@@ -1655,14 +1659,32 @@ struct OcpInteriorPoint {
     return changed;
   }
 
+  // The method of multipliers' multipliers carry about ϱ·(the rounding of c_A): with ϱ = 1e7·scale
+  // and curvature far below the scale (axis_jerk_hp40: R = 0, a snap-change weight of 1e-4 against
+  // a terminal weight of 1000) that alone fails the dual test while c_A is at rounding level. Such
+  // a point (only the dual test fails) is solved again on the same set with ϱ·kPenaltyDrop, one
+  // more factorisation; returns its measures (not finite if that solve failed), else pm.
+  static constexpr Scalar kPenaltyDrop = Scalar(1e-2);
+  static Measures retry_dual_limited(const Problem& qp, Workspace& ws, const Measures& pm, Scalar tol) {
+    if (!pm.finite || !(primal_and_gap_hold(pm, tol) && !(pm.dual <= tol * (Scalar(1) + pm.dual_scale)))) return pm;
+    const Scalar penalty = kPolishPenalty * kPenaltyDrop;
+    if (polish_factorize(qp, ws, penalty) && polish_iterate(qp, ws, false, kPolishIterations, nullptr, penalty)) return polish_point(qp, ws);
+    Measures failed;
+    failed.finite = false;
+    return failed;
+  }
+  static bool primal_and_gap_hold(const Measures& ms, Scalar tol) {
+    return ms.primal <= tol * (Scalar(1) + ms.primal_scale) && ms.gap_sum <= tol * (Scalar(1) + abs(ms.objective));
+  }
+
   // The method of multipliers' iterations (see above). With t = 0 (and v = 0 off the violated
   // soft sides), residuals() leaves c(z) of every side in rp and r_d for the multipliers in lam.
   // With limit < kPolishIterations it stops after that many solves, *pending set unless it had
   // already converged, stalled or given up (the caller may go on with another call).
   static bool polish_iterate(const Problem& qp, Workspace& ws, bool early, int limit = kPolishIterations,
-                             bool* pending = nullptr) {
+                             bool* pending = nullptr, Scalar penalty = kPolishPenalty) {
     if (pending) *pending = false;
-    const Scalar rhog = kPolishPenalty * hessian_scale(qp);  // (the penalty of g_j = 0)
+    const Scalar rhog = penalty * hessian_scale(qp);  // (the penalty of g_j = 0; polish_factorize's)
     Scalar last_violation = kOcpInfinity;
     for (int iteration = 0;; ++iteration) {
       const Measures ms = residuals(qp, ws);
@@ -1910,8 +1932,9 @@ struct OcpInteriorPoint {
       // horizon sweep; the KKT tests alone, before that check existed, passed plans 6.4e-7 off
       // the condensed method's on dyn_coupled_hp100).
       if (polish_correct(qp, ws, tol)) continue;
-      if (!converged(pm, tol)) return false;
-      finish(qp, ws, res, 0, pm.dual);
+      const Measures retried = retry_dual_limited(qp, ws, pm, tol);
+      if (!retried.finite || !converged(retried, tol)) return false;
+      finish(qp, ws, res, 0, retried.dual);
       res.warm = true;
       return true;
     }
@@ -2034,7 +2057,8 @@ struct OcpInteriorPoint {
     save(qp, ws, true);
     polish_classify(qp, ws);
     for (int round = 0; polish_factorize(qp, ws) && polish_iterate(qp, ws, early); ++round) {
-      const Measures pm = polish_point(qp, ws);
+      Measures pm = polish_point(qp, ws);
+      if (!early) pm = retry_dual_limited(qp, ws, pm, tol);
       if (pm.finite && iterate_finite(ws) && converged(pm, tol) && kkt_error(pm) < kkt_error(ms)) {
         finish(qp, ws, res, iteration, pm.dual);
         res.polished = true;

@@ -1,7 +1,8 @@
 // The axis tracker's point-to-point moves through both QP methods (mpcbench/axis_methods.h),
 // warm and cold: every step is solved optimally, with the condensed method's objective.
 // The stage-wise method's Mehrotra corrector used to cycle on four of these QPs (μ up tenfold
-// every fourth iteration once the residuals held) until max_iterations (2000).
+// every fourth iteration once the residuals held) until max_iterations (2000), and its polish
+// failed on a quarter of them (see below).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -34,6 +35,11 @@ TEST(AxisMethods, BothMethodsSolveEveryMoveWarmAndColdWithTheSameObjective) {
   for (const int i : {2, 3}) {
     EXPECT_EQ(rows[i].variant, "axis_jerk_hp40_ipm");
     EXPECT_LE(rows[i].iterations.max, 50.0) << rows[i].method << ": the interior point should not take long on these";
+    // Most answers are an active set's solution (warm start or polish), at rounding level: with
+    // the polish's penalty of 1e7·scale alone its multipliers' rounding failed the dual test on a
+    // quarter of the cold solves (453 of 600 polished, 425 warm answers; 551 and 580 with the
+    // retry at a hundredth of it).
+    EXPECT_GE(rows[i].active_set_solves, 540) << rows[i].method;
   }
   EXPECT_EQ(rows[3].warm_solves, 0) << "a reset workspace has no active set to start from";
 }

@@ -737,6 +737,43 @@ TEST(RiccatiInteriorPoint, LongHorizonConverges) {
   expect_same_result<N, NX, NU, 0>(first, c->res);
 }
 
+// A jerk-limited axis (position, velocity, acceleration, jerk; snap input) moving 3 m from rest:
+// the velocity, acceleration and jerk bounds become active together along the move, and the
+// curvature spans seven decades (terminal weight 2000, snap weight 2e-4).
+TEST(RiccatiInteriorPoint, StiffAxisMoveMatchesIpopt) {
+  constexpr int N = 40, NX = 4, NU = 1, NC = 4;
+  const double ts = 0.05, target = 3.0;
+  auto c = make_case<DCase<N, NX, NU, NC, 0, 0>>();
+  auto& p = c->p;
+  const double q_diag[NX] = {200, 2, 0.2, 0.02}, limits[NX] = {0, 2, 4, 20};
+  for (int k = 0; k <= N; ++k) {
+    for (int i = 0; i < NX; ++i) {
+      p.Q[k][i][i] = (k == N ? 10 : 1) * q_diag[i];
+      p.q[k][i] = i == 0 ? -p.Q[k][0][0] * target : 0.0;
+    }
+    if (k == N) break;
+    // The chain's exact discretisation: x_{k+1} = exp(A ts) x_k + (∫ exp(A s) ds B) u_k.
+    const double f[NX] = {1, ts, ts * ts / 2, ts * ts * ts / 6};
+    for (int i = 0; i < NX; ++i) {
+      for (int j = i; j < NX; ++j) p.A[k][i][j] = f[j - i];
+      p.B[k][i][0] = f[NX - 1 - i] * ts / (NX - i);
+    }
+    p.R[k][0][0] = 2e-4;
+    for (int i = 1; i < NX; ++i) {  // |v| <= 2, |a| <= 4, |j| <= 20
+      p.C[k][i][i] = 1;
+      p.lower[k][i] = -limits[i];
+      p.upper[k][i] = limits[i];
+    }
+    p.D[k][0][0] = 1;  // |snap| <= 200
+    p.lower[k][0] = -200;
+    p.upper[k][0] = 200;
+  }
+  ASSERT_EQ(solve(*c), Status::kOptimal);
+  report(c->res.polished ? "stiff axis move, polished" : "stiff axis move, not polished", c->res.iterations);
+  EXPECT_LE(c->res.iterations, 30);
+  expect_matches_ipopt(*c, 1e-7);
+}
+
 // --- warm start (see WARM START) ----------------------------------------------------------
 
 // A receding-horizon sequence: each problem's x_0 is the last one's x_1 under its first input plus

@@ -27,6 +27,8 @@ struct MethodRow {
   Stats iterations;            // active-set changes / interior-point iterations per step
   std::size_t workspace_bytes = 0;
   int warm_solves = -1;        // stage-wise: steps solved by the warm start's active-set solve (-1: condensed)
+  int active_set_solves = -1;  // stage-wise: steps answered by an active set's solution, the warm start's
+                               // or the polish's (the rest: the interior point's iterate; -1: condensed)
   Stats warm_rounds;           // stage-wise: active sets the warm start tried per step
   double max_input_difference = 0;      // largest |u_i - u_i of the condensed plan| over the steps
   double max_objective_difference = 0;  // largest |J - J of the condensed plan| / (1 + |J|) over the steps
@@ -55,7 +57,7 @@ MethodRow replay(const std::vector<Input>& inputs, int passes, Replayed& solved,
   if (start == Start::kNoWarmStart) settings.warm_start = false;
   if (start == Start::kShifted) settings.warm_start = settings.shift_warm_start = true;
   std::vector<double> best(inputs.size(), 1e300), iterations(inputs.size(), 0), warm_rounds(inputs.size(), 0);
-  int warm_solves = 0;
+  int warm_solves = 0, active_set_solves = 0;
   solved.plans.assign(inputs.size(), {});
   solved.objectives.assign(inputs.size(), 0.0);
   MethodRow row;
@@ -74,7 +76,10 @@ MethodRow replay(const std::vector<Input>& inputs, int passes, Replayed& solved,
       iterations[k] = info.iterations;
       if constexpr (T::kStagewiseMethod) {
         warm_rounds[k] = ws->ocp_result.warm_rounds;
-        if (pass == 0) warm_solves += ws->ocp_result.warm;
+        if (pass == 0) {
+          warm_solves += ws->ocp_result.warm;
+          active_set_solves += ws->ocp_result.warm || ws->ocp_result.polished;
+        }
       }
       if (pass == 0) {
         for (int i = 0; i < T::kHorizon; ++i)
@@ -95,6 +100,7 @@ MethodRow replay(const std::vector<Input>& inputs, int passes, Replayed& solved,
   row.iterations = compute_stats(iterations);
   if constexpr (T::kStagewiseMethod) {
     row.warm_solves = warm_solves;
+    row.active_set_solves = active_set_solves;
     row.warm_rounds = compute_stats(warm_rounds);
   }
   row.workspace_bytes = sizeof(typename T::Workspace);
