@@ -5,6 +5,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -211,6 +212,19 @@ TEST(MpcbenchCli, MethodComparisonFlagsAreValidated) {
   ASSERT_EQ(axis.code, 0) << axis.out;
   EXPECT_NE(axis.out.find("| 40 | Riccati interior point, cold (reset every step) | axis_jerk_hp40_ipm | 40 | 0 |"), std::string::npos)
       << axis.out;
+  // Every line of the table has the header's columns.
+  std::istringstream lines(axis.out);
+  std::string line;
+  long columns = -1;
+  int table_lines = 0;
+  while (std::getline(lines, line)) {
+    if (line.rfind("| ", 0) != 0) continue;
+    const long bars = std::count(line.begin(), line.end(), '|') - std::count(line.begin(), line.end(), '\\');
+    if (columns < 0) columns = bars;
+    EXPECT_EQ(bars, columns) << line;
+    ++table_lines;
+  }
+  EXPECT_EQ(table_lines, 2 + 4) << axis.out;  // header, separator, four rows
 }
 
 // --shift-warm-start overrides the description's choice for the warm replay, and takes on or off only.

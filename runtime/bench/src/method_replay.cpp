@@ -3,14 +3,16 @@
 #include <cstdio>
 #include <sstream>
 
+// (The header's literal bars are escaped, as \|, so that markdown keeps the columns.)
+
 namespace mpcbench {
 
 std::string method_rows_markdown(const std::vector<MethodRow>& rows, const std::string& command) {
   std::ostringstream out;
   out << "# " << command << "\n\n"
       << "| Hp | method | variant | steps | not optimal | step median µs | p99 µs | p99/median | max µs | iterations median / max | "
-         "warm-start solves | warm active sets median / max | active-set answers | sizeof(Workspace) KiB | max |Δu| vs condensed | max |ΔJ|/(1+|J|) |\n"
-      << "| ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+         "warm-start solves | warm active sets median / max | active-set answers | sizeof(Workspace) KiB | max \\|Δu\\| vs condensed | max \\|ΔJ\\|/(1 + \\|J\\|) |\n"
+      << "| ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   char line[512], warm[64], rounds[64], answers[64];
   for (const auto& r : rows) {
     std::snprintf(warm, sizeof warm, "—");
