@@ -356,9 +356,9 @@ struct Info {
 //        μ_aff = (t + α_aff Δt)ᵀ(λ + α_aff Δλ)/m, centring σ = (μ_aff/μ)³;
 //     4. corrector: r_c = tλ + Δt_affΔλ_aff − σμ, same factorisation;
 //     4a. if the primal and dual tests below hold and the corrector's step (5.) would raise μ,
-//        it is replaced by the centring step
-//        r_c = tλ − σμ without the second-order term (Mehrotra's heuristic can stall or cycle when
-//        the predictor is blocked early: Cartis 2009; Salahi, Peng & Terlaky 2007 safeguard σ);
+//        it is replaced by the centring step r_c = tλ − σμ, without the second-order term
+//        (Mehrotra's heuristic can stall or cycle when the predictor is blocked early: Cartis
+//        2009; Salahi, Peng & Terlaky 2007 safeguard it through σ instead);
 //     5. one step length α = min(1, τ·α_max), τ = max(0.998, 1 − μ) (0.998 with equality rows),
 //        for primal and dual alike.
 //   Start (Mehrotra's heuristic): z = 0, y = 0, t = λ = 1, g = v = 1; one affine full step; then
@@ -414,8 +414,8 @@ struct Info {
 //   the result (OcpResult::warm; no interior-point iteration) when it passes the KKT tests of
 //   TERMINATION (after POLISH's retry with ϱ/100 if the dual test alone fails) and still no side
 //   would change (the KKT tests alone pass a wrong-signed multiplier clipped to zero when the
-//   dual residual's scale is large). Otherwise the interior
-//   point starts from its central point as without a warm start, the attempt's cost added
+//   dual residual's scale is large). Otherwise the interior point starts from its central
+//   point as without a warm start, the attempt's cost added
 //   (OcpResult::warm_rounds sets were tried): after min(kWarmCorrections + 1, max_iterations)
 //   sets, each about an interior-point iteration's work, or as soon as a correction changes more
 //   than 2c + 2 sides after one that changed c (the rule then swings between large sets, tens of
@@ -1660,13 +1660,14 @@ struct OcpInteriorPoint {
   }
 
   // The method of multipliers' multipliers carry about ϱ·(the rounding of c_A): with ϱ = 1e7·scale
-  // and curvature far below the scale (axis_jerk_hp40: R = 0, a snap-change weight of 1e-4 against
-  // a terminal weight of 1000) that alone fails the dual test while c_A is at rounding level. Such
-  // a point (only the dual test fails) is solved again on the same set with ϱ·kPenaltyDrop, one
-  // more factorisation; returns its measures (not finite if that solve failed), else pm.
+  // and curvature far below the scale (axis_jerk_hp40: R = 0 and a snap-change weight of 1e-4,
+  // against a terminal weight of 1000) that alone fails the dual test while c_A is at rounding
+  // level. Such a point is solved again on the same set with ϱ·kPenaltyDrop, one more
+  // factorisation; returns its measures (not finite if that solve failed), else pm.
   static constexpr Scalar kPenaltyDrop = Scalar(1e-2);
   static Measures retry_dual_limited(const Problem& qp, Workspace& ws, const Measures& pm, Scalar tol) {
-    if (!pm.finite || !(primal_and_gap_hold(pm, tol) && !(pm.dual <= tol * (Scalar(1) + pm.dual_scale)))) return pm;
+    const bool dual_test_alone_fails = primal_and_gap_hold(pm, tol) && !(pm.dual <= tol * (Scalar(1) + pm.dual_scale));
+    if (!pm.finite || !dual_test_alone_fails) return pm;
     const Scalar penalty = kPolishPenalty * kPenaltyDrop;
     if (polish_factorize(qp, ws, penalty) && polish_iterate(qp, ws, false, kPolishIterations, nullptr, penalty)) return polish_point(qp, ws);
     Measures failed;
