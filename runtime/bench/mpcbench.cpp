@@ -177,8 +177,8 @@ int main(int argc, char** argv) {
                                     "dyn_coupled at Hp = 25, 50, 100, 200 with both QP methods (docs/benchmarks.md)");
   bool axis_methods = false;
   app.add_flag("--axis-methods", axis_methods,
-                                   "the axis tracker's point-to-point moves with both QP methods, warm and cold (docs/benchmarks.md)")
-                          ->excludes(sweep_option);
+               "the axis tracker's point-to-point moves with both QP methods, warm and cold (docs/benchmarks.md)")
+      ->excludes(sweep_option);
   app.add_option("--sweep-passes", sweep_passes,
                  "with --horizon-sweep or --axis-methods: replays of each run (each step keeps its fastest)")
       ->check(CLI::PositiveNumber);

@@ -574,12 +574,12 @@ struct OcpInteriorPoint {
     ms.finite = finite(ms.primal) && finite(ms.dual) && finite(ms.mu) && finite(ms.farkas) && finite(ms.farkas_gap);
     return ms;
   }
-  static bool feasible(const Measures& ms, Scalar tol) {  // the primal and dual tests of TERMINATION
-    return ms.primal <= tol * (Scalar(1) + ms.primal_scale) && ms.dual <= tol * (Scalar(1) + ms.dual_scale);
-  }
-  static bool converged(const Measures& ms, Scalar tol) {
-    return feasible(ms, tol) && ms.gap_sum <= tol * (Scalar(1) + abs(ms.objective));
-  }
+  // The three tests of TERMINATION.
+  static bool primal_holds(const Measures& ms, Scalar tol) { return ms.primal <= tol * (Scalar(1) + ms.primal_scale); }
+  static bool dual_holds(const Measures& ms, Scalar tol) { return ms.dual <= tol * (Scalar(1) + ms.dual_scale); }
+  static bool gap_holds(const Measures& ms, Scalar tol) { return ms.gap_sum <= tol * (Scalar(1) + abs(ms.objective)); }
+  static bool feasible(const Measures& ms, Scalar tol) { return primal_holds(ms, tol) && dual_holds(ms, tol); }
+  static bool converged(const Measures& ms, Scalar tol) { return feasible(ms, tol) && gap_holds(ms, tol); }
   static bool infeasible(const Measures& ms, Scalar tol) {
     return ms.primal > tol * (Scalar(1) + ms.primal_scale) && ms.farkas_gap > Scalar(0) &&
            ms.farkas <= tol * ms.farkas_gap / (Scalar(1) + ms.z_size);
@@ -1385,7 +1385,7 @@ struct OcpInteriorPoint {
   // factorisation; returns its measures (not finite if that solve failed), else pm.
   static constexpr Scalar kPenaltyDrop = Scalar(1e-2);
   static Measures retry_dual_limited(const Problem& qp, Workspace& ws, const Measures& pm, Scalar tol) {
-    const bool dual_test_alone_fails = primal_and_gap_hold(pm, tol) && !(pm.dual <= tol * (Scalar(1) + pm.dual_scale));
+    const bool dual_test_alone_fails = primal_holds(pm, tol) && gap_holds(pm, tol) && !dual_holds(pm, tol);
     if (!pm.finite || !dual_test_alone_fails) return pm;
     const Scalar penalty = kPolishPenalty * kPenaltyDrop;
     if (polish_factorize(qp, ws, penalty) && polish_iterate(qp, ws, false, kPolishIterations, nullptr, penalty)) return polish_point(qp, ws);
@@ -1393,10 +1393,6 @@ struct OcpInteriorPoint {
     failed.finite = false;
     return failed;
   }
-  static bool primal_and_gap_hold(const Measures& ms, Scalar tol) {
-    return ms.primal <= tol * (Scalar(1) + ms.primal_scale) && ms.gap_sum <= tol * (Scalar(1) + abs(ms.objective));
-  }
-
   // The method of multipliers' iterations (see above). With t = 0 (and v = 0 off the violated
   // soft sides), residuals() leaves c(z) of every side in rp and r_d for the multipliers in lam.
   // With limit < kPolishIterations it stops after that many solves, *pending set unless it had
