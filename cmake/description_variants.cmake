@@ -2,8 +2,8 @@
 #                            [PREDICTION <Hp>] [METHOD <solver.method>]
 #                            [CONSTANTS <constant> <value> ...])
 # Writes a copy of a description under another name, with another prediction horizon, another
-# solver.method and/or other values of model constants (`model.constants`, e.g. CONSTANTS m
-# "1093.3 kg" lf "1.156 m"): the tests and the horizon sweep solve the same problem with both QP
+# solver.method (without solver.steepest_edge for the stage-wise one) and/or other values of
+# model constants (`model.constants`, e.g. CONSTANTS m "1093.3 kg" lf "1.156 m"): the tests and the horizon sweep solve the same problem with both QP
 # methods and at several horizons, and the thesis study drives another car, without a second copy
 # of the model. The output is rewritten only when its text changes (so the solver is not
 # regenerated on every configure). A description whose `name:`, `  prediction:`, `solver:` or
@@ -41,6 +41,11 @@ function(mpcgen_description_variant output)
       string(APPEND text "solver:\n  method: ${ARG_METHOD}\n")
     endif()
     string(APPEND changes ", solver.method ${ARG_METHOD}")
+    # solver.steepest_edge is the condensed method's pricing: the other method has none.
+    if(NOT ARG_METHOD STREQUAL "condensed_active_set" AND text MATCHES "\n  steepest_edge: ")
+      string(REGEX REPLACE "\n  steepest_edge: [^\n]*" "" text "${text}")
+      string(APPEND changes " without solver.steepest_edge")
+    endif()
   endif()
   list(LENGTH ARG_CONSTANTS constant_values)
   math(EXPR odd "${constant_values} % 2")

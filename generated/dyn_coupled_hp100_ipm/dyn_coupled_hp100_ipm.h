@@ -61,6 +61,7 @@ constexpr int kControlHorizon = 100;
 constexpr int kNumSlacks = 1;  // QP slack variables (soft sets with slack: shared)
 constexpr int kNumSoftSets = 1;  // soft constraint sets (Solution::slack)
 constexpr bool kSoftRows = false;  // some set is soft per row: the QP carries row penalties
+constexpr bool kSteepestEdge = false;  // solver.steepest_edge: the QP's pricing in long solves
 constexpr int kNumVariables = 201;
 constexpr int kNumConstraints = 500;
 constexpr int kNumAValues = 15;  // Jacobian entries dg/dz evaluated per stage (the rest are structural)

@@ -125,6 +125,9 @@ struct SolverOptions {
   bool warm_start = true;
   // warm_start: shifted: the remembered active set moved one stage on after each solve.
   bool shift_warm_start = false;
+  // The condensed QP's pricing after a few active-set changes: steepest edge, for QPs whose cold
+  // starts take many changes (templates/qp/dual_active_set.inc, STEEPEST EDGE).
+  bool steepest_edge = false;
   Precision precision = Precision::kDouble;
   Linearization linearization = Linearization::kReference;
   QpMethod method = QpMethod::kCondensedActiveSet;

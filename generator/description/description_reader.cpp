@@ -711,7 +711,8 @@ class Reader {
   void read_solver(const YAML::Node& node, Description& d) {
     SolverOptions& s = d.solver;
     const Mapping solver(file_, node, "solver",
-                         {"tolerance", "max_iterations", "warm_start", "precision", "linearization", "sqp_iterations", "method"});
+                         {"tolerance", "max_iterations", "warm_start", "steepest_edge", "precision", "linearization",
+                          "sqp_iterations", "method"});
     if (solver.has("tolerance")) {
       const YAML::Node n = solver.get("tolerance");
       s.tolerance = number(file_, n, "solver.tolerance");
@@ -734,6 +735,12 @@ class Reader {
     read_linearization(solver, d);
     if (solver.has("method")) read_method(solver.get("method"), d);
     check_warm_start(solver, d);
+    if (solver.has("steepest_edge")) {
+      const YAML::Node n = solver.get("steepest_edge");
+      s.steepest_edge = boolean(file_, n, "solver.steepest_edge");
+      if (s.steepest_edge && s.method != QpMethod::kCondensedActiveSet)
+        throw DescriptionError(text_location_of(file_, n), "'solver.steepest_edge' chooses the condensed active-set method's pricing; 'solver.method: riccati_interior_point' has none");
+    }
   }
 
   // solver.warm_start: true, false, or shifted (true, with the remembered active set moved one

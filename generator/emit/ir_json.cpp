@@ -187,6 +187,7 @@ Json ir_to_json(const ProblemIR& ir) {
                  {"warm_start", d.solver.warm_start},
                  {"precision", d.solver.precision == Precision::kDouble ? "double" : "float"}};
   if (d.solver.shift_warm_start) j["solver"]["warm_start"] = "shifted";  // only then: other IRs keep their hash
+  if (d.solver.steepest_edge) j["solver"]["steepest_edge"] = true;     // likewise
   // Only when not the default, so the IR (and its hash) of a reference-linearised solver is unchanged.
   if (d.solver.linearizes_at_point()) {
     j["solver"]["linearization"] = d.solver.linearization == Linearization::kShifted ? "shifted" : "reference";

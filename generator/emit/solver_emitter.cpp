@@ -115,6 +115,7 @@ class Emitter {
     t.set("num_slacks", std::to_string(ir_.slacks.size()));
     t.set("num_soft_sets", std::to_string(ir_.soft_sets.size()));
     t.set("soft_rows_flag", flag(ir_.soft_rows));
+    t.set("steepest_edge", flag(d_.solver.steepest_edge));
     t.set("num_variables", std::to_string(ir_.num_variables));
     t.set("num_constraints", std::to_string(ir_.num_constraints));
     t.set("a_values", std::to_string(ir_.A.num_variable));

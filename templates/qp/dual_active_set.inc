@@ -45,7 +45,8 @@
 //   Step 1 (choose). If no constraint has sₖ(x)/‖nₖ‖ < −tol·(1 + |bₖ|/‖nₖ‖), x is optimal: stop. Otherwise pick a
 //   violated p (any violated one keeps the method correct). Warm start: first the constraints of
 //   the previous solve's final active set, in their previous order; otherwise the most violated
-//   one, measured as sₖ / ‖nₖ‖.  u⁺ = 0 is the multiplier of p.
+//   one, measured as sₖ / ‖nₖ‖, and after kSteepestEdgeAfter changes as sₖ / ‖J₂ᵀnₖ‖ (STEEPEST
+//   EDGE). u⁺ = 0 is the multiplier of p.
 //
 //   Step 2 (directions).  d = Jᵀ n_p,  d = [d₁; d₂],
 //        primal direction   z = J₂ d₂            (moves x in the null space of the active normals)
@@ -101,6 +102,27 @@
 //   tolerance (at least tol for a side not violated at all). Last, every active bound within the
 //   tolerance of its value is set to it exactly (xᵢ = lbᵢ or ubᵢ): the steps leave it off by
 //   their rounding.
+//
+// STEEPEST EDGE (long solves)
+//
+//   A full step on p raises the dual objective by ½ sₚ² / ‖d₂‖² with ‖d₂‖² = ‖J₂ᵀnₚ‖² = nₚᵀJ₂J₂ᵀnₚ,
+//   the H-metric length of nₚ's part outside the active normals. The distance sₖ/‖nₖ‖ ignores
+//   that part, and on cold starts with many active bounds it picks sides that later steps drop
+//   again (the axis tracker's moves: up to 345 changes). Dividing by ‖J₂ᵀnₖ‖ instead, the rule of
+//   dual steepest-edge pricing in the dual simplex method, took the same solves to 74. The weights
+//   wₖ = ‖J₂ᵀnₖ‖² (one per group: both sides share nₖ up to sign) cost (n − q)·nnz(A) to form, so
+//   a solve forms them only after kSteepestEdgeAfter changes (warm-started solves mostly stop
+//   before), and then keeps them exact at O(nnz(A) + n) per change, because J₂ changes by one
+//   direction at a time:
+//        addition of p:   J₂J₂ᵀ loses z zᵀ/‖d₂‖²         ⇒  wₖ −= (zᵀnₖ)² / ‖d₂‖²,
+//        drop:            column q of J joins J₂          ⇒  wₖ += (Jt[q]·nₖ)²   (q after the drop).
+//   The chosen p's weight is reset to the exact ‖d₂‖² its step computes, so the updates' rounding
+//   stops there. From then on the previous active set no longer comes first: a solve that got
+//   this long did not find its answer in it. The rule changes only the path, not the optimum.
+//   It is chosen per problem (QpWorkspace's kSteepestEdge, the description's
+//   solver.steepest_edge): on the thesis's vehicle QPs, whose long solves are tube and rate rows,
+//   it left the changes as they were while its updates cost more than the O(n²) step itself
+//   (docs/benchmarks.md, "Steepest edge").
 //
 // SOFT ROWS (DenseQp<…, kSoftRows = true>; without it none of this code is compiled)
 //
@@ -247,7 +269,9 @@ bool qp_pack_rows(DenseQp<N, M, K, S>& qp) {
 }
 
 // All solver memory. Keep it between calls: it carries the warm-start active set.
-template <int N, int M, bool kSoftRows = false>
+// kSteepestEdge: after kSteepestEdgeAfter changes, choose by sₖ/‖J₂ᵀnₖ‖ (STEEPEST EDGE), with
+// one more Scalar per group for its weights.
+template <int N, int M, bool kSoftRows = false, bool kSteepestEdge = false>
 struct QpWorkspace {
   static constexpr int kGroups = M + N;  // rows, then bounds
   static constexpr int kTriangle = N * (N + 1) / 2;
@@ -289,6 +313,11 @@ struct QpWorkspace {
   int saturated[kSoftSlots];
   Scalar f_eff[kSoftVectors];
   Scalar H_eff[kSoftTriangle];
+  // Steepest edge only: ‖J₂ᵀnₖ‖² per group while edge_valid, updated with every addition and
+  // drop from the first computation on.
+  static constexpr int kEdgeSlots = kSteepestEdge ? kGroups : 1;
+  Scalar edge_weight[kEdgeSlots];
+  bool edge_valid;
 };
 
 template <int N, int M>
@@ -306,10 +335,10 @@ struct QpResult {
 
 // Implementation details, gathered in a class template so that nothing but the API above is
 // visible at namespace scope.
-template <int N, int M, int K = (M > 0 ? M : 1) * N, bool kSoftRows = false>
+template <int N, int M, int K = (M > 0 ? M : 1) * N, bool kSoftRows = false, bool kSteepestEdge = false>
 struct QpDualActiveSet {
   using Qp = DenseQp<N, M, K, kSoftRows>;
-  using Workspace = QpWorkspace<N, M, kSoftRows>;
+  using Workspace = QpWorkspace<N, M, kSoftRows, kSteepestEdge>;
   using Result = QpResult<N, M>;
 
   static constexpr Scalar kEpsilon =
@@ -626,6 +655,7 @@ struct QpDualActiveSet {
   // when the QP is large enough for reflectors and they would not run out at once (LAZY J).
   static bool factorize(const Scalar* H, Workspace& ws, Scalar floor = Scalar(0), int expected_additions = 0) {
     ws.lazy_count = -1;
+    ws.edge_valid = false;  // a new J
     if (!cholesky(H, ws, floor)) return false;
     if (Workspace::kLazyReflectors > 0 && expected_additions <= Workspace::kLazyReflectors) ws.lazy_count = 0;
     else invert_factor(ws);
@@ -866,12 +896,25 @@ struct QpDualActiveSet {
     return violation * distance_scale > tolerance_at(tol, bound * distance_scale);
   }
 
+  // What step 1 maximises over the violated sides: the violation over ‖nₖ‖ (a distance), or,
+  // while the steepest-edge weights are kept, its square over wₖ = ‖J₂ᵀnₖ‖². A weight that
+  // cancellation left below ε‖nₖ‖² counts as that.
+  static Scalar priority(const Workspace& ws, int group, Scalar violation, Scalar distance_scale) {
+    if constexpr (kSteepestEdge) {
+      if (ws.edge_valid) {
+        const Scalar floor = kEpsilon / (distance_scale * distance_scale);
+        return violation * violation / max(ws.edge_weight[group], floor);
+      }
+    }
+    return violation * distance_scale;
+  }
+
   // `margin` (optional) receives, when no side is violated beyond its tolerance, the smallest
   // distance by which x can move before one is: tol for a side not violated at all (its
   // threshold is at least tol away), less for a side violated within its tolerance.
   static int choose(const Qp& qp, const QpSettings& settings, const Workspace& ws, Scalar tol,
                     Scalar* margin = nullptr) {
-    if (settings.warm_start && ws.previous_count > 0) {
+    if (settings.warm_start && ws.previous_count > 0 && !(kSteepestEdge && ws.edge_valid)) {
       for (int a = 0; a < ws.previous_count; ++a) {
         const int id = ws.previous_active[a];
         if (id < 0 || id >= (kSoftRows ? 2 : 1) * kReversed) continue;  // defensive: stale or uninitialised memory
@@ -899,8 +942,8 @@ struct QpDualActiveSet {
           if (s < Scalar(0)) {
             const Scalar distance_scale = row_scale(qp, group);
             const Scalar threshold = tolerance_at(tol, rhs(qp, id) * distance_scale);
-            if (-s * distance_scale > threshold && -s * distance_scale > best_violation) {
-              best_violation = -s * distance_scale;
+            if (-s * distance_scale > threshold && priority(ws, group, -s, distance_scale) > best_violation) {
+              best_violation = priority(ws, group, -s, distance_scale);
               best = id;
             }
             closest = min(closest, threshold + s * distance_scale);
@@ -927,12 +970,12 @@ struct QpDualActiveSet {
         closest = min(closest, below_at_all ? below_margin : above_margin);
         continue;
       }
-      if (below && (lower - value) * distance_scale > best_violation) {
-        best_violation = (lower - value) * distance_scale;
+      if (below && priority(ws, group, lower - value, distance_scale) > best_violation) {
+        best_violation = priority(ws, group, lower - value, distance_scale);
         best = 2 * group;
       }
-      if (above && (value - upper) * distance_scale > best_violation) {
-        best_violation = (value - upper) * distance_scale;
+      if (above && priority(ws, group, value - upper, distance_scale) > best_violation) {
+        best_violation = priority(ws, group, value - upper, distance_scale);
         best = 2 * group + 1;
       }
     }
@@ -1119,6 +1162,70 @@ struct QpDualActiveSet {
     ws.active_count = q - 1;
   }
 
+  // --- steepest edge (see STEEPEST EDGE) -----------------------------------------------------
+
+  static constexpr int kSteepestEdgeAfter = 8;  // active-set changes of a solve before the weights are kept
+
+  // wₖ = ‖J₂ᵀnₖ‖² = Σ_{i ≥ q} (row i of Jt · nₖ)² for every group; J must be explicit.
+  static void compute_edge_weights(const Qp& qp, Workspace& ws) {
+    if constexpr (kSteepestEdge) {  // (edge_weight has one slot otherwise)
+      const int q = ws.active_count;
+      for (int r = 0; r < M; ++r) {
+        const Row row = row_of(qp, r);
+        multiply_rows(ws.Jt, q, N, row.begin, row.length, row.values, ws.work);
+        Scalar w = Scalar(0);
+        for (int i = q; i < N; ++i) w += ws.work[i] * ws.work[i];
+        ws.edge_weight[r] = w;
+      }
+      for (int v = 0; v < N; ++v) ws.edge_weight[M + v] = Scalar(0);
+      for (int i = q; i < N; ++i)
+        for (int v = 0; v < N; ++v) ws.edge_weight[M + v] += ws.Jt[i][v] * ws.Jt[i][v];
+      ws.edge_valid = true;
+    } else {
+      (void)qp;
+      (void)ws;
+    }
+  }
+
+  // A full step adds p: J₂ loses the direction z/‖d₂‖ (z = J₂d₂, current), wₖ −= (zᵀnₖ)²/‖d₂‖².
+  static void edge_weights_after_addition(const Qp& qp, Workspace& ws, Scalar d2) {
+    if constexpr (kSteepestEdge) {
+      const Scalar inverse = Scalar(1) / d2;
+      for (int r = 0; r < M; ++r) {
+        const Scalar a = row_dot(qp, r, ws.z);
+        ws.edge_weight[r] -= a * a * inverse;
+      }
+      for (int v = 0; v < N; ++v) ws.edge_weight[M + v] -= ws.z[v] * ws.z[v] * inverse;
+    } else {
+      (void)qp;
+      (void)ws;
+      (void)d2;
+    }
+  }
+
+  // A drop: row q of Jt (q the new active count) joins J₂, wₖ += (Jt[q]·nₖ)².
+  static void edge_weights_after_drop(const Qp& qp, Workspace& ws) {
+    if constexpr (kSteepestEdge) {
+      const int q = ws.active_count;
+      if (q < 0 || q >= N) return;  // cannot happen; keeps indices provable
+      const Scalar* column = ws.Jt[q];
+      for (int r = 0; r < M; ++r) {
+        const Scalar a = row_dot(qp, r, column);
+        ws.edge_weight[r] += a * a;
+      }
+      for (int v = 0; v < N; ++v) ws.edge_weight[M + v] += column[v] * column[v];
+    } else {
+      (void)qp;
+      (void)ws;
+    }
+  }
+
+  // drop_constraint, with the weights kept current.
+  static void drop(const Qp& qp, Workspace& ws, int l) {
+    drop_constraint(ws, l);
+    if (kSteepestEdge && ws.edge_valid) edge_weights_after_drop(qp, ws);
+  }
+
   // --- the GI iteration ------------------------------------------------------------------------
 
   // f_eff −= c·n_id (soft rows: c = ρ when id saturates or its reversal's multiplier reaches ρ).
@@ -1243,6 +1350,7 @@ struct QpDualActiveSet {
     restart = false;
     margin = Scalar(0);
     for (;;) {
+      if (kSteepestEdge && !ws.edge_valid && iterations >= kSteepestEdgeAfter && !lazy(ws)) compute_edge_weights(qp, ws);
       const int p = choose(qp, settings, ws, tol, &margin);
       if (p < 0) {
         restart = leave_quadratic_saturation(qp, ws, tol);
@@ -1263,6 +1371,9 @@ struct QpDualActiveSet {
         for (int i = 0; i < N; ++i) dd += ws.d[i] * ws.d[i];
         for (int i = q; i < N; ++i) d2 += ws.d[i] * ws.d[i];
         if (!std::isfinite(dd)) return QpStatus::kNumericalFailure;
+        if constexpr (kSteepestEdge) {
+          if (ws.edge_valid) ws.edge_weight[group_of(p)] = d2;  // exact: the updates' rounding stops here
+        }
         for (int i = 0; i < q; ++i) ws.r[i] = ws.d[i];
         solve_r(ws, ws.r, ws.r);
 
@@ -1344,6 +1455,7 @@ struct QpDualActiveSet {
           break;
         }
         if (take_full) {
+          if (kSteepestEdge && ws.edge_valid) edge_weights_after_addition(qp, ws, d2);
           if (!add_constraint(ws, p, up, d2)) return QpStatus::kNumericalFailure;
           break;  // back to step 1
         }
@@ -1360,7 +1472,7 @@ struct QpDualActiveSet {
             break;
           }
           const int id = ws.active[c];
-          drop_constraint(ws, c);
+          drop(qp, ws, c);
           // An active side is met with equality: the quadratic term changes H but not the
           // gradient at x, so x and u stay a point of the dual path; only (J, R) is rebuilt.
           if (reach_cap(qp, ws, id, c_cap) && !refactorize(qp, ws)) return QpStatus::kNumericalFailure;
@@ -1368,7 +1480,7 @@ struct QpDualActiveSet {
           continue;
         }
         ws.u[l] = Scalar(0);
-        drop_constraint(ws, l);
+        drop(qp, ws, l);
         sp = slack(qp, p, ws.x);
       }
     }
@@ -1776,35 +1888,36 @@ struct QpDualActiveSet {
 };
 
 // Forget the warm-start active set (and clear the workspace).
-template <int N, int M, bool S>
-void qp_reset(QpWorkspace<N, M, S>& ws) {
+template <int N, int M, bool S, bool E>
+void qp_reset(QpWorkspace<N, M, S, E>& ws) {
   ws.active_count = 0;
   ws.previous_count = 0;
   ws.lazy_count = -1;
+  ws.edge_valid = false;
   for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
-  for (int g = 0; g < QpWorkspace<N, M, S>::kSoftSlots; ++g) ws.saturated[g] = 0;
+  for (int g = 0; g < QpWorkspace<N, M, S, E>::kSoftSlots; ++g) ws.saturated[g] = 0;
 }
 
 // Warm start for the next sampling period's QP, whose stage i is this one's stage i + 1: a side
 // active (or a soft side saturated) on group g now is likely active on shifted_group[g] then (the
 // same row or input one stage earlier; −1 where there is none). Only the order in which violated
 // constraints enter changes, so the result is the same; call it once between two periods.
-template <int N, int M, int K, bool S>
-void qp_shift_warm_start(const DenseQp<N, M, K, S>&, QpWorkspace<N, M, S>& ws, const int (&shifted_group)[M + N]) {
-  QpDualActiveSet<N, M, K, S>::shift_warm_start(ws, shifted_group);
+template <int N, int M, int K, bool S, bool E>
+void qp_shift_warm_start(const DenseQp<N, M, K, S>&, QpWorkspace<N, M, S, E>& ws, const int (&shifted_group)[M + N]) {
+  QpDualActiveSet<N, M, K, S, E>::shift_warm_start(ws, shifted_group);
 }
 
 // Whether H's Cholesky factorisation succeeds with every pivot above `pivot_floor` (the test of
 // QpSettings::pivot_floor, on H alone). It uses the factor storage of `ws`, which every qp_solve
 // rebuilds; the warm start is kept.
-template <int N, int M, int K, bool S>
-bool qp_factorizes(const DenseQp<N, M, K, S>& qp, Scalar pivot_floor, QpWorkspace<N, M, S>& ws) {
-  return QpDualActiveSet<N, M, K, S>::factorize(qp.H, ws, pivot_floor);
+template <int N, int M, int K, bool S, bool E>
+bool qp_factorizes(const DenseQp<N, M, K, S>& qp, Scalar pivot_floor, QpWorkspace<N, M, S, E>& ws) {
+  return QpDualActiveSet<N, M, K, S, E>::factorize(qp.H, ws, pivot_floor);
 }
 
 // Solve the QP. `ws` must have been qp_reset() once before its first use.
-template <int N, int M, int K, bool S>
-QpStatus qp_solve(const DenseQp<N, M, K, S>& qp, const QpSettings& settings, QpWorkspace<N, M, S>& ws,
+template <int N, int M, int K, bool S, bool E>
+QpStatus qp_solve(const DenseQp<N, M, K, S>& qp, const QpSettings& settings, QpWorkspace<N, M, S, E>& ws,
                   QpResult<N, M>& result) {
-  return QpDualActiveSet<N, M, K, S>::solve(qp, settings, ws, result);
+  return QpDualActiveSet<N, M, K, S, E>::solve(qp, settings, ws, result);
 }

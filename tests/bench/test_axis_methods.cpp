@@ -32,6 +32,12 @@ TEST(AxisMethods, BothMethodsSolveEveryMoveWarmAndColdWithTheSameObjective) {
     // and plans 4e-2 apart differ in cost by 5e-10 relative.
     EXPECT_LE(r.max_objective_difference, 2e-9) << r.method;
   }
+  for (const int i : {0, 1}) {
+    EXPECT_EQ(rows[i].variant, "axis_jerk_hp40");
+    // solver.steepest_edge: the moves' starts took up to 332 (warm) and 345 (cold) active-set
+    // changes choosing by distance, 68 and 74 by steepest edge.
+    EXPECT_LE(rows[i].iterations.max, 100.0) << rows[i].method;
+  }
   for (const int i : {2, 3}) {
     EXPECT_EQ(rows[i].variant, "axis_jerk_hp40_ipm");
     EXPECT_LE(rows[i].iterations.max, 50.0) << rows[i].method << ": the interior point should not take long on these";

@@ -16,7 +16,8 @@ endfunction()
 mpcgen_qp_strict_check(mpcgen_qp_strict_check strict_compile_check.cpp)
 
 # (A sanitizer build leaves the strict compile out: it is a compile check, with nothing to run.)
-add_executable(qp_test dual_active_set_test.cpp dual_active_set_scaling_test.cpp soft_rows_test.cpp)
+add_executable(qp_test dual_active_set_test.cpp dual_active_set_scaling_test.cpp soft_rows_test.cpp
+  steepest_edge_test.cpp)
 # Its files spend their compile time instantiating the QP for many sizes, not in shared headers:
 # as one unit they would only lose the parallel compile.
 set_target_properties(qp_test PROPERTIES UNITY_BUILD OFF)

@@ -28,11 +28,11 @@ using qp_testing::to_fixed;
 constexpr double kInf = 1e20;
 
 // Everything one solve needs (allocated on the heap by the callers: N = 50 is ~100 kB).
-// K: stored row coefficients (default: every row dense).
-template <int N, int M, int K = (M > 0 ? M : 1) * N>
+// K: stored row coefficients (default: every row dense); E: steepest edge (STEEPEST EDGE).
+template <int N, int M, int K = (M > 0 ? M : 1) * N, bool E = false>
 struct Problem {
   qp_host::DenseQp<N, M, K> qp;
-  qp_host::QpWorkspace<N, M> ws;
+  qp_host::QpWorkspace<N, M, false, E> ws;
   qp_host::QpResult<N, M> result;
   Problem() { qp_host::qp_reset(ws); }
 };
@@ -75,8 +75,8 @@ RefQp empty_qp(int n, int m) {
   return qp;
 }
 
-template <int N, int M, int K>
-qp_host::QpStatus solve_fixed(const RefQp& ref, Problem<N, M, K>& p, const qp_host::QpSettings& s) {
+template <int N, int M, int K, bool E>
+qp_host::QpStatus solve_fixed(const RefQp& ref, Problem<N, M, K, E>& p, const qp_host::QpSettings& s) {
   to_fixed<N, M>(ref, p.qp);
   return qp_host::qp_solve(p.qp, s, p.ws, p.result);
 }
@@ -308,10 +308,10 @@ struct RandomStats {
   int reference_failures = 0;  // Ipopt + polish failed: the KKT certificate alone is checked
 };
 
-template <int N, int M, int K = (M > 0 ? M : 1) * N>
+template <int N, int M, int K = (M > 0 ? M : 1) * N, bool E = false>
 void run_random(std::uint64_t seed0, int count, const RandomQpOptions& base, RandomStats& st,
                 bool allow_reference_failure = false) {
-  auto p = std::make_unique<Problem<N, M, K>>();
+  auto p = std::make_unique<Problem<N, M, K, E>>();
   for (int t = 0; t < test_instances(count); ++t) {
     RandomQpOptions o = base;
     o.n = N;
@@ -395,6 +395,24 @@ TEST(DualActiveSetRandom, PackedRowsSize50) {
   run_random<50, 120, 50 * 120 * 3 / 4>(3000, 60, RandomQpOptions{}, st);
   print_stats("packed rows n=50 m=120", st);
   EXPECT_GE(st.total_active / st.count, 20.0);
+}
+
+// The steepest-edge rule (STEEPEST EDGE) changes the path only: the same Ipopt agreement, on
+// vertex-like, face and degenerate QPs.
+TEST(DualActiveSetRandom, SteepestEdge) {
+  RandomStats st;
+  run_random<50, 120, 50 * 120, true>(3000, 60, RandomQpOptions{}, st);
+  RandomQpOptions faces;
+  faces.row_width_scale = 6.0;
+  faces.target_scale = 1.5;
+  run_random<50, 120, 50 * 120, true>(3500, 40, faces, st);
+  RandomQpOptions degenerate;
+  degenerate.fixed_variable_fraction = 0.1;
+  degenerate.equality_row_fraction = 0.08;
+  degenerate.duplicate_row_fraction = 0.15;
+  degenerate.infinite_bound_fraction = 0.3;
+  run_random<25, 60, 25 * 60, true>(5000, 40, degenerate, st, true);
+  print_stats("steepest edge n=25/50", st);
 }
 
 TEST(DualActiveSetLayout, PackRowsPlacesRowsAfterEachOtherAndRejectsOverflow) {
