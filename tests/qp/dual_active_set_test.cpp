@@ -402,16 +402,8 @@ TEST(DualActiveSetRandom, PackedRowsSize50) {
 TEST(DualActiveSetRandom, SteepestEdge) {
   RandomStats st;
   run_random<50, 120, 50 * 120, true>(3000, 60, RandomQpOptions{}, st);
-  RandomQpOptions faces;
-  faces.row_width_scale = 6.0;
-  faces.target_scale = 1.5;
-  run_random<50, 120, 50 * 120, true>(3500, 40, faces, st);
-  RandomQpOptions degenerate;
-  degenerate.fixed_variable_fraction = 0.1;
-  degenerate.equality_row_fraction = 0.08;
-  degenerate.duplicate_row_fraction = 0.15;
-  degenerate.infinite_bound_fraction = 0.3;
-  run_random<25, 60, 25 * 60, true>(5000, 40, degenerate, st, true);
+  run_random<50, 120, 50 * 120, true>(3500, 40, qp_testing::face_qp_options(), st);
+  run_random<25, 60, 25 * 60, true>(5000, 40, qp_testing::degenerate_qp_options(), st, true);
   print_stats("steepest edge n=25/50", st);
 }
 
@@ -451,10 +443,7 @@ TEST(DualActiveSetLayout, RowsOutsideTheStorageAreANumericalFailureNotARead) {
 }
 
 TEST(DualActiveSetRandom, PartiallyActive) {
-  // Looser rows and a closer unconstrained minimiser: solutions on faces, not vertices.
-  RandomQpOptions o;
-  o.row_width_scale = 6.0;
-  o.target_scale = 1.5;
+  const RandomQpOptions o = qp_testing::face_qp_options();
   RandomStats st;
   run_random<25, 60>(2500, 40, o, st);
   run_random<50, 120>(3500, 40, o, st);
@@ -463,12 +452,7 @@ TEST(DualActiveSetRandom, PartiallyActive) {
 }
 
 TEST(DualActiveSetRandom, DegenerateFeatures) {
-  // Fixed variables (lb == ub), equality rows, exact duplicate rows, more infinite bounds.
-  RandomQpOptions o;
-  o.fixed_variable_fraction = 0.1;
-  o.equality_row_fraction = 0.08;
-  o.duplicate_row_fraction = 0.15;
-  o.infinite_bound_fraction = 0.3;
+  const RandomQpOptions o = qp_testing::degenerate_qp_options();
   RandomStats st;
   run_random<10, 24>(4000, 40, o, st, true);
   run_random<25, 60>(5000, 40, o, st, true);

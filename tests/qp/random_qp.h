@@ -30,6 +30,25 @@ struct RandomQpOptions {
   double row_width_scale = 1.0;           // > 1: looser rows ⇒ fewer active constraints
 };
 
+// Looser rows and a closer unconstrained minimiser: solutions on faces, not vertices, reached
+// with more drops.
+inline RandomQpOptions face_qp_options() {
+  RandomQpOptions o;
+  o.row_width_scale = 6.0;
+  o.target_scale = 1.5;
+  return o;
+}
+
+// Fixed variables (lb == ub), equality rows, exact duplicate rows, more infinite bounds.
+inline RandomQpOptions degenerate_qp_options() {
+  RandomQpOptions o;
+  o.fixed_variable_fraction = 0.1;
+  o.equality_row_fraction = 0.08;
+  o.duplicate_row_fraction = 0.15;
+  o.infinite_bound_fraction = 0.3;
+  return o;
+}
+
 // H = GᵀG + diag(r) (strictly convex), box bounds around a feasible x̂, rows of three kinds:
 //   difference rows  |x_{k+1} − x_k| ≤ c      (span [k, k+2), rate constraints)
 //   prefix rows      a over [0, e)             (condensed state constraints: depend on u_0..u_e)

@@ -94,12 +94,8 @@ TEST(SteepestEdge, KeptWeightsAreTheReducedInverseHessianNorms) {
 }
 
 TEST(SteepestEdge, DropsKeepTheWeights) {
-  // Looser rows and a closer minimiser: solutions on faces, reached with more drops.
-  RandomQpOptions o;
-  o.row_width_scale = 6.0;
-  o.target_scale = 1.5;
   WeightStats st;
-  check_weights<50, 120>(3500, 40, o, st);
+  check_weights<50, 120>(3500, 40, qp_testing::face_qp_options(), st);
   check_weights<50, 120>(3000, 40, RandomQpOptions{}, st);
   print_stats("faces and vertices n=50", st);
   EXPECT_GE(st.dropped_after, 1);
