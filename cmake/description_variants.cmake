@@ -3,9 +3,9 @@
 #                            [CONSTANTS <constant> <value> ...])
 # Writes a copy of a description under another name, with another prediction horizon, another
 # solver.method (without solver.steepest_edge for the stage-wise one) and/or other values of
-# model constants (`model.constants`, e.g. CONSTANTS m "1093.3 kg" lf "1.156 m"): the tests and the horizon sweep solve the same problem with both QP
-# methods and at several horizons, and the thesis study drives another car, without a second copy
-# of the model. The output is rewritten only when its text changes (so the solver is not
+# model constants (`model.constants`, e.g. CONSTANTS m "1093.3 kg" lf "1.156 m"): the tests and
+# the horizon sweep solve the same problem with both QP methods and at several horizons, and the
+# thesis study drives another car, without a second copy of the model. The output is rewritten only when its text changes (so the solver is not
 # regenerated on every configure). A description whose `name:`, `  prediction:`, `solver:` or
 # `    <constant>:` lines are not where this expects them is an error.
 function(mpcgen_description_variant output)

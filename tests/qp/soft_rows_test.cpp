@@ -4,6 +4,7 @@
 // on the equivalent QP with one explicit slack variable per soft row.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <memory>
 
 #include "dual_active_set_host.h"
@@ -15,10 +16,11 @@ namespace {
 using mpcgen::reference::solve_with_ipopt;
 using qp_testing::RefQp;
 
-template <int N, int M>
+// E: steepest edge (STEEPEST EDGE).
+template <int N, int M, bool E = false>
 struct SoftProblem {
   qp_host::DenseQp<N, M, (M > 0 ? M : 1) * N, true> qp;
-  qp_host::QpWorkspace<N, M, true> ws;
+  qp_host::QpWorkspace<N, M, true, E> ws;
   qp_host::QpResult<N, M> result;
   SoftProblem() {
     qp_host::qp_reset(ws);
@@ -193,10 +195,11 @@ RefQp explicit_slacks(const RefQp& qp, const Eigen::VectorXd& rho, const Eigen::
   return out;
 }
 
-template <bool kQuadratic>
+template <bool kQuadratic, bool kSteepestEdge = false>
 void random_against_ipopt(int instances) {
   constexpr int N = 10, M = 16;
   int saturated_instances = 0;
+  int weighted_instances = 0;  // solves long enough to form the steepest-edge weights
   for (int trial = 0; trial < test_instances(instances); ++trial) {
     qp_testing::RandomQpOptions o;
     o.n = N;
@@ -221,13 +224,14 @@ void random_against_ipopt(int instances) {
         ref.ubA[r] = mid + half;
       }
     }
-    auto p = std::make_unique<SoftProblem<N, M>>();
+    auto p = std::make_unique<SoftProblem<N, M, kSteepestEdge>>();
     qp_testing::to_fixed<N, M>(ref, p->qp);
     for (int r = 0; r < M; ++r) {
       p->qp.row_penalty[r] = rho[r];
       p->qp.row_quadratic[r] = quad[r];
     }
     const auto status = p->solve(trial % 2 == 1);
+    weighted_instances += p->ws.edge_valid ? 1 : 0;
     const auto expected = solve_with_ipopt(explicit_slacks(ref, rho, quad));
     ASSERT_TRUE(expected.ok) << "trial " << trial;
     EXPECT_EQ(status, qp_host::QpStatus::kOptimal) << "trial " << trial;
@@ -247,9 +251,15 @@ void random_against_ipopt(int instances) {
   }
   // The test is about violated soft rows: most instances must have some.
   EXPECT_GE(saturated_instances, test_instances(instances) * 3 / 4);
+  if (kSteepestEdge) {
+    std::printf("[ stats    ] %d of %d solves formed the steepest-edge weights\n", weighted_instances,
+                test_instances(instances));
+    EXPECT_GE(weighted_instances, test_instances(instances) / 2);
+  }
 }
 
 TEST(QpSoftRows, L1PenaltyAgainstIpoptExplicitSlacks) { random_against_ipopt<false>(200); }
+TEST(QpSoftRows, L1PenaltyWithSteepestEdgeAgainstIpopt) { random_against_ipopt<false, true>(200); }
 
 // A soft row that contradicts a hard bound is paid for, not infeasible.
 TEST(QpSoftRows, ContradictingSoftRowIsNotInfeasible) {
