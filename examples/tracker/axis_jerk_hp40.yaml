@@ -36,4 +36,4 @@ solver:
   tolerance: 1e-9
   max_iterations: 2000
   warm_start: shifted  # measured in docs/benchmarks.md ("Shifted warm start")
-  steepest_edge: true  # cold starts with many changes: docs/benchmarks.md ("Steepest edge")
+  steepest_edge: true  # cold starts with many changes: docs/benchmarks.md ("Steepest edge for long cold starts")

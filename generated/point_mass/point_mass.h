@@ -383,8 +383,8 @@ namespace qp {
 //   this long did not find its answer in it. The rule changes only the path, not the optimum.
 //   It is chosen per problem (QpWorkspace's kSteepestEdge, the description's
 //   solver.steepest_edge): on the thesis's vehicle QPs, whose long solves are tube and rate rows,
-//   it left the changes as they were while its updates cost more than the O(n²) step itself
-//   (docs/benchmarks.md, "Steepest edge").
+//   it did not reduce the changes, and its updates cost more than the O(n²) step itself there
+//   (docs/benchmarks.md, "Steepest edge for long cold starts").
 //
 // SOFT ROWS (DenseQp<…, kSoftRows = true>; without it none of this code is compiled)
 //
