@@ -313,11 +313,8 @@ void run_random(std::uint64_t seed0, int count, const RandomQpOptions& base, Ran
                 bool allow_reference_failure = false) {
   auto p = std::make_unique<Problem<N, M, K, E>>();
   for (int t = 0; t < test_instances(count); ++t) {
-    RandomQpOptions o = base;
-    o.n = N;
-    o.m = M;
     const std::uint64_t seed = seed0 + static_cast<std::uint64_t>(t);
-    const RefQp ref = qp_testing::random_mpc_qp(seed, o);
+    const RefQp ref = qp_testing::random_mpc_qp(seed, base, N, M);
     const IpoptQpResult r = solve_with_ipopt(ref);
     if (!allow_reference_failure) {
       ASSERT_TRUE(r.ok) << "Ipopt failed, seed " << seed << " status " << r.ipopt_status;

@@ -138,6 +138,13 @@ inline RefQp random_mpc_qp(std::uint64_t seed, const RandomQpOptions& o,
   return qp;
 }
 
+// The QP of seed `seed` with the options of `base` at the size n × m.
+inline RefQp random_mpc_qp(std::uint64_t seed, RandomQpOptions base, int n, int m) {
+  base.n = n;
+  base.m = m;
+  return random_mpc_qp(seed, base);
+}
+
 // One step of a drifting QP sequence (consecutive MPC problems): f moves by a few percent, the
 // feasible point x̂ moves by ~0.01 and the finite row bounds follow it (A δ), so every QP of the
 // sequence stays feasible. H, A and the box are unchanged.

@@ -47,11 +47,8 @@ void check_weights(std::uint64_t seed0, int count, const RandomQpOptions& base, 
   constexpr int kBefore = qp_host::QpDualActiveSet<N, M, M * N, false, true>::kSteepestEdgeAfter;
   auto p = std::make_unique<Problem<N, M>>();
   for (int t = 0; t < test_instances(count); ++t) {
-    RandomQpOptions o = base;
-    o.n = N;
-    o.m = M;
     const std::uint64_t seed = seed0 + static_cast<std::uint64_t>(t);
-    const RefQp ref = qp_testing::random_mpc_qp(seed, o);
+    const RefQp ref = qp_testing::random_mpc_qp(seed, base, N, M);
     qp_testing::to_fixed<N, M>(ref, p->qp);
     qp_host::qp_reset(p->ws);
     const qp_host::QpSettings settings{1e-10, 1000, false, 0};
