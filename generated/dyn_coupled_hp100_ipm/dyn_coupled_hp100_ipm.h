@@ -863,7 +863,7 @@ struct OcpInteriorPoint {
   static bool feasible(const Measures& ms, Scalar tol) { return primal_holds(ms, tol) && dual_holds(ms, tol); }
   static bool converged(const Measures& ms, Scalar tol) { return feasible(ms, tol) && gap_holds(ms, tol); }
   static bool infeasible(const Measures& ms, Scalar tol) {
-    return ms.primal > tol * (Scalar(1) + ms.primal_scale) && ms.farkas_gap > Scalar(0) &&
+    return !primal_holds(ms, tol) && ms.farkas_gap > Scalar(0) &&
            ms.farkas <= tol * ms.farkas_gap / (Scalar(1) + ms.z_size);
   }
 

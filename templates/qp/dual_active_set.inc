@@ -909,6 +909,14 @@ struct QpDualActiveSet {
     return violation * distance_scale;
   }
 
+  // Step 1's running choice: id replaces the best candidate so far if its priority is higher.
+  static void consider(Scalar candidate_priority, int id, Scalar& best_priority, int& best) {
+    if (candidate_priority > best_priority) {
+      best_priority = candidate_priority;
+      best = id;
+    }
+  }
+
   // `margin` (optional) receives, when no side is violated beyond its tolerance, the smallest
   // distance by which x can move before one is: tol for a side not violated at all (its
   // threshold is at least tol away), less for a side violated within its tolerance.
@@ -928,7 +936,7 @@ struct QpDualActiveSet {
       }
     }
     int best = -1;
-    Scalar best_violation = Scalar(0);
+    Scalar best_priority = Scalar(0);
     Scalar closest = tol;
     for (int group = 0; group < M + N; ++group) {
       if (ws.group_side[group] != 0) continue;  // an active group's other side cannot be violated
@@ -942,10 +950,7 @@ struct QpDualActiveSet {
           if (s < Scalar(0)) {
             const Scalar distance_scale = row_scale(qp, group);
             const Scalar threshold = tolerance_at(tol, rhs(qp, id) * distance_scale);
-            if (-s * distance_scale > threshold && priority(ws, group, -s, distance_scale) > best_violation) {
-              best_violation = priority(ws, group, -s, distance_scale);
-              best = id;
-            }
+            if (-s * distance_scale > threshold) consider(priority(ws, group, -s, distance_scale), id, best_priority, best);
             closest = min(closest, threshold + s * distance_scale);
           }
           continue;
@@ -970,14 +975,8 @@ struct QpDualActiveSet {
         closest = min(closest, below_at_all ? below_margin : above_margin);
         continue;
       }
-      if (below && priority(ws, group, lower - value, distance_scale) > best_violation) {
-        best_violation = priority(ws, group, lower - value, distance_scale);
-        best = 2 * group;
-      }
-      if (above && priority(ws, group, value - upper, distance_scale) > best_violation) {
-        best_violation = priority(ws, group, value - upper, distance_scale);
-        best = 2 * group + 1;
-      }
+      if (below) consider(priority(ws, group, lower - value, distance_scale), 2 * group, best_priority, best);
+      if (above) consider(priority(ws, group, value - upper, distance_scale), 2 * group + 1, best_priority, best);
     }
     if (margin) *margin = best < 0 ? closest : Scalar(0);
     return best;
@@ -1187,43 +1186,28 @@ struct QpDualActiveSet {
     }
   }
 
-  // A full step adds p: J₂ loses the direction z/‖d₂‖ (z = J₂d₂, current), wₖ −= (zᵀnₖ)²/‖d₂‖².
-  static void edge_weights_after_addition(const Qp& qp, Workspace& ws, Scalar d2) {
+  // J₂J₂ᵀ changes by factor·v vᵀ: wₖ += factor·(nₖᵀv)². An addition of p removes v = z = J₂d₂
+  // (current) with factor −1/‖d₂‖²; a drop adds v = Jt[q], the column of J that joins J₂.
+  static void update_edge_weights(const Qp& qp, Workspace& ws, const Scalar* v, Scalar factor) {
     if constexpr (kSteepestEdge) {
-      const Scalar inverse = Scalar(1) / d2;
       for (int r = 0; r < M; ++r) {
-        const Scalar a = row_dot(qp, r, ws.z);
-        ws.edge_weight[r] -= a * a * inverse;
+        const Scalar a = row_dot(qp, r, v);
+        ws.edge_weight[r] += factor * (a * a);
       }
-      for (int v = 0; v < N; ++v) ws.edge_weight[M + v] -= ws.z[v] * ws.z[v] * inverse;
+      for (int i = 0; i < N; ++i) ws.edge_weight[M + i] += factor * (v[i] * v[i]);
     } else {
       (void)qp;
       (void)ws;
-      (void)d2;
-    }
-  }
-
-  // A drop: row q of Jt (q the new active count) joins J₂, wₖ += (Jt[q]·nₖ)².
-  static void edge_weights_after_drop(const Qp& qp, Workspace& ws) {
-    if constexpr (kSteepestEdge) {
-      const int q = ws.active_count;
-      if (q < 0 || q >= N) return;  // cannot happen; keeps indices provable
-      const Scalar* column = ws.Jt[q];
-      for (int r = 0; r < M; ++r) {
-        const Scalar a = row_dot(qp, r, column);
-        ws.edge_weight[r] += a * a;
-      }
-      for (int v = 0; v < N; ++v) ws.edge_weight[M + v] += column[v] * column[v];
-    } else {
-      (void)qp;
-      (void)ws;
+      (void)v;
+      (void)factor;
     }
   }
 
   // drop_constraint, with the weights kept current.
   static void drop(const Qp& qp, Workspace& ws, int l) {
     drop_constraint(ws, l);
-    if (kSteepestEdge && ws.edge_valid) edge_weights_after_drop(qp, ws);
+    const int q = ws.active_count;  // the column that joined J₂
+    if (kSteepestEdge && ws.edge_valid && q >= 0 && q < N) update_edge_weights(qp, ws, ws.Jt[q], Scalar(1));
   }
 
   // --- the GI iteration ------------------------------------------------------------------------
@@ -1455,7 +1439,7 @@ struct QpDualActiveSet {
           break;
         }
         if (take_full) {
-          if (kSteepestEdge && ws.edge_valid) edge_weights_after_addition(qp, ws, d2);
+          if (kSteepestEdge && ws.edge_valid) update_edge_weights(qp, ws, ws.z, -(Scalar(1) / d2));
           if (!add_constraint(ws, p, up, d2)) return QpStatus::kNumericalFailure;
           break;  // back to step 1
         }
