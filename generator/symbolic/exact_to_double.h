@@ -11,7 +11,8 @@ namespace mpcgen::symbolic {
 // directly; anything else (pi/180, sqrt(2)) is first evaluated with 50 decimal
 // digits so that the single final rounding dominates the error.
 // Returns nullopt if `value` is not a real constant or is outside the finite
-// double range (a nonzero value that would round to 0 counts as outside).
+// double range. cln rounds nonzero magnitudes below 2^-1022, the denormals, to 0: those count
+// as outside, as in exceeds_double_range.
 std::optional<double> exact_to_double(const GiNaC::ex& value);
 
 }  // namespace mpcgen::symbolic

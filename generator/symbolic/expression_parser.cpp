@@ -71,9 +71,11 @@ bool exceeds_double_range(const GiNaC::ex& e) {
   if (GiNaC::is_a<GiNaC::numeric>(e)) {
     const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
     static const GiNaC::numeric kLargest(std::numeric_limits<double>::max());
-    // 2^-1074, the smallest denormal, built exactly: cln throws "floating point underflow" when
-    // given a denormal double.
-    static const GiNaC::numeric kSmallest = GiNaC::numeric(1) / GiNaC::numeric(2).power(1074);
+    // 2^-1022, the smallest normal double, built exactly (cln throws "floating point underflow"
+    // when given a denormal double). Smaller magnitudes are out of range: cln rounds them to 0
+    // (exact_to_double), the number scanner rejects such literals, and emitted code computing
+    // with denormals would be slow and meaningless.
+    static const GiNaC::numeric kSmallest = GiNaC::numeric(1) / GiNaC::numeric(2).power(1022);
     if (!n.is_real()) return exceeds_double_range(n.real()) || exceeds_double_range(n.imag());
     return GiNaC::abs(n) > kLargest || (!n.is_zero() && GiNaC::abs(n) < kSmallest);
   }

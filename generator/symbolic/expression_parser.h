@@ -67,8 +67,9 @@ struct ParseResult {
 // "unknown symbol 'vz' (known: L, X, Y, delta, psi, v)".
 ParseResult parse_expression(const std::string& text, const SymbolTable& table);
 
-// True if some number in `e` is not a finite real double (too large, or nonzero and
-// smaller than the smallest denormal), e.g. after substituting constants' values.
+// True if some number in `e` is not a finite normal double (too large, or nonzero and
+// smaller than 2^-1022, the smallest normal double), e.g. after substituting constants' values.
+// exact_to_double converts every number this accepts.
 bool exceeds_double_range(const GiNaC::ex& e);
 
 }  // namespace mpcgen::symbolic
