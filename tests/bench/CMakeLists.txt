@@ -39,3 +39,17 @@ add_test(NAME mpcbench.SideBySideRejectsAMissingBinary
                  --baseline ${CMAKE_CURRENT_BINARY_DIR}/no-such-mpcbench --candidate $<TARGET_FILE:mpcbench>)
 set_tests_properties(mpcbench.SideBySideRejectsAMissingBinary PROPERTIES
                      PASS_REGULAR_EXPRESSION "--baseline [^ ]*no-such-mpcbench: not an executable file")
+
+# runtime/bench/compare_code.py on one build against itself: every function of one solver's QP
+# compared, none differs; a missing binary is named.
+add_test(NAME mpcbench.CompareCodeOfOneBuildFindsNoDifference
+         COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/runtime/bench/compare_code.py
+                 --baseline $<TARGET_FILE:mpcbench> --candidate $<TARGET_FILE:mpcbench>
+                 --match "kin_lat_hp10::qp::QpDualActiveSet<")
+set_tests_properties(mpcbench.CompareCodeOfOneBuildFindsNoDifference PROPERTIES
+                     PASS_REGULAR_EXPRESSION "^[1-9][0-9]* functions compared, 0 differ, 0 only in the baseline")
+add_test(NAME mpcbench.CompareCodeRejectsAMissingBinary
+         COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/runtime/bench/compare_code.py
+                 --baseline ${CMAKE_CURRENT_BINARY_DIR}/no-such-mpcbench --candidate $<TARGET_FILE:mpcbench> --match x)
+set_tests_properties(mpcbench.CompareCodeRejectsAMissingBinary PROPERTIES
+                     PASS_REGULAR_EXPRESSION "--baseline [^ ]*no-such-mpcbench: not an executable file")

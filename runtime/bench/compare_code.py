@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+"""Two builds' machine code of the same functions, compared instruction by instruction.
+
+    runtime/bench/compare_code.py --baseline OLD/mpcbench --candidate build/runtime/bench/mpcbench \
+        --match '::qp::QpDualActiveSet<' [--exclude 'true>::']
+
+A change meant to leave some instantiations alone (a template path behind a compile-time flag)
+cannot be confirmed by timing on a shared machine, whose speed moves by more than such a change
+would. This compares what the compiler emitted instead: for every function whose demangled name
+contains --match (and no --exclude) in the baseline, the candidate's function of the same name,
+disassembled by objdump with addresses and jump targets masked and alignment padding left out. A function template that gained
+a template argument is found by its name with `<...>` before the parameter list removed.
+
+Prints one line per function that differs (changed instructions, of how many, and whether only
+registers or the order differ: the same mnemonics in each), then a summary line; exits 0 whether
+or not they differ, 2 on bad usage.
+"""
+import argparse
+import os
+import re
+import subprocess
+import sys
+
+HEX = re.compile(r"0x[0-9a-f]+")
+TARGET = re.compile(r"\b[0-9a-f]{5,} <[^>]*>")
+# Alignment padding (nop forms, xchg %ax,%ax, prefixes of them): moves with the code around it.
+PADDING = re.compile(r"^((cs |data16 )*nop[wl]?\b|xchg\s+%ax,%ax$)")
+
+
+def symbols(binary):
+    """Demangled name (without clone suffixes) -> (address, size) of every sized code symbol."""
+    out = subprocess.run(["nm", "-C", "-S", "--defined-only", binary], check=True, capture_output=True, text=True).stdout
+    table = {}
+    for line in out.splitlines():
+        parts = line.split(" ", 3)
+        if len(parts) < 4 or parts[2] not in "tTwW":
+            continue
+        name = re.sub(r" \[clone [^\]]*\]", "", parts[3])
+        table.setdefault(name, (int(parts[0], 16), int(parts[1], 16)))
+    return table
+
+
+def instructions(binary, address, size):
+    out = subprocess.run(["objdump", "-d", "--no-show-raw-insn", f"--start-address={address}",
+                          f"--stop-address={address + size}", binary], check=True, capture_output=True, text=True).stdout
+    lines = []
+    for line in out.splitlines():
+        fields = line.split("\t")
+        if len(fields) > 1 and fields[0].strip().endswith(":") and not PADDING.match(fields[1].strip()):
+            lines.append(TARGET.sub("TARGET", HEX.sub("ADDR", fields[1].strip())))
+    return lines
+
+
+def untemplated(name):
+    """`int f<false>(args)` -> `f(args)`: the name before the function took template arguments
+    (their demangled names also carry the return type, before the qualified name)."""
+    depth = 0
+    for i, c in enumerate(name):  # the parameter list: the first '(' outside angle brackets
+        if c == "<":
+            depth += 1
+        elif c == ">":
+            depth -= 1
+        elif c == "(" and depth == 0:
+            break
+    else:
+        return name
+    head, params = name[:i], name[i:]
+    depth, start = 0, 0
+    for j, c in enumerate(head):  # the qualified name starts after the last space outside <>
+        if c == "<":
+            depth += 1
+        elif c == ">":
+            depth -= 1
+        elif c == " " and depth == 0:
+            start = j + 1
+    head = head[start:]
+    if head.endswith(">"):  # drop the function's own template arguments
+        depth = 0
+        for j in range(len(head) - 1, -1, -1):
+            depth += {">": 1, "<": -1}.get(head[j], 0)
+            if depth == 0:
+                head = head[:j]
+                break
+    return head + params
+
+
+def changed(a, b):
+    """Instructions in one listing and not the other, matched in order (difflib's opcodes)."""
+    import difflib
+    matcher = difflib.SequenceMatcher(a=a, b=b, autojunk=False)
+    return sum(max(i2 - i1, j2 - j1) for tag, i1, i2, j1, j2 in matcher.get_opcodes() if tag != "equal")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--baseline", required=True)
+    parser.add_argument("--candidate", required=True)
+    parser.add_argument("--match", required=True, help="substring of the demangled names to compare")
+    parser.add_argument("--exclude", action="append", default=[], help="skip names containing this (repeatable)")
+    args = parser.parse_args()
+    for flag, path in (("--baseline", args.baseline), ("--candidate", args.candidate)):
+        if not (os.path.isfile(path) and os.access(path, os.X_OK)):
+            parser.error(f"{flag} {path}: not an executable file")
+    old, new = symbols(args.baseline), symbols(args.candidate)
+    new_by_untemplated = {}
+    for name in new:
+        new_by_untemplated.setdefault(untemplated(name), name)
+    compared = differing = missing = 0
+    for name in sorted(old):
+        if args.match not in name or any(e in name for e in args.exclude):
+            continue
+        other = name if name in new else new_by_untemplated.get(name)
+        if other is None:
+            print(f"only in the baseline: {name}")
+            missing += 1
+            continue
+        a, b = instructions(args.baseline, *old[name]), instructions(args.candidate, *new[other])
+        compared += 1
+        count = changed(a, b)
+        if count:
+            differing += 1
+            # The same mnemonics in other registers or another order: allocation and scheduling.
+            same_mix = sorted(i.split()[0] for i in a) == sorted(i.split()[0] for i in b)
+            print(f"differs: {other}: {count} of {len(a)} instructions"
+                  + (" (the same instructions, other registers or order)" if same_mix else ""))
+    print(f"{compared} functions compared, {differing} differ, {missing} only in the baseline")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
