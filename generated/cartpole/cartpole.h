@@ -395,6 +395,12 @@ namespace qp {
 //   The chosen p's weight is reset to the exact ‖d₂‖² its step computes, so the updates' rounding
 //   stops there. From then on the previous active set no longer comes first: a solve that got
 //   this long did not find its answer in it. The rule changes only the path, not the optimum.
+//   Row values: an addition's update forms aᵣᵀz for every row r, and its full step moves x by
+//   t·z, so the same products move kept values aᵣᵀx by t·aᵣᵀz, and step 1 reads them instead of
+//   computing every aᵣᵀx again (one pass over A less per addition). A drop's or a cap's partial
+//   step forgets them (step 1 computes them once more), and so does every call of iterate(); a
+//   scan that finds nothing violated on moved values is repeated on values computed from x, so
+//   the stopping test is the one without them.
 //   It is chosen per problem (QpWorkspace's kSteepestEdge, the description's
 //   solver.steepest_edge): on the thesis's vehicle QPs, whose long solves are tube and rate rows,
 //   it did not reduce the changes, and its updates cost more than the O(n²) step itself there
@@ -544,9 +550,13 @@ bool qp_pack_rows(DenseQp<N, M, K, S>& qp) {
   return true;
 }
 
+// QpWorkspace::row_values: whether row_value() holds nothing, aᵣᵀx computed from x, or values
+// moved along with x since (equal to it up to the rounding of the moves).
+enum : unsigned char { kRowValuesNone = 0, kRowValuesComputed = 1, kRowValuesMoved = 2 };
+
 // All solver memory. Keep it between calls: it carries the warm-start active set.
 // kSteepestEdge: after kSteepestEdgeAfter changes, choose by sₖ/‖J₂ᵀnₖ‖ (STEEPEST EDGE), with
-// one more Scalar per group for its weights.
+// one more Scalar per group for its weights and one per row for the row values.
 template <int N, int M, bool kSoftRows = false, bool kSteepestEdge = false>
 struct QpWorkspace {
   static constexpr int kGroups = M + N;  // rows, then bounds
@@ -590,10 +600,16 @@ struct QpWorkspace {
   Scalar f_eff[kSoftVectors];
   Scalar H_eff[kSoftTriangle];
   // Steepest edge only: ‖J₂ᵀnₖ‖² per group while edge_valid, updated with every addition and
-  // drop from the first computation on.
-  static constexpr int kEdgeSlots = kSteepestEdge ? kGroups : 1;
+  // drop from the first computation on; after them, within one iterate(), aᵣᵀx of every row r
+  // (row_value()), which step 1 reads instead of computing it, moved with x by the additions'
+  // weight update (see STEEPEST EDGE, row values). One array, so that a workspace without the
+  // rule keeps a single slot.
+  static constexpr int kEdgeSlots = kSteepestEdge ? kGroups + M : 1;
   Scalar edge_weight[kEdgeSlots];
+  Scalar* row_value() { return edge_weight + kGroups; }  // (steepest edge only)
+  const Scalar* row_value() const { return edge_weight + kGroups; }
   bool edge_valid;
+  unsigned char row_values;  // kRowValuesNone, kRowValuesComputed (from x) or kRowValuesMoved
 };
 
 template <int N, int M>
@@ -1193,9 +1209,18 @@ struct QpDualActiveSet {
     }
   }
 
+  // aᵣᵀx for step 1: kept (steepest edge, see row values) or computed.
+  template <bool kKept>
+  static Scalar row_value_at(const Qp& qp, const Workspace& ws, int r) {
+    if constexpr (kKept) return ws.row_value()[r];
+    else return row_dot(qp, r, ws.x);
+  }
+
   // `margin` (optional) receives, when no side is violated beyond its tolerance, the smallest
   // distance by which x can move before one is: tol for a side not violated at all (its
   // threshold is at least tol away), less for a side violated within its tolerance.
+  // kKeptRowValues: read aᵣᵀx from ws.row_value() instead of computing it (steepest edge only).
+  template <bool kKeptRowValues = false>
   static int choose(const Qp& qp, const QpSettings& settings, const Workspace& ws, Scalar tol,
                     Scalar* margin = nullptr) {
     if (settings.warm_start && ws.previous_count > 0 && !(kSteepestEdge && ws.edge_valid)) {
@@ -1238,7 +1263,7 @@ struct QpDualActiveSet {
       const bool has_lower = finite_bound(lower), has_upper = finite_bound(upper);
       if (!has_lower && !has_upper) continue;
       // One row product serves both sides: s(lower) = aᵀx − lbA, s(upper) = ubA − aᵀx.
-      const Scalar value = row ? row_dot(qp, group, ws.x) : ws.x[group - M];
+      const Scalar value = row ? row_value_at<kKeptRowValues>(qp, ws, group) : ws.x[group - M];
       const bool below_at_all = has_lower && lower - value > Scalar(0);
       const bool above_at_all = has_upper && value - upper > Scalar(0);
       if (!below_at_all && !above_at_all) continue;
@@ -1464,18 +1489,37 @@ struct QpDualActiveSet {
 
   // J₂J₂ᵀ changes by factor·v vᵀ: wₖ += factor·(nₖᵀv)². An addition of p removes v = z = J₂d₂
   // (current) with factor −1/‖d₂‖²; a drop adds v = Jt[q], the column of J that joins J₂.
-  static void update_edge_weights(const Qp& qp, Workspace& ws, const Scalar* v, Scalar factor) {
+  // kMovesX: x just moved by step·v (an addition's full step), so the kept row values move by
+  // step·aᵣᵀv, the products this update forms anyway.
+  template <bool kMovesX = false>
+  static void update_edge_weights(const Qp& qp, Workspace& ws, const Scalar* v, Scalar factor,
+                                  Scalar step = Scalar(0)) {
     if constexpr (kSteepestEdge) {
+      const bool move_values = kMovesX && ws.row_values != kRowValuesNone;
       for (int r = 0; r < M; ++r) {
         const Scalar a = row_dot(qp, r, v);
         ws.edge_weight[r] += factor * (a * a);
+        if (move_values) ws.row_value()[r] += step * a;
       }
+      if (move_values) ws.row_values = kRowValuesMoved;
       for (int i = 0; i < N; ++i) ws.edge_weight[M + i] += factor * (v[i] * v[i]);
     } else {
       (void)qp;
       (void)ws;
       (void)v;
       (void)factor;
+      (void)step;
+    }
+  }
+
+  // aᵣᵀx of every row into ws.row_value() (see STEEPEST EDGE, row values).
+  static void compute_row_values(const Qp& qp, Workspace& ws) {
+    if constexpr (kSteepestEdge) {
+      for (int r = 0; r < M; ++r) ws.row_value()[r] = row_dot(qp, r, ws.x);
+      ws.row_values = kRowValuesComputed;
+    } else {
+      (void)qp;
+      (void)ws;
     }
   }
 
@@ -1602,6 +1646,23 @@ struct QpDualActiveSet {
     return largest <= kSqrtEpsilon * size && gap > Scalar(ws.active_count + 2) * kEpsilon * gap_scale && gap > at_x;
   }
 
+  // Step 1 within iterate(): on the kept row values once the steepest-edge weights are (see
+  // STEEPEST EDGE, row values).
+  static int choose_in_iterate(const Qp& qp, const QpSettings& settings, Workspace& ws, Scalar tol, Scalar& margin) {
+    if constexpr (kSteepestEdge) {
+      if (ws.edge_valid && ws.row_values == kRowValuesNone) compute_row_values(qp, ws);
+      if (ws.row_values != kRowValuesNone) {
+        int p = choose<true>(qp, settings, ws, tol, &margin);
+        if (p < 0 && ws.row_values == kRowValuesMoved) {  // stop on values computed from x only
+          compute_row_values(qp, ws);
+          p = choose<true>(qp, settings, ws, tol, &margin);
+        }
+        return p;
+      }
+    }
+    return choose(qp, settings, ws, tol, &margin);
+  }
+
   // `restart`: p, a side with a quadratic weight, saturated or left saturation while violated,
   // where the new quadratic term moves the gradient (solve() restarts on the new subproblem).
   // `margin`: the final scan's margin (see choose) when the result is optimal.
@@ -1609,9 +1670,10 @@ struct QpDualActiveSet {
                           int& iterations, bool& restart, Scalar& margin) {
     restart = false;
     margin = Scalar(0);
+    if constexpr (kSteepestEdge) ws.row_values = kRowValuesNone;  // x may have changed since the last call
     for (;;) {
       if (kSteepestEdge && !ws.edge_valid && iterations >= kSteepestEdgeAfter && !lazy(ws)) compute_edge_weights(qp, ws);
-      const int p = choose(qp, settings, ws, tol, &margin);
+      const int p = choose_in_iterate(qp, settings, ws, tol, margin);
       if (p < 0) {
         restart = leave_quadratic_saturation(qp, ws, tol);
         return QpStatus::kOptimal;
@@ -1700,6 +1762,9 @@ struct QpDualActiveSet {
 
         if (moves && (ztn > Scalar(0) || p_regularisation > Scalar(0))) {
           for (int k = 0; k < N; ++k) ws.x[k] += t * ws.z[k];
+          if constexpr (kSteepestEdge) {  // kept row values follow x only through an addition's weight update
+            if (!take_full || !ws.edge_valid || (kSoftRows && p_regularisation > Scalar(0))) ws.row_values = kRowValuesNone;
+          }
         }
         for (int j = 0; j < q; ++j) {
           ws.u[j] -= t * ws.r[j];
@@ -1715,7 +1780,7 @@ struct QpDualActiveSet {
           break;
         }
         if (take_full) {
-          if (kSteepestEdge && ws.edge_valid) update_edge_weights(qp, ws, ws.z, -(Scalar(1) / d2));
+          if (kSteepestEdge && ws.edge_valid) update_edge_weights<true>(qp, ws, ws.z, -(Scalar(1) / d2), t);
           if (!add_constraint(ws, p, up, d2)) return QpStatus::kNumericalFailure;
           break;  // back to step 1
         }
@@ -2154,6 +2219,7 @@ void qp_reset(QpWorkspace<N, M, S, E>& ws) {
   ws.previous_count = 0;
   ws.lazy_count = -1;
   ws.edge_valid = false;
+  ws.row_values = kRowValuesNone;
   for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
   for (int g = 0; g < QpWorkspace<N, M, S, E>::kSoftSlots; ++g) ws.saturated[g] = 0;
 }

@@ -88,9 +88,10 @@ SolverStorage solver_storage(const ProblemIR& ir) {
                    f);
   qp_workspace.add(static_cast<std::size_t>(n + 1 + (m + n) + n + 1 + 2 * lazy_slots + 1 + soft_slots), i4);
   qp_workspace.add(static_cast<std::size_t>((soft ? n : 1) + (soft ? s.hessian_values : 1)), f);
-  // edge_weight (one per group with solver.steepest_edge, else one) and edge_valid.
-  qp_workspace.add(static_cast<std::size_t>(ir.description.solver.steepest_edge ? m + n : 1), f);
-  qp_workspace.add(1, 1);
+  // edge_weight (with solver.steepest_edge one per group and then one per row, else one),
+  // edge_valid and row_values.
+  qp_workspace.add(static_cast<std::size_t>(ir.description.solver.steepest_edge ? 2 * m + n : 1), f);
+  qp_workspace.add(2, 1);
   Layout qp_result;  // QpResult<N, M>
   qp_result.add(static_cast<std::size_t>(n + row_slots + n), f);
   qp_result.add(2, i4);
