@@ -8,14 +8,16 @@ A change meant to leave some instantiations alone (a template path behind a comp
 cannot be confirmed by timing on a shared machine, whose speed moves by more than such a change
 would. This compares what the compiler emitted instead: for every function whose demangled name
 contains --match (and no --exclude) in the baseline, the candidate's function of the same name,
-disassembled by objdump with addresses and jump targets masked and alignment padding left out. A function template that gained
-a template argument is found by its name with `<...>` before the parameter list removed.
+disassembled by objdump with addresses and jump targets masked and alignment padding left out.
+A function template that gained a template argument is found by its name with `<...>` before the
+parameter list removed.
 
 Prints one line per function that differs (changed instructions, of how many, and whether only
 registers or the order differ: the same mnemonics in each), then a summary line; exits 0 whether
 or not they differ, 2 on bad usage.
 """
 import argparse
+import difflib
 import os
 import re
 import subprocess
@@ -54,39 +56,23 @@ def instructions(binary, address, size):
 def untemplated(name):
     """`int f<false>(args)` -> `f(args)`: the name before the function took template arguments
     (their demangled names also carry the return type, before the qualified name)."""
-    depth = 0
-    for i, c in enumerate(name):  # the parameter list: the first '(' outside angle brackets
+    depth, start, opening = 0, 0, 0
+    for i, c in enumerate(name):  # outside angle brackets: spaces, the last '<', the first '('
         if c == "<":
+            opening = i if depth == 0 else opening
             depth += 1
         elif c == ">":
             depth -= 1
-        elif c == "(" and depth == 0:
-            break
-    else:
-        return name
-    head, params = name[:i], name[i:]
-    depth, start = 0, 0
-    for j, c in enumerate(head):  # the qualified name starts after the last space outside <>
-        if c == "<":
-            depth += 1
-        elif c == ">":
-            depth -= 1
-        elif c == " " and depth == 0:
-            start = j + 1
-    head = head[start:]
-    if head.endswith(">"):  # drop the function's own template arguments
-        depth = 0
-        for j in range(len(head) - 1, -1, -1):
-            depth += {">": 1, "<": -1}.get(head[j], 0)
-            if depth == 0:
-                head = head[:j]
-                break
-    return head + params
+        elif depth == 0 and c == " ":
+            start = i + 1
+        elif depth == 0 and c == "(":
+            end = opening if name[i - 1] == ">" else i
+            return name[start:end] + name[i:]
+    return name
 
 
 def changed(a, b):
     """Instructions in one listing and not the other, matched in order (difflib's opcodes)."""
-    import difflib
     matcher = difflib.SequenceMatcher(a=a, b=b, autojunk=False)
     return sum(max(i2 - i1, j2 - j1) for tag, i1, i2, j1, j2 in matcher.get_opcodes() if tag != "equal")
 
