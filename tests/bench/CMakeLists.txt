@@ -41,7 +41,9 @@ set_tests_properties(mpcbench.SideBySideRejectsAMissingBinary PROPERTIES
                      PASS_REGULAR_EXPRESSION "--baseline [^ ]*no-such-mpcbench: not an executable file")
 
 # runtime/bench/compare_code.py on one build against itself: every function of one solver's QP
-# compared, none differs; a missing binary is named.
+# compared, none differs; a missing binary is named. (Not in the sanitizer build: the script runs
+# uninstrumented, and objdump of an instrumented mpcbench takes 17 times as long.)
+if(NOT MPCGEN_SANITIZE)
 add_test(NAME mpcbench.CompareCodeOfOneBuildFindsNoDifference
          COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/runtime/bench/compare_code.py
                  --baseline $<TARGET_FILE:mpcbench> --candidate $<TARGET_FILE:mpcbench>
@@ -53,3 +55,4 @@ add_test(NAME mpcbench.CompareCodeRejectsAMissingBinary
                  --baseline ${CMAKE_CURRENT_BINARY_DIR}/no-such-mpcbench --candidate $<TARGET_FILE:mpcbench> --match x)
 set_tests_properties(mpcbench.CompareCodeRejectsAMissingBinary PROPERTIES
                      PASS_REGULAR_EXPRESSION "--baseline [^ ]*no-such-mpcbench: not an executable file")
+endif()

@@ -34,11 +34,21 @@ add_test(NAME mpcsim.SingleThesisCornerRun
          COMMAND mpcsim -c kin_lat_hp25 -p kinematic --cruise-speed 10)
 set_tests_properties(mpcsim.SingleThesisCornerRun PROPERTIES
                      PASS_REGULAR_EXPRESSION "controller.*result\nkin_lat_hp25 +kinematic +cruise .* ok")
+# Under the sanitizers without --sensitivity: the study reruns the same closed loops about 500
+# times with other assumptions, 85 % of the test's time there (125 of 147 s instrumented) for no
+# code the tables' runs leave out.
+if(MPCGEN_SANITIZE)
+  set(thesis_sensitivity "")
+  set(thesis_sensitivity_line "")
+else()
+  set(thesis_sensitivity --sensitivity)
+  set(thesis_sensitivity_line "closest to the thesis's kinematic tables \\(of 270 sets\\): R [0-9]+ m[^\n]*\n\n")
+endif()
 add_test(NAME mpcsim.ThesisReproduction
-         COMMAND mpcsim --thesis --sensitivity --markdown ${CMAKE_CURRENT_BINARY_DIR}/thesis-reproduction.md
+         COMMAND mpcsim --thesis ${thesis_sensitivity} --markdown ${CMAKE_CURRENT_BINARY_DIR}/thesis-reproduction.md
                  --plots ${CMAKE_CURRENT_BINARY_DIR}/figures/)
 set_tests_properties(mpcsim.ThesisReproduction PROPERTIES
-                     PASS_REGULAR_EXPRESSION "closest to the thesis's kinematic tables \\(of 270 sets\\): R [0-9]+ m[^\n]*\n\nmpcsim --thesis: [0-9]+ of [0-9]+ thesis configurations completed.*; with Table 7.3.1 retuned per speed: [0-9]+ of 30"
+                     PASS_REGULAR_EXPRESSION "${thesis_sensitivity_line}mpcsim --thesis: [0-9]+ of [0-9]+ thesis configurations completed.*; with Table 7.3.1 retuned per speed: [0-9]+ of 30"
                      TIMEOUT 300 COST 35)  # started early: ~35 s, most of it the sensitivity study's ~500 runs
 
 # Hostile command lines and roads: exit 1 with a message naming the flag or FILE:LINE, and a run
