@@ -1767,11 +1767,13 @@ struct QpDualActiveSet {
         const bool take_cap = !take_full && c >= 0 && (l < 0 || t3 < t1);
         const Scalar t = take_full ? t2 : (take_cap ? t3 : t1);
         if (!std::isfinite(t)) return QpStatus::kNumericalFailure;
+        // A full step adds p, except on a regularised soft side, which reaches its cap instead.
+        const bool adds_p = take_full && !(kSoftRows && p_regularisation > Scalar(0));
 
         if (moves && (ztn > Scalar(0) || p_regularisation > Scalar(0))) {
           for (int k = 0; k < N; ++k) ws.x[k] += t * ws.z[k];
           if constexpr (kSteepestEdge) {  // kept row values follow x only through an addition's weight update
-            if (!take_full || !ws.edge_valid || (kSoftRows && p_regularisation > Scalar(0))) ws.row_values = kRowValuesNone;
+            if (!adds_p || !ws.edge_valid) ws.row_values = kRowValuesNone;
           }
         }
         for (int j = 0; j < q; ++j) {
@@ -1781,13 +1783,13 @@ struct QpDualActiveSet {
         up += t;
         ++iterations;
 
-        if (take_full && kSoftRows && p_regularisation > Scalar(0)) {
+        if (take_full && !adds_p) {
           // v = (u⁺ − ρ)/(2q): H_eff x + f_eff = N u holds for the saturated subproblem.
           reach_cap(qp, ws, p, p_cap);
           if (!refactorize(qp, ws)) return QpStatus::kNumericalFailure;
           break;
         }
-        if (take_full) {
+        if (adds_p) {
           if (kSteepestEdge && ws.edge_valid) update_edge_weights<true>(qp, ws, ws.z, -(Scalar(1) / d2), t);
           if (!add_constraint(ws, p, up, d2)) return QpStatus::kNumericalFailure;
           break;  // back to step 1
