@@ -1517,13 +1517,13 @@ struct OcpInteriorPoint {
   static constexpr int kPolishIterations = 8;
   static constexpr Scalar kSeparation = Scalar(100);
   static constexpr bool kPolish = !kFloat;  // (float: the polish would not reach below the tolerance)
-  static constexpr int kPolishRetries = 4;
+  static constexpr int kPolishRetries = 4;  // interior-point iterations past convergence for another polish
   static constexpr Scalar kEarlyPolish = Scalar(1e6);     // polish tried from KKT tests with kEarlyPolish·tol
   static constexpr Scalar kPolishProgress = Scalar(0.1);  // and again after each tenfold drop of the KKT error
-  static constexpr int kPolishCorrections = 2;
-  static constexpr Scalar kPolishGiveUp = Scalar(1e-8);  // a stalled violation above this (relative) gives up
-  static constexpr Scalar kPolishStall = Scalar(0.25);  // the violation must shrink by this per iteration  // active-set corrections of a rejected polish
-  static constexpr Scalar kRetryFactor = Scalar(100);  // past convergence: stop when the KKT tests fail by more  // interior-point iterations past convergence for another polish
+  static constexpr int kPolishCorrections = 2;            // active-set corrections of a rejected polish
+  static constexpr Scalar kPolishGiveUp = Scalar(1e-8);   // a stalled violation above this (relative) gives up
+  static constexpr Scalar kPolishStall = Scalar(0.25);    // the violation must shrink by this per iteration
+  static constexpr Scalar kRetryFactor = Scalar(100);     // past convergence: stop when the KKT tests fail by more
   enum : signed char { kInactive = 0, kActive = 1, kViolated = 2 };
 
   static Scalar kkt_error(const Measures& ms) {
