@@ -35,8 +35,8 @@ add_test(NAME mpcsim.SingleThesisCornerRun
 set_tests_properties(mpcsim.SingleThesisCornerRun PROPERTIES
                      PASS_REGULAR_EXPRESSION "controller.*result\nkin_lat_hp25 +kinematic +cruise .* ok")
 # Under the sanitizers without --sensitivity: the study reruns the same closed loops about 500
-# times with other assumptions, 85 % of the test's time there (125 of 147 s instrumented) for no
-# code the tables' runs leave out.
+# times with other assumptions, for no code the tables' runs leave out (instrumented, the test
+# took 147 s with it and 14 s without).
 if(MPCGEN_SANITIZE)
   set(thesis_sensitivity "")
   set(thesis_sensitivity_line "")
