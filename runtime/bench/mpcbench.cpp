@@ -23,6 +23,7 @@
 #include "mpcbench/horizon_sweep.h"
 #include "mpcgen/sim/sweep/sweep_job.h"
 #include "mpcbench/stress_run.h"
+#include "mpcgen/sim/cli/finite_option.h"
 #include "mpcgen/sim/road/thesis_corner.h"
 #include "mpcgen/sim/thesis/thesis_report.h"
 
@@ -128,6 +129,16 @@ int solve_file(const std::string& file, const std::string& variant_name, int rep
   return r.status_code == 0 ? 0 : 1;
 }
 
+// A flag that the chosen mode does not read would be ignored without a word: an error instead.
+bool only_flags_of(const CLI::App& app, const std::string& mode, const std::set<std::string>& reads) {
+  for (const CLI::Option* option : app.get_options()) {
+    if (option->count() == 0 || reads.count(option->get_name())) continue;
+    std::cerr << "mpcbench: " << option->get_name() << " does not apply to " << mode << "\n";
+    return false;
+  }
+  return true;
+}
+
 std::string command_line(int argc, char** argv) {
   std::string s = "mpcbench";
   for (int i = 1; i < argc; ++i) s += std::string(" ") + argv[i];
@@ -144,16 +155,24 @@ int main(int argc, char** argv) {
   double max_time = 0;
   bool no_ipopt = false, stability = false, no_footprint = false, no_compile_time = false, list = false;
   app.add_option("--variant", variants, "only these variants (repeatable); with --solve-qp: the solver to use");
-  app.add_option("--dump-qp", dump_dir, "write every QP to DIR/<variant>/qp_NNNNNN.txt (+ .stages.txt, .sol.txt)");
-  app.add_option("--dump-every", dump_every, "with --dump-qp: only every k-th QP")->check(CLI::PositiveNumber);
+  auto* dump_option =
+      app.add_option("--dump-qp", dump_dir, "write every QP to DIR/<variant>/qp_NNNNNN.txt (+ .stages.txt, .sol.txt)");
+  app.add_option("--dump-every", dump_every, "with --dump-qp: only every k-th QP")
+      ->check(CLI::PositiveNumber)
+      ->needs(dump_option);
   app.add_option("--solve-qp", solve_qp, "solve one QP file (docs/qp-format.md) with the generated solver of its size");
   app.add_option("--json", json_file, "also write the report as JSON");
   app.add_option("--markdown", markdown_file, "also write the Markdown report to a file");
   app.add_option("--repeats", repeats, "timing repetitions per QP; the minimum is reported")->check(CLI::PositiveNumber);
-  app.add_option("--ipopt-every", ipopt_every, "Ipopt on every k-th QP (0: about --ipopt-qps QPs per run)");
-  app.add_option("--ipopt-qps", ipopt_qps, "QPs per run for Ipopt when --ipopt-every is 0")->check(CLI::PositiveNumber);
-  app.add_flag("--no-ipopt", no_ipopt, "skip Ipopt (timings of the generated solver only)");
-  app.add_option("--max-time", max_time, "shorten every closed loop to this many simulated seconds");
+  auto* no_ipopt_flag = app.add_flag("--no-ipopt", no_ipopt, "skip Ipopt (timings of the generated solver only)");
+  app.add_option("--ipopt-every", ipopt_every, "Ipopt on every k-th QP (0: about --ipopt-qps QPs per run)")
+      ->check(CLI::NonNegativeNumber)
+      ->excludes(no_ipopt_flag);
+  app.add_option("--ipopt-qps", ipopt_qps, "QPs per run for Ipopt when --ipopt-every is 0")
+      ->check(CLI::PositiveNumber)
+      ->excludes(no_ipopt_flag);
+  app.add_option("--max-time", max_time, "shorten every closed loop to this many simulated seconds (0: the whole loop)")
+      ->check(mpcgen::sim::cli::finite_within(0.0, 1e5));
   app.add_flag("--stability", stability, "also the stability runs of table 7.3.1 (constant 10..16 m/s)");
   app.add_flag("--no-footprint", no_footprint, "skip the footprint table");
   app.add_flag("--no-compile-time", no_compile_time, "footprint without timing the compiler");
@@ -187,6 +206,16 @@ int main(int argc, char** argv) {
     std::cerr << "mpcbench: --sweep-passes needs --horizon-sweep or --axis-methods\n";
     return 1;
   }
+  // Each mode reads only its own flags (the closed-loop benchmark, the default, reads the rest).
+  const bool flags_apply =
+      horizon_sweep || axis_methods
+          ? only_flags_of(app, horizon_sweep ? "--horizon-sweep" : "--axis-methods",
+                          {"--horizon-sweep", "--axis-methods", "--sweep-passes", "--max-time", "--markdown"})
+      : list        ? only_flags_of(app, "--list", {"--list"})
+      : stress > 0  ? only_flags_of(app, "--stress", {"--stress", "--seed", "--stress-failures", "--variant"})
+      : !solve_qp.empty() ? only_flags_of(app, "--solve-qp", {"--solve-qp", "--variant", "--repeats"})
+                          : true;
+  if (!flags_apply) return 1;
   if (horizon_sweep || axis_methods) {
     try {
       const auto rows = horizon_sweep ? run_horizon_sweep(sweep_passes, max_time) : run_axis_methods(sweep_passes, max_time);
@@ -215,10 +244,6 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (stress > 0) {
-    if (!solve_qp.empty()) {
-      std::cerr << "mpcbench: --stress and --solve-qp exclude each other\n";
-      return 2;
-    }
     std::vector<VariantBench*> chosen;
     for (const auto& v : variants) {
       bool known = false;
@@ -332,16 +357,12 @@ int main(int argc, char** argv) {
       md += s.substr(a, e - a);
     }
     std::cout << md;
-    if (!markdown_file.empty()) std::ofstream(markdown_file) << md;
+    // (written whole to a temporary file, then renamed: a failed write leaves nothing behind)
+    if (!markdown_file.empty()) mpcgen::sim::sweep::write_file_atomically(markdown_file, md);
     if (!json_file.empty()) {
       std::vector<VariantReport> all = reports;
       all.insert(all.end(), stability_reports.begin(), stability_reports.end());
-      std::ofstream out(json_file);
-      out << json_report(mi, all, ro);
-      if (!out) {
-        std::cerr << "mpcbench: cannot write " << json_file << "\n";
-        return 1;
-      }
+      mpcgen::sim::sweep::write_file_atomically(json_file, json_report(mi, all, ro));
     }
   } catch (const std::exception& e) {
     std::cerr << "mpcbench: " << e.what() << "\n";

@@ -14,6 +14,7 @@
 #include <string>
 #include <thread>
 
+#include "mpcgen/sim/cli/finite_option.h"
 #include "mpcgen/sim/road/centre_line_csv.h"
 #include "mpcgen/sim/control/closed_loop.h"
 #include "mpcgen/sim/report/run_log_csv.h"
@@ -31,6 +32,7 @@
 #include "tune_command.h"
 
 using namespace mpcgen::sim;
+using mpcgen::sim::cli::finite_within;
 
 namespace {
 
@@ -130,24 +132,6 @@ int run_robustness(const VariantRegistry& registry, const std::string& markdown_
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "\nmpcsim --robustness: " << sweep.runs.size() << " runs (" << static_cast<int>(seconds) << " s)\n";
   return 0;
-}
-
-// A number flag must be finite and within [lowest, highest] (strictly above `lowest` when
-// `lowest_excluded`): CLI::Range lets NaN through, and a NaN or negative time limit used to be
-// turned into a step count by an overflowing float-to-integer cast.
-CLI::Validator finite_within(double lowest, double highest, bool lowest_excluded = false) {
-  const std::string range = std::string(lowest_excluded ? "(" : "[") + CLI::detail::to_string(lowest) + ", " +
-                            CLI::detail::to_string(highest) + "]";
-  return CLI::Validator(
-      [=](std::string& text) -> std::string {
-        char* end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        if (end == text.c_str() || *end != '\0') return "'" + text + "' is not a number";
-        if (!std::isfinite(v)) return "'" + text + "' is not a finite number";
-        if (v < lowest || v > highest || (lowest_excluded && v == lowest)) return "'" + text + "' is outside " + range;
-        return "";
-      },
-      "finite, in " + range);
 }
 
 // The run's outcome beyond the indicator row: laps, speed tracking, where it left the road, and

@@ -227,6 +227,61 @@ TEST(MpcbenchCli, MethodComparisonFlagsAreValidated) {
   EXPECT_EQ(table_lines, 2 + 4) << axis.out;  // header, separator, four rows
 }
 
+// Numbers are finite and in range, a flag that needs another says so, and a flag the chosen mode
+// would ignore is an error naming both.
+TEST(MpcbenchCli, FlagsAreValidatedAgainstTheirMode) {
+  const Result negative = run("--max-time -1 --variant kin_lat_hp10");
+  EXPECT_NE(negative.code, 0);
+  EXPECT_NE(negative.out.find("--max-time: '-1' is outside [0"), std::string::npos) << negative.out;
+  const Result nan = run("--max-time nan --variant kin_lat_hp10");
+  EXPECT_NE(nan.code, 0);
+  EXPECT_NE(nan.out.find("'nan' is not a finite number"), std::string::npos) << nan.out;
+  const Result every = run("--dump-every 3 --variant kin_lat_hp10 --max-time 1 --no-ipopt --no-footprint");
+  EXPECT_NE(every.code, 0);
+  EXPECT_NE(every.out.find("--dump-every requires --dump-qp"), std::string::npos) << every.out;
+  const Result ipopt = run("--no-ipopt --ipopt-every 2 --variant kin_lat_hp10 --max-time 1 --no-footprint");
+  EXPECT_NE(ipopt.code, 0);
+  EXPECT_NE(ipopt.out.find("--no-ipopt excludes --ipopt-every"), std::string::npos) << ipopt.out;
+  const Result ipopt_every = run("--ipopt-every -2 --variant kin_lat_hp10 --max-time 1 --no-footprint");
+  EXPECT_NE(ipopt_every.code, 0);
+  EXPECT_NE(ipopt_every.out.find("--ipopt-every"), std::string::npos) << ipopt_every.out;
+  const struct {
+    const char* args;
+    const char* message;
+  } ignored[] = {
+      {"--axis-methods --json out.json", "--json does not apply to --axis-methods"},
+      {"--horizon-sweep --variant kin_lat_hp10", "--variant does not apply to --horizon-sweep"},
+      {"--stress 5 --markdown out.md", "--markdown does not apply to --stress"},
+      {"--stress 5 --solve-qp qp.txt", "--solve-qp does not apply to --stress"},
+      {"--solve-qp qp.txt --dump-qp dir", "--dump-qp does not apply to --solve-qp"},
+      {"--list --variant kin_lat_hp10", "--variant does not apply to --list"},
+  };
+  for (const auto& c : ignored) {
+    const Result r = run(c.args);
+    EXPECT_EQ(r.code, 1) << c.args << "\n" << r.out;
+    EXPECT_NE(r.out.find(std::string("mpcbench: ") + c.message + "\n"), std::string::npos) << c.args << "\n" << r.out;
+  }
+}
+
+// The report files are written whole or not at all: into a missing directory the run fails,
+// naming the file, and leaves nothing; a written one has no temporary beside it.
+TEST(MpcbenchCli, AReportThatCannotBeWrittenFailsAndLeavesNothing) {
+  const fs::path dir = temp_dir("report_write");
+  for (const std::string flag : {"--markdown", "--json"}) {
+    const fs::path file = dir / "missing" / "report";
+    const Result r = run("--variant kin_lat_hp10 --max-time 1 --no-ipopt --no-footprint " + flag + " " + file.string());
+    EXPECT_EQ(r.code, 1) << flag << "\n" << r.out;
+    EXPECT_NE(r.out.find("mpcbench: " + file.string() + ": cannot write"), std::string::npos) << flag << "\n" << r.out;
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+  const fs::path written = dir / "report.md";
+  const Result ok = run("--variant kin_lat_hp10 --max-time 1 --no-ipopt --no-footprint --markdown " + written.string());
+  ASSERT_EQ(ok.code, 0) << ok.out;
+  EXPECT_NE(read(written).find("| kin_lat_hp10 |"), std::string::npos);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+  fs::remove_all(dir);
+}
+
 // --shift-warm-start overrides the description's choice for the warm replay, and takes on or off only.
 TEST(MpcbenchCli, ShiftWarmStartIsOnOrOff) {
   const Result off = run("--variant axis_jerk_hp40 --max-time 1 --no-ipopt --no-footprint --shift-warm-start off");
