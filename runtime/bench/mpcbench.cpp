@@ -23,7 +23,7 @@
 #include "mpcbench/horizon_sweep.h"
 #include "mpcgen/sim/sweep/sweep_job.h"
 #include "mpcbench/stress_run.h"
-#include "mpcgen/sim/cli/finite_option.h"
+#include "mpcgen/sim/cli/flag_checks.h"
 #include "mpcgen/sim/road/thesis_corner.h"
 #include "mpcgen/sim/thesis/thesis_report.h"
 
@@ -129,14 +129,12 @@ int solve_file(const std::string& file, const std::string& variant_name, int rep
   return r.status_code == 0 ? 0 : 1;
 }
 
-// A flag that the chosen mode does not read would be ignored without a word: an error instead.
+// False, with a message, when a flag the mode does not read was given.
 bool only_flags_of(const CLI::App& app, const std::string& mode, const std::set<std::string>& reads) {
-  for (const CLI::Option* option : app.get_options()) {
-    if (option->count() == 0 || reads.count(option->get_name())) continue;
-    std::cerr << "mpcbench: " << option->get_name() << " does not apply to " << mode << "\n";
-    return false;
-  }
-  return true;
+  const std::string outside = mpcgen::sim::cli::flag_outside(app, reads);
+  if (outside.empty()) return true;
+  std::cerr << "mpcbench: " << outside << " does not apply to " << mode << "\n";
+  return false;
 }
 
 std::string command_line(int argc, char** argv) {

@@ -11,10 +11,11 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 
-#include "mpcgen/sim/cli/finite_option.h"
+#include "mpcgen/sim/cli/flag_checks.h"
 #include "mpcgen/sim/road/centre_line_csv.h"
 #include "mpcgen/sim/control/closed_loop.h"
 #include "mpcgen/sim/report/run_log_csv.h"
@@ -281,10 +282,22 @@ int main(int argc, char** argv) {
       throw std::invalid_argument("--retuned-weights: '" + retuned_dir + "' is not a directory");
     if (deadline_option->count() > 0 && (robustness || thesis))
       throw std::invalid_argument("--deadline-changes applies to a single run, not to --thesis or --robustness");
+    // The reports read only their own flags; a single run reads all but those.
+    const auto reject_outside = [&app](const std::string& mode, const std::set<std::string>& reads) {
+      const std::string outside = mpcgen::sim::cli::flag_outside(app, reads);
+      if (!outside.empty()) throw std::invalid_argument(outside + " does not apply to " + mode);
+    };
     if (robustness) {
       if (thesis) throw std::invalid_argument("--robustness and --thesis are two different reports: choose one");
+      reject_outside("--robustness", {"--robustness", "--markdown"});
       return run_robustness(registry, markdown_file, command_line(argc, argv));
     }
+    if (thesis)
+      reject_outside("--thesis", {"--thesis", "--sensitivity", "--markdown", "--plots", "--retuned-weights",
+                                  "--kinematic-heading", "--transition", "--vehicle", "--accelerated-stages"});
+    else if (!markdown_file.empty())
+      throw std::invalid_argument("--markdown applies to --thesis or --robustness (a single run prints its row; --log "
+                                  "writes its steps)");
     const VehicleParams params = vehicle_from_option(vehicle_name);
     CornerGeometry corner;
     corner.transition_length = transition;

@@ -64,6 +64,10 @@ mpcsim_expect(ZeroSpeedCapIsRejected 1 "--v-cap: '0' is outside" --v-cap 0)
 mpcsim_expect(NanCruiseSpeedIsRejected 1 "--cruise-speed: 'nan' is not a finite number" --cruise-speed nan)
 mpcsim_expect(InfiniteOffsetIsRejected 1 "--offset: 'inf' is not a finite number" --offset inf)
 mpcsim_expect(SensitivityNeedsThesis 1 "--sensitivity applies to --thesis only" --sensitivity)
+mpcsim_expect(MarkdownNeedsAReport 1 "--markdown applies to --thesis or --robustness"
+              -c kin_lat_hp25 -p kinematic --cruise-speed 10 --markdown ${CMAKE_CURRENT_BINARY_DIR}/single.md)
+mpcsim_expect(ThesisRejectsASingleRunsFlag 1 "--plant does not apply to --thesis" --thesis --plant kinematic)
+mpcsim_expect(RobustnessRejectsASingleRunsFlag 1 "--plots does not apply to --robustness" --robustness --plots x)
 mpcsim_expect(RunWithoutControlStepFails 2 "FAIL\\(unfinished no control step\\)"
               -c kin_lat_hp25 -p kinematic --cruise-speed 10 -r ${CMAKE_CURRENT_SOURCE_DIR}/data/road_2m.csv)
 mpcsim_expect(BacktrackingRoadIsRejected 1 "road_backtracking.csv:4: error: the centre line turns back on itself"

@@ -1,17 +1,19 @@
 #pragma once
-// Command-line number flags of the runtime's tools (mpcsim, mpcbench): finite and within a range.
-// CLI::Range lets NaN through, and a NaN or negative time limit used to be turned into a step
-// count by an overflowing float-to-integer cast.
+// Flag checks shared by the runtime's tools (mpcsim, mpcbench): numbers finite and within a range,
+// and flags that the chosen mode would ignore.
 
 #include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <cstdlib>
+#include <set>
 #include <string>
 
 namespace mpcgen::sim::cli {
 
-// Accepts a number in [lowest, highest] (strictly above `lowest` when `lowest_excluded`).
+// Accepts a number in [lowest, highest] (strictly above `lowest` when `lowest_excluded`). CLI::Range
+// lets NaN through, and a NaN or negative time limit used to be turned into a step count by an
+// overflowing float-to-integer cast.
 inline CLI::Validator finite_within(double lowest, double highest, bool lowest_excluded = false) {
   const std::string range = std::string(lowest_excluded ? "(" : "[") + CLI::detail::to_string(lowest) + ", " +
                             CLI::detail::to_string(highest) + "]";
@@ -25,6 +27,14 @@ inline CLI::Validator finite_within(double lowest, double highest, bool lowest_e
         return "";
       },
       "finite, in " + range);
+}
+
+// A flag given on the command line that `reads` does not name ("" if none): a mode that would
+// ignore it reports it instead of doing less than was asked.
+inline std::string flag_outside(const CLI::App& app, const std::set<std::string>& reads) {
+  for (const CLI::Option* option : app.get_options())
+    if (option->count() > 0 && reads.count(option->get_name()) == 0) return option->get_name();
+  return "";
 }
 
 }  // namespace mpcgen::sim::cli
