@@ -10,7 +10,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -129,14 +128,6 @@ int solve_file(const std::string& file, const std::string& variant_name, int rep
   return r.status_code == 0 ? 0 : 1;
 }
 
-// False, with a message, when a flag the mode does not read was given.
-bool only_flags_of(const CLI::App& app, const std::string& mode, const std::set<std::string>& reads) {
-  const std::string outside = mpcgen::sim::cli::flag_outside(app, reads);
-  if (outside.empty()) return true;
-  std::cerr << "mpcbench: " << outside << " does not apply to " << mode << "\n";
-  return false;
-}
-
 std::string command_line(int argc, char** argv) {
   std::string s = "mpcbench";
   for (int i = 1; i < argc; ++i) s += std::string(" ") + argv[i];
@@ -205,15 +196,19 @@ int main(int argc, char** argv) {
     return 1;
   }
   // Each mode reads only its own flags (the closed-loop benchmark, the default, reads the rest).
-  const bool flags_apply =
+  using mpcgen::sim::cli::flag_not_read;
+  const std::string unread =
       horizon_sweep || axis_methods
-          ? only_flags_of(app, horizon_sweep ? "--horizon-sweep" : "--axis-methods",
+          ? flag_not_read(app, horizon_sweep ? "--horizon-sweep" : "--axis-methods",
                           {"--horizon-sweep", "--axis-methods", "--sweep-passes", "--max-time", "--markdown"})
-      : list        ? only_flags_of(app, "--list", {"--list"})
-      : stress > 0  ? only_flags_of(app, "--stress", {"--stress", "--seed", "--stress-failures", "--variant"})
-      : !solve_qp.empty() ? only_flags_of(app, "--solve-qp", {"--solve-qp", "--variant", "--repeats"})
-                          : true;
-  if (!flags_apply) return 1;
+      : list              ? flag_not_read(app, "--list", {"--list"})
+      : stress > 0        ? flag_not_read(app, "--stress", {"--stress", "--seed", "--stress-failures", "--variant"})
+      : !solve_qp.empty() ? flag_not_read(app, "--solve-qp", {"--solve-qp", "--variant", "--repeats"})
+                          : std::string();
+  if (!unread.empty()) {
+    std::cerr << "mpcbench: " << unread << "\n";
+    return 1;
+  }
   if (horizon_sweep || axis_methods) {
     try {
       const auto rows = horizon_sweep ? run_horizon_sweep(sweep_passes, max_time) : run_axis_methods(sweep_passes, max_time);

@@ -11,7 +11,6 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <set>
 #include <string>
 #include <thread>
 
@@ -283,21 +282,23 @@ int main(int argc, char** argv) {
     if (deadline_option->count() > 0 && (robustness || thesis))
       throw std::invalid_argument("--deadline-changes applies to a single run, not to --thesis or --robustness");
     // The reports read only their own flags; a single run reads all but those.
-    const auto reject_outside = [&app](const std::string& mode, const std::set<std::string>& reads) {
-      const std::string outside = mpcgen::sim::cli::flag_outside(app, reads);
-      if (!outside.empty()) throw std::invalid_argument(outside + " does not apply to " + mode);
-    };
+    using mpcgen::sim::cli::flag_not_read;
     if (robustness) {
       if (thesis) throw std::invalid_argument("--robustness and --thesis are two different reports: choose one");
-      reject_outside("--robustness", {"--robustness", "--markdown"});
+      const std::string unread = flag_not_read(app, "--robustness", {"--robustness", "--markdown"});
+      if (!unread.empty()) throw std::invalid_argument(unread);
       return run_robustness(registry, markdown_file, command_line(argc, argv));
     }
-    if (thesis)
-      reject_outside("--thesis", {"--thesis", "--sensitivity", "--markdown", "--plots", "--retuned-weights",
-                                  "--kinematic-heading", "--transition", "--vehicle", "--accelerated-stages"});
-    else if (!markdown_file.empty())
+    if (thesis) {
+      // (--vehicle and --accelerated-stages: rejected below with the reason, unless srx and off)
+      const std::string unread =
+          flag_not_read(app, "--thesis", {"--thesis", "--sensitivity", "--markdown", "--plots", "--retuned-weights",
+                                          "--kinematic-heading", "--transition", "--vehicle", "--accelerated-stages"});
+      if (!unread.empty()) throw std::invalid_argument(unread);
+    } else if (!markdown_file.empty()) {
       throw std::invalid_argument("--markdown applies to --thesis or --robustness (a single run prints its row; --log "
                                   "writes its steps)");
+    }
     const VehicleParams params = vehicle_from_option(vehicle_name);
     CornerGeometry corner;
     corner.transition_length = transition;

@@ -29,11 +29,12 @@ inline CLI::Validator finite_within(double lowest, double highest, bool lowest_e
       "finite, in " + range);
 }
 
-// A flag given on the command line that `reads` does not name ("" if none): a mode that would
-// ignore it reports it instead of doing less than was asked.
-inline std::string flag_outside(const CLI::App& app, const std::set<std::string>& reads) {
+// "--flag does not apply to MODE" for a flag given on the command line that `reads` does not
+// name ("" if none): a mode that would ignore it reports it instead of doing less than was asked.
+inline std::string flag_not_read(const CLI::App& app, const std::string& mode, const std::set<std::string>& reads) {
   for (const CLI::Option* option : app.get_options())
-    if (option->count() > 0 && reads.count(option->get_name()) == 0) return option->get_name();
+    if (option->count() > 0 && reads.count(option->get_name()) == 0)
+      return option->get_name() + " does not apply to " + mode;
   return "";
 }
 
