@@ -12,11 +12,24 @@ int main(int argc, char** argv) {
   std::string description;
   std::string output;
   bool check = false;
-  app.add_option("description", description, "problem description (YAML), see docs/problem-format.md")->required();
-  app.add_option("-o,--output", output, "folder to write <name>.h, <name>.cpp and <name>.json into")->required();
+  // An empty name used to fail after the generation, in a file-system message that named no flag.
+  const auto non_empty = [](const std::string& what) {
+    return CLI::Validator([what](std::string& text) { return text.empty() ? "'' is not " + what : std::string(); },
+                          "non-empty");
+  };
+  app.add_option("description", description, "problem description (YAML), see docs/problem-format.md")
+      ->required()
+      ->check(non_empty("a file name"));
+  app.add_option("-o,--output", output, "folder to write <name>.h, <name>.cpp and <name>.json into")
+      ->required()
+      ->check(non_empty("a folder name"));
   app.add_flag("--check", check, "write nothing; exit 1 if the folder differs from what would be generated");
   app.set_version_flag("--version", std::string("mpcgen ") + mpcgen::kMpcgenVersion);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;  // (--help and --version are 0; every usage error is 1, as a bad description)
+  }
 
   try {
     const mpcgen::OutputSink sink = mpcgen::generate_from_file(description);

@@ -145,13 +145,16 @@ int main(int argc, char** argv) {
   bool no_ipopt = false, stability = false, no_footprint = false, no_compile_time = false, list = false;
   app.add_option("--variant", variants, "only these variants (repeatable); with --solve-qp: the solver to use");
   auto* dump_option =
-      app.add_option("--dump-qp", dump_dir, "write every QP to DIR/<variant>/qp_NNNNNN.txt (+ .stages.txt, .sol.txt)");
+      app.add_option("--dump-qp", dump_dir, "write every QP to DIR/<variant>/qp_NNNNNN.txt (+ .stages.txt, .sol.txt)")
+          ->check(mpcgen::sim::cli::non_empty("a folder name"));
   app.add_option("--dump-every", dump_every, "with --dump-qp: only every k-th QP")
       ->check(CLI::PositiveNumber)
       ->needs(dump_option);
-  app.add_option("--solve-qp", solve_qp, "solve one QP file (docs/qp-format.md) with the generated solver of its size");
-  app.add_option("--json", json_file, "also write the report as JSON");
-  app.add_option("--markdown", markdown_file, "also write the Markdown report to a file");
+  app.add_option("--solve-qp", solve_qp, "solve one QP file (docs/qp-format.md) with the generated solver of its size")
+      ->check(mpcgen::sim::cli::non_empty("a file name"));
+  app.add_option("--json", json_file, "also write the report as JSON")->check(mpcgen::sim::cli::non_empty("a file name"));
+  app.add_option("--markdown", markdown_file, "also write the Markdown report to a file")
+      ->check(mpcgen::sim::cli::non_empty("a file name"));
   app.add_option("--repeats", repeats, "timing repetitions per QP; the minimum is reported")->check(CLI::PositiveNumber);
   auto* no_ipopt_flag = app.add_flag("--no-ipopt", no_ipopt, "skip Ipopt (timings of the generated solver only)");
   app.add_option("--ipopt-every", ipopt_every, "Ipopt on every k-th QP (0: about --ipopt-qps QPs per run)")
@@ -178,6 +181,7 @@ int main(int argc, char** argv) {
                             ->check(CLI::PositiveNumber);
   app.add_option("--seed", seed, "with --stress: the seed of the instances")->needs(stress_option);
   app.add_option("--stress-failures", stress_failures, "with --stress: write every wrongly answered QP to DIR")
+      ->check(mpcgen::sim::cli::non_empty("a folder name"))
       ->needs(stress_option);
   bool horizon_sweep = false;
   int sweep_passes = 3;
@@ -190,10 +194,14 @@ int main(int argc, char** argv) {
   app.add_option("--sweep-passes", sweep_passes,
                  "with --horizon-sweep or --axis-methods: replays of each run (each step keeps its fastest)")
       ->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // (--help is 0; every usage error is 2: 1 is a failed run or a wrong answer)
+  }
   if (app.count("--sweep-passes") > 0 && !horizon_sweep && !axis_methods) {
     std::cerr << "mpcbench: --sweep-passes needs --horizon-sweep or --axis-methods\n";
-    return 1;
+    return 2;
   }
   // Each mode reads only its own flags (the closed-loop benchmark, the default, reads the rest).
   using mpcgen::sim::cli::flag_not_read;
@@ -207,7 +215,7 @@ int main(int argc, char** argv) {
                           : std::string();
   if (!unread.empty()) {
     std::cerr << "mpcbench: " << unread << "\n";
-    return 1;
+    return 2;
   }
   if (horizon_sweep || axis_methods) {
     try {

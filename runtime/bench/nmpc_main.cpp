@@ -10,7 +10,6 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,6 +20,7 @@
 #include "kin_coupled_hp25.h"
 #include "kin_lat_hp25.h"
 #include "mpcbench/nmpc_controller.h"
+#include "mpcgen/sim/cli/flag_checks.h"
 #include "mpcgen/sim/control/closed_loop.h"
 #include "mpcgen/sim/report/number_text.h"
 #include "mpcgen/sim/vehicle/plant.h"
@@ -81,25 +81,34 @@ std::string fmt(double v, int digits) {
 int main(int argc, char** argv) {
   CLI::App app{"mpcnmpc: LTV solver vs. the nonlinear MPC (Ipopt) on the thesis corner"};
   double max_time = 0.0;
-  std::string runs = "7.1.2,7.1.3,7.1.5,7.2.2,7.2.4";
+  std::vector<std::string> runs{"7.1.2", "7.1.3", "7.1.5", "7.2.2", "7.2.4"};
   mpcbench::NmpcSettings settings;
   bool no_warm = false;
-  app.add_option("--max-time", max_time, "shorten every run to this simulated time [s] (0: the scenario's)");
-  app.add_option("--runs", runs, "comma-separated tables: 7.1.2 (kin_lat_hp25, Hp = 25), 7.1.3, 7.1.5, 7.2.2, 7.2.4");
-  app.add_option("--tol", settings.tol, "Ipopt tol");
-  app.add_option("--max-iter", settings.max_iter, "Ipopt max_iter per step");
-  app.add_option("--print-level", settings.print_level, "Ipopt print_level (0: silent)");
+  using mpcgen::sim::cli::finite_within;
+  // Every value is checked before the first run: the runs take minutes, and Ipopt reports an
+  // option out of its range only in its own output, then solves with its default.
+  app.add_option("--max-time", max_time, "shorten every run to this simulated time [s] (0: the scenario's)")
+      ->check(finite_within(0.0, 1e5));
+  app.add_option("--runs", runs, "comma-separated tables: 7.1.2 (kin_lat_hp25, Hp = 25), 7.1.3, 7.1.5, 7.2.2, 7.2.4")
+      ->delimiter(',')
+      ->check(CLI::IsMember(runs));
+  app.add_option("--tol", settings.tol, "Ipopt tol")->check(finite_within(0.0, 1.0, true));
+  app.add_option("--max-iter", settings.max_iter, "Ipopt max_iter per step")->check(CLI::Range(0, 100000));
+  app.add_option("--print-level", settings.print_level, "Ipopt print_level (0: silent)")->check(CLI::Range(0, 12));
   app.add_flag("--gauss-newton", settings.gauss_newton,
                "exact cost Hessian without the constraints' curvature instead of Ipopt's L-BFGS");
   app.add_flag("--no-warm-start", no_warm, "start every NMPC solve from the reference rollout");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;  // --help is 0; every usage error is 1
+  }
   settings.warm_start = !no_warm;
 
   const Path path = make_thesis_corner();
   const VehicleParams params;
   std::vector<Row> rows;
-  std::stringstream list(runs);
-  for (std::string table; std::getline(list, table, ',');) {
+  for (const std::string& table : runs) {
     try {
       if (table == "7.1.2") {
         run_pair<kin_lat_hp25::Traits>(*find_thesis_run("7.1.2", "Hp = 25"), path, params, max_time, settings, rows);
@@ -115,9 +124,6 @@ int main(int argc, char** argv) {
       } else if (table == "7.2.4") {
         run_pair<dyn_coupled_hp25::Traits>(*find_thesis_run("7.2.4", "dynamic coupled"), path, params, max_time,
                                            settings, rows);
-      } else {
-        std::cerr << "mpcnmpc: unknown run '" << table << "' (7.1.2, 7.1.3, 7.1.5, 7.2.2, 7.2.4)\n";
-        return 2;
       }
     } catch (const std::exception& e) {
       std::cerr << "mpcnmpc: " << table << ": " << e.what() << "\n";
@@ -138,6 +144,6 @@ int main(int argc, char** argv) {
   std::cout << "\nIpopt tol " << settings.tol << ", Hessian "
             << (settings.gauss_newton ? "Gauss-Newton (cost Hessian)" : "limited-memory (L-BFGS)") << ", max_iter " << settings.max_iter << ", warm start "
             << (settings.warm_start ? "shifted previous solution" : "off")
-            << (max_time > 0 ? ", runs shortened to max_time = " + fmt(max_time, 1) + " s" : std::string()) << "\n";
+            << (max_time > 0 ? ", runs shortened to max_time = " + number_text("%g", max_time) + " s" : std::string()) << "\n";
   return 0;
 }

@@ -33,6 +33,7 @@
 
 using namespace mpcgen::sim;
 using mpcgen::sim::cli::finite_within;
+using mpcgen::sim::cli::non_empty;
 
 namespace {
 
@@ -178,11 +179,13 @@ int main(int argc, char** argv) {
   std::string weights_file;
   auto* weights_option = app.add_option(
       "--weights", weights_file,
-      "run-time weights and PI gains from this file (what mpcsim tune writes); its variant unless -c is given");
+      "run-time weights and PI gains from this file (what mpcsim tune writes); its variant unless -c is given")
+      ->check(non_empty("a file name"));
   app.add_option("-p,--plant", plant_name, "plant: kinematic, linear (dynamic, linear tyres), pacejka");
   app.add_option("-r,--path", path_name,
                  "'corner' (thesis test corner) or a CSV centre line: x,y | x,y,width | x,y,w_right,w_left "
-                 "(the racetrack-database layout)");
+                 "(the racetrack-database layout)")
+      ->check(non_empty("a path: 'corner' or a CSV file"));
   app.add_option("--laps", laps, "laps of a closed track")->check(CLI::Range(1, 1000));
   app.add_option("--closure", closure_name,
                  "auto (closed when the last point is within 3 spacings of the first), open or closed");
@@ -226,10 +229,11 @@ int main(int argc, char** argv) {
                      "deadline mode: at most this many active-set changes per solve; a solve that hits it "
                      "applies the solver's fallback input (counted as deadline=N in the result)")
           ->check(CLI::Range(1, 1000000));
-  app.add_option("--log", log_file, "write the per-step CSV log here");
+  app.add_option("--log", log_file, "write the per-step CSV log here")->check(non_empty("a file name"));
   app.add_option("--plots", plots_prefix,
                  "write PREFIX_path.png, PREFIX_speed.png, PREFIX_steering.png (with --thesis: PREFIX<run>_*.png "
-                 "for a few representative runs; PREFIX may be a directory ending in /)");
+                 "for a few representative runs; PREFIX may be a directory ending in /)")
+      ->check(non_empty("a file name prefix"));
   app.add_flag("--thesis", thesis,
                "run every configuration of the thesis's Tables 6.5.1-7.4.1, print them beside the thesis's "
                "figures with a verdict on each of its conclusions");
@@ -241,13 +245,15 @@ int main(int argc, char** argv) {
                "on the three plants and print the recoveries and the fastest applied steering");
   app.add_option("--markdown", markdown_file,
                  "with --thesis: write the report (tables, plots, verdicts, assumptions) here, e.g. "
-                 "docs/thesis-reproduction.md; with --robustness: the sweep's tables, e.g. docs/robustness.md");
+                 "docs/thesis-reproduction.md; with --robustness: the sweep's tables, e.g. docs/robustness.md")
+      ->check(non_empty("a file name"));
   // The checked-in weights of the source tree, so the report finds them from any directory.
   std::string retuned_dir = MPCGEN_RETUNED_WEIGHTS_DIR;
   auto* retuned_option = app.add_option(
       "--retuned-weights", retuned_dir,
       "with --thesis: Table 7.3.1's weights retuned per speed (DIR/<run>.weights.yaml, written by "
-      "runtime/thesis/retune.sh); 'none' reports one tuning only");
+      "runtime/thesis/retune.sh); 'none' reports one tuning only")
+      ->check(non_empty("a directory or 'none'"));
   app.add_flag("--list", list, "list the controller variants in this build and exit");
   app.footer("Sweeps of many runs: mpcsim sweep SPEC.yaml ... and mpcsim merge LINES... (see their --help and "
              "docs/simulator.md \"Sweeps\"); tuning: mpcsim tune SPEC.yaml (\"Tuning\")");

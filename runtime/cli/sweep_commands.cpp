@@ -19,10 +19,12 @@
 #include "mpcgen/sim/sweep/sweep_scripts.h"
 #include "mpcgen/sim/sweep/sweep_spec.h"
 #include "mpcgen/sim/control/variant_registry.h"
+#include "mpcgen/sim/cli/flag_checks.h"
 
 namespace fs = std::filesystem;
 using namespace mpcgen::sim;
 using namespace mpcgen::sim::sweep;
+using mpcgen::sim::cli::non_empty;
 
 namespace {
 
@@ -55,20 +57,31 @@ int sweep_command(int argc, char** argv, const std::string& command) {
   unsigned threads = 0;
   std::size_t job = 0;
   bool count = false;
-  app.add_option("spec", spec_file, "the sweep spec (YAML; docs/simulator.md \"Sweeps\")")->required();
+  app.add_option("spec", spec_file, "the sweep spec (YAML; docs/simulator.md \"Sweeps\")")
+      ->required()
+      ->check(non_empty("a file name"));
   auto* output_opt = app.add_option("-o,--output", output,
                                     "write the job lines here (all jobs: one line each in job order; with --job: "
-                                    "that job's line) instead of to standard output");
+                                    "that job's line) instead of to standard output")
+                         ->check(non_empty("a file name"));
   auto* threads_opt = app.add_option("-j,--threads", threads, "run the jobs on this many threads (default: one per core)")
                           ->check(CLI::Range(1u, 4096u));
-  auto* job_opt = app.add_option("--job", job, "run only job K (0-based; what one GNU parallel line or Slurm array task runs)");
+  // (checked as text: converted to size_t, "-1" became job 2^64 - 1)
+  const CLI::Validator job_number(
+      [](std::string& text) { return text.rfind('-', 0) == 0 ? "'" + text + "' is not a job number (0, 1, 2, ...)" : ""; },
+      "K >= 0");
+  auto* job_opt = app.add_option("--job", job, "run only job K (0-based; what one GNU parallel line or Slurm array task runs)")
+                      ->check(job_number);
   auto* dir_opt = app.add_option("--results-dir", results_dir,
                                  "with --job: write the line to DIR/job-K.json; with --parallel-jobs/--slurm-script: "
-                                 "the folder every job writes to");
+                                 "the folder every job writes to")
+                      ->check(non_empty("a folder name"));
   auto* parallel_opt = app.add_option("--parallel-jobs", parallel_jobs,
-                                      "write one command per job here for GNU parallel, and run nothing");
+                                      "write one command per job here for GNU parallel, and run nothing")
+                           ->check(non_empty("a file name"));
   auto* slurm_opt = app.add_option("--slurm-script", slurm_script,
-                                   "write a Slurm array script here (task K runs job K), and run nothing");
+                                   "write a Slurm array script here (task K runs job K), and run nothing")
+                        ->check(non_empty("a file name"));
   auto* count_opt = app.add_flag("--count", count, "print the number of jobs and run nothing");
   job_opt->excludes(threads_opt)->excludes(parallel_opt)->excludes(slurm_opt)->excludes(count_opt);
   output_opt->excludes(dir_opt)->excludes(parallel_opt)->excludes(slurm_opt)->excludes(count_opt);
@@ -168,31 +181,29 @@ int merge_command(int argc, char** argv, const std::string& command) {
   bool allow_missing = false;
   app.add_option("lines", files, "files of job lines (the --output of a local sweep, or the job-K.json files)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingFile);  // (an empty name is not an existing file)
   app.add_option("--by", by,
                  "group by these fields, comma-separated (default: the run keys that differ between the lines); "
                  "with --plot: one series per combination of their values, --x left out")
       ->delimiter(',');
-  app.add_option("--markdown", markdown, "write the table as Markdown here");
-  app.add_option("--csv", csv, "write the table as CSV here");
+  app.add_option("--markdown", markdown, "write the table as Markdown here")->check(non_empty("a file name"));
+  app.add_option("--csv", csv, "write the table as CSV here")->check(non_empty("a file name"));
   auto* plot_opt = app.add_option("--plot", plot_file,
-                                  "plot --y against --x here: PNG, or SVG/PDF when the name ends in .svg/.pdf");
-  auto* x_opt = app.add_option("--x", plot_request.x, "with --plot: the field on the x axis (a number on every line: speed, offset, ...)");
+                                  "plot --y against --x here: PNG, or SVG/PDF when the name ends in .svg/.pdf")
+                       ->check(non_empty("a file name"));
+  auto* x_opt = app.add_option("--x", plot_request.x, "with --plot: the field on the x axis (a number on every line: speed, offset, ...)")
+                    ->check(non_empty("a field name"));
   auto* y_opt = app.add_option("--y", plot_request.y,
                                "with --plot: the indicator on the y axis: a number field (zmax_cm, dz_cm, udev_deg, "
                                "tsol_median_us, ...; median of the runs) or a true/false one (failure, completed, "
-                               "left_road; fraction of the runs)");
+                               "left_road; fraction of the runs)")
+                    ->check(non_empty("a field name"));
   plot_opt->needs(x_opt)->needs(y_opt);
   x_opt->needs(plot_opt);
   y_opt->needs(plot_opt);
   app.add_flag("--allow-missing", allow_missing, "merge even if some jobs of a sweep wrote no line (they are counted)");
   try {
-    app.parse(argc, argv);
-    for (const std::string& k : by)
-      if (k.empty()) throw CLI::ValidationError("--by", "an empty field name");
-    if (*plot_opt && plot_file.empty()) throw CLI::ValidationError("--plot", "an empty file name");
-    if (*x_opt && plot_request.x.empty()) throw CLI::ValidationError("--x", "an empty field name");
-    if (*y_opt && plot_request.y.empty()) throw CLI::ValidationError("--y", "an empty field name");
+    app.parse(argc, argv);  // (CLI11 drops the empty items of --by a,,b and rejects --by , as no value)
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 1;
   }

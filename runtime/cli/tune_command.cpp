@@ -10,6 +10,7 @@
 #include <iostream>
 #include <thread>
 
+#include "mpcgen/sim/cli/flag_checks.h"
 #include "mpcgen/sim/control/variant_registry.h"
 #include "mpcgen/sim/report/line_plot.h"
 #include "mpcgen/sim/report/number_text.h"
@@ -19,6 +20,7 @@
 namespace fs = std::filesystem;
 using namespace mpcgen::sim;
 using namespace mpcgen::sim::tune;
+using mpcgen::sim::cli::non_empty;
 
 namespace {
 
@@ -45,15 +47,17 @@ int tune_command(int argc, char** argv, const std::string& command) {
                "mpcsim tune"};
   std::string spec_file, output_dir = ".";
   unsigned threads = 0;
-  app.add_option("spec", spec_file, "the tuning spec (YAML; docs/simulator.md \"Tuning\")")->required();
+  app.add_option("spec", spec_file, "the tuning spec (YAML; docs/simulator.md \"Tuning\")")
+      ->required()
+      ->check(non_empty("a file name"));
   app.add_option("-o,--output-dir", output_dir,
                  "write NAME.weights.yaml, NAME.history.csv and NAME.history.png here (NAME: the spec's name)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(non_empty("a folder name"));
   app.add_option("-j,--threads", threads, "run each evaluation's scenarios on this many threads (default: one per core)")
       ->check(CLI::Range(1u, 4096u));
   try {
     app.parse(argc, argv);
-    if (output_dir.empty()) throw CLI::ValidationError("--output-dir", "is empty");
     if (fs::exists(output_dir) && !fs::is_directory(output_dir))
       throw CLI::ValidationError("--output-dir", "'" + output_dir + "' exists and is not a directory");
   } catch (const CLI::ParseError& e) {

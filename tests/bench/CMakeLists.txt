@@ -56,3 +56,19 @@ add_test(NAME mpcbench.CompareCodeRejectsAMissingBinary
 set_tests_properties(mpcbench.CompareCodeRejectsAMissingBinary PROPERTIES
                      PASS_REGULAR_EXPRESSION "--baseline [^ ]*no-such-mpcbench: not an executable file")
 endif()
+
+# mpcnmpc's command line: every value is checked before the first run (the runs take minutes, and
+# Ipopt takes an option out of its range with a note in its own output and its default).
+if(TARGET mpcnmpc)
+  function(mpcnmpc_expect name match)
+    add_test(NAME mpcnmpc.${name}
+             COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:mpcnmpc>;${ARGN}" -DEXIT=1 "-DMATCH=${match}"
+                     -P ${PROJECT_SOURCE_DIR}/tests/runtime/expect_exit.cmake)
+  endfunction()
+  mpcnmpc_expect(NanMaxTimeIsRejected "--max-time: 'nan' is not a finite number" --max-time nan)
+  mpcnmpc_expect(UnknownRunIsRejectedBeforeTheFirst "--runs: 9.9.9 not in \\{7.1.2,7.1.3,7.1.5,7.2.2,7.2.4\\}"
+                 --runs 7.1.2,9.9.9)
+  mpcnmpc_expect(ZeroToleranceIsRejected "--tol: '0' is outside \\(0, 1\\]" --tol 0)
+  mpcnmpc_expect(PrintLevelOutsideIpoptsRangeIsRejected "--print-level: Value 13 not in range 0 to 12" --print-level 13)
+  mpcnmpc_expect(NegativeIterationLimitIsRejected "--max-iter: Value -1 not in range" --max-iter -1)
+endif()

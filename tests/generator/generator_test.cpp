@@ -273,5 +273,17 @@ TEST_F(CommandLine, MissingDescriptionFileIsAnError) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// An empty name is a usage error before any work, naming the flag; it used to fail only after the
+// generation, in a file-system message ("cannot rename ./..mpcgen-staging to ").
+TEST_F(CommandLine, EmptyNamesAreRejectedBeforeAnyWork) {
+  const RunResult no_description = run_mpcgen({"", "-o", out.string()}, scratch.path());
+  EXPECT_EQ(no_description.exit_code, 1);
+  EXPECT_NE(no_description.err.find("description: '' is not a file name"), std::string::npos) << no_description.err;
+  const RunResult no_folder = run_mpcgen({description.string(), "-o", ""}, scratch.path());
+  EXPECT_EQ(no_folder.exit_code, 1);
+  EXPECT_NE(no_folder.err.find("--output: '' is not a folder name"), std::string::npos) << no_folder.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
 }  // namespace mpcgen_test

@@ -171,7 +171,7 @@ TEST(SweepPlot, MergeWritesThePlotAndRejectsBadFlags) {
   EXPECT_NE(x_alone.output.find("--x requires --plot"), std::string::npos) << x_alone.output;
   const Outcome empty_x = run(mpcsim + " merge " + lines + " --plot " + shell_quoted(bad.string()) + " --x '' --y zmax_cm", dir);
   EXPECT_EQ(empty_x.exit_code, 1);
-  EXPECT_NE(empty_x.output.find("--x: an empty field name"), std::string::npos) << empty_x.output;
+  EXPECT_NE(empty_x.output.find("--x: '' is not a field name"), std::string::npos) << empty_x.output;
 }
 
 }  // namespace

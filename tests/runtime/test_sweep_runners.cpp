@@ -180,6 +180,44 @@ TEST_F(SweepRunners, FlagsAreValidated) {
   EXPECT_NE(merge.output.find("--by"), std::string::npos) << merge.output;
 }
 
+// An empty file, folder or field name is a usage error (exit 1, naming the flag) before any work:
+// `--log ''` used to run without a log, and `--job 0 --output ''` ran the job, then failed in a
+// file-system message that named no flag. A negative --job used to wrap to 2^64 - 1.
+TEST_F(SweepRunners, EmptyNamesAndNegativeJobsAreRejectedBeforeAnyWork) {
+  const std::string mpcsim = mpcgen::sim::sweep::shell_quoted(kMpcsim);
+  const std::string lines = q(dir_ / "small.yaml");  // (never read: the flags fail first)
+  const fs::path results = dir_ / "results";
+  const struct {
+    std::string args, message;
+  } cases[] = {
+      {"-c kin_lat_hp25 --log ''", "--log: '' is not a file name"},
+      {"-c kin_lat_hp25 --plots ''", "--plots: '' is not a file name prefix"},
+      {"-c kin_lat_hp25 -r ''", "--path: '' is not a path"},
+      {"--weights ''", "--weights: '' is not a file name"},
+      {"--thesis --markdown ''", "--markdown: '' is not a file name"},
+      {"--thesis --retuned-weights ''", "--retuned-weights: '' is not a directory or 'none'"},
+      {"sweep ''", "spec: '' is not a file name"},
+      {"sweep " + q(spec_) + " --job -1", "--job: '-1' is not a job number"},
+      {"sweep " + q(spec_) + " --job 0 --output ''", "--output: '' is not a file name"},
+      {"sweep " + q(spec_) + " --job 0 --results-dir ''", "--results-dir: '' is not a folder name"},
+      {"sweep " + q(spec_) + " --parallel-jobs '' --results-dir " + q(results), "--parallel-jobs: '' is not a file name"},
+      {"sweep " + q(spec_) + " --slurm-script '' --results-dir " + q(results), "--slurm-script: '' is not a file name"},
+      {"merge " + lines + " --markdown ''", "--markdown: '' is not a file name"},
+      {"merge " + lines + " --csv ''", "--csv: '' is not a file name"},
+      {"merge " + lines + " --plot '' --x speed --y zmax_cm", "--plot: '' is not a file name"},
+      {"merge " + lines + " --plot p.png --x speed --y ''", "--y: '' is not a field name"},
+      {"tune ''", "spec: '' is not a file name"},
+      {"tune " + q(spec_) + " -o ''", "--output-dir: '' is not a folder name"},
+  };
+  for (const auto& c : cases) {
+    const Outcome o = run(mpcsim + " " + c.args, dir_);
+    EXPECT_EQ(o.exit_code, 1) << c.args << "\n" << o.output;
+    EXPECT_NE(o.output.find(c.message), std::string::npos) << c.args << "\n" << o.output;
+    EXPECT_EQ(o.output.find("\"job\":"), std::string::npos) << c.args << ": a job ran\n" << o.output;
+  }
+  EXPECT_FALSE(fs::exists(results)) << "a rejected command created the results folder";
+}
+
 TEST_F(SweepRunners, GnuParallelRunsTheJobListAndResumes) {
   if (!on_path("parallel")) GTEST_SKIP() << "GNU parallel is not installed (.ci/install-deps installs it)";
   const fs::path results = dir_ / "results", jobs = dir_ / "jobs.txt", log = dir_ / "joblog";

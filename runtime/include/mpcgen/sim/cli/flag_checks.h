@@ -1,6 +1,6 @@
 #pragma once
 // Flag checks shared by the runtime's tools (mpcsim, mpcbench): numbers finite and within a range,
-// and flags that the chosen mode would ignore.
+// names that are not empty, and flags that the chosen mode would ignore.
 
 #include <CLI/CLI.hpp>
 
@@ -27,6 +27,14 @@ inline CLI::Validator finite_within(double lowest, double highest, bool lowest_e
         return "";
       },
       "finite, in " + range);
+}
+
+// Rejects an empty value of a file, folder or field option: `--log ''` used to be read as "no log"
+// and the run went on without it, and an empty output name failed only after the work, in a
+// file-system message that named no flag.
+inline CLI::Validator non_empty(const std::string& what) {
+  return CLI::Validator([=](std::string& text) -> std::string { return text.empty() ? "'' is not " + what : ""; },
+                        "non-empty");
 }
 
 // "--flag does not apply to MODE" for a flag given on the command line that `reads` does not
