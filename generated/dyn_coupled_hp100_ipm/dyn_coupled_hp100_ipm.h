@@ -708,7 +708,13 @@ struct OcpInteriorPoint {
   static void track(Scalar& m, Scalar v) { m = max(m, abs(v)); }
 
   // r_d, r_e, r_p at the current point, with the sizes of their terms and the certificate data.
+  // kStepOnly: only what a step and the polish's stopping test read (r_d, r_e, r_p and the primal
+  // and dual measures with their scales); the objective, the gap, μ and the certificate's terms
+  // stay zero. Every iteration of the method of multipliers (the warm start's and the polish's)
+  // evaluates the residuals and reads only those; so do the initial point and a restored iterate.
+  template <bool kStepOnly = false>
   static Measures residuals(const Problem& qp, Workspace& ws) {
+    constexpr bool kAll = !kStepOnly;
     Measures ms;
     Scalar gsum = Scalar(0);  // Σ tλ
     // Per-component accumulators of the stage loops (independent chains; reduced at the end).
@@ -719,11 +725,13 @@ struct OcpInteriorPoint {
       const Scalar hg = qp.Hg[j] * ws.g[j];
       ws.rd_g[j] = hg + qp.fg[j] - ws.lamg[j];
       track(ms.dual_scale, hg);
-      ms.objective += ws.g[j] * (Scalar(0.5) * hg + qp.fg[j]);
       track(ms.dual_scale, qp.fg[j]);
       track(ms.dual_scale, ws.lamg[j]);
-      track(ms.z_size, ws.g[j]);
-      gsum += ws.g[j] * ws.lamg[j];
+      if constexpr (kAll) {
+        ms.objective += ws.g[j] * (Scalar(0.5) * hg + qp.fg[j]);
+        track(ms.z_size, ws.g[j]);
+        gsum += ws.g[j] * ws.lamg[j];
+      }
     }
     for (int k = 0; k <= N; ++k) {
       const Scalar* xk = ws.x[k];
@@ -733,7 +741,7 @@ struct OcpInteriorPoint {
         const Row rw = row(qp, ws, k, i);
         OcpRowState& st = ws.rows[row_index(k, i)];
         const Scalar value = row_value(rw, xk, uk);
-        const Scalar constant = k == 0 ? state_part(rw, xk) : Scalar(0);  // C x₀: data at stage 0
+        const Scalar constant = kAll && k == 0 ? state_part(rw, xk) : Scalar(0);  // C x₀: data at stage 0
         Scalar net = Scalar(0);
         // The row's largest |r_p| and |term|, folded into the measures once per row (a max is
         // exact in any order; a chain of them through every side would be latency bound).
@@ -746,8 +754,10 @@ struct OcpInteriorPoint {
           row_primal = max(row_primal, abs(st.rp[s]));
           row_scale = max(row_scale, max(max(abs(value), abs(rw.bound[s])), max(abs(st.t[s]), abs(extra))));
           net += sg * st.lam[s];
-          gsum += st.t[s] * st.lam[s];
-          ms.farkas_gap += st.lam[s] * sg * (rw.bound[s] - constant);
+          if constexpr (kAll) {
+            gsum += st.t[s] * st.lam[s];
+            ms.farkas_gap += st.lam[s] * sg * (rw.bound[s] - constant);
+          }
           if (rw.kind == Kind::kSlack) side_sum[rw.slack] += st.lam[s];
           if (rw.kind == Kind::kSoft) {
             const Scalar rdv = rw.penalty - st.lam[s] - st.lamv[s];
@@ -755,10 +765,12 @@ struct OcpInteriorPoint {
             track(ms.dual_scale, rw.penalty);
             track(ms.dual_scale, st.lam[s]);
             track(ms.dual_scale, st.lamv[s]);
-            track(ms.farkas, st.lam[s] + st.lamv[s]);
-            track(ms.z_size, st.v[s]);
-            gsum += st.v[s] * st.lamv[s];
-            ms.objective += rw.penalty * st.v[s];
+            if constexpr (kAll) {
+              track(ms.farkas, st.lam[s] + st.lamv[s]);
+              track(ms.z_size, st.v[s]);
+              gsum += st.v[s] * st.lamv[s];
+              ms.objective += rw.penalty * st.v[s];
+            }
           }
         }
         ms.primal = max(ms.primal, row_primal);
@@ -790,7 +802,7 @@ struct OcpInteriorPoint {
           ws.re[k][i] = ax + qp.b[k][i] - ws.x[k + 1][i];
           lane_p[i] = max(lane_p[i], abs(ws.re[k][i]));
           lane_ps[i] = max(lane_ps[i], max(max(abs(ax), abs(qp.b[k][i])), abs(ws.x[k + 1][i])));
-          lane_fg[i] += yn[i] * e0[i];
+          if constexpr (kAll) lane_fg[i] += yn[i] * e0[i];
         }
         // R u, S x, B'y (over B's nonzero rows): the NU sums side by side, each in index order.
         Scalar ru[NU] = {}, sx[NU] = {}, by[NU] = {};
@@ -804,15 +816,17 @@ struct OcpInteriorPoint {
         }
         for (int a = 0; a < NU; ++a) {  // r_d of u_k
           const Scalar hz = ru[a] + sx[a], ey = by[a];
-          ms.objective += uk[a] * (Scalar(0.5) * ru[a] + sx[a] + qp.r[k][a]);  // (u'Sx counted here)
           ws.rd_u[k][a] = hz + qp.r[k][a] + ey - gu[a];
           track(ms.dual, ws.rd_u[k][a]);
           track(ms.dual_scale, hz);
           track(ms.dual_scale, qp.r[k][a]);
           track(ms.dual_scale, ey);
           track(ms.dual_scale, gu[a]);
-          track(ms.farkas, gu[a] - ey);
-          track(ms.z_size, uk[a]);
+          if constexpr (kAll) {
+            ms.objective += uk[a] * (Scalar(0.5) * ru[a] + sx[a] + qp.r[k][a]);  // (u'Sx counted here)
+            track(ms.farkas, gu[a] - ey);
+            track(ms.z_size, uk[a]);
+          }
         }
       }
       Scalar qxs[NX] = {};  // Q x, the NX sums side by side
@@ -822,7 +836,7 @@ struct OcpInteriorPoint {
       }
       for (int i = 0; i < NX; ++i) {  // objective, r_d of x_k (k >= 1)
         const Scalar qx = qxs[i];
-        lane_obj[i] += xk[i] * (Scalar(0.5) * qx + qp.q[k][i]);
+        if constexpr (kAll) lane_obj[i] += xk[i] * (Scalar(0.5) * qx + qp.q[k][i]);
         if (k == 0) continue;
         {
           Scalar hz = qx, ey = ay[i] - ws.y[k][i];
@@ -831,8 +845,10 @@ struct OcpInteriorPoint {
           ws.rd_x[k][i] = hz + qp.q[k][i] + ey - gx[i];
           lane_d[i] = max(lane_d[i], abs(ws.rd_x[k][i]));
           lane_ds[i] = max(lane_ds[i], max(max(abs(hz), abs(qp.q[k][i])), max(abs(ey), abs(gx[i]))));
-          lane_f[i] = max(lane_f[i], abs(gx[i] - ey));
-          lane_z[i] = max(lane_z[i], abs(xk[i]));
+          if constexpr (kAll) {
+            lane_f[i] = max(lane_f[i], abs(gx[i] - ey));
+            lane_z[i] = max(lane_z[i], abs(xk[i]));
+          }
         }
       }
     }
@@ -849,7 +865,7 @@ struct OcpInteriorPoint {
     for (int j = 0; j < NG; ++j) {
       ws.rd_g[j] -= side_sum[j];
       track(ms.dual, ws.rd_g[j]);
-      track(ms.farkas, qp.Hg[j] * ws.g[j] + qp.fg[j] - ws.rd_g[j]);  // Σλ of g_j's sides + λ_g
+      if constexpr (kAll) track(ms.farkas, qp.Hg[j] * ws.g[j] + qp.fg[j] - ws.rd_g[j]);  // Σλ of g_j's sides + λ_g
     }
     ms.gap_sum = gsum;
     ms.mu = ws.pairs > 0 ? gsum / Scalar(ws.pairs) : Scalar(0);
@@ -1466,7 +1482,7 @@ struct OcpInteriorPoint {
   static bool initial_point(const Problem& qp, Workspace& ws) {
     reset_iterate(qp, ws);
     // One affine full step from there.
-    (void)residuals(qp, ws);
+    (void)residuals<true>(qp, ws);
     weights(qp, ws);
     if (!factorize(qp, ws)) return false;
     Scalar alpha_max = Scalar(1);
@@ -1685,7 +1701,7 @@ struct OcpInteriorPoint {
     const Scalar rhog = penalty * hessian_scale(qp);  // (the penalty of g_j = 0; polish_factorize's)
     Scalar last_violation = kOcpInfinity;
     for (int iteration = 0;; ++iteration) {
-      const Measures ms = residuals(qp, ws);
+      const Measures ms = residuals<true>(qp, ws);
       if (!ms.finite) return false;
       // λ ← λ − ϱc (not at the start: the interior point's λ), then the gradient of the augmented
       // Lagrangian at λ − ϱc: r_d + factor·ϱ G_Aᵀc (r_d was evaluated with the old λ).
@@ -2065,7 +2081,7 @@ struct OcpInteriorPoint {
       if (early || round >= kPolishCorrections || !polish_correct(qp, ws, tol)) break;
     }
     save(qp, ws, false);
-    (void)residuals(qp, ws);  // (the polish overwrote r_d, r_e, r_p: the interior point's step needs them)
+    (void)residuals<true>(qp, ws);  // (the polish overwrote r_d, r_e, r_p: the interior point's step needs them)
     return false;
   }
   // Saves (or restores) the iterate: x, u, y, g, λ_g, every row's t, λ, v, λ_v.
