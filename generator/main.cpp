@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   // An empty name used to fail after the generation, in a file-system message that named no flag.
   const auto non_empty = [](const std::string& what) {
     return CLI::Validator([what](std::string& text) { return text.empty() ? "'' is not " + what : std::string(); },
-                          "non-empty");
+                          "");  // (no description: --help shows "TEXT" alone)
   };
   app.add_option("description", description, "problem description (YAML), see docs/problem-format.md")
       ->required()

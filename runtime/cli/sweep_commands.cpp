@@ -69,7 +69,7 @@ int sweep_command(int argc, char** argv, const std::string& command) {
   // (checked as text: converted to size_t, "-1" became job 2^64 - 1)
   const CLI::Validator job_number(
       [](std::string& text) { return text.rfind('-', 0) == 0 ? "'" + text + "' is not a job number (0, 1, 2, ...)" : ""; },
-      "K >= 0");
+      "");
   auto* job_opt = app.add_option("--job", job, "run only job K (0-based; what one GNU parallel line or Slurm array task runs)")
                       ->check(job_number);
   auto* dir_opt = app.add_option("--results-dir", results_dir,

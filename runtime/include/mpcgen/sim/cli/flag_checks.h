@@ -32,9 +32,9 @@ inline CLI::Validator finite_within(double lowest, double highest, bool lowest_e
 // Rejects an empty value of a file, folder or field option: `--log ''` used to be read as "no log"
 // and the run went on without it, and an empty output name failed only after the work, in a
 // file-system message that named no flag.
+// (No description: --help would show "TEXT:non-empty" beside every such flag.)
 inline CLI::Validator non_empty(const std::string& what) {
-  return CLI::Validator([=](std::string& text) -> std::string { return text.empty() ? "'' is not " + what : ""; },
-                        "non-empty");
+  return CLI::Validator([=](std::string& text) -> std::string { return text.empty() ? "'' is not " + what : ""; }, "");
 }
 
 // "--flag does not apply to MODE" for a flag given on the command line that `reads` does not
