@@ -85,8 +85,8 @@ int main(int argc, char** argv) {
   mpcbench::NmpcSettings settings;
   bool no_warm = false;
   using mpcgen::sim::cli::finite_within;
-  // Every value is checked before the first run: the runs take minutes, and Ipopt reports an
-  // option out of its range only in its own output, then solves with its default.
+  // Every value is checked before the first run: the runs take minutes, and Ipopt keeps its
+  // default for a value outside its range (a run with another setting than the one printed).
   app.add_option("--max-time", max_time, "shorten every run to this simulated time [s] (0: the scenario's)")
       ->check(finite_within(0.0, 1e5));
   app.add_option("--runs", runs, "comma-separated tables: 7.1.2 (kin_lat_hp25, Hp = 25), 7.1.3, 7.1.5, 7.2.2, 7.2.4")

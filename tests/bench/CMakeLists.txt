@@ -58,7 +58,7 @@ set_tests_properties(mpcbench.CompareCodeRejectsAMissingBinary PROPERTIES
 endif()
 
 # mpcnmpc's command line: every value is checked before the first run (the runs take minutes, and
-# Ipopt takes an option out of its range with a note in its own output and its default).
+# Ipopt keeps its default for a value outside its range).
 if(TARGET mpcnmpc)
   function(mpcnmpc_expect name match)
     add_test(NAME mpcnmpc.${name}

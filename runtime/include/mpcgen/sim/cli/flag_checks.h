@@ -1,5 +1,5 @@
 #pragma once
-// Flag checks shared by the runtime's tools (mpcsim, mpcbench): numbers finite and within a range,
+// Flag checks shared by the runtime's tools (mpcsim, mpcbench, mpcnmpc): numbers finite and within a range,
 // names that are not empty, and flags that the chosen mode would ignore.
 
 #include <CLI/CLI.hpp>
