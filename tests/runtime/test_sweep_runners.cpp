@@ -167,7 +167,7 @@ TEST_F(SweepRunners, FlagsAreValidated) {
     EXPECT_NE(o.output.find(message), std::string::npos) << args << "\n" << o.output;
   };
   expect_error("--job 5", "--job: 5 is not a job of");
-  expect_error("--job -1", "--job");
+  expect_error("--job -1", "--job: '-1' is not a job number (0, 1, 2, ...)");  // (it wrapped to 2^64 - 1)
   expect_error("--threads 0", "--threads");
   expect_error("--parallel-jobs " + q(dir_ / "j.txt"), "--parallel-jobs requires --results-dir");
   expect_error("--job 1 --threads 2", "excludes");
@@ -182,8 +182,8 @@ TEST_F(SweepRunners, FlagsAreValidated) {
 
 // An empty file, folder or field name is a usage error (exit 1, naming the flag) before any work:
 // `--log ''` used to run without a log, and `--job 0 --output ''` ran the job, then failed in a
-// file-system message that named no flag. A negative --job used to wrap to 2^64 - 1.
-TEST_F(SweepRunners, EmptyNamesAndNegativeJobsAreRejectedBeforeAnyWork) {
+// file-system message that named no flag.
+TEST_F(SweepRunners, EmptyNamesAreRejectedBeforeAnyWork) {
   const std::string mpcsim = mpcgen::sim::sweep::shell_quoted(kMpcsim);
   const std::string lines = q(dir_ / "small.yaml");  // (never read: the flags fail first)
   const fs::path results = dir_ / "results";
@@ -197,7 +197,6 @@ TEST_F(SweepRunners, EmptyNamesAndNegativeJobsAreRejectedBeforeAnyWork) {
       {"--thesis --markdown ''", "--markdown: '' is not a file name"},
       {"--thesis --retuned-weights ''", "--retuned-weights: '' is not a directory or 'none'"},
       {"sweep ''", "spec: '' is not a file name"},
-      {"sweep " + q(spec_) + " --job -1", "--job: '-1' is not a job number"},
       {"sweep " + q(spec_) + " --job 0 --output ''", "--output: '' is not a file name"},
       {"sweep " + q(spec_) + " --job 0 --results-dir ''", "--results-dir: '' is not a folder name"},
       {"sweep " + q(spec_) + " --parallel-jobs '' --results-dir " + q(results), "--parallel-jobs: '' is not a file name"},
