@@ -71,6 +71,23 @@ void run_pair(const ThesisRun& run, const Path& path, const VehicleParams& param
   std::cerr << "mpcnmpc: " << run.table << " NMPC done (" << rows.back().wall_s << " s)\n";
 }
 
+// The thesis runs mpcnmpc knows: the table, the run's label in thesis_runs, and its solver. One
+// list serves --runs' default, its check and the dispatch.
+using RunPair = void (*)(const ThesisRun&, const Path&, const VehicleParams&, double, const mpcbench::NmpcSettings&,
+                         std::vector<Row>&);
+struct NmpcRun {
+  const char* table;
+  const char* label;
+  RunPair run;
+};
+const NmpcRun kRuns[] = {
+    {"7.1.2", "Hp = 25", &run_pair<kin_lat_hp25::Traits>},
+    {"7.1.3", "kinematic decoupled on dynamic plant", &run_pair<kin_lat_hp25::Traits>},
+    {"7.1.5", "dynamic decoupled", &run_pair<dyn_lat_hp25::Traits>},
+    {"7.2.2", "kinematic coupled", &run_pair<kin_coupled_hp25::Traits>},
+    {"7.2.4", "dynamic coupled", &run_pair<dyn_coupled_hp25::Traits>},
+};
+
 std::string fmt(double v, int digits) {
   const char* formats[] = {"%.0f", "%.1f", "%.2f", "%.3f"};
   return number_text(formats[digits < 0 ? 0 : (digits > 3 ? 3 : digits)], v);
@@ -81,7 +98,8 @@ std::string fmt(double v, int digits) {
 int main(int argc, char** argv) {
   CLI::App app{"mpcnmpc: LTV solver vs. the nonlinear MPC (Ipopt) on the thesis corner"};
   double max_time = 0.0;
-  std::vector<std::string> runs{"7.1.2", "7.1.3", "7.1.5", "7.2.2", "7.2.4"};
+  std::vector<std::string> runs;  // (default: every run of kRuns)
+  for (const NmpcRun& r : kRuns) runs.push_back(r.table);
   mpcbench::NmpcSettings settings;
   bool no_warm = false;
   using mpcgen::sim::cli::finite_within;
@@ -91,7 +109,7 @@ int main(int argc, char** argv) {
       ->check(finite_within(0.0, 1e5));
   app.add_option("--runs", runs, "comma-separated tables: 7.1.2 (kin_lat_hp25, Hp = 25), 7.1.3, 7.1.5, 7.2.2, 7.2.4")
       ->delimiter(',')
-      ->check(CLI::IsMember(runs));
+      ->check(CLI::IsMember(runs));  // (runs holds every table here, before the parse)
   app.add_option("--tol", settings.tol, "Ipopt tol")->check(finite_within(0.0, 1.0, true));
   app.add_option("--max-iter", settings.max_iter, "Ipopt max_iter per step")->check(CLI::Range(0, 100000));
   app.add_option("--print-level", settings.print_level, "Ipopt print_level (0: silent)")->check(CLI::Range(0, 12));
@@ -110,21 +128,8 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   for (const std::string& table : runs) {
     try {
-      if (table == "7.1.2") {
-        run_pair<kin_lat_hp25::Traits>(*find_thesis_run("7.1.2", "Hp = 25"), path, params, max_time, settings, rows);
-      } else if (table == "7.1.3") {
-        run_pair<kin_lat_hp25::Traits>(*find_thesis_run("7.1.3", "kinematic decoupled on dynamic plant"), path, params,
-                                       max_time, settings, rows);
-      } else if (table == "7.1.5") {
-        run_pair<dyn_lat_hp25::Traits>(*find_thesis_run("7.1.5", "dynamic decoupled"), path, params, max_time,
-                                       settings, rows);
-      } else if (table == "7.2.2") {
-        run_pair<kin_coupled_hp25::Traits>(*find_thesis_run("7.2.2", "kinematic coupled"), path, params, max_time,
-                                           settings, rows);
-      } else if (table == "7.2.4") {
-        run_pair<dyn_coupled_hp25::Traits>(*find_thesis_run("7.2.4", "dynamic coupled"), path, params, max_time,
-                                           settings, rows);
-      }
+      for (const NmpcRun& r : kRuns)
+        if (table == r.table) r.run(*find_thesis_run(r.table, r.label), path, params, max_time, settings, rows);
     } catch (const std::exception& e) {
       std::cerr << "mpcnmpc: " << table << ": " << e.what() << "\n";
       return 1;
