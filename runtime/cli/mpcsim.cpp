@@ -252,8 +252,7 @@ int main(int argc, char** argv) {
   auto* retuned_option = app.add_option(
       "--retuned-weights", retuned_dir,
       "with --thesis: Table 7.3.1's weights retuned per speed (DIR/<run>.weights.yaml, written by "
-      "runtime/thesis/retune.sh); 'none' reports one tuning only")
-      ->check(non_empty("a directory or 'none'"));
+      "runtime/thesis/retune.sh); 'none' reports one tuning only");  // (checked below: a directory or 'none')
   app.add_flag("--list", list, "list the controller variants in this build and exit");
   app.footer("Sweeps of many runs: mpcsim sweep SPEC.yaml ... and mpcsim merge LINES... (see their --help and "
              "docs/simulator.md \"Sweeps\"); tuning: mpcsim tune SPEC.yaml (\"Tuning\")");

@@ -195,7 +195,7 @@ TEST_F(SweepRunners, EmptyNamesAreRejectedBeforeAnyWork) {
       {"-c kin_lat_hp25 -r ''", "--path: '' is not a path"},
       {"--weights ''", "--weights: '' is not a file name"},
       {"--thesis --markdown ''", "--markdown: '' is not a file name"},
-      {"--thesis --retuned-weights ''", "--retuned-weights: '' is not a directory or 'none'"},
+      {"--thesis --retuned-weights ''", "mpcsim: --retuned-weights: '' is not a directory"},  // (the folder check)
       {"sweep ''", "spec: '' is not a file name"},
       {"sweep " + q(spec_) + " --job 0 --output ''", "--output: '' is not a file name"},
       {"sweep " + q(spec_) + " --job 0 --results-dir ''", "--results-dir: '' is not a folder name"},
