@@ -182,32 +182,25 @@ TEST(MpcbenchCli, AmbiguousSizeAsksForVariant) {
   fs::remove_all(dir);
 }
 
+// A usage error: exit 2 (every usage error of mpcbench) and the message in the output.
+void expect_usage_error(const std::string& args, const std::string& message) {
+  const Result r = run(args);
+  EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
+  EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
+}
+
 TEST(MpcbenchCli, StressFlagsAreValidated) {
-  const Result zero = run("--stress 0");
-  EXPECT_EQ(zero.code, 2);
-  EXPECT_NE(zero.out.find("--stress"), std::string::npos) << zero.out;
-  const Result text = run("--stress many");
-  EXPECT_EQ(text.code, 2);
-  EXPECT_NE(text.out.find("--stress"), std::string::npos) << text.out;
-  const Result seed_alone = run("--seed 3");
-  EXPECT_EQ(seed_alone.code, 2);
-  EXPECT_NE(seed_alone.out.find("--seed"), std::string::npos) << seed_alone.out;
-  const Result unknown = run("--stress 5 --variant no_such_solver");
-  EXPECT_EQ(unknown.code, 2);
-  EXPECT_NE(unknown.out.find("--variant: unknown solver 'no_such_solver'"), std::string::npos) << unknown.out;
+  expect_usage_error("--stress 0", "--stress");
+  expect_usage_error("--stress many", "--stress");
+  expect_usage_error("--seed 3", "--seed");
+  expect_usage_error("--stress 5 --variant no_such_solver", "--variant: unknown solver 'no_such_solver'");
 }
 
 // The method comparisons run one at a time, and their passes need one of them.
 TEST(MpcbenchCli, MethodComparisonFlagsAreValidated) {
-  const Result both = run("--axis-methods --horizon-sweep");
-  EXPECT_EQ(both.code, 2);
-  EXPECT_NE(both.out.find("excludes"), std::string::npos) << both.out;
-  const Result passes_alone = run("--sweep-passes 2");
-  EXPECT_EQ(passes_alone.code, 2);
-  EXPECT_NE(passes_alone.out.find("--sweep-passes needs --horizon-sweep or --axis-methods"), std::string::npos) << passes_alone.out;
-  const Result zero = run("--axis-methods --sweep-passes 0");
-  EXPECT_EQ(zero.code, 2);
-  EXPECT_NE(zero.out.find("--sweep-passes"), std::string::npos) << zero.out;
+  expect_usage_error("--axis-methods --horizon-sweep", "excludes");
+  expect_usage_error("--sweep-passes 2", "--sweep-passes needs --horizon-sweep or --axis-methods");
+  expect_usage_error("--axis-methods --sweep-passes 0", "--sweep-passes");
   const Result axis = run("--axis-methods --sweep-passes 1 --max-time 2");
   ASSERT_EQ(axis.code, 0) << axis.out;
   EXPECT_NE(axis.out.find("| 40 | Riccati interior point, cold (reset every step) | axis_jerk_hp40_ipm | 40 | 0 |"), std::string::npos)
@@ -230,21 +223,13 @@ TEST(MpcbenchCli, MethodComparisonFlagsAreValidated) {
 // Numbers are finite and in range, a flag that needs another says so, and a flag the chosen mode
 // would ignore is an error naming both.
 TEST(MpcbenchCli, FlagsAreValidatedAgainstTheirMode) {
-  const Result negative = run("--max-time -1 --variant kin_lat_hp10");
-  EXPECT_EQ(negative.code, 2);
-  EXPECT_NE(negative.out.find("--max-time: '-1' is outside [0"), std::string::npos) << negative.out;
-  const Result nan = run("--max-time nan --variant kin_lat_hp10");
-  EXPECT_EQ(nan.code, 2);
-  EXPECT_NE(nan.out.find("'nan' is not a finite number"), std::string::npos) << nan.out;
-  const Result every = run("--dump-every 3 --variant kin_lat_hp10 --max-time 1 --no-ipopt --no-footprint");
-  EXPECT_EQ(every.code, 2);
-  EXPECT_NE(every.out.find("--dump-every requires --dump-qp"), std::string::npos) << every.out;
-  const Result ipopt = run("--no-ipopt --ipopt-every 2 --variant kin_lat_hp10 --max-time 1 --no-footprint");
-  EXPECT_EQ(ipopt.code, 2);
-  EXPECT_NE(ipopt.out.find("--no-ipopt excludes --ipopt-every"), std::string::npos) << ipopt.out;
-  const Result ipopt_every = run("--ipopt-every -2 --variant kin_lat_hp10 --max-time 1 --no-footprint");
-  EXPECT_EQ(ipopt_every.code, 2);
-  EXPECT_NE(ipopt_every.out.find("--ipopt-every"), std::string::npos) << ipopt_every.out;
+  expect_usage_error("--max-time -1 --variant kin_lat_hp10", "--max-time: '-1' is outside [0");
+  expect_usage_error("--max-time nan --variant kin_lat_hp10", "'nan' is not a finite number");
+  expect_usage_error("--dump-every 3 --variant kin_lat_hp10 --max-time 1 --no-ipopt --no-footprint",
+                     "--dump-every requires --dump-qp");
+  expect_usage_error("--no-ipopt --ipopt-every 2 --variant kin_lat_hp10 --max-time 1 --no-footprint",
+                     "--no-ipopt excludes --ipopt-every");
+  expect_usage_error("--ipopt-every -2 --variant kin_lat_hp10 --max-time 1 --no-footprint", "--ipopt-every");
   const struct {
     const char* args;
     const char* message;
@@ -258,16 +243,10 @@ TEST(MpcbenchCli, FlagsAreValidatedAgainstTheirMode) {
   };
   // An empty name is rejected before the run: --markdown '' and --json '' used to run the whole
   // benchmark and write no report, with exit 0.
-  for (const char* flag : {"--markdown", "--json", "--dump-qp", "--solve-qp"}) {
-    const Result r = run(std::string("--variant kin_lat_hp10 --max-time 1 --no-ipopt --no-footprint ") + flag + " ''");
-    EXPECT_EQ(r.code, 2) << flag << "\n" << r.out;
-    EXPECT_NE(r.out.find(std::string(flag) + ": '' is not a"), std::string::npos) << flag << "\n" << r.out;
-  }
-  for (const auto& c : ignored) {
-    const Result r = run(c.args);
-    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out;
-    EXPECT_NE(r.out.find(std::string("mpcbench: ") + c.message + "\n"), std::string::npos) << c.args << "\n" << r.out;
-  }
+  for (const std::string flag : {"--markdown", "--json", "--dump-qp", "--solve-qp"})
+    expect_usage_error("--variant kin_lat_hp10 --max-time 1 --no-ipopt --no-footprint " + flag + " ''",
+                       flag + ": '' is not a");
+  for (const auto& c : ignored) expect_usage_error(c.args, std::string("mpcbench: ") + c.message + "\n");
 }
 
 // The report files are written whole or not at all: into a missing directory the run fails,
