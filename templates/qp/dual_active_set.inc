@@ -301,6 +301,10 @@ struct QpWorkspace {
   Scalar work[N];         // scratch (residuals)
   Scalar x_trial[N];      // refinement candidate
   Scalar u_trial[N];      // refinement candidate
+  // aᵣᵀx of the rows the last scan of step 1 read (see scanned_row), so that report() does not
+  // compute them again when x has not moved since (one pass over A less per solve).
+  static constexpr int kRowSlots = M > 0 ? M : 1;
+  Scalar scan_value[kRowSlots];
   // J held as L⁻ᵀ·P₀D₀·…·P_{t−1}D_{t−1} until it is needed whole (see LAZY J): reflector k is
   // Pₖ = I − βₖvₖvₖᵀ on entries reflector_start[k] … n−1, Dₖ negates entry reflector_start[k]
   // where reflector_flip[k]. Meanwhile R holds U = Lᵀ and the active set's R is in R_lazy.
@@ -940,13 +944,20 @@ struct QpDualActiveSet {
     else return row_dot(qp, r, ws.x);
   }
 
+  // The rows whose aᵣᵀx the full scan of choose() reads: inactive, not saturated, with a finite
+  // side. (The active sides are checked by kkt_met, a saturated side through its reversal.)
+  static bool scanned_row(const Qp& qp, const Workspace& ws, int r) {
+    return ws.group_side[r] == 0 && saturated_side(ws, r) == 0 && (finite_bound(qp.lbA[r]) || finite_bound(qp.ubA[r]));
+  }
+
   // `margin` (optional) receives, when no side is violated beyond its tolerance, the smallest
   // distance by which x can move before one is: tol for a side not violated at all (its
   // threshold is at least tol away), less for a side violated within its tolerance.
+  // `values` (optional) receives aᵣᵀx of every scanned_row() r when the scan runs to the end.
   // kKeptRowValues: read aᵣᵀx from ws.row_value() instead of computing it (steepest edge only).
   template <bool kKeptRowValues = false>
   static int choose(const Qp& qp, const QpSettings& settings, const Workspace& ws, Scalar tol,
-                    Scalar* margin = nullptr) {
+                    Scalar* margin = nullptr, Scalar* values = nullptr) {
     if (settings.warm_start && ws.previous_count > 0 && !(kSteepestEdge && ws.edge_valid)) {
       for (int a = 0; a < ws.previous_count; ++a) {
         const int id = ws.previous_active[a];
@@ -988,6 +999,7 @@ struct QpDualActiveSet {
       if (!has_lower && !has_upper) continue;
       // One row product serves both sides: s(lower) = aᵀx − lbA, s(upper) = ubA − aᵀx.
       const Scalar value = row ? row_value_at<kKeptRowValues>(qp, ws, group) : ws.x[group - M];
+      if (row && values) values[group] = value;
       const bool below_at_all = has_lower && lower - value > Scalar(0);
       const bool above_at_all = has_upper && value - upper > Scalar(0);
       if (!below_at_all && !above_at_all) continue;
@@ -1376,15 +1388,15 @@ struct QpDualActiveSet {
     if constexpr (kSteepestEdge) {
       if (ws.edge_valid && ws.row_values == kRowValuesNone) compute_row_values(qp, ws);
       if (ws.row_values != kRowValuesNone) {
-        int p = choose<true>(qp, settings, ws, tol, &margin);
+        int p = choose<true>(qp, settings, ws, tol, &margin, ws.scan_value);
         if (p < 0 && ws.row_values == kRowValuesMoved) {  // stop on values computed from x only
           compute_row_values(qp, ws);
-          p = choose<true>(qp, settings, ws, tol, &margin);
+          p = choose<true>(qp, settings, ws, tol, &margin, ws.scan_value);
         }
         return p;
       }
     }
-    return choose(qp, settings, ws, tol, &margin);
+    return choose(qp, settings, ws, tol, &margin, ws.scan_value);
   }
 
   // `restart`: p, a side with a quadratic weight, saturated or left saturation while violated,
@@ -1684,9 +1696,11 @@ struct QpDualActiveSet {
   }
 
   // `grad` receives Hx + f + y_bounds + Aᵀy_rows at the reported point (kkt_met reads it). `hx`:
-  // H·x of that point if the caller has it, computed by the same product (so the same values).
+  // H·x of that point if the caller has it, computed by the same product (so the same values);
+  // `scanned`: aᵣᵀx of that point for every scanned_row() r, likewise.
   static void report(const Qp& qp, const Workspace& ws, int iterations, bool with_multipliers,
-                     Result& result, Scalar (&grad)[N], const Scalar* hx = nullptr) {
+                     Result& result, Scalar (&grad)[N], const Scalar* hx = nullptr,
+                     const Scalar* scanned = nullptr) {
     for (int i = 0; i < N; ++i) {
       result.x[i] = ws.x[i];
       result.y_bounds[i] = Scalar(0);
@@ -1731,7 +1745,8 @@ struct QpDualActiveSet {
         const Row row = row_of(qp, j);
         for (int t = 0; t < row.length; ++t) grad[row.begin + t] += row.values[t] * y;
       }
-      const Scalar row_violation = violation(row_dot(qp, j, result.x), qp.lbA[j], qp.ubA[j]);
+      const Scalar value = scanned && scanned_row(qp, ws, j) ? scanned[j] : row_dot(qp, j, result.x);
+      const Scalar row_violation = violation(value, qp.lbA[j], qp.ubA[j]);
       if (kSoftRows && is_soft(qp, j)) {  // a soft row's violation is paid for, not an error
         objective += penalty_of(qp, j) * row_violation + quadratic_of(qp, j) * row_violation * row_violation;
       } else {
@@ -1883,8 +1898,9 @@ struct QpDualActiveSet {
     QpStatus status = QpStatus::kOptimal;
     bool sides_hold = false;  // the last scan, at the final x, found every side within its tolerance
     bool hx_kept = false;     // ws.x_trial holds H·x of the final x (the last refine() did not move it)
+    bool scan_kept = false;   // ws.scan_value holds the last scan's row values, taken at the final x
     for (bool restart = true; restart;) {
-      sides_hold = hx_kept = false;
+      sides_hold = hx_kept = scan_kept = false;
       ws.active_count = 0;
       for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
       const Objective objective = subproblem(qp, ws);
@@ -1905,19 +1921,26 @@ struct QpDualActiveSet {
       }
       Scalar margin = Scalar(0);
       status = iterate(qp, settings, ws, tol, iterations, restart, margin);
+      scan_kept = status == QpStatus::kOptimal;  // iterate() stops right after a scan that found nothing
       // Refinement reduces the active set's residual, which mixes the scales of all rows and of
       // stationarity: it may push an inactive side past its tolerance. Such a side is then added
       // as by any GI step (x, u and the factors stay consistent), at most twice. A move shorter
       // than the last scan's margin cannot have done that (half of it: rounding in the scan).
       for (int round = 0; status == QpStatus::kOptimal && !restart; ++round) {
         const Scalar moved = refine(qp, current_objective(qp, ws), ws, hx_kept);
+        if (!hx_kept) scan_kept = false;  // (x may have moved; a refinement on H_eff keeps neither)
         if (round == 2) break;
-        if (Scalar(2) * moved < margin || choose(qp, settings, ws, tol) < 0) {
+        if (Scalar(2) * moved < margin) {
           sides_hold = true;
+          break;
+        }
+        if (choose(qp, settings, ws, tol, nullptr, ws.scan_value) < 0) {
+          sides_hold = scan_kept = true;
           break;
         }
         hx_kept = false;
         status = iterate(qp, settings, ws, tol, iterations, restart, margin);
+        scan_kept = status == QpStatus::kOptimal;
       }
       if (restart) {
         ++iterations;  // a restart counts as a step, so max_iterations bounds the restarts too
@@ -1930,11 +1953,13 @@ struct QpDualActiveSet {
       report(qp, ws, iterations, false, result);
       return QpStatus::kNumericalFailure;
     }
-    if (status == QpStatus::kOptimal && snap_active_bounds(qp, ws, tol)) hx_kept = false;
+    if (status == QpStatus::kOptimal && snap_active_bounds(qp, ws, tol)) hx_kept = scan_kept = false;
     Scalar grad[N];  // the Lagrangian's gradient at the reported point (report, then kkt_met)
-    // (H·x from the last refinement when x has not moved since: one n² product less per solve)
+    // (H·x from the last refinement and the row values of the last scan when x has not moved
+    // since: one n² product and one pass over A less per solve)
+    const bool optimal = status == QpStatus::kOptimal;
     report(qp, ws, iterations, status != QpStatus::kNumericalFailure, result, grad,
-           status == QpStatus::kOptimal && hx_kept ? ws.x_trial : nullptr);
+           optimal && hx_kept ? ws.x_trial : nullptr, optimal && scan_kept ? ws.scan_value : nullptr);
     if (status == QpStatus::kOptimal && !kkt_met(qp, settings, ws, result, grad, tol, sides_hold)) status = QpStatus::kNumericalFailure;
     if (status == QpStatus::kOptimal || status == QpStatus::kMaxIterations) remember_active_set(ws);
     else clear_saturation(ws);
