@@ -172,6 +172,45 @@ inline Scalar dot_inputs(const Scalar* x, const Scalar* y) {
   return x[0] * y[0] + x[1] * y[1];
 }
 
+// x[.][c] <- A x[.][c] for the columns c in [begin, end), in place (apply_A's expressions)
+inline void apply_A_columns(const Scalar* a, Scalar (*x)[kNumVariables], int begin, int end) {
+  (void)a;
+  const Scalar a0 = a[0];
+  const Scalar a1 = a[1];
+  const Scalar a2 = a[2];
+  const Scalar a3 = a[3];
+  const Scalar a4 = a[4];
+  const Scalar a5 = a[5];
+  const Scalar a6 = a[6];
+  const Scalar a7 = a[7];
+  const Scalar a8 = a[8];
+  const Scalar a9 = a[9];
+  const Scalar a10 = a[10];
+  const Scalar a11 = a[11];
+  const Scalar a12 = a[12];
+  const Scalar a13 = a[13];
+  const Scalar a14 = a[14];
+  for (int c = begin; c < end; ++c) {
+    const Scalar y0 = x[0][c] + a0 * x[2][c] + a1 * x[3][c] + a2 * x[4][c];
+    const Scalar y1 = x[1][c] + a3 * x[2][c] + a4 * x[3][c] + a5 * x[4][c];
+    const Scalar y2 = x[2][c] + 0.01 * x[5][c];
+    const Scalar y3 = a6 * x[3][c] + a7 * x[4][c] + a8 * x[5][c];
+    const Scalar y4 = a9 * x[3][c] + a10 * x[4][c] + a11 * x[5][c];
+    const Scalar y5 = a12 * x[3][c] + a13 * x[4][c] + a14 * x[5][c];
+    x[0][c] = y0;
+    x[1][c] = y1;
+    x[2][c] = y2;
+    x[3][c] = y3;
+    x[4][c] = y4;
+    x[5][c] = y5;
+  }
+}
+
+// g' x[.][c], the state-by-state column c (dot_states' expression)
+inline Scalar dot_states_column(const Scalar* g, const Scalar (*x)[kNumVariables], int c) {
+  return g[0] * x[0][c] + g[1] * x[1][c] + g[2] * x[2][c] + g[3] * x[3][c] + g[4] * x[4][c] + g[5] * x[5][c];
+}
+
 // dense A_i and B_i from their per-stage values (for tests and tools)
 void expand_jacobians(const Scalar* a, const Scalar* b, Scalar A[kNumStates][kNumStates], Scalar B[kNumStates][kNumInputs]) {
   (void)a; (void)b;

@@ -170,6 +170,45 @@ inline Scalar dot_inputs(const Scalar* x, const Scalar* y) {
   return x[0] * y[0];
 }
 
+// x[.][c] <- A x[.][c] for the columns c in [begin, end), in place (apply_A's expressions)
+inline void apply_A_columns(const Scalar* a, Scalar (*x)[kNumVariables], int begin, int end) {
+  (void)a;
+  const Scalar a0 = a[0];
+  const Scalar a1 = a[1];
+  const Scalar a2 = a[2];
+  const Scalar a3 = a[3];
+  const Scalar a4 = a[4];
+  const Scalar a5 = a[5];
+  const Scalar a6 = a[6];
+  const Scalar a7 = a[7];
+  const Scalar a8 = a[8];
+  const Scalar a9 = a[9];
+  const Scalar a10 = a[10];
+  const Scalar a11 = a[11];
+  const Scalar a12 = a[12];
+  const Scalar a13 = a[13];
+  const Scalar a14 = a[14];
+  for (int c = begin; c < end; ++c) {
+    const Scalar y0 = x[0][c] + a0 * x[2][c] + a1 * x[3][c] + a2 * x[4][c];
+    const Scalar y1 = x[1][c] + a3 * x[2][c] + a4 * x[3][c] + a5 * x[4][c];
+    const Scalar y2 = x[2][c] + 0.01 * x[5][c];
+    const Scalar y3 = a6 * x[3][c] + a7 * x[4][c] + a8 * x[5][c];
+    const Scalar y4 = a9 * x[3][c] + a10 * x[4][c] + a11 * x[5][c];
+    const Scalar y5 = a12 * x[3][c] + a13 * x[4][c] + a14 * x[5][c];
+    x[0][c] = y0;
+    x[1][c] = y1;
+    x[2][c] = y2;
+    x[3][c] = y3;
+    x[4][c] = y4;
+    x[5][c] = y5;
+  }
+}
+
+// g' x[.][c], the state-by-state column c (dot_states' expression)
+inline Scalar dot_states_column(const Scalar* g, const Scalar (*x)[kNumVariables], int c) {
+  return g[0] * x[0][c] + g[1] * x[1][c] + g[2] * x[2][c] + g[3] * x[3][c] + g[4] * x[4][c] + g[5] * x[5][c];
+}
+
 // dense A_i and B_i from their per-stage values (for tests and tools)
 void expand_jacobians(const Scalar* a, const Scalar* b, Scalar A[kNumStates][kNumStates], Scalar B[kNumStates][kNumInputs]) {
   (void)a; (void)b;
@@ -281,11 +320,11 @@ constexpr layout::ShiftedGroups kShiftedGroups = layout::shifted_groups();  // S
   (void)ws; (void)q; (void)base;
   {
     Scalar* row = q.a + q.row_start[base + 0] - q.row_begin[base + 0];
-    for (int col = kNumSlacks; col < variable_of(i, 0); ++col) row[col] = ws.columns[col][0];
+    for (int col = kNumSlacks; col < variable_of(i, 0); ++col) row[col] = ws.columns[0][col];
   }
   {
     Scalar* row = q.a + q.row_start[base + 2] - q.row_begin[base + 2];
-    for (int col = kNumSlacks; col < variable_of(i, 0); ++col) row[col] = ws.columns[col][1];
+    for (int col = kNumSlacks; col < variable_of(i, 0); ++col) row[col] = ws.columns[1][col];
   }
 }
 // H[(l, v)][col] += 2 block_v for the stored (upper) triangle: entries with (l, v) >= col.
@@ -298,15 +337,20 @@ constexpr layout::ShiftedGroups kShiftedGroups = layout::shifted_groups();  // S
 
 // The Hessian entries 2 G_j column_{j+1} of stage j, for every column up to step j's own: the
 // gains, doubled (exactly) once, serve all of them. Entry (row, col) is stored for row >= col.
+// The products first, along the columns' rows (vectorised), then their scattered additions.
 [[maybe_unused]] void stage_hessian_entries(const Workspace& ws, Qp& q, int j) {
   Scalar gain[kNumInputs][kNumStates];
   for (int v = 0; v < kNumInputs; ++v)
     for (int s = 0; s < kNumStates; ++s) gain[v][s] = Scalar(2) * ws.cost_gain[j][v][s];
   const int first_row = variable_of(j, 0);
-  for (int col = kNumSlacks; col < variable_of(j + 1, 0); ++col) {
+  const int end = variable_of(j + 1, 0);
+  Scalar entry[kNumInputs][kNumVariables];
+  for (int v = 0; v < kNumInputs; ++v)
+    for (int col = kNumSlacks; col < end; ++col) entry[v][col] = dot_states_column(gain[v], ws.columns, col);
+  for (int col = kNumSlacks; col < end; ++col) {
     Scalar* h = q.H + Qp::upper_index(col, col) - col;  // row col of the stored triangle
     for (int v = 0; v < kNumInputs; ++v)
-      if (first_row + v >= col) h[first_row + v] += dot_states(gain[v], ws.columns[col]);
+      if (first_row + v >= col) h[first_row + v] += entry[v][col];
   }
 }
 
@@ -574,17 +618,16 @@ void condense(const Input& in, Workspace& ws) {
   // Stage by stage (each step drives one stage; no general or terminal rows): at stage i every
   // column driven so far moves through A_i, step i's columns start as B_i e_u, and stage i + 1's
   // state rows and stage i's Hessian entries take all of them. The columns' recurrences are
-  // independent work, where one column at a time waits on each stage's product.
+  // independent work, where one column at a time waits on each stage's product, and kept state
+  // by state each product runs along contiguous rows of ws.columns (vectorised across columns).
   for (int i = 0; i < kHorizon; ++i) {
-    for (int col = kNumSlacks; col < variable_of(i, 0); ++col) {
-      Scalar moved[kNumStates];
-      apply_A(ws.A[i], ws.columns[col], moved);
-      for (int s = 0; s < kNumStates; ++s) ws.columns[col][s] = moved[s];
-    }
+    apply_A_columns(ws.A[i], ws.columns, kNumSlacks, variable_of(i, 0));
     for (int u = 0; u < kNumInputs; ++u) {
       Scalar unit[kNumInputs] = {};
       unit[u] = Scalar(1);
-      apply_B(ws.B[i], unit, ws.columns[variable_of(i, u)]);
+      Scalar column[kNumStates];
+      apply_B(ws.B[i], unit, column);
+      for (int s = 0; s < kNumStates; ++s) ws.columns[s][variable_of(i, u)] = column[s];
     }
     stage_row_coefficients(ws, q, i + 1);
     stage_hessian_entries(ws, q, i);

@@ -2312,7 +2312,7 @@ struct Workspace {
   Scalar c[kHorizon][kNumStates];                         // g(zref_i, uref_i, p_i) - zref_{i+1}
   Scalar input_offset[kHorizon][kNumInputs];              // u held after Hc, relative to uref_i
   Scalar free_response[kHorizon + 1][kNumStates];         // predicted deviation with w = 0
-  Scalar columns[kNumVariables][kNumStates];              // the prediction matrix's columns at one stage
+  Scalar columns[kNumStates][kNumVariables];              // the prediction matrix's columns at one stage, state by state
   Scalar adjoint[kHorizon + 1][kNumStates];               // of the free response, then of a held column
   Scalar cost_gain[kHorizon][kNumInputs][kNumStates];     // B_j' W_{j+1}, W the state cost-to-go
   Scalar objective_constant;

@@ -1,6 +1,7 @@
 #include "emit/kernel_emitter.h"
 
 #include "emit/number_format.h"
+#include "emit/storage.h"
 #include "symbolic/cse_printer.h"
 
 namespace mpcgen {
@@ -32,6 +33,10 @@ class KernelWriter {
     if (d.S.size > 0 && d.S.runtime == RuntimeKind::kLiteral) kernels.push_back(weight("apply_S", "y = S x (input-change weight)", d.S));
     kernels.push_back(dot("dot_states", ir_.nx));
     kernels.push_back(dot("dot_inputs", ir_.nu));
+    if (stage_major_columns(ir_)) {
+      kernels.push_back(columns_product());
+      kernels.push_back(columns_dot());
+    }
     kernels.push_back(expand());
     return kernels;
   }
@@ -123,27 +128,68 @@ class KernelWriter {
   // One unrolled matrix-vector product; structural zeros vanish and ones need no multiply.
   // Products, weights and dots are `inline`: they run inside the condensing's O(Hp²) loops, and
   // left as calls (GCC's default for functions used in many places) they cost a third of it.
+  // Row o of J x (or J' x) over the structural nonzeros: x[i] spelt by `element`, J's k-th
+  // variable value by `value`.
+  template <typename Element, typename Value>
+  std::string product_row(const JacobianStructure& J, bool transposed, int o, Element element, Value value) const {
+    const int in_size = transposed ? J.rows : J.cols;
+    std::string sum;
+    for (int i = 0; i < in_size; ++i) {
+      const JacobianEntry& e = transposed ? J.at(i, o) : J.at(o, i);
+      std::string term;
+      switch (e.kind) {
+        case EntryKind::kZero: continue;
+        case EntryKind::kOne: term = element(i); break;
+        case EntryKind::kConstant: term = literal(e.constant) + " * " + element(i); break;
+        case EntryKind::kVariable: term = value(e.value_index) + " * " + element(i); break;
+      }
+      sum += (sum.empty() ? "" : " + ") + term;
+    }
+    return sum.empty() ? "Scalar(0)" : sum;
+  }
+
   Kernel product(const std::string& name, const std::string& comment, const JacobianStructure& J,
                  bool transposed, const std::string& values) const {
     Kernel k{comment, "inline void " + name + "(const Scalar* " + values + ", const Scalar* x, Scalar* y)", {}};
     k.lines.push_back("(void)" + values + "; (void)x;");
     const int out_size = transposed ? J.cols : J.rows;
-    const int in_size = transposed ? J.rows : J.cols;
     for (int o = 0; o < out_size; ++o) {
-      std::string sum;
-      for (int i = 0; i < in_size; ++i) {
-        const JacobianEntry& e = transposed ? J.at(i, o) : J.at(o, i);
-        std::string term;
-        switch (e.kind) {
-          case EntryKind::kZero: continue;
-          case EntryKind::kOne: term = idx("x", i); break;
-          case EntryKind::kConstant: term = literal(e.constant) + " * " + idx("x", i); break;
-          case EntryKind::kVariable: term = idx(values, e.value_index) + " * " + idx("x", i); break;
-        }
-        sum += (sum.empty() ? "" : " + ") + term;
-      }
-      k.lines.push_back(idx("y", o) + " = " + (sum.empty() ? "Scalar(0)" : sum) + ";");
+      k.lines.push_back(idx("y", o) + " = " +
+                        product_row(J, transposed, o, [](int i) { return idx("x", i); },
+                                    [&values](int v) { return idx(values, v); }) +
+                        ";");
     }
+    return k;
+  }
+
+  // Condensing stage by stage keeps the prediction matrix's columns state by state (row s holds
+  // state s of every column), so that moving them through A_i, and the Hessian entries' dot
+  // products, run along contiguous rows that the compiler vectorises across columns. Each
+  // column's entries are the same expressions as apply_A's and dot_states' (the same values).
+  // A's values are read into locals first: x might alias them, and GCC vectorises the loop only
+  // without that.
+  Kernel columns_product() const {
+    Kernel k{"x[.][c] <- A x[.][c] for the columns c in [begin, end), in place (apply_A's expressions)",
+             "inline void apply_A_columns(const Scalar* a, Scalar (*x)[kNumVariables], int begin, int end)",
+             {"(void)a;"}};
+    const auto value = [](int v) { return "a" + std::to_string(v); };
+    for (int v = 0; v < ir_.A.num_variable; ++v) k.lines.push_back("const Scalar " + value(v) + " = " + idx("a", v) + ";");
+    k.lines.push_back("for (int c = begin; c < end; ++c) {");
+    const auto element = [](int i) { return "x[" + std::to_string(i) + "][c]"; };
+    for (int o = 0; o < ir_.nx; ++o) {
+      k.lines.push_back("  const Scalar y" + std::to_string(o) + " = " + product_row(ir_.A, false, o, element, value) + ";");
+    }
+    for (int o = 0; o < ir_.nx; ++o) k.lines.push_back("  x[" + std::to_string(o) + "][c] = y" + std::to_string(o) + ";");
+    k.lines.push_back("}");
+    return k;
+  }
+
+  Kernel columns_dot() const {
+    Kernel k{"g' x[.][c], the state-by-state column c (dot_states' expression)",
+             "inline Scalar dot_states_column(const Scalar* g, const Scalar (*x)[kNumVariables], int c)", {}};
+    std::string sum;
+    for (int i = 0; i < ir_.nx; ++i) sum += (i ? " + " : "") + idx("g", i) + " * x[" + std::to_string(i) + "][c]";
+    k.lines.push_back("return " + sum + ";");
     return k;
   }
 
