@@ -6,10 +6,11 @@
 
 Shared machines change speed between runs (here the same binary gives up to 2x different times),
 so a single pair of runs compares little. Each round runs both builds back to back, in an order
-that alternates between rounds; the table gives every round's warm medians and two ratios that a
-change of machine speed between rounds does not move: the median over rounds of candidate /
-baseline within a round, and the same after dividing each run's time by the machine unit timed in
-that run (mpcbench's same-run calibration, when both builds report it).
+that alternates between rounds; the table gives every round's medians of condensing, the warm QP
+and the warm step, and two ratios that a change of machine speed between rounds does not move:
+the median over rounds of candidate / baseline within a round, and the same after dividing each
+run's time by the machine unit timed in that run (mpcbench's same-run calibration, when both
+builds report it).
 
 Exits 0 with the table, 2 on bad usage, 1 when a run fails or the two builds share no variant.
 """
@@ -21,7 +22,7 @@ import subprocess
 import sys
 import tempfile
 
-PHASES = (("solve_qp_warm", "QP warm"), ("step_warm", "step warm"))
+PHASES = (("condense", "condense"), ("solve_qp_warm", "QP warm"), ("step_warm", "step warm"))
 
 
 def run_once(binary, arguments, json_path, statistic):

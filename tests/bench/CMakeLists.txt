@@ -25,9 +25,9 @@ function(bench_script_expect name script exit match)
   add_exit_test(mpcbench.${name} ${exit} "${match}" ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/runtime/bench/${script} ${ARGN})
 endfunction()
 # side_by_side.py end to end, one build against itself (one alternating round on a shortened
-# closed loop): the table and both ratio columns are printed.
+# closed loop): the table, its three phases and both ratio columns are printed.
 bench_script_expect(SideBySideTable side_by_side.py 0
-                    "\\| kin_lat_hp10 \\| step warm \\| [0-9.e+]+ \\| [0-9.e+]+ \\| [0-9.]+ \\| [0-9.]+ \\|"
+                    "\\| kin_lat_hp10 \\| condense \\| [0-9.e+]+ \\| [0-9.e+]+ \\| [0-9.]+ \\| [0-9.]+ \\|.*\\| kin_lat_hp10 \\| step warm \\| [0-9.e+]+ \\| [0-9.e+]+ \\| [0-9.]+ \\| [0-9.]+ \\|"
                     --baseline $<TARGET_FILE:mpcbench> --candidate $<TARGET_FILE:mpcbench> --rounds 1 --
                     --variant kin_lat_hp10 --max-time 2 --no-ipopt --no-footprint)
 # --statistic p99 compares each run's p99 instead, and says so.
