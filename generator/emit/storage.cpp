@@ -83,8 +83,7 @@ SolverStorage solver_storage(const ProblemIR& ir) {
   // QpWorkspace::kLazyReflectors (templates/qp/dual_active_set.inc, LAZY J), at least one slot.
   const int lazy_slots = n >= 24 ? 2 : 1;
   Layout qp_workspace;  // QpWorkspace<N, M, kSoftRows>
-  // Jt, R, eight vectors of n, scan_value (one per row), then the reflectors.
-  qp_workspace.add(static_cast<std::size_t>(s.j_values + s.r_values + 8 * n + row_slots + lazy_slots * n + lazy_slots +
+  qp_workspace.add(static_cast<std::size_t>(s.j_values + s.r_values + 8 * n + lazy_slots * n + lazy_slots +
                                             lazy_slots * (lazy_slots + 1) / 2),
                    f);
   qp_workspace.add(static_cast<std::size_t>(n + 1 + (m + n) + n + 1 + 2 * lazy_slots + 1 + soft_slots), i4);

@@ -301,10 +301,6 @@ struct QpWorkspace {
   Scalar work[N];         // scratch (residuals)
   Scalar x_trial[N];      // refinement candidate
   Scalar u_trial[N];      // refinement candidate
-  // aᵣᵀx of the rows the last scan of step 1 read (see scanned_row), so that report() does not
-  // compute them again when x has not moved since (one pass over A less per solve).
-  static constexpr int kRowSlots = M > 0 ? M : 1;
-  Scalar scan_value[kRowSlots];
   // J held as L⁻ᵀ·P₀D₀·…·P_{t−1}D_{t−1} until it is needed whole (see LAZY J): reflector k is
   // Pₖ = I − βₖvₖvₖᵀ on entries reflector_start[k] … n−1, Dₖ negates entry reflector_start[k]
   // where reflector_flip[k]. Meanwhile R holds U = Lᵀ and the active set's R is in R_lazy.
@@ -1384,32 +1380,35 @@ struct QpDualActiveSet {
 
   // Step 1 within iterate(): on the kept row values once the steepest-edge weights are (see
   // STEEPEST EDGE, row values).
-  static int choose_in_iterate(const Qp& qp, const QpSettings& settings, Workspace& ws, Scalar tol, Scalar& margin) {
+  // `scan_values`: choose()'s `values`.
+  static int choose_in_iterate(const Qp& qp, const QpSettings& settings, Workspace& ws, Scalar tol, Scalar& margin,
+                               Scalar* scan_values) {
     if constexpr (kSteepestEdge) {
       if (ws.edge_valid && ws.row_values == kRowValuesNone) compute_row_values(qp, ws);
       if (ws.row_values != kRowValuesNone) {
-        int p = choose<true>(qp, settings, ws, tol, &margin, ws.scan_value);
+        int p = choose<true>(qp, settings, ws, tol, &margin, scan_values);
         if (p < 0 && ws.row_values == kRowValuesMoved) {  // stop on values computed from x only
           compute_row_values(qp, ws);
-          p = choose<true>(qp, settings, ws, tol, &margin, ws.scan_value);
+          p = choose<true>(qp, settings, ws, tol, &margin, scan_values);
         }
         return p;
       }
     }
-    return choose(qp, settings, ws, tol, &margin, ws.scan_value);
+    return choose(qp, settings, ws, tol, &margin, scan_values);
   }
 
   // `restart`: p, a side with a quadratic weight, saturated or left saturation while violated,
   // where the new quadratic term moves the gradient (solve() restarts on the new subproblem).
-  // `margin`: the final scan's margin (see choose) when the result is optimal.
+  // `margin`: the final scan's margin (see choose) when the result is optimal; `scan_values`
+  // (M, solve() passes QpResult::y_rows, free until report()) the scans' row values.
   static QpStatus iterate(const Qp& qp, const QpSettings& settings, Workspace& ws, Scalar tol,
-                          int& iterations, bool& restart, Scalar& margin) {
+                          int& iterations, bool& restart, Scalar& margin, Scalar* scan_values) {
     restart = false;
     margin = Scalar(0);
     if constexpr (kSteepestEdge) ws.row_values = kRowValuesNone;  // x may have changed since the last call
     for (;;) {
       if (kSteepestEdge && !ws.edge_valid && iterations >= kSteepestEdgeAfter && !lazy(ws)) compute_edge_weights(qp, ws);
-      const int p = choose_in_iterate(qp, settings, ws, tol, margin);
+      const int p = choose_in_iterate(qp, settings, ws, tol, margin, scan_values);
       if (p < 0) {
         restart = leave_quadratic_saturation(qp, ws, tol);
         return QpStatus::kOptimal;
@@ -1697,15 +1696,17 @@ struct QpDualActiveSet {
 
   // `grad` receives Hx + f + y_bounds + Aᵀy_rows at the reported point (kkt_met reads it). `hx`:
   // H·x of that point if the caller has it, computed by the same product (so the same values);
-  // `scanned`: aᵣᵀx of that point for every scanned_row() r, likewise.
+  // `rows_scanned`: result.y_rows holds aᵣᵀx of that point for every scanned_row() r, likewise.
+  // Those rows carry no multiplier (they are inactive and not saturated), so their slots keep
+  // the values until the row pass has read them.
   static void report(const Qp& qp, const Workspace& ws, int iterations, bool with_multipliers,
-                     Result& result, Scalar (&grad)[N], const Scalar* hx = nullptr,
-                     const Scalar* scanned = nullptr) {
+                     Result& result, Scalar (&grad)[N], const Scalar* hx = nullptr, bool rows_scanned = false) {
     for (int i = 0; i < N; ++i) {
       result.x[i] = ws.x[i];
       result.y_bounds[i] = Scalar(0);
     }
-    for (int j = 0; j < Result::kRowSlots; ++j) result.y_rows[j] = Scalar(0);
+    for (int j = 0; j < Result::kRowSlots; ++j)
+      if (j >= M || !(rows_scanned && scanned_row(qp, ws, j))) result.y_rows[j] = Scalar(0);
     if (with_multipliers) {
       for (int a = 0; a < ws.active_count; ++a) {
         const int id = ws.active[a];
@@ -1740,12 +1741,14 @@ struct QpDualActiveSet {
       primal = max(primal, violation(result.x[i], qp.lb[i], qp.ub[i]));
     }
     for (int j = 0; j < M; ++j) {
+      const bool from_scan = rows_scanned && scanned_row(qp, ws, j);
+      const Scalar value = from_scan ? result.y_rows[j] : row_dot(qp, j, result.x);
+      if (from_scan) result.y_rows[j] = Scalar(0);
       const Scalar y = result.y_rows[j];
       if (abs(y) > Scalar(0)) {  // only active rows carry a multiplier
         const Row row = row_of(qp, j);
         for (int t = 0; t < row.length; ++t) grad[row.begin + t] += row.values[t] * y;
       }
-      const Scalar value = scanned && scanned_row(qp, ws, j) ? scanned[j] : row_dot(qp, j, result.x);
       const Scalar row_violation = violation(value, qp.lbA[j], qp.ubA[j]);
       if (kSoftRows && is_soft(qp, j)) {  // a soft row's violation is paid for, not an error
         objective += penalty_of(qp, j) * row_violation + quadratic_of(qp, j) * row_violation * row_violation;
@@ -1898,7 +1901,8 @@ struct QpDualActiveSet {
     QpStatus status = QpStatus::kOptimal;
     bool sides_hold = false;  // the last scan, at the final x, found every side within its tolerance
     bool hx_kept = false;     // ws.x_trial holds H·x of the final x (the last refine() did not move it)
-    bool scan_kept = false;   // ws.scan_value holds the last scan's row values, taken at the final x
+    bool scan_kept = false;   // result.y_rows holds the last scan's row values, taken at the final x
+    Scalar* const scan_values = result.y_rows;  // (scratch until report())
     for (bool restart = true; restart;) {
       sides_hold = hx_kept = scan_kept = false;
       ws.active_count = 0;
@@ -1920,7 +1924,7 @@ struct QpDualActiveSet {
         return QpStatus::kInfeasible;
       }
       Scalar margin = Scalar(0);
-      status = iterate(qp, settings, ws, tol, iterations, restart, margin);
+      status = iterate(qp, settings, ws, tol, iterations, restart, margin, scan_values);
       scan_kept = status == QpStatus::kOptimal;  // iterate() stops right after a scan that found nothing
       // Refinement reduces the active set's residual, which mixes the scales of all rows and of
       // stationarity: it may push an inactive side past its tolerance. Such a side is then added
@@ -1934,12 +1938,12 @@ struct QpDualActiveSet {
           sides_hold = true;
           break;
         }
-        if (choose(qp, settings, ws, tol, nullptr, ws.scan_value) < 0) {
+        if (choose(qp, settings, ws, tol, nullptr, scan_values) < 0) {
           sides_hold = scan_kept = true;
           break;
         }
         hx_kept = false;
-        status = iterate(qp, settings, ws, tol, iterations, restart, margin);
+        status = iterate(qp, settings, ws, tol, iterations, restart, margin, scan_values);
         scan_kept = status == QpStatus::kOptimal;
       }
       if (restart) {
@@ -1959,7 +1963,7 @@ struct QpDualActiveSet {
     // since: one n² product and one pass over A less per solve)
     const bool optimal = status == QpStatus::kOptimal;
     report(qp, ws, iterations, status != QpStatus::kNumericalFailure, result, grad,
-           optimal && hx_kept ? ws.x_trial : nullptr, optimal && scan_kept ? ws.scan_value : nullptr);
+           optimal && hx_kept ? ws.x_trial : nullptr, optimal && scan_kept);
     if (status == QpStatus::kOptimal && !kkt_met(qp, settings, ws, result, grad, tol, sides_hold)) status = QpStatus::kNumericalFailure;
     if (status == QpStatus::kOptimal || status == QpStatus::kMaxIterations) remember_active_set(ws);
     else clear_saturation(ws);
