@@ -78,7 +78,9 @@ SolverStorage solver_storage(const ProblemIR& ir) {
   const int soft_slots = soft && m > 0 ? m : 1;
   Layout qp;  // DenseQp<N, M, K, kSoftRows>
   qp.add(static_cast<std::size_t>(s.hessian_values + n + s.row_values + 2 * row_slots + 2 * n), f);
-  qp.add(static_cast<std::size_t>(3 * row_slots), i4);
+  // row_begin, row_end, row_start: DenseQp::RowIndex, short when K and N fit in it.
+  const std::size_t row_index = std::max(s.row_values, n) <= 32767 ? 2 : 4;
+  qp.add(static_cast<std::size_t>(3 * row_slots), row_index);
   qp.add(static_cast<std::size_t>(2 * soft_slots), f);
   // QpWorkspace::kLazyReflectors (templates/qp/dual_active_set.inc, LAZY J), at least one slot.
   const int lazy_slots = n >= 24 ? 2 : 1;
@@ -86,7 +88,10 @@ SolverStorage solver_storage(const ProblemIR& ir) {
   qp_workspace.add(static_cast<std::size_t>(s.j_values + s.r_values + 8 * n + lazy_slots * n + lazy_slots +
                                             lazy_slots * (lazy_slots + 1) / 2),
                    f);
-  qp_workspace.add(static_cast<std::size_t>(n + 1 + (m + n) + n + 1 + 2 * lazy_slots + 1 + soft_slots), i4);
+  qp_workspace.add(static_cast<std::size_t>(n + 1), i4);        // active, active_count
+  qp_workspace.add(static_cast<std::size_t>(m + n), 1);         // group_side (signed char)
+  qp_workspace.add(static_cast<std::size_t>(n + 1 + 2 * lazy_slots + 1), i4);  // previous_active … lazy_count
+  qp_workspace.add(static_cast<std::size_t>(soft_slots), 1);    // saturated (signed char)
   qp_workspace.add(static_cast<std::size_t>((soft ? n : 1) + (soft ? s.hessian_values : 1)), f);
   // edge_weight (with solver.steepest_edge one per group and then one per row, else one),
   // edge_valid and row_values.

@@ -215,6 +215,12 @@ struct QpSettings {
   Scalar pivot_floor;   // > 0: also a Cholesky pivot of H at or below this (absolute) is kNumericalFailure
 };
 
+// short where every index of an array fits in it, else int: index arrays are the part of the
+// workspace that a smaller type shrinks for free (an embedded target's RAM is the limit).
+template <bool kFitsShort> struct SmallIndex { using type = int; };
+template <> struct SmallIndex<true> { using type = short; };
+template <int kLargest> using IndexUpTo = typename SmallIndex<(kLargest <= 32767)>::type;
+
 // min ½xᵀHx + fᵀx  s.t.  lbA ≤ A x ≤ ubA,  lb ≤ x ≤ ub.
 //
 // Storage is packed, because in condensed MPC most of a dense A is structural zeros and H is
@@ -239,9 +245,10 @@ struct DenseQp {
   Scalar ubA[kRowSlots];
   Scalar lb[N];
   Scalar ub[N];
-  int row_begin[kRowSlots];
-  int row_end[kRowSlots];
-  int row_start[kRowSlots];
+  using RowIndex = IndexUpTo<(K > N ? K : N)>;  // (row_start ≤ K, row_begin and row_end ≤ N)
+  RowIndex row_begin[kRowSlots];
+  RowIndex row_end[kRowSlots];
+  RowIndex row_start[kRowSlots];
   // With kSoftRows: row r is soft when 0 < row_penalty[r] < kQpInfinity. Each side then costs
   // row_penalty[r]·v + row_quadratic[r]·v² for its violation v ≥ 0 instead of being a constraint
   // (see SOFT ROWS above). A penalty of 0 (or ≥ kQpInfinity) keeps the row hard.
@@ -267,7 +274,7 @@ bool qp_pack_rows(DenseQp<N, M, K, S>& qp) {
   for (int r = 0; r < M; ++r) {
     const int b = qp.row_begin[r], e = qp.row_end[r];
     if (b < 0 || e < b || e > N || next + (e - b) > K) return false;
-    qp.row_start[r] = next;
+    qp.row_start[r] = static_cast<typename DenseQp<N, M, K, S>::RowIndex>(next);
     next += e - b;
   }
   for (int k = 0; k < next; ++k) qp.a[k] = Scalar(0);
@@ -311,7 +318,7 @@ struct QpWorkspace {
   Scalar R_lazy[kLazySlots * (kLazySlots + 1) / 2];
   int active[N];          // constraint ids of the active set, in R order
   int active_count;
-  int group_side[kGroups];  // 0 inactive, 1 lower side active, 2 upper side active
+  signed char group_side[kGroups];  // 0 inactive, 1 lower side active, 2 upper side active
   int previous_active[N];   // final active set of the last solve (warm start)
   int previous_count;       // -1 or 0: no warm start available
   int reflector_start[kLazySlots];
@@ -320,7 +327,7 @@ struct QpWorkspace {
   // Soft rows only: the sides saturated at the end of the last solve (0 none, 1 lower, 2 upper),
   // which the next solve starts from; the effective linear term f_eff and, once a row with a
   // quadratic weight saturates, the effective Hessian H_eff of the current saturation.
-  int saturated[kSoftSlots];
+  signed char saturated[kSoftSlots];
   Scalar f_eff[kSoftVectors];
   Scalar H_eff[kSoftTriangle];
   // Steepest edge only: ‖J₂ᵀnₖ‖² per group while edge_valid, updated with every addition and
@@ -1152,7 +1159,7 @@ struct QpDualActiveSet {
     for (int i = 0; i <= q; ++i) column[i] = ws.d[i];
     ws.active[q] = id;
     ws.u[q] = up;
-    ws.group_side[group_of(id)] = side_of(id) + 1;
+    ws.group_side[group_of(id)] = static_cast<signed char>(side_of(id) + 1);
     ws.active_count = q + 1;
     return true;
   }
@@ -1282,7 +1289,7 @@ struct QpDualActiveSet {
   static bool reach_cap(const Qp& qp, Workspace& ws, int id, Scalar cap) {
     if constexpr (kSoftRows) {
       const int group = group_of(id);
-      ws.saturated[group] = is_reversed(id) ? 0 : side_of(id) + 1;
+      ws.saturated[group] = static_cast<signed char>(is_reversed(id) ? 0 : side_of(id) + 1);
       if (quadratic_of(qp, group) > Scalar(0)) return true;
       shift_linear_term(qp, ws, id, cap);
     } else {
@@ -1992,7 +1999,7 @@ struct QpDualActiveSet {
         const int to = shifted_group[g];
         if (to >= 0 && to < M) moved[to] = ws.saturated[g];
       }
-      for (int g = 0; g < M; ++g) ws.saturated[g] = moved[g];
+      for (int g = 0; g < M; ++g) ws.saturated[g] = static_cast<signed char>(moved[g]);
     }
   }
 };

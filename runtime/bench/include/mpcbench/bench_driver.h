@@ -134,7 +134,7 @@ QpData qp_data(const typename Traits::Workspace& ws) {
   d.f.assign(ws.qp.f, ws.qp.f + n);
   for (int r = 0; r < m; ++r) {
     // Columns outside the row's structural span are zero by contract; write them as 0.
-    const int b = std::max(0, ws.qp.row_begin[r]), e = std::min(n, ws.qp.row_end[r]);
+    const int b = std::max(0, static_cast<int>(ws.qp.row_begin[r])), e = std::min(n, static_cast<int>(ws.qp.row_end[r]));
     for (int j = b; j < e; ++j) d.A[static_cast<std::size_t>(r) * n + j] = static_cast<double>(ws.qp.coefficient(r, j));
   }
   d.lbA.assign(ws.qp.lbA, ws.qp.lbA + m);
@@ -169,8 +169,8 @@ void load_qp(const QpData& d, typename Traits::Workspace& ws) {
       }
     }
     if (e == 0) b = 0;
-    ws.qp.row_begin[r] = b;
-    ws.qp.row_end[r] = e;
+    ws.qp.row_begin[r] = static_cast<typename decltype(ws.qp)::RowIndex>(b);  // b, e <= n: they fit
+    ws.qp.row_end[r] = static_cast<typename decltype(ws.qp)::RowIndex>(e);
     ws.qp.lbA[r] = static_cast<Scalar>(d.lbA[r]);
     ws.qp.ubA[r] = static_cast<Scalar>(d.ubA[r]);
   }
