@@ -224,6 +224,7 @@ if(MPCGEN_ARM_CXX AND MPCGEN_QEMU_ARM)
   set(footprint_command ${CMAKE_COMMAND} -DSIZE=${MPCGEN_ARM_SIZE} -DNM=${MPCGEN_ARM_NM} -DQEMU=${MPCGEN_QEMU_ARM}
       -DDIR=${embed_out} -P ${CMAKE_CURRENT_SOURCE_DIR}/footprint.cmake)
   add_custom_target(embed_footprint COMMAND ${footprint_command} DEPENDS ${embed_images} VERBATIM)
-  add_test(NAME embed.footprint COMMAND ${footprint_command})
-  set_tests_properties(embed.footprint PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "dyn_coupled_hp25_float")
+  # The table, and exit 0 only while the float dyn_coupled_hp25 meets the embedding goal.
+  add_exit_test(embed.footprint 0 "dyn_coupled_hp25_float" ${footprint_command})
+  set_tests_properties(embed.footprint PROPERTIES TIMEOUT 120)
 endif()

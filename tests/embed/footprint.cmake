@@ -6,6 +6,8 @@
 #           the libm functions it calls, startup; no test data), RAM = .data + .bss (static Input,
 #           Workspace, Solution, Info), stack = the most solve() used over the recorded corner
 #           cases, measured by painting the stack in the qemu runs of embed_check.
+# Exits non-zero when the float dyn_coupled_hp25 misses the embedding goal (docs/embedding.md,
+# "Footprint"): flash <= 64 000 B and RAM with the stack <= 48 000 B.
 foreach(var SIZE NM QEMU DIR)
   if(NOT ${var})
     message(FATAL_ERROR "footprint.cmake: -D${var}=... is required")
@@ -69,9 +71,20 @@ foreach(entry "dyn_coupled_hp25;double;cm7;Cortex-M7, fpv5-d16" "dyn_coupled_hp2
     math(EXPR frac "${${v}} % 10")
     set(${v} "${whole}.${frac}")
   endforeach()
+  if(name STREQUAL "dyn_coupled_hp25_float")
+    set(goal_flash ${flash})
+    set(goal_ram ${total})
+  endif()
   string(APPEND rows "| `${name}` | ${precision} | ${target} | ${text} + ${rodata} = ${flash} (${flash_kib10} KiB) "
                      "| ${data} + ${bss} = ${ram} | ${workspace} (${ws_kib10} KiB) | ${stack} | ${total} (${total_kib10} KiB) |\n")
 endforeach()
 
 message("| solver | precision | target | flash: .text + .rodata [B] | RAM: .data + .bss [B] | of which Workspace [B] | stack of solve() [B] | RAM incl. stack [B] |\n"
         "| --- | --- | --- | --- | --- | --- | --- | --- |\n${rows}")
+if(goal_ram STREQUAL "?")
+  message(FATAL_ERROR "footprint.cmake: no stack measurement of dyn_coupled_hp25_float in the qemu runs")
+endif()
+if(goal_flash GREATER 64000 OR goal_ram GREATER 48000)
+  message(FATAL_ERROR "dyn_coupled_hp25_float misses the embedding goal: flash ${goal_flash} B (at most 64000), "
+                      "RAM with the stack ${goal_ram} B (at most 48000)")
+endif()
