@@ -125,9 +125,6 @@ class KernelWriter {
     return k;
   }
 
-  // One unrolled matrix-vector product; structural zeros vanish and ones need no multiply.
-  // Products, weights and dots are `inline`: they run inside the condensing's O(Hp²) loops, and
-  // left as calls (GCC's default for functions used in many places) they cost a third of it.
   // Row o of J x (or J' x) over the structural nonzeros: x[i] spelt by `element`, J's k-th
   // variable value by `value`.
   template <typename Element, typename Value>
@@ -148,6 +145,9 @@ class KernelWriter {
     return sum.empty() ? "Scalar(0)" : sum;
   }
 
+  // One unrolled matrix-vector product; structural zeros vanish and ones need no multiply.
+  // Products, weights and dots are `inline`: they run inside the condensing's O(Hp²) loops, and
+  // left as calls (GCC's default for functions used in many places) they cost a third of it.
   Kernel product(const std::string& name, const std::string& comment, const JacobianStructure& J,
                  bool transposed, const std::string& values) const {
     Kernel k{comment, "inline void " + name + "(const Scalar* " + values + ", const Scalar* x, Scalar* y)", {}};
@@ -187,9 +187,8 @@ class KernelWriter {
   Kernel columns_dot() const {
     Kernel k{"g' x[.][c], the state-by-state column c (dot_states' expression)",
              "inline Scalar dot_states_column(const Scalar* g, const Scalar (*x)[kNumVariables], int c)", {}};
-    std::string sum;
-    for (int i = 0; i < ir_.nx; ++i) sum += (i ? " + " : "") + idx("g", i) + " * x[" + std::to_string(i) + "][c]";
-    k.lines.push_back("return " + sum + ";");
+    k.lines.push_back("return " + dot_sum(ir_.nx, [](int i) { return idx("g", i); },
+                                          [](int i) { return "x[" + std::to_string(i) + "][c]"; }) + ";");
     return k;
   }
 
@@ -207,11 +206,17 @@ class KernelWriter {
     return k;
   }
 
+  // left[0] * right[0] + … + left[n-1] * right[n-1], each spelt by its function.
+  template <typename Left, typename Right>
+  static std::string dot_sum(int n, Left left, Right right) {
+    std::string sum;
+    for (int i = 0; i < n; ++i) sum += (i ? " + " : "") + left(i) + " * " + right(i);
+    return sum;
+  }
+
   Kernel dot(const std::string& name, int n) const {
     Kernel k{"x' y", "inline Scalar " + name + "(const Scalar* x, const Scalar* y)", {}};
-    std::string sum;
-    for (int i = 0; i < n; ++i) sum += (i ? " + " : "") + idx("x", i) + " * " + idx("y", i);
-    k.lines.push_back("return " + sum + ";");
+    k.lines.push_back("return " + dot_sum(n, [](int i) { return idx("x", i); }, [](int i) { return idx("y", i); }) + ";");
     return k;
   }
 
