@@ -1864,6 +1864,9 @@ struct QpDualActiveSet {
     for (int i = 0; i < N; ++i) largest = max(largest, abs(objective.f[i]) + abs(objective.H[Qp::upper_index(i, i)] * x[i]));
     return largest;
   }
+  // The residual that is rounding of terms of that size: refine() applies it to the floor first,
+  // then to the magnitude, so both tests must be this one.
+  static Scalar rounding_level(Scalar magnitude) { return Scalar(16) * kEpsilon * (Scalar(1) + magnitude); }
 
   // Returns how far x moved (the sum of the kept steps' ‖δx‖₂, a bound on the whole move).
   // `hx_kept`: whether ws.x_trial holds qp.H·x of the returned x (no pass ran, so x did not move,
@@ -1876,10 +1879,10 @@ struct QpDualActiveSet {
     // A residual within rounding of the floor is within rounding of the magnitude itself: no pass
     // would run, and the n² product for the magnitude is left out (the same decisions either way;
     // on the thesis corner nearly every solve ends here).
-    const bool within_rounding = !(current > Scalar(16) * kEpsilon * (Scalar(1) + cancelling_magnitude_floor(objective, ws.x)));
+    const bool within_rounding = !(current > rounding_level(cancelling_magnitude_floor(objective, ws.x)));
     hx_kept = within_rounding && objective.H == qp.H;
     if (within_rounding) return Scalar(0);
-    const Scalar rounding = Scalar(16) * kEpsilon * (Scalar(1) + cancelling_magnitude(objective, ws.x, ws.x_trial));
+    const Scalar rounding = rounding_level(cancelling_magnitude(objective, ws.x, ws.x_trial));
     Scalar moved = Scalar(0);
     for (int pass = 0; pass < 2 && current > rounding; ++pass) {
       // w₁ = R⁻ᵀ(−ρ_p) into d[0..q); w₂ = −J₂ᵀρ_d into d[q..n)
