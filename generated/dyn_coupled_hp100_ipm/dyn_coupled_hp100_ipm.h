@@ -119,7 +119,8 @@ constexpr Span state_row_span(int i, int slack) {
 }
 
 // visit(row, span, soft, shifted) for every constraint set's row, in row order; a soft row also
-// fills row + 1 with the same span (the two sides need opposite slack signs). `shifted` is the
+// fills row + 1 with the same span (the two sides need opposite slack signs), which mirrors it
+// (DenseQp::row_mirror: no storage of its own). `shifted` is the
 // same row one stage earlier, which takes this row's place one sampling period later (−1 where
 // there is none; a terminal row is its own), for the shifted warm start.
 template <class Visit>
@@ -155,7 +156,7 @@ static_assert(kVisitsEveryRow, "the row layout must cover every QP row exactly o
 
 constexpr int count_row_values() {
   int values = 0;
-  for_each_row([&values](int, Span span, bool soft, int) { values += (soft ? 2 : 1) * (span.end - span.begin); });
+  for_each_row([&values](int, Span span, bool, int) { values += span.end - span.begin; });  // (a mirror row adds none)
   return values > 0 ? values : 1;
 }
 

@@ -34,13 +34,13 @@ class Layout {
 int input_row_values(const ProblemIR& ir, const InputRowSpec& spec, int j) {
   const int begin = spec.is_rate && j > 0 ? variable_of(ir, j - 1, 0) : variable_of(ir, j, 0);
   const int end = variable_of(ir, j, 0) + ir.nu;
-  return (spec.slack >= 0 ? 2 : 1) * (end - (spec.slack >= 0 ? spec.slack : begin));
+  return end - (spec.slack >= 0 ? spec.slack : begin);  // (a soft row's second side mirrors it: no values)
 }
 
 int state_row_values(const ProblemIR& ir, const StateRowSpec& spec, int i) {
   const int begin = spec.slack >= 0 ? spec.slack : static_cast<int>(ir.slacks.size());
   const int end = variable_of(ir, control_step_of(ir, i - 1), 0) + ir.nu;
-  return (spec.slack >= 0 ? 2 : 1) * (end - begin);
+  return end - begin;
 }
 
 SolverStorage solver_storage(const ProblemIR& ir) {
@@ -51,7 +51,7 @@ SolverStorage solver_storage(const ProblemIR& ir) {
     for (const auto& spec : ir.input_rows) s.row_values += input_row_values(ir, spec, j);
   for (int i = 1; i <= hp; ++i)
     for (const auto& spec : ir.state_rows) s.row_values += state_row_values(ir, spec, i);
-  const auto span_values = [](int begin, int end, int slack) { return (slack >= 0 ? 2 : 1) * (end - (slack >= 0 ? slack : begin)); };
+  const auto span_values = [](int begin, int end, int slack) { return end - (slack >= 0 ? slack : begin); };
   for (const auto& spec : ir.general_first_rows) s.row_values += span_values(variable_of(ir, 0, 0), variable_of(ir, 0, 0) + ir.nu, spec.slack);
   for (int i = 1; i < hp; ++i) {
     for (const auto& spec : ir.general_rows) {
@@ -82,6 +82,7 @@ SolverStorage solver_storage(const ProblemIR& ir) {
   const std::size_t row_index = std::max(s.row_values, n) <= 32767 ? 2 : 4;
   qp.add(static_cast<std::size_t>(3 * row_slots), row_index);
   qp.add(static_cast<std::size_t>(2 * soft_slots), f);
+  qp.add(static_cast<std::size_t>(row_slots), 1);  // row_mirror (bool)
   // QpWorkspace::kLazyReflectors (templates/qp/dual_active_set.inc, LAZY J), at least one slot.
   const int lazy_slots = n >= 24 ? 2 : 1;
   Layout qp_workspace;  // QpWorkspace<N, M, kSoftRows>

@@ -27,8 +27,9 @@ SolverStorage solver_storage(const ProblemIR& ir);
 // takes coefficients column by column.
 bool stage_major_columns(const ProblemIR& ir);
 
-// The span [begin, end) of QP row entries for one input-row spec at control step j and one
-// state-row spec at stage i (the same rule as layout:: in the emitted header).
+// The stored QP row values of one input-row spec at control step j and of one state-row spec
+// at stage i: the length of the row's span (the same rule as layout:: in the emitted header); a
+// soft spec's second side mirrors the first and stores none.
 int input_row_values(const ProblemIR& ir, const InputRowSpec& spec, int j);
 int state_row_values(const ProblemIR& ir, const StateRowSpec& spec, int i);
 

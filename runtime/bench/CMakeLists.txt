@@ -40,9 +40,9 @@ foreach(name IN LISTS MPCGEN_SOLVER_NAMES)
 #include \"mpcbench/bench_driver.h\"
 namespace mpcbench {
 std::unique_ptr<VariantBench> make_bench_${name}() {
-  std::vector<RowSpan> spans;  // a soft row's second side has the same span
+  std::vector<RowSpan> spans;  // a soft row's second side has the same span and mirrors it
   ${name}::layout::for_each_row([&spans](int, ${name}::layout::Span span, bool soft, int) {
-    for (int side = 0; side < (soft ? 2 : 1); ++side) spans.push_back({span.begin, span.end});
+    for (int side = 0; side < (soft ? 2 : 1); ++side) spans.push_back({span.begin, span.end, side == 1});
   });
   return std::make_unique<VariantBenchImpl<${name}::Traits>>(${closed_loop}, ${point_to_point}, std::move(spans));
 }

@@ -227,8 +227,9 @@ template <int kLargest> using IndexUpTo = typename SmallIndex<(kLargest <= 32767
 // symmetric: H keeps its upper triangle row by row, and row r of A keeps only the columns
 // [row_begin[r], row_end[r]) — everything outside that span is zero — as row_end − row_begin
 // values from a[row_start[r]]. K is the capacity for those values (default: every row dense).
-// Set the spans, call qp_pack_rows() to place the rows one after another (it zeroes them), then
-// write coefficients through coefficient(r, c).
+// A row may mirror the row before it (row_mirror): the two share their stored values. Set the
+// spans (and the mirrors), call qp_pack_rows() to place the rows one after another (it zeroes
+// them), then write coefficients through coefficient(r, c).
 template <int N, int M, int K = (M > 0 ? M : 1) * N, bool kSoftRows = false>
 struct DenseQp {
   static_assert(N > 0, "a QP needs at least one variable");
@@ -254,25 +255,42 @@ struct DenseQp {
   // (see SOFT ROWS above). A penalty of 0 (or ≥ kQpInfinity) keeps the row hard.
   Scalar row_penalty[kSoftSlots];
   Scalar row_quadratic[kSoftSlots];
+  // row_mirror[r]: row r has row r − 1's span and shares its stored values (qp_pack_rows gives
+  // it the same row_start), except that its coefficient in its first column, row_begin[r], is
+  // the stored one negated. The two sides of a row with a shared slack s in its first column,
+  // aᵀx − s ≤ ub and aᵀx + s ≥ lb, so keep a once; the solver also forms their values from one
+  // sum. Never set for row 0.
+  bool row_mirror[kRowSlots] = {};
 
   // Row i of the upper triangle starts after rows 0 … i−1 (N, N−1, … values).
   static constexpr int upper_index(int i, int k) { return i * (2 * N - i - 1) / 2 + k; }
   Scalar& h(int i, int k) { return i <= k ? H[upper_index(i, k)] : H[upper_index(k, i)]; }
   Scalar h(int i, int k) const { return i <= k ? H[upper_index(i, k)] : H[upper_index(k, i)]; }
-  // A[r][c] for a column c inside the span of row r (after qp_pack_rows).
+  // The storage of A[r][c] for a column c inside the span of row r (after qp_pack_rows). A
+  // mirror row's is row r − 1's: write that row's coefficients (the first one unnegated).
   Scalar& coefficient(int r, int c) { return a[row_start[r] + c - row_begin[r]]; }
-  Scalar coefficient(int r, int c) const { return a[row_start[r] + c - row_begin[r]]; }
+  // A[r][c] for a column c inside the span of row r, a mirror row's first one negated.
+  Scalar coefficient(int r, int c) const {
+    const Scalar stored = a[row_start[r] + c - row_begin[r]];
+    return row_mirror[r] && c == row_begin[r] ? -stored : stored;
+  }
   // A[r][c] for any column c (zero outside the span).
   Scalar a_at(int r, int c) const { return c >= row_begin[r] && c < row_end[r] ? coefficient(r, c) : Scalar(0); }
 };
 
-// Places the rows one after another from their spans and zeroes their coefficients. Returns
-// false if a span is not within [0, N) or the rows need more than K values.
+// Places the rows one after another from their spans, a mirror row on the row before it, and
+// zeroes their coefficients. Returns false if a span is not within [0, N), a mirror row's span
+// is not the row before's (or row 0 is a mirror), or the rows need more than K values.
 template <int N, int M, int K, bool S>
 bool qp_pack_rows(DenseQp<N, M, K, S>& qp) {
   int next = 0;
   for (int r = 0; r < M; ++r) {
     const int b = qp.row_begin[r], e = qp.row_end[r];
+    if (qp.row_mirror[r]) {
+      if (r == 0 || b != qp.row_begin[r - 1] || e != qp.row_end[r - 1]) return false;
+      qp.row_start[r] = qp.row_start[r - 1];
+      continue;
+    }
     if (b < 0 || e < b || e > N || next + (e - b) > K) return false;
     qp.row_start[r] = static_cast<typename DenseQp<N, M, K, S>::RowIndex>(next);
     next += e - b;
@@ -439,18 +457,22 @@ struct QpDualActiveSet {
   }
   static int clamp(int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
-  // Row r's stored coefficients: columns [begin, begin + length) are values[0 … length). Clamped
-  // so that even an inconsistent layout (rejected by layout_is_valid) is never read out of bounds.
+  // Row r's coefficients: column begin is `first` (a mirror row's stored value negated, 0 for an
+  // empty row), columns begin + 1 … begin + length − 1 are values[1 … length). Clamped so that
+  // even an inconsistent layout (rejected by layout_is_valid) is never read out of bounds.
   struct Row {
     int begin;
     int length;
     const Scalar* values;
+    Scalar first;
   };
   static Row row_of(const Qp& qp, int r) {
     const int b = clamp(qp.row_begin[r], 0, N);
     const int e = clamp(qp.row_end[r], b, N);
     const int start = clamp(qp.row_start[r], 0, K);
-    return {b, clamp(e - b, 0, K - start), qp.a + start};
+    const int length = clamp(e - b, 0, K - start);
+    const Scalar stored = length > 0 ? qp.a[start] : Scalar(0);
+    return {b, length, qp.a + start, qp.row_mirror[r] ? -stored : stored};
   }
 
   // Row i of a row-packed upper triangle (H, or U while factorising), indexable by column k ≥ i.
@@ -464,12 +486,12 @@ struct QpDualActiveSet {
 
   // --- constraint primitives ---------------------------------------------------------------
 
+  // aᵣᵀv without the first column's product: the part a mirror row shares with its row r − 1.
   // Four partial sums: one would make every product wait for the previous addition.
-  static Scalar row_dot(const Qp& qp, int r, const Scalar* v) {
-    const Row row = row_of(qp, r);
+  static Scalar rest_dot(const Row& row, const Scalar* v) {
     const Scalar* x = v + row.begin;
     Scalar s0 = Scalar(0), s1 = Scalar(0), s2 = Scalar(0), s3 = Scalar(0);
-    int t = 0;
+    int t = 1;
     for (; t + 4 <= row.length; t += 4) {
       s0 += row.values[t] * x[t];
       s1 += row.values[t + 1] * x[t + 1];
@@ -478,6 +500,15 @@ struct QpDualActiveSet {
     }
     for (; t < row.length; ++t) s0 += row.values[t] * x[t];
     return (s0 + s1) + (s2 + s3);
+  }
+  // aᵣᵀv from the shared part: the first column's product is added last, so that a value formed
+  // from row r − 1's rest_dot is the one row_dot gives.
+  static Scalar row_value_from(const Row& row, Scalar rest, const Scalar* v) {
+    return row.length > 0 ? rest + row.first * v[row.begin] : rest;
+  }
+  static Scalar row_dot(const Qp& qp, int r, const Scalar* v) {
+    const Row row = row_of(qp, r);
+    return row_value_from(row, rest_dot(row, v), v);
   }
 
   // y = Hx from the packed upper triangle, or with kAbsolute y = |H||x| (Σₖ |Hᵢₖxₖ| per row, the
@@ -526,16 +557,22 @@ struct QpDualActiveSet {
     }
   }
 
-  // out[i] = Σ_{t < length} rows[i][b + t]·v[t] for i ∈ [first, last). Four rows at a time: four
-  // independent sums keep the FPU busy where one sum would wait on each addition in turn.
+  // out[i] = rows[i][b]·lead + Σ_{0 < t < length} rows[i][b + t]·v[t] for i ∈ [first, last)
+  // (lead in place of v[0]: a mirror row's first coefficient; 0 for length 0). Four rows at a
+  // time: four independent sums keep the FPU busy where one sum would wait on each addition.
   static void multiply_rows(const Scalar (*rows)[N], int first, int last, int b, int length, const Scalar* v,
-                            Scalar* out) {
+                            Scalar lead, Scalar* out) {
+    if (length <= 0) {
+      for (int i = first; i < last; ++i) out[i] = Scalar(0);
+      return;
+    }
     const int e = b + length;
     int i = first;
     if constexpr (N >= 4) {  // (for N < 4 the compiler cannot see that the block never runs)
       for (; i + 4 <= last; i += 4) {
-        Scalar s0 = Scalar(0), s1 = Scalar(0), s2 = Scalar(0), s3 = Scalar(0);
-        for (int k = b; k < e; ++k) {
+        Scalar s0 = rows[i][b] * lead, s1 = rows[i + 1][b] * lead;
+        Scalar s2 = rows[i + 2][b] * lead, s3 = rows[i + 3][b] * lead;
+        for (int k = b + 1; k < e; ++k) {
           const Scalar vk = v[k - b];
           s0 += rows[i][k] * vk;
           s1 += rows[i + 1][k] * vk;
@@ -549,8 +586,8 @@ struct QpDualActiveSet {
       }
     }
     for (; i < last; ++i) {
-      Scalar s = Scalar(0);
-      for (int k = b; k < e; ++k) s += rows[i][k] * v[k - b];
+      Scalar s = rows[i][b] * lead;
+      for (int k = b + 1; k < e; ++k) s += rows[i][k] * v[k - b];
       out[i] = s;
     }
   }
@@ -561,7 +598,8 @@ struct QpDualActiveSet {
     const Scalar w = negated(id) ? -weight : weight;
     if (is_row(group)) {
       const Row row = row_of(qp, group);
-      for (int t = 0; t < row.length; ++t) v[row.begin + t] += w * row.values[t];
+      if (row.length > 0) v[row.begin] += w * row.first;
+      for (int t = 1; t < row.length; ++t) v[row.begin + t] += w * row.values[t];
     } else {
       v[group - M] += w;
     }
@@ -591,7 +629,8 @@ struct QpDualActiveSet {
 
   static Scalar slack(const Qp& qp, int id, const Scalar* x) { return normal_dot(qp, id, x) - rhs(qp, id); }
 
-  // 1 / ‖a_r‖ (1 for a zero row): violations are compared per unit of distance.
+  // 1 / ‖a_r‖ (1 for a zero row): violations are compared per unit of distance. (The stored
+  // values: a mirror row's sign does not change a square.)
   static Scalar row_scale(const Qp& qp, int r) {
     const Row row = row_of(qp, r);
     Scalar s = Scalar(0);
@@ -601,11 +640,15 @@ struct QpDualActiveSet {
 
   // --- setup -------------------------------------------------------------------------------
 
-  // The rows lie inside [0, N) and inside the K stored values (qp_pack_rows guarantees it).
+  // The rows lie inside [0, N) and inside the K stored values, and a mirror row shares the row
+  // before's span and storage (qp_pack_rows guarantees it).
   static bool layout_is_valid(const Qp& qp) {
     for (int r = 0; r < M; ++r) {
       const int b = qp.row_begin[r], e = qp.row_end[r], start = qp.row_start[r];
       if (b < 0 || e < b || e > N || start < 0 || start > K - (e - b)) return false;
+      if (qp.row_mirror[r] && (r == 0 || b != qp.row_begin[r - 1] || e != qp.row_end[r - 1] ||
+                               start != qp.row_start[r - 1]))
+        return false;
     }
     return true;
   }
@@ -633,6 +676,7 @@ struct QpDualActiveSet {
       if constexpr (kSoftRows) {
         if (is_nan(qp.row_penalty[j]) || is_nan(qp.row_quadratic[j]) || !(qp.row_quadratic[j] < kQpInfinity)) return false;
       }
+      if (qp.row_mirror[j]) continue;  // (row j − 1's values)
       const Row row = row_of(qp, j);
       if (!all_finite(row.values, row.length)) return false;
     }
@@ -977,6 +1021,8 @@ struct QpDualActiveSet {
     int best = -1;
     Scalar best_priority = Scalar(0);
     Scalar closest = tol;
+    int rest_row = -1;       // the row whose rest_dot() at x is in `rest`
+    Scalar rest = Scalar(0);
     for (int group = 0; group < M + N; ++group) {
       if (ws.group_side[group] != 0) continue;  // an active group's other side cannot be violated
       if constexpr (kSoftRows) {
@@ -1000,8 +1046,20 @@ struct QpDualActiveSet {
       const Scalar upper = row ? qp.ubA[group] : qp.ub[group - M];
       const bool has_lower = finite_bound(lower), has_upper = finite_bound(upper);
       if (!has_lower && !has_upper) continue;
-      // One row product serves both sides: s(lower) = aᵀx − lbA, s(upper) = ubA − aᵀx.
-      const Scalar value = row ? row_value_at<kKeptRowValues>(qp, ws, group) : ws.x[group - M];
+      // One row product serves both sides: s(lower) = aᵀx − lbA, s(upper) = ubA − aᵀx; and a
+      // mirror row just after the row it mirrors takes that row's rest_dot() (one sum for the
+      // two sides of a slack row).
+      Scalar value = row ? Scalar(0) : ws.x[group - M];
+      if (row) {
+        if constexpr (kKeptRowValues) {
+          value = row_value_at<true>(qp, ws, group);
+        } else {
+          const Row rw = row_of(qp, group);
+          if (!(qp.row_mirror[group] && rest_row == group - 1)) rest = rest_dot(rw, ws.x);
+          rest_row = group;
+          value = row_value_from(rw, rest, ws.x);
+        }
+      }
       if (row && values) values[group] = value;
       const bool below_at_all = has_lower && lower - value > Scalar(0);
       const bool above_at_all = has_upper && value - upper > Scalar(0);
@@ -1036,7 +1094,7 @@ struct QpDualActiveSet {
     }
     if (is_row(group)) {
       const Row row = row_of(qp, group);
-      multiply_rows(ws.Jt, 0, N, row.begin, row.length, row.values, ws.d);
+      multiply_rows(ws.Jt, 0, N, row.begin, row.length, row.values, row.first, ws.d);
       if (negated(id))
         for (int i = 0; i < N; ++i) ws.d[i] = -ws.d[i];
     } else {
@@ -1211,7 +1269,7 @@ struct QpDualActiveSet {
       const int q = ws.active_count;
       for (int r = 0; r < M; ++r) {
         const Row row = row_of(qp, r);
-        multiply_rows(ws.Jt, q, N, row.begin, row.length, row.values, ws.work);
+        multiply_rows(ws.Jt, q, N, row.begin, row.length, row.values, row.first, ws.work);
         Scalar w = Scalar(0);
         for (int i = q; i < N; ++i) w += ws.work[i] * ws.work[i];
         ws.edge_weight[r] = w;
@@ -1622,7 +1680,7 @@ struct QpDualActiveSet {
         solve_upper(ws, ws.x_trial);  // J w
         for (int k = 0; k < N; ++k) ws.x_trial[k] += ws.x[k];
       } else {
-        multiply_rows(ws.Jt, q, N, 0, N, rd, ws.d);
+        multiply_rows(ws.Jt, q, N, 0, N, rd, rd[0], ws.d);
         for (int i = q; i < N; ++i) ws.d[i] = -ws.d[i];
         // δx = J w
         for (int k = 0; k < N; ++k) ws.x_trial[k] = ws.x[k];
@@ -1631,7 +1689,7 @@ struct QpDualActiveSet {
           for (int k = 0; k < N; ++k) ws.x_trial[k] += wi * ws.Jt[i][k];
         }
         // J₁ᵀρ_d
-        multiply_rows(ws.Jt, 0, q, 0, N, rd, ws.z);
+        multiply_rows(ws.Jt, 0, q, 0, N, rd, rd[0], ws.z);
       }
       // δu = R⁻¹(w₁ + J₁ᵀρ_d)
       for (int a = 0; a < q; ++a) ws.z[a] += ws.d[a];
@@ -1757,7 +1815,8 @@ struct QpDualActiveSet {
       const Scalar y = result.y_rows[j];
       if (abs(y) > Scalar(0)) {  // only active rows carry a multiplier
         const Row row = row_of(qp, j);
-        for (int t = 0; t < row.length; ++t) grad[row.begin + t] += row.values[t] * y;
+        if (row.length > 0) grad[row.begin] += row.first * y;
+        for (int t = 1; t < row.length; ++t) grad[row.begin + t] += row.values[t] * y;
       }
       const Scalar row_violation = violation(value, qp.lbA[j], qp.ubA[j]);
       if (kSoftRows && is_soft(qp, j)) {  // a soft row's violation is paid for, not an error
@@ -1869,10 +1928,11 @@ struct QpDualActiveSet {
         const Scalar q2 = Scalar(2) * quadratic_of(qp, j);
         if (ws.saturated[j] == 0 || !(q2 > Scalar(0))) continue;
         const Row row = row_of(qp, j);
+        const auto value = [&row](int t) { return t == 0 ? row.first : row.values[t]; };
         for (int a = 0; a < row.length; ++a) {
           Scalar* h = upper_row(ws.H_eff, row.begin + a);
-          const Scalar va = q2 * row.values[a];
-          for (int b = a; b < row.length; ++b) h[row.begin + b] += va * row.values[b];
+          const Scalar va = q2 * value(a);
+          for (int b = a; b < row.length; ++b) h[row.begin + b] += va * value(b);
         }
       }
       return {ws.H_eff, ws.f_eff};

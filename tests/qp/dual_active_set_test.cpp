@@ -394,6 +394,32 @@ TEST(DualActiveSetRandom, PackedRowsSize50) {
   EXPECT_GE(st.total_active / st.count, 20.0);
 }
 
+// Rows stored as mirrors of the row before (the two sides of a shared-slack row, as the emitted
+// solvers store them): the same Ipopt agreement, with the distance and the steepest-edge rule
+// (whose weights multiply J by the rows).
+TEST(DualActiveSetRandom, MirroredRows) {
+  RandomQpOptions o;
+  o.mirrored_pair_fraction = 0.4;
+  int mirrors = 0;
+  for (std::uint64_t seed = 3000; seed < 3010; ++seed) {
+    const RefQp ref = qp_testing::random_mpc_qp(seed, o, 50, 120);
+    auto p = std::make_unique<Problem<50, 120>>();
+    to_fixed<50, 120>(ref, p->qp);
+    for (int r = 0; r < 120; ++r) mirrors += p->qp.row_mirror[r] ? 1 : 0;
+  }
+  EXPECT_GE(mirrors, 10 * 120 / 5);  // (≈ 0.4 / 1.4 of the rows)
+  RandomStats st;
+  run_random<50, 120>(3000, 60, o, st);
+  run_random<50, 120, 50 * 120, true>(3000, 30, o, st);
+  run_random<25, 60, 25 * 60, true>(5000, 30, [] {
+    RandomQpOptions d = qp_testing::degenerate_qp_options();
+    d.mirrored_pair_fraction = 0.4;
+    return d;
+  }(), st, true);
+  print_stats("mirrored rows n=25/50", st);
+  EXPECT_GE(st.total_active / st.count, 10.0);
+}
+
 // The steepest-edge rule (STEEPEST EDGE) changes the path only: the same Ipopt agreement, on
 // vertex-like, face and degenerate QPs.
 TEST(DualActiveSetRandom, SteepestEdge) {
@@ -425,6 +451,52 @@ TEST(DualActiveSetLayout, PackRowsPlacesRowsAfterEachOtherAndRejectsOverflow) {
   qp->row_begin[0] = 0;
   qp->row_end[0] = 3;  // 3 + 3 values > 5
   EXPECT_FALSE(qp_host::qp_pack_rows(*qp));
+}
+
+// A mirror row (DenseQp::row_mirror) shares the row before's storage and negates its first
+// coefficient; qp_pack_rows refuses a mirror with another span or at row 0.
+TEST(DualActiveSetLayout, MirrorRowSharesTheStorageWithItsFirstCoefficientNegated) {
+  auto qp = std::make_unique<qp_host::DenseQp<4, 3, 5>>();
+  const int spans[3][2] = {{0, 3}, {0, 3}, {2, 4}};
+  for (int r = 0; r < 3; ++r) {
+    qp->row_begin[r] = spans[r][0];
+    qp->row_end[r] = spans[r][1];
+  }
+  qp->row_mirror[1] = true;
+  ASSERT_TRUE(qp_host::qp_pack_rows(*qp));  // 3 + 2 values: row 1 needs none of its own
+  EXPECT_EQ(qp->row_start[1], qp->row_start[0]);
+  EXPECT_EQ(qp->row_start[2], 3);
+  qp->coefficient(0, 0) = -1.0;
+  qp->coefficient(0, 2) = 4.0;
+  const auto& read = *qp;
+  EXPECT_EQ(read.coefficient(0, 0), -1.0);
+  EXPECT_EQ(read.coefficient(1, 0), 1.0);  // negated
+  EXPECT_EQ(read.coefficient(1, 2), 4.0);  // shared
+  EXPECT_EQ(read.a_at(1, 0), 1.0);
+  EXPECT_EQ(read.a_at(1, 3), 0.0);  // outside the span
+  qp->row_end[1] = 2;  // not row 0's span
+  EXPECT_FALSE(qp_host::qp_pack_rows(*qp));
+  qp->row_end[1] = 3;
+  qp->row_mirror[0] = true;  // row 0 has no row before it
+  EXPECT_FALSE(qp_host::qp_pack_rows(*qp));
+}
+
+// The solver refuses a mirror row whose storage is not its row before's (set after packing).
+TEST(DualActiveSetLayout, MirrorRowWithItsOwnStorageIsANumericalFailure) {
+  RandomQpOptions o;
+  o.n = 10;
+  o.m = 24;
+  o.mirrored_pair_fraction = 0.5;
+  const RefQp ref = qp_testing::random_mpc_qp(78, o);
+  auto p = std::make_unique<Problem<10, 24>>();
+  to_fixed<10, 24>(ref, p->qp);
+  int mirror = -1;
+  for (int r = 0; r < 24 && mirror < 0; ++r)
+    if (p->qp.row_mirror[r]) mirror = r;
+  ASSERT_GE(mirror, 1);
+  EXPECT_EQ(qp_host::qp_solve(p->qp, settings(), p->ws, p->result), qp_host::QpStatus::kOptimal);
+  p->qp.row_start[mirror] = static_cast<qp_host::DenseQp<10, 24>::RowIndex>(p->qp.row_start[mirror - 1] + 1);
+  EXPECT_EQ(qp_host::qp_solve(p->qp, settings(), p->ws, p->result), qp_host::QpStatus::kNumericalFailure);
 }
 
 TEST(DualActiveSetLayout, RowsOutsideTheStorageAreANumericalFailureNotARead) {

@@ -28,6 +28,9 @@ struct RandomQpOptions {
   double one_sided_fraction = 0.2;
   double condition_floor = 0.05;          // smallest diagonal regularisation in H
   double row_width_scale = 1.0;           // > 1: looser rows ⇒ fewer active constraints
+  // Rows replaced by the row before with its first nonzero negated (the two sides of a row with a
+  // shared slack), which to_fixed() stores as mirror rows (DenseQp::row_mirror).
+  double mirrored_pair_fraction = 0.0;
 };
 
 // Looser rows and a closer unconstrained minimiser: solutions on faces, not vertices, reached
@@ -135,6 +138,23 @@ inline RefQp random_mpc_qp(std::uint64_t seed, const RandomQpOptions& o,
       else qp.ubA[r] = kNoBound;
     }
   }
+  if (o.mirrored_pair_fraction > 0.0) {
+    // Its own generator, so that the other rows are those of the same seed without pairs; the
+    // pair's bounds are the first row's, moved by the change of the value at x̂ (still feasible).
+    std::mt19937_64 pair_rng(seed ^ 0x9e3779b97f4a7c15ULL);
+    for (int r = 1; r < m; ++r) {
+      if (!(uni(pair_rng) < o.mirrored_pair_fraction)) continue;
+      int first = 0;
+      while (first < n && qp.A(r - 1, first) == 0.0) ++first;
+      if (first == n) continue;
+      qp.A.row(r) = qp.A.row(r - 1);
+      qp.A(r, first) = -qp.A(r - 1, first);
+      const double shift = qp.A.row(r).dot(xhat) - qp.A.row(r - 1).dot(xhat);
+      qp.lbA[r] = qp.lbA[r - 1] <= -kNoBound ? -kNoBound : qp.lbA[r - 1] + shift;
+      qp.ubA[r] = qp.ubA[r - 1] >= kNoBound ? kNoBound : qp.ubA[r - 1] + shift;
+      ++r;  // (the next row stays a row of its own)
+    }
+  }
   return qp;
 }
 
@@ -170,7 +190,9 @@ void drift_step(RefQp& qp, Eigen::VectorXd& xhat, const Eigen::VectorXd& f0, Rng
 
 // Copy an Eigen QP into a fixed-size emitted-solver QP (Qp = NS::DenseQp<N, M, K> for any Scalar).
 // Rows m..M−1 are padding (zero, unbounded). row_begin/row_end are the first/last nonzero + 1;
-// the rows are packed with qp_pack_rows (which must succeed: K must hold every span).
+// a row equal to the row before but for its first coefficient, negated, is stored as that row's
+// mirror (DenseQp::row_mirror: no values of its own); the rows are packed with qp_pack_rows
+// (which must succeed: K must hold every span).
 template <int N, int M, class Qp>
 void to_fixed(const RefQp& ref, Qp& qp) {
   using S = std::remove_reference_t<decltype(qp.H[0])>;
@@ -189,6 +211,7 @@ void to_fixed(const RefQp& ref, Qp& qp) {
   for (int r = 0; r < (M > 0 ? M : 1); ++r) {
     qp.row_begin[r] = 0;
     qp.row_end[r] = 0;
+    qp.row_mirror[r] = false;
     qp.lbA[r] = static_cast<S>(-1e20);
     qp.ubA[r] = static_cast<S>(1e20);
     if (r >= m || r >= M) continue;
@@ -203,12 +226,17 @@ void to_fixed(const RefQp& ref, Qp& qp) {
     qp.row_end[r] = b < e ? e : 0;
     qp.lbA[r] = bound(ref.lbA[r]);
     qp.ubA[r] = bound(ref.ubA[r]);
+    bool mirror = r > 0 && b < e && !qp.row_mirror[r - 1] && qp.row_begin[r - 1] == b && qp.row_end[r - 1] == e &&
+                  ref.A(r, b) == -ref.A(r - 1, b);
+    for (int j = b + 1; mirror && j < e; ++j) mirror = ref.A(r, j) == ref.A(r - 1, j);
+    qp.row_mirror[r] = mirror;
   }
   if (!qp_pack_rows(qp)) {
     std::fprintf(stderr, "to_fixed: the rows do not fit the QP's row storage\n");
     std::abort();
   }
   for (int r = 0; r < std::min(m, M); ++r) {
+    if (qp.row_mirror[r]) continue;  // (row r − 1's values)
     for (int j = qp.row_begin[r]; j < qp.row_end[r]; ++j) qp.coefficient(r, j) = static_cast<S>(ref.A(r, j));
   }
 }

@@ -108,6 +108,38 @@ TEST(QpSoftRows, SaturatedRowsWithHardBound) {
   EXPECT_NEAR(p.result.y_rows[1], 2.5, 1e-12);
 }
 
+// A mirror row (DenseQp::row_mirror) with quadratic penalties, both rows saturated, so that H_eff
+// takes the mirror's negated first coefficient: min ½‖x − (1, 10)‖² + Σᵣ ρvᵣ + q vᵣ², v₀ the
+// violation of x₀ + x₁ ≤ 1 and v₁ that of −x₀ + x₁ ≤ 1 (row 1 mirrors row 0), ρ = 1, q = ½.
+// Stationarity with both saturated: (1 + 4q)x = c − ρ(a₀ + a₁) + 2q(a₀ + a₁) ⇒ x = (1/3, 10/3),
+// v = (8/3, 2), y = ρ + 2q·v = (11/3, 3).
+TEST(QpSoftRows, MirroredRowsWithQuadraticPenaltiesAgainstAnalyticSolution) {
+  SoftProblem<2, 2> p;
+  p.qp.h(0, 0) = p.qp.h(1, 1) = 1;
+  p.qp.h(0, 1) = 0;
+  p.qp.f[0] = -1;
+  p.qp.f[1] = -10;
+  p.qp.lb[0] = p.qp.lb[1] = -1e20;
+  p.qp.ub[0] = p.qp.ub[1] = 1e20;
+  for (int r = 0; r < 2; ++r) {
+    p.qp.row_begin[r] = 0;
+    p.qp.row_end[r] = 2;
+    p.qp.lbA[r] = -1e20;
+    p.qp.ubA[r] = 1;
+    p.qp.row_penalty[r] = 1;
+    p.qp.row_quadratic[r] = 0.5;
+  }
+  p.qp.row_mirror[1] = true;
+  ASSERT_TRUE(qp_host::qp_pack_rows(p.qp));
+  p.qp.coefficient(0, 0) = p.qp.coefficient(0, 1) = 1;
+  ASSERT_EQ(p.solve(), qp_host::QpStatus::kOptimal);
+  EXPECT_NEAR(p.result.x[0], 1.0 / 3, 1e-12);
+  EXPECT_NEAR(p.result.x[1], 10.0 / 3, 1e-12);
+  EXPECT_NEAR(p.result.y_rows[0], 11.0 / 3, 1e-12);
+  EXPECT_NEAR(p.result.y_rows[1], 3, 1e-12);
+  EXPECT_NEAR(p.result.objective, 0.5 * (1.0 / 9 + 100.0 / 9) - 1.0 / 3 - 100.0 / 3 + (8.0 / 3 + 32.0 / 9) + (2 + 2), 1e-12);
+}
+
 // The shifted warm start moves saturations with their rows: row 1's saturation to row 0, and
 // row 1 (which no row moves to) starts unsaturated. The warm solve from there still ends at the
 // penalised problem's solution.
@@ -195,16 +227,20 @@ RefQp explicit_slacks(const RefQp& qp, const Eigen::VectorXd& rho, const Eigen::
   return out;
 }
 
-template <bool kQuadratic, bool kSteepestEdge = false>
+// kMirrors: some rows are the row before with the first coefficient negated, which to_fixed()
+// stores as mirror rows (DenseQp::row_mirror); their quadratic penalty enters H_eff by them.
+template <bool kQuadratic, bool kSteepestEdge = false, bool kMirrors = false>
 void random_against_ipopt(int instances) {
   constexpr int N = 10, M = 16;
   int saturated_instances = 0;
   int weighted_instances = 0;  // solves long enough to form the steepest-edge weights
+  int mirrored_rows = 0;
   for (int trial = 0; trial < test_instances(instances); ++trial) {
     qp_testing::RandomQpOptions o;
     o.n = N;
     o.m = M;
     o.target_scale = 4.0;
+    o.mirrored_pair_fraction = kMirrors ? 0.5 : 0.0;
     RefQp ref = qp_testing::random_mpc_qp(9000 + static_cast<std::uint64_t>(trial), o);
     std::mt19937_64 rng(77 + static_cast<std::uint64_t>(trial));
     std::uniform_real_distribution<double> uni(0.0, 1.0);
@@ -226,6 +262,7 @@ void random_against_ipopt(int instances) {
     }
     auto p = std::make_unique<SoftProblem<N, M, kSteepestEdge>>();
     qp_testing::to_fixed<N, M>(ref, p->qp);
+    for (int r = 0; r < M; ++r) mirrored_rows += p->qp.row_mirror[r] ? 1 : 0;
     for (int r = 0; r < M; ++r) {
       p->qp.row_penalty[r] = rho[r];
       p->qp.row_quadratic[r] = quad[r];
@@ -243,14 +280,17 @@ void random_against_ipopt(int instances) {
     saturated_instances += violated ? 1 : 0;
     for (int i = 0; i < N; ++i) EXPECT_NEAR(p->result.x[i], expected.x[i], 1e-6) << "trial " << trial << " x" << i;
     EXPECT_NEAR(p->result.objective, expected.objective, 1e-6 * (1 + std::abs(expected.objective))) << "trial " << trial;
-    // Row multipliers: the explicit QP's two half rows carry the soft row's y together.
-    for (int r = 0; r < M; ++r) {
+    // Row multipliers: the explicit QP's two half rows carry the soft row's y together. (Not with
+    // mirror rows: where the variable of a mirrored pair's first column sits at a bound, the two
+    // rows are one on that face and share their multiplier in any proportion; x is unique.)
+    for (int r = 0; r < (kMirrors ? 0 : M); ++r) {
       const double y = expected.y_rows[2 * r] + expected.y_rows[2 * r + 1];
       EXPECT_NEAR(p->result.y_rows[r], y, 1e-5 * (1 + std::abs(y))) << "trial " << trial << " row " << r;
     }
   }
   // The test is about violated soft rows: most instances must have some.
   EXPECT_GE(saturated_instances, test_instances(instances) * 3 / 4);
+  if (kMirrors) EXPECT_GE(mirrored_rows, test_instances(instances) * 2);
   if (kSteepestEdge) {
     std::printf("[ stats    ] %d of %d solves formed the steepest-edge weights\n", weighted_instances,
                 test_instances(instances));
@@ -260,6 +300,8 @@ void random_against_ipopt(int instances) {
 
 TEST(QpSoftRows, L1PenaltyAgainstIpoptExplicitSlacks) { random_against_ipopt<false>(200); }
 TEST(QpSoftRows, L1PenaltyWithSteepestEdgeAgainstIpopt) { random_against_ipopt<false, true>(200); }
+TEST(QpSoftRows, L1PenaltyOnMirroredRowsAgainstIpopt) { random_against_ipopt<false, false, true>(200); }
+TEST(QpSoftRows, L1PenaltyOnMirroredRowsWithSteepestEdgeAgainstIpopt) { random_against_ipopt<false, true, true>(200); }
 
 // A soft row that contradicts a hard bound is paid for, not infeasible.
 TEST(QpSoftRows, ContradictingSoftRowIsNotInfeasible) {

@@ -41,6 +41,9 @@ struct Builder {
     for (int j = spans[r].begin; j < spans[r].end; ++j) s += a(r, j) * v[j];
     return s;
   }
+  // Row r's coefficients are tied to another row's: it mirrors the row before, or the next row
+  // mirrors it. Such rows keep the coefficients init_problem() gives them.
+  bool mirror_linked(int r) const { return spans[r].mirror || (r + 1 < m && spans[r + 1].mirror); }
   // Row r's span holds the nonzeros of row s.
   bool nested(int s, int r) const {
     return s != r && spans[s].begin >= spans[r].begin && spans[s].end <= spans[r].end && spans[s].end > spans[s].begin;
@@ -67,6 +70,11 @@ void init_problem(Builder& b) {
       if (std::fabs(v) < 1e-2L) v = 0.5L;
       b.a(r, j) = v;
     }
+  for (int r = 1; r < b.m; ++r) {  // (the random values drawn for a mirror row are replaced)
+    if (!b.spans[r].mirror) continue;
+    for (int j = b.spans[r].begin; j < b.spans[r].end; ++j) b.a(r, j) = b.a(r - 1, j);
+    if (b.spans[r].end > b.spans[r].begin) b.a(r, b.spans[r].begin) = -b.a(r, b.spans[r].begin);
+  }
   b.x.resize(n);
   for (auto& v : b.x) v = b.gauss();
   b.lbA.assign(b.m, -kInfinity);
@@ -157,7 +165,7 @@ void build_feasible(Builder& b, const Options& o) {
   const int n = b.n, m = b.m;
   // Special rows are filled in after the active set, from rows and bounds already decided.
   std::vector<char> special(m, 0);
-  for (int r = 0; r < m; ++r) special[r] = b.chance(o.special_rows);
+  for (int r = 0; r < m; ++r) special[r] = b.chance(o.special_rows) && !b.mirror_linked(r);
 
   std::vector<char> row_active(m, 0), bound_active(n, 0);
   // Candidate sides in random order; the active set has a random size up to n.
@@ -324,10 +332,10 @@ void build_infeasible(Builder& b, StressInstance& inst) {
   inst.farkas_rows_upper.assign(m, 0);
   inst.farkas_lower.assign(n, 0);
   inst.farkas_upper.assign(n, 0);
-  std::vector<std::pair<int, int>> pairs;  // (r, s): s's span contains r's nonzeros
+  std::vector<std::pair<int, int>> pairs;  // (r, s): s's span contains r's nonzeros (s is rewritten)
   for (int r = 0; r < m; ++r)
     for (int s = 0; s < m; ++s)
-      if (b.nested(r, s)) pairs.push_back({r, s});
+      if (b.nested(r, s) && !b.mirror_linked(s)) pairs.push_back({r, s});
   const int kind = m == 0 ? 0 : (pairs.empty() || b.chance(0.5) ? 1 : 2);
   if (kind == 0) {  // lb_i > ub_i
     const int i = b.pick(n);
@@ -456,6 +464,8 @@ StressInstance make_stress_instance(StressCategory category, int n, const std::v
     sigma = b.power_of_ten(-15, 15);
     for (auto& v : d) v = b.power_of_ten(-b.column_scaling, b.column_scaling);
     for (auto& v : row_scale) v = b.power_of_ten(-b.row_scaling, b.row_scaling);
+    for (int r = 1; r < b.m; ++r)
+      if (b.spans[r].mirror) row_scale[r] = row_scale[r - 1];  // (a mirror keeps its row's coefficients)
   }
   inst.qp = round_scaled(b, f, sigma, d, row_scale);
   if (!inst.feasible) {

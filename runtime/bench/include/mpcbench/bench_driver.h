@@ -146,6 +146,8 @@ QpData qp_data(const typename Traits::Workspace& ws) {
 
 // Fills ws.qp from a file's QP; the row spans are [first nonzero, last nonzero + 1), packed into
 // the solver's row storage (which holds the solver's own structural spans: a QP it dumped fits).
+// A row equal to the row before it but for its first coefficient, negated, is stored as its
+// mirror (DenseQp::row_mirror), as the solver stores the two sides of a slack row.
 template <class Traits>
 void load_qp(const QpData& d, typename Traits::Workspace& ws) {
   using Scalar = typename Traits::Scalar;
@@ -173,12 +175,18 @@ void load_qp(const QpData& d, typename Traits::Workspace& ws) {
     ws.qp.row_end[r] = static_cast<typename decltype(ws.qp)::RowIndex>(e);
     ws.qp.lbA[r] = static_cast<Scalar>(d.lbA[r]);
     ws.qp.ubA[r] = static_cast<Scalar>(d.ubA[r]);
+    bool mirror = r > 0 && e > b && !ws.qp.row_mirror[r - 1] && ws.qp.row_begin[r - 1] == b && ws.qp.row_end[r - 1] == e &&
+                  d.a(r, b) == -d.a(r - 1, b);
+    for (int j = b + 1; mirror && j < e; ++j) mirror = d.a(r, j) == d.a(r - 1, j);
+    ws.qp.row_mirror[r] = mirror;
   }
   if (!qp_pack_rows(ws.qp))
     throw std::invalid_argument(std::string(Traits::kName) + " stores " + std::to_string(Traits::kNumRowValues) +
                                 " row coefficients (its structural row spans); this QP's rows need more");
-  for (int r = 0; r < m; ++r)
+  for (int r = 0; r < m; ++r) {
+    if (ws.qp.row_mirror[r]) continue;  // (row r − 1's values)
     for (int j = ws.qp.row_begin[r]; j < ws.qp.row_end[r]; ++j) ws.qp.coefficient(r, j) = static_cast<Scalar>(d.a(r, j));
+  }
 }
 
 inline mpcgen::reference::DenseQp to_reference(const QpData& d) {

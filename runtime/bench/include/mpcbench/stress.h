@@ -20,6 +20,9 @@ namespace mpcbench {
 
 struct RowSpan {
   int begin, end;  // row r of A is zero outside columns [begin, end)
+  // The row is the row before with its first coefficient negated (the solver stores it as a
+  // mirror, DenseQp::row_mirror, with no values of its own): the instances keep that.
+  bool mirror = false;
 };
 
 enum class StressCategory : int {
