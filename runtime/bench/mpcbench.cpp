@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -140,7 +141,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Benchmark of the generated solvers against Ipopt on their closed-loop QPs (docs/benchmarks.md)."};
   std::vector<std::string> variants;
   std::string dump_dir, solve_qp, json_file, markdown_file;
-  int repeats = 5, ipopt_every = 0, ipopt_qps = 100, dump_every = 1;
+  int repeats = 5, ipopt_every = 0, ipopt_qps = 100, dump_every = 1, passes = 1;
   double max_time = 0;
   bool no_ipopt = false, stability = false, no_footprint = false, no_compile_time = false, list = false;
   app.add_option("--variant", variants, "only these variants (repeatable); with --solve-qp: the solver to use");
@@ -156,6 +157,10 @@ int main(int argc, char** argv) {
   app.add_option("--markdown", markdown_file, "also write the Markdown report to a file")
       ->check(mpcgen::sim::cli::non_empty("a file name"));
   app.add_option("--repeats", repeats, "timing repetitions per QP; the minimum is reported")->check(CLI::PositiveNumber);
+  app.add_option("--passes", passes,
+                 "time every run's QPs in this many passes over all runs, spread over the whole benchmark; "
+                 "each QP keeps its minimum (a shared machine that changes speed for minutes at a time)")
+      ->check(CLI::PositiveNumber);
   auto* no_ipopt_flag = app.add_flag("--no-ipopt", no_ipopt, "skip Ipopt (timings of the generated solver only)");
   app.add_option("--ipopt-every", ipopt_every, "Ipopt on every k-th QP (0: about --ipopt-qps QPs per run)")
       ->check(CLI::NonNegativeNumber)
@@ -300,6 +305,12 @@ int main(int argc, char** argv) {
 
     std::vector<VariantReport> reports;
     std::vector<VariantReport> stability_reports;
+    // The machine unit is timed with --passes after every run and every run's retiming, and keeps
+    // its minimum: as many chances at the machine's fastest state as the runs get.
+    double calibration_us = std::numeric_limits<double>::infinity();
+    const auto time_unit = [&calibration_us, passes] {
+      if (passes > 1) calibration_us = std::min(calibration_us, eigen_cholesky_solve_median_us());
+    };
     for (const auto& b : benches) {
       if (!wanted.empty() && !wanted.count(b->name())) continue;
       // A vehicle variant drives its thesis-corner run; an axis tracker its point-to-point moves.
@@ -320,6 +331,7 @@ int main(int argc, char** argv) {
       }
       std::cerr << " " << rep.steps << " QPs, " << std::chrono::duration<double>(Clock::now() - t0).count() << " s\n";
       reports.push_back(std::move(rep));
+      time_unit();
     }
     if (stability) {
       RunOptions sopt = options;
@@ -331,22 +343,42 @@ int main(int argc, char** argv) {
           if (b->name() == run.variant && (wanted.empty() || wanted.count(b->name()))) {
             std::cerr << "mpcbench: " << b->name() << " on table 7.3.1 " << run.label << " ...\n";
             stability_reports.push_back(b->run(run, path, params, sopt, nullptr));
+            time_unit();
           }
       }
     }
 
+    // Further passes: every run's QPs timed again, run after run, so that each QP's minimum comes
+    // from whichever pass found the machine at its fastest.
+    for (int pass = 2; pass <= passes; ++pass) {
+      std::cerr << "mpcbench: pass " << pass << " of " << passes << " ..." << std::flush;
+      const auto t0 = Clock::now();
+      for (auto* group : {&reports, &stability_reports})
+        for (auto& rep : *group) {
+          if (rep.retimer) rep.retimer->retime(rep);
+          time_unit();
+        }
+      std::cerr << " " << std::chrono::duration<double>(Clock::now() - t0).count() << " s\n";
+    }
+    if (passes == 1) calibration_us = eigen_cholesky_solve_median_us();
+
     ReportOptions ro;
     ro.command = command_line(argc, argv);
     std::ostringstream notes;
-    notes << "- each QP timed " << repeats << " times (minimum kept); Ipopt: "
-          << (no_ipopt ? std::string("skipped") : "solve_with_ipopt (Ipopt, exact Hessian, MUMPS, tol 1e-12, + "
+    if (passes > 1)
+      notes << "- " << passes << " passes over all runs, one after another, each timing every QP " << repeats
+            << " times: each QP's minimum of the " << passes * repeats
+            << " kept, and the machine unit's minimum over its timings after every run's pass; Ipopt: ";
+    else
+      notes << "- each QP timed " << repeats << " times (minimum kept); Ipopt: ";
+    notes << (no_ipopt ? std::string("skipped") : "solve_with_ipopt (Ipopt, exact Hessian, MUMPS, tol 1e-12, + "
                                                     "active-set KKT polish) on every k-th QP of the run, timed once")
           << "\n";
     if (max_time > 0) notes << "- closed loops shortened to " << max_time << " s\n";
     notes << "- step = check_input + linearize + condense + solve_qp + recover; warm = in the recorded order, "
              "workspace carried over (as in the closed loop); cold = reset before every QP\n";
     ro.notes = notes.str();
-    ro.calibration_us = eigen_cholesky_solve_median_us();
+    ro.calibration_us = calibration_us;
     const MachineInfo mi = machine_info();
     std::string md = markdown_report(mi, reports, ro);
     if (!stability_reports.empty()) {

@@ -6,7 +6,7 @@ if(NOT TARGET mpcgen_bench)
   return()
 endif()
 add_executable(mpcbench_tests test_qp_file.cpp test_qp_roundtrip.cpp test_mpcbench_cli.cpp test_nmpc.cpp test_stress.cpp
-                              test_horizon_sweep.cpp test_axis_methods.cpp)
+                              test_horizon_sweep.cpp test_axis_methods.cpp test_retime.cpp)
 target_link_libraries(mpcbench_tests PRIVATE mpcgen_bench nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(mpcbench_tests PRIVATE MPCBENCH_EXE="$<TARGET_FILE:mpcbench>")
 target_compile_options(mpcbench_tests PRIVATE -Wall -Wextra)

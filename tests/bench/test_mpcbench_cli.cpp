@@ -230,6 +230,7 @@ TEST(MpcbenchCli, FlagsAreValidatedAgainstTheirMode) {
   expect_usage_error("--no-ipopt --ipopt-every 2 --variant kin_lat_hp10 --max-time 1 --no-footprint",
                      "--no-ipopt excludes --ipopt-every");
   expect_usage_error("--ipopt-every -2 --variant kin_lat_hp10 --max-time 1 --no-footprint", "--ipopt-every");
+  expect_usage_error("--passes 0 --variant kin_lat_hp10 --max-time 1 --no-ipopt --no-footprint", "--passes");
   const struct {
     const char* args;
     const char* message;
@@ -240,6 +241,8 @@ TEST(MpcbenchCli, FlagsAreValidatedAgainstTheirMode) {
       {"--stress 5 --solve-qp qp.txt", "--solve-qp does not apply to --stress"},
       {"--solve-qp qp.txt --dump-qp dir", "--dump-qp does not apply to --solve-qp"},
       {"--list --variant kin_lat_hp10", "--variant does not apply to --list"},
+      {"--stress 5 --passes 2", "--passes does not apply to --stress"},
+      {"--horizon-sweep --passes 2", "--passes does not apply to --horizon-sweep"},
   };
   // An empty name is rejected before the run: --markdown '' and --json '' used to run the whole
   // benchmark and write no report, with exit 0.
@@ -323,6 +326,31 @@ TEST(MpcbenchCli, ReportHasTheSameRunCalibration) {
   EXPECT_NEAR(json_unit_us, unit_us, 0.01 * json_unit_us);  // the markdown rounds it
   const double step_us = j["variants"][0]["time_us"]["step_warm"]["median"].get<double>();
   EXPECT_NEAR(ratio, step_us / json_unit_us, 0.01 + 0.01 * ratio);
+  fs::remove_all(dir);
+}
+
+// --passes times every run's QPs again after all runs: the report says so, and no phase's
+// statistics can rise (each QP keeps its minimum over the passes). Ipopt's QPs are the same.
+TEST(MpcbenchCli, PassesKeepEachQpsMinimum) {
+  const fs::path dir = temp_dir("passes");
+  const fs::path json_file = dir / "report.json";
+  const Result r = run("--variant kin_lat_hp10 --variant dyn_lat_hp25 --ipopt-qps 5 --no-footprint --max-time 1 --passes 3 "
+                       "--stability --json " + json_file.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("- 3 passes over all runs, one after another, each timing every QP 5 times"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("mpcbench: pass 3 of 3"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(read(json_file));
+  ASSERT_GE(j["variants"].size(), 2u);
+  for (const auto& v : j["variants"]) {
+    EXPECT_EQ(v["passes"], 3) << v["variant"];
+    EXPECT_EQ(v["repeats"], 5) << v["variant"];
+    for (const char* phase : {"linearize", "condense", "solve_qp_warm", "solve_qp_cold", "step_warm", "step_cold"}) {
+      const auto& t = v["time_us"][phase];
+      EXPECT_GT(t["min"].get<double>(), 0.0) << v["variant"] << " " << phase;
+      EXPECT_LE(t["median"].get<double>(), t["max"].get<double>()) << v["variant"] << " " << phase;
+    }
+  }
   fs::remove_all(dir);
 }
 

@@ -31,6 +31,31 @@ TEST(StressInstances, EveryConstructionCarriesAValidCertificate) {
     }
 }
 
+// A solver's mirrored rows (the second side of a shared-slack row, DenseQp::row_mirror) stay
+// mirrors in every category: the row before with its first coefficient negated, so that the
+// instance fits the solver's row storage.
+TEST(StressInstances, MirroredRowsStayMirrors) {
+  VariantBench* s = solver_named("dyn_coupled_hp25");
+  if (!s) GTEST_SKIP() << "dyn_coupled_hp25 is not built";
+  const auto& spans = s->row_spans();
+  const int n = s->num_variables();
+  int mirrors = 0;
+  for (const auto& span : spans) mirrors += span.mirror ? 1 : 0;
+  ASSERT_EQ(mirrors, 50);
+  for (int c = 0; c < kNumStressCategories; ++c)
+    for (std::uint64_t seed = 0; seed < 20; ++seed) {
+      const StressInstance inst = make_stress_instance(static_cast<StressCategory>(c), n, spans, seed);
+      for (std::size_t r = 1; r < spans.size(); ++r) {
+        if (!spans[r].mirror) continue;
+        const int b = spans[r].begin;
+        ASSERT_NE(inst.qp.a(r, b), 0.0);
+        EXPECT_EQ(inst.qp.a(r, b), -inst.qp.a(r - 1, b)) << category_name(static_cast<StressCategory>(c)) << " row " << r;
+        for (int j = b + 1; j < spans[r].end; ++j)
+          EXPECT_EQ(inst.qp.a(r, j), inst.qp.a(r - 1, j)) << category_name(static_cast<StressCategory>(c)) << " row " << r;
+      }
+    }
+}
+
 TEST(StressInstances, VerdictsFollowTheConstruction) {
   VariantBench* s = solver_named("kin_lat_hp10");
   if (!s) GTEST_SKIP() << "kin_lat_hp10 is not built";

@@ -162,7 +162,7 @@ std::string json_report(const MachineInfo& mi, const std::vector<VariantReport>&
                                                       {"size", kCalibrationSize}, {"repeats", kCalibrationRepeats}};
   j["command"] = options.command;
   j["notes"] = options.notes;
-  j["units"] = "microseconds; per-QP minimum over `repeats` repetitions";
+  j["units"] = "microseconds; per-QP minimum over `repeats` repetitions in each of `passes` passes";
   auto& arr = j["variants"] = nlohmann::json::array();
   for (const auto& r : reports) {
     nlohmann::json v;
@@ -173,6 +173,7 @@ std::string json_report(const MachineInfo& mi, const std::vector<VariantReport>&
     v["m"] = r.m;
     v["qps"] = r.steps;
     v["repeats"] = r.repeats;
+    v["passes"] = r.passes;
     v["time_us"] = {{"check_input", stats_json(r.check)}, {"linearize", stats_json(r.linearize)},
                     {"condense", stats_json(r.condense)}, {"solve_qp_warm", stats_json(r.qp_warm)},
                     {"solve_qp_cold", stats_json(r.qp_cold)}, {"recover", stats_json(r.recover)},

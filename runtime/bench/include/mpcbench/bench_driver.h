@@ -260,6 +260,165 @@ struct AnalyseOptions {
   int shift_warm_start = -1;
 };
 
+// The timed phases of every valid QP of a replay, in order: each QP's minimum over its
+// repetitions and, once retimed, over every pass.
+struct PhaseTimes {
+  std::vector<double> check, linearize, condense, qp_warm, recover, step_warm, qp_cold, step_cold;
+  std::vector<std::size_t> ipopt_at;  // the QPs Ipopt solved (positions in the vectors above)
+  std::vector<double> ipopt;          // Ipopt's time on each of them
+};
+
+// The report's timing statistics from `times`, and the Ipopt ratios on the same QPs.
+inline void apply_times(const PhaseTimes& times, VariantReport& rep) {
+  rep.check = compute_stats(times.check);
+  rep.linearize = compute_stats(times.linearize);
+  rep.condense = compute_stats(times.condense);
+  rep.qp_warm = compute_stats(times.qp_warm);
+  rep.qp_cold = compute_stats(times.qp_cold);
+  rep.recover = compute_stats(times.recover);
+  rep.step_warm = compute_stats(times.step_warm);
+  rep.step_cold = compute_stats(times.step_cold);
+  std::vector<double> qpw, qpc, stepw, ratios;
+  for (std::size_t k = 0; k < times.ipopt_at.size(); ++k) {
+    const std::size_t at = times.ipopt_at[k];
+    qpw.push_back(times.qp_warm[at]);
+    qpc.push_back(times.qp_cold[at]);
+    stepw.push_back(times.step_warm[at]);
+    ratios.push_back(times.ipopt[k] / times.qp_warm[at]);
+  }
+  rep.ipopt = compute_stats(times.ipopt);
+  rep.qp_warm_subset = compute_stats(qpw);
+  rep.qp_cold_subset = compute_stats(qpc);
+  rep.step_warm_subset = compute_stats(stepw);
+  if (!ratios.empty()) {
+    rep.ratio_qp_warm = rep.ipopt.median / rep.qp_warm_subset.median;
+    rep.ratio_qp_cold = rep.ipopt.median / rep.qp_cold_subset.median;
+    rep.ratio_step_warm = rep.ipopt.median / rep.step_warm_subset.median;
+    rep.min_ratio_qp_warm = *std::min_element(ratios.begin(), ratios.end());
+  }
+}
+
+// The settings of a replay: the description's, with --shift-warm-start applied.
+template <class Traits>
+typename Traits::Settings replay_settings(const AnalyseOptions& opt) {
+  auto settings = Traits::default_settings();
+  if (opt.shift_warm_start >= 0) settings.shift_warm_start = opt.shift_warm_start == 1;
+  return settings;
+}
+
+// A solver linearised at its previous plan (solver.linearization: shifted) keeps that plan in the
+// workspace from solve() itself, not from the phases, and so does the shifted warm start its
+// active set: the replay advances such a workspace the way the closed loop did, so that the next
+// QP is linearised where it was recorded and starts from the active set the closed loop carried.
+template <class Traits>
+bool advances_by_solve(const typename Traits::Settings& settings) {
+  return linearizes_at_plan<typename Traits::Workspace>::value ||
+         (Traits::kShiftsWarmStart && settings.warm_start && settings.shift_warm_start);
+}
+
+// One QP of the warm replay: the phases timed `repeats` times from the workspace the last QP left
+// (best[]: check, linearize, condense, solve_qp, recover, the step; each its minimum); ws ends as
+// the last repetition (or the advancing solve) leaves it. False if the input or the model is invalid.
+template <class Traits>
+bool time_warm_qp(const typename Traits::Input& in, const typename Traits::Settings& settings, int repeats,
+                  typename Traits::Workspace& ws, typename Traits::Workspace& snapshot, typename Traits::Solution& sol,
+                  typename Traits::Info& info, double (&best)[6], typename Traits::Status& st) {
+  snapshot = ws;
+  for (double& b : best) b = std::numeric_limits<double>::infinity();
+  bool valid = true;
+  for (int r = 0; r < repeats; ++r) {
+    ws = snapshot;
+    const auto t0 = Clock::now();
+    auto s0 = Traits::check_input(in);
+    const auto t1 = Clock::now();
+    auto s1 = Traits::linearize(in, ws);
+    const auto t2 = Clock::now();
+    Traits::condense(in, ws);
+    const auto t3 = Clock::now();
+    st = Traits::solve_qp(settings, ws, info);
+    const auto t4 = Clock::now();
+    Traits::recover(in, ws, sol, info);
+    const auto t5 = Clock::now();
+    valid = static_cast<int>(s0) == 0 && static_cast<int>(s1) == 0;
+    const double d[6] = {micros(t0, t1), micros(t1, t2), micros(t2, t3), micros(t3, t4), micros(t4, t5),
+                         micros(t0, t5)};
+    for (int k = 0; k < 6; ++k) best[k] = std::min(best[k], d[k]);
+  }
+  if (advances_by_solve<Traits>(settings)) {
+    ws = snapshot;
+    Traits::solve(in, settings, ws, sol, info);
+  }
+  return valid;
+}
+
+// One QP of the cold replay: the workspace reset before each of `repeats` steps; qp and step
+// receive the minima of solve_qp and of the whole step.
+template <class Traits>
+void time_cold_qp(const typename Traits::Input& in, const typename Traits::Settings& settings, int repeats,
+                  typename Traits::Workspace& cws, typename Traits::Solution& csol, typename Traits::Info& cinfo,
+                  double& qp, double& step, typename Traits::Status& cst) {
+  qp = step = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < repeats; ++r) {
+    Traits::reset(cws);
+    const auto t0 = Clock::now();
+    Traits::check_input(in);
+    Traits::linearize(in, cws);
+    Traits::condense(in, cws);
+    const auto t3 = Clock::now();
+    cst = Traits::solve_qp(settings, cws, cinfo);
+    const auto t4 = Clock::now();
+    Traits::recover(in, cws, csol, cinfo);
+    const auto t5 = Clock::now();
+    qp = std::min(qp, micros(t3, t4));
+    step = std::min(step, micros(t0, t5));
+  }
+}
+
+// Another timed pass over the recorded QPs of an analysis (mpcbench --passes).
+template <class Traits>
+class ReplayRetimer : public Retimer {
+ public:
+  ReplayRetimer(std::vector<typename Traits::Input> inputs, const AnalyseOptions& options, PhaseTimes times)
+      : inputs_(std::move(inputs)), options_(options), times_(std::move(times)) {}
+  void retime(VariantReport& rep) override {
+    auto ws = std::make_unique<typename Traits::Workspace>();
+    auto snapshot = std::make_unique<typename Traits::Workspace>();
+    auto cws = std::make_unique<typename Traits::Workspace>();
+    Traits::reset(*ws);
+    Traits::reset(*cws);
+    const auto settings = replay_settings<Traits>(options_);
+    typename Traits::Solution sol{}, csol{};
+    typename Traits::Info info{}, cinfo{};
+    typename Traits::Status st{}, cst{};
+    const int repeats = std::max(1, options_.repeats);
+    std::size_t k = 0;  // the valid QPs, as the analysis counted them
+    for (const auto& in : inputs_) {
+      double best[6];
+      if (!time_warm_qp<Traits>(in, settings, repeats, *ws, *snapshot, sol, info, best, st)) continue;
+      if (k >= times_.check.size()) break;  // (cannot happen: the replay is deterministic)
+      double qp_cold = 0, step_cold = 0;
+      time_cold_qp<Traits>(in, settings, repeats, *cws, csol, cinfo, qp_cold, step_cold, cst);
+      const auto keep = [](std::vector<double>& v, std::size_t at, double t) { v[at] = std::min(v[at], t); };
+      keep(times_.check, k, best[0]);
+      keep(times_.linearize, k, best[1]);
+      keep(times_.condense, k, best[2]);
+      keep(times_.qp_warm, k, best[3]);
+      keep(times_.recover, k, best[4]);
+      keep(times_.step_warm, k, best[5]);
+      keep(times_.qp_cold, k, qp_cold);
+      keep(times_.step_cold, k, step_cold);
+      ++k;
+    }
+    ++rep.passes;
+    apply_times(times_, rep);
+  }
+
+ private:
+  std::vector<typename Traits::Input> inputs_;
+  AnalyseOptions options_;
+  PhaseTimes times_;
+};
+
 template <class Traits>
 VariantReport analyse_inputs(const std::vector<typename Traits::Input>& inputs, const AnalyseOptions& opt) {
   using Workspace = typename Traits::Workspace;
@@ -283,8 +442,7 @@ VariantReport analyse_inputs(const std::vector<typename Traits::Input>& inputs, 
   auto cws = std::make_unique<Workspace>();
   Traits::reset(*ws);
   Traits::reset(*cws);
-  auto settings = Traits::default_settings();
-  if (opt.shift_warm_start >= 0) settings.shift_warm_start = opt.shift_warm_start == 1;
+  const auto settings = replay_settings<Traits>(opt);
   // Only a solver whose QP carries its active set stage by stage shifts it (kShiftsWarmStart);
   // the others ignore the setting, and their runs are not labelled as shifted.
   rep.shift_warm_start = Traits::kShiftsWarmStart && settings.warm_start && settings.shift_warm_start;
@@ -292,74 +450,32 @@ VariantReport analyse_inputs(const std::vector<typename Traits::Input>& inputs, 
   typename Traits::Info info{}, cinfo{};
   const std::string manifest = opt.dump_dir.empty() ? std::string() : manifest_block(Traits::kName);
 
-  std::vector<double> t_check, t_lin, t_cond, t_qpw, t_qpc, t_rec, t_stepw, t_stepc, it_w, it_c;
-  std::vector<double> s_ipopt, s_qpw, s_qpc, s_stepw, ratios;
-  constexpr double inf = std::numeric_limits<double>::infinity();
+  PhaseTimes times;
+  std::vector<double> it_w, it_c;
   for (std::size_t i = 0; i < N; ++i) {
     const auto& in = inputs[i];
-    *snapshot = *ws;
-    double best[6] = {inf, inf, inf, inf, inf, inf};
+    double best[6];
     typename Traits::Status st{};
-    bool valid = true;
-    for (int r = 0; r < rep.repeats; ++r) {
-      *ws = *snapshot;
-      const auto t0 = Clock::now();
-      auto s0 = Traits::check_input(in);
-      const auto t1 = Clock::now();
-      auto s1 = Traits::linearize(in, *ws);
-      const auto t2 = Clock::now();
-      Traits::condense(in, *ws);
-      const auto t3 = Clock::now();
-      st = Traits::solve_qp(settings, *ws, info);
-      const auto t4 = Clock::now();
-      Traits::recover(in, *ws, sol, info);
-      const auto t5 = Clock::now();
-      valid = static_cast<int>(s0) == 0 && static_cast<int>(s1) == 0;
-      const double d[6] = {micros(t0, t1), micros(t1, t2), micros(t2, t3), micros(t3, t4), micros(t4, t5),
-                           micros(t0, t5)};
-      for (int k = 0; k < 6; ++k) best[k] = std::min(best[k], d[k]);
-    }
-    // A solver linearised at its previous plan (solver.linearization: shifted) keeps that plan in
-    // the workspace from solve() itself, not from the phases, and so does the shifted warm start
-    // its active set: advance it the way the closed loop did, so that the next QP is linearised
-    // where it was recorded and starts from the active set the closed loop carried.
-    if (linearizes_at_plan<Workspace>::value || rep.shift_warm_start) {
-      *ws = *snapshot;
-      Traits::solve(in, settings, *ws, sol, info);
-    }
-    if (!valid) {
+    if (!time_warm_qp<Traits>(in, settings, rep.repeats, *ws, *snapshot, sol, info, best, st)) {
       ++rep.nonoptimal_warm;
       ++rep.nonoptimal_cold;
       continue;
     }
     if (static_cast<int>(st) != 0) ++rep.nonoptimal_warm;
-    t_check.push_back(best[0]);
-    t_lin.push_back(best[1]);
-    t_cond.push_back(best[2]);
-    t_qpw.push_back(best[3]);
-    t_rec.push_back(best[4]);
-    t_stepw.push_back(best[5]);
+    times.check.push_back(best[0]);
+    times.linearize.push_back(best[1]);
+    times.condense.push_back(best[2]);
+    times.qp_warm.push_back(best[3]);
+    times.recover.push_back(best[4]);
+    times.step_warm.push_back(best[5]);
     it_w.push_back(info.iterations);
 
-    double cbest_qp = inf, cbest_step = inf;
+    double cbest_qp = 0, cbest_step = 0;
     typename Traits::Status cst{};
-    for (int r = 0; r < rep.repeats; ++r) {
-      Traits::reset(*cws);
-      const auto t0 = Clock::now();
-      Traits::check_input(in);
-      Traits::linearize(in, *cws);
-      Traits::condense(in, *cws);
-      const auto t3 = Clock::now();
-      cst = Traits::solve_qp(settings, *cws, cinfo);
-      const auto t4 = Clock::now();
-      Traits::recover(in, *cws, csol, cinfo);
-      const auto t5 = Clock::now();
-      cbest_qp = std::min(cbest_qp, micros(t3, t4));
-      cbest_step = std::min(cbest_step, micros(t0, t5));
-    }
+    time_cold_qp<Traits>(in, settings, rep.repeats, *cws, csol, cinfo, cbest_qp, cbest_step, cst);
     if (static_cast<int>(cst) != 0) ++rep.nonoptimal_cold;
-    t_qpc.push_back(cbest_qp);
-    t_stepc.push_back(cbest_step);
+    times.qp_cold.push_back(cbest_qp);
+    times.step_cold.push_back(cbest_step);
     it_c.push_back(cinfo.iterations);
     for (int j = 0; j < n; ++j)
       rep.max_cold_warm_dx =
@@ -377,14 +493,10 @@ VariantReport analyse_inputs(const std::vector<typename Traits::Input>& inputs, 
       const auto ref = mpcgen::reference::solve_with_ipopt(dq, opt.ipopt_tolerance,
                                                            mpcgen::reference::MuOracle::kQualityFunction);
       const auto t1 = Clock::now();
-      const double ti = micros(t0, t1);
       ++rep.ipopt_count;
       if (!ref.ok) ++rep.ipopt_failures;
-      s_ipopt.push_back(ti);
-      s_qpw.push_back(best[3]);
-      s_qpc.push_back(cbest_qp);
-      s_stepw.push_back(best[5]);
-      ratios.push_back(ti / best[3]);
+      times.ipopt_at.push_back(times.qp_warm.size() - 1);
+      times.ipopt.push_back(micros(t0, t1));
       for (int j = num_slack; j < n; ++j) rep.max_du = std::max(rep.max_du, std::fabs(x[j] - ref.x[j]));
       const double jo = qp_objective(q, x);
       rep.max_rel_objective =
@@ -408,26 +520,10 @@ VariantReport analyse_inputs(const std::vector<typename Traits::Input>& inputs, 
       if (!unc || !solf) throw std::runtime_error("error writing " + base + ".*");
     }
   }
-  rep.check = compute_stats(t_check);
-  rep.linearize = compute_stats(t_lin);
-  rep.condense = compute_stats(t_cond);
-  rep.qp_warm = compute_stats(t_qpw);
-  rep.qp_cold = compute_stats(t_qpc);
-  rep.recover = compute_stats(t_rec);
-  rep.step_warm = compute_stats(t_stepw);
-  rep.step_cold = compute_stats(t_stepc);
   rep.iterations_warm = compute_stats(it_w);
   rep.iterations_cold = compute_stats(it_c);
-  rep.ipopt = compute_stats(s_ipopt);
-  rep.qp_warm_subset = compute_stats(s_qpw);
-  rep.qp_cold_subset = compute_stats(s_qpc);
-  rep.step_warm_subset = compute_stats(s_stepw);
-  if (rep.ipopt_count > 0) {
-    rep.ratio_qp_warm = rep.ipopt.median / rep.qp_warm_subset.median;
-    rep.ratio_qp_cold = rep.ipopt.median / rep.qp_cold_subset.median;
-    rep.ratio_step_warm = rep.ipopt.median / rep.step_warm_subset.median;
-    rep.min_ratio_qp_warm = *std::min_element(ratios.begin(), ratios.end());
-  }
+  apply_times(times, rep);
+  rep.retimer = std::make_shared<ReplayRetimer<Traits>>(inputs, opt, std::move(times));
   return rep;
 }
 

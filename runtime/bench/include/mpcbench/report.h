@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,12 +24,22 @@ struct Footprint {
   double compile_seconds = -1;      // wall time of the compiler on <name>.cpp, -1 not measured
 };
 
+struct VariantReport;
+// Times a report's recorded QPs once more (mpcbench --passes): each phase keeps its per-QP minimum
+// over every pass, and the report's statistics are recomputed from those.
+class Retimer {
+ public:
+  virtual ~Retimer() = default;
+  virtual void retime(VariantReport& report) = 0;
+};
+
 struct VariantReport {
   std::string variant, table, label, plant, strategy;
   int n = 0, m = 0;
   int steps = 0;           // QPs recorded (controller calls)
   bool completed = false;  // the closed loop drove the road without failure (indicators)
   int repeats = 0;         // timing repetitions per QP (minimum kept)
+  int passes = 1;          // timed passes (mpcbench --passes), each `repeats` times per QP, minimum over all
   bool shift_warm_start = false;  // the warm replay moved the active set one stage on per QP
 
   // Per-QP minimum over the repetitions, in microseconds.
@@ -50,6 +61,7 @@ struct VariantReport {
 
   bool has_footprint = false;
   Footprint footprint;
+  std::shared_ptr<Retimer> retimer;  // (null: the report cannot be timed again)
 };
 
 struct MachineInfo {
