@@ -2286,13 +2286,16 @@ struct QpDualActiveSet {
     bool hx_kept = false;     // ws.x_trial holds H·x of the final x (the last refine() did not move it)
     bool scan_kept = false;   // result.y_rows holds the last scan's row values, taken at the final x
     Scalar* const scan_values = result.y_rows;  // (scratch until report())
+    // A restart (SOFT ROWS, quadratic weight) starts from the active set reached so far, in a
+    // cold solve too: from an empty set it would take the same path to the same restart.
+    QpSettings run = settings;
     for (bool restart = true; restart;) {
       sides_hold = hx_kept = scan_kept = false;
       ws.active_count = 0;
       for (int g = 0; g < M + N; ++g) ws.group_side[g] = 0;
       const Objective objective = subproblem(qp, ws);
       // A warm start with more sides than reflections would form J within its first steps.
-      const int expected_additions = settings.warm_start ? ws.previous_count : 0;
+      const int expected_additions = run.warm_start ? ws.previous_count : 0;
       if (!factorize(objective.H, ws, settings.pivot_floor, expected_additions)) {
         clear_saturation(ws);
         fallback_point(qp, ws);
@@ -2307,7 +2310,7 @@ struct QpDualActiveSet {
         return QpStatus::kInfeasible;
       }
       Scalar margin = Scalar(0);
-      status = iterate(qp, settings, ws, tol, iterations, restart, margin, scan_values);
+      status = iterate(qp, run, ws, tol, iterations, restart, margin, scan_values);
       scan_kept = status == QpStatus::kOptimal;  // iterate() stops right after a scan that found nothing
       // Refinement reduces the active set's residual, which mixes the scales of all rows and of
       // stationarity: it may push an inactive side past its tolerance. Such a side is then added
@@ -2321,17 +2324,18 @@ struct QpDualActiveSet {
           sides_hold = true;
           break;
         }
-        if (choose(qp, settings, ws, tol, nullptr, scan_values) < 0) {
+        if (choose(qp, run, ws, tol, nullptr, scan_values) < 0) {
           sides_hold = scan_kept = true;
           break;
         }
         hx_kept = false;
-        status = iterate(qp, settings, ws, tol, iterations, restart, margin, scan_values);
+        status = iterate(qp, run, ws, tol, iterations, restart, margin, scan_values);
         scan_kept = status == QpStatus::kOptimal;
       }
       if (restart) {
         ++iterations;  // a restart counts as a step, so max_iterations bounds the restarts too
-        if (settings.warm_start) remember_active_set(ws);
+        remember_active_set(ws);
+        run.warm_start = true;
       }
     }
     if (!x_is_finite(ws)) {

@@ -229,12 +229,15 @@ RefQp explicit_slacks(const RefQp& qp, const Eigen::VectorXd& rho, const Eigen::
 
 // kMirrors: some rows are the row before with the first coefficient negated, which to_fixed()
 // stores as mirror rows (DenseQp::row_mirror); their quadratic penalty enters H_eff by them.
+// max_iterations_allowed: solves that may end at max_iterations (quadratic weights: see
+// QuadraticPenaltyAgainstIpoptExplicitSlacks); every other one must be optimal and agree.
 template <bool kQuadratic, bool kSteepestEdge = false, bool kMirrors = false>
-void random_against_ipopt(int instances) {
+void random_against_ipopt(int instances, int max_iterations_allowed = 0) {
   constexpr int N = 10, M = 16;
   int saturated_instances = 0;
   int weighted_instances = 0;  // solves long enough to form the steepest-edge weights
   int mirrored_rows = 0;
+  int at_max_iterations = 0;
   for (int trial = 0; trial < test_instances(instances); ++trial) {
     qp_testing::RandomQpOptions o;
     o.n = N;
@@ -271,6 +274,10 @@ void random_against_ipopt(int instances) {
     weighted_instances += p->ws.edge_valid ? 1 : 0;
     const auto expected = solve_with_ipopt(explicit_slacks(ref, rho, quad));
     ASSERT_TRUE(expected.ok) << "trial " << trial;
+    if (status == qp_host::QpStatus::kMaxIterations && at_max_iterations < max_iterations_allowed) {
+      ++at_max_iterations;
+      continue;
+    }
     EXPECT_EQ(status, qp_host::QpStatus::kOptimal) << "trial " << trial;
     if (status != qp_host::QpStatus::kOptimal) continue;
     bool violated = false;
@@ -299,6 +306,13 @@ void random_against_ipopt(int instances) {
 }
 
 TEST(QpSoftRows, L1PenaltyAgainstIpoptExplicitSlacks) { random_against_ipopt<false>(200); }
+// With quadratic weights a saturation that begins or ends restarts the method (SOFT ROWS). A
+// cold solve's restart used to begin from an empty set, take the same path to the same restart
+// and end at max_iterations: 29 of these 200, every one a cold solve. Restarting from the set
+// reached so far leaves 4 (and 5 of the mirrored 200) cycling through a few saturations until
+// max_iterations: a known limit of the restarts, bounded here so that it cannot grow unseen.
+TEST(QpSoftRows, QuadraticPenaltyAgainstIpoptExplicitSlacks) { random_against_ipopt<true>(200, 4); }
+TEST(QpSoftRows, QuadraticPenaltyOnMirroredRowsAgainstIpopt) { random_against_ipopt<true, false, true>(200, 5); }
 TEST(QpSoftRows, L1PenaltyWithSteepestEdgeAgainstIpopt) { random_against_ipopt<false, true>(200); }
 TEST(QpSoftRows, L1PenaltyOnMirroredRowsAgainstIpopt) { random_against_ipopt<false, false, true>(200); }
 TEST(QpSoftRows, L1PenaltyOnMirroredRowsWithSteepestEdgeAgainstIpopt) { random_against_ipopt<false, true, true>(200); }
