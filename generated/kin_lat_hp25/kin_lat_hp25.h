@@ -550,6 +550,8 @@ struct DenseQp {
   }
   // A[r][c] for any column c (zero outside the span).
   Scalar a_at(int r, int c) const { return c >= row_begin[r] && c < row_end[r] ? coefficient(r, c) : Scalar(0); }
+  // Whether a mirror row r can mirror the row before: there is one, with the same span.
+  bool mirror_fits(int r) const { return r > 0 && row_begin[r] == row_begin[r - 1] && row_end[r] == row_end[r - 1]; }
 };
 
 // Places the rows one after another from their spans, a mirror row on the row before it, and
@@ -561,7 +563,7 @@ bool qp_pack_rows(DenseQp<N, M, K, S>& qp) {
   for (int r = 0; r < M; ++r) {
     const int b = qp.row_begin[r], e = qp.row_end[r];
     if (qp.row_mirror[r]) {
-      if (r == 0 || b != qp.row_begin[r - 1] || e != qp.row_end[r - 1]) return false;
+      if (!qp.mirror_fits(r)) return false;
       qp.row_start[r] = qp.row_start[r - 1];
       continue;
     }
@@ -920,9 +922,7 @@ struct QpDualActiveSet {
     for (int r = 0; r < M; ++r) {
       const int b = qp.row_begin[r], e = qp.row_end[r], start = qp.row_start[r];
       if (b < 0 || e < b || e > N || start < 0 || start > K - (e - b)) return false;
-      if (qp.row_mirror[r] && (r == 0 || b != qp.row_begin[r - 1] || e != qp.row_end[r - 1] ||
-                               start != qp.row_start[r - 1]))
-        return false;
+      if (qp.row_mirror[r] && !(qp.mirror_fits(r) && start == qp.row_start[r - 1])) return false;
     }
     return true;
   }
@@ -1258,13 +1258,6 @@ struct QpDualActiveSet {
     }
   }
 
-  // aᵣᵀx for step 1: kept (steepest edge, see row values) or computed.
-  template <bool kKept>
-  static Scalar row_value_at(const Qp& qp, const Workspace& ws, int r) {
-    if constexpr (kKept) return ws.row_value()[r];
-    else return row_dot(qp, r, ws.x);
-  }
-
   // The rows whose aᵣᵀx the full scan of choose() reads: inactive, not saturated, with a finite
   // side. (The active sides are checked by kkt_met, a saturated side through its reversal.)
   static bool scanned_row(const Qp& qp, const Workspace& ws, int r) {
@@ -1322,17 +1315,17 @@ struct QpDualActiveSet {
       if (!has_lower && !has_upper) continue;
       // One row product serves both sides: s(lower) = aᵀx − lbA, s(upper) = ubA − aᵀx; and a
       // mirror row just after the row it mirrors takes that row's rest_dot() (one sum for the
-      // two sides of a slack row).
-      Scalar value = row ? Scalar(0) : ws.x[group - M];
-      if (row) {
-        if constexpr (kKeptRowValues) {
-          value = row_value_at<true>(qp, ws, group);
-        } else {
-          const Row rw = row_of(qp, group);
-          if (!(qp.row_mirror[group] && rest_row == group - 1)) rest = rest_dot(rw, ws.x);
-          rest_row = group;
-          value = row_value_from(rw, rest, ws.x);
-        }
+      // two sides of a slack row). With kKeptRowValues the kept aᵣᵀx (STEEPEST EDGE, row values).
+      Scalar value;
+      if (!row) {
+        value = ws.x[group - M];
+      } else if constexpr (kKeptRowValues) {
+        value = ws.row_value()[group];
+      } else {
+        const Row rw = row_of(qp, group);
+        if (!(qp.row_mirror[group] && rest_row == group - 1)) rest = rest_dot(rw, ws.x);
+        rest_row = group;
+        value = row_value_from(rw, rest, ws.x);
       }
       if (row && values) values[group] = value;
       const bool below_at_all = has_lower && lower - value > Scalar(0);

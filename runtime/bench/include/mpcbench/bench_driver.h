@@ -316,13 +316,33 @@ bool advances_by_solve(const typename Traits::Settings& settings) {
          (Traits::kShiftsWarmStart && settings.warm_start && settings.shift_warm_start);
 }
 
+// The state of a replay: the warm chain's workspace (carried from QP to QP, with a snapshot of it
+// before each QP's repetitions) and the cold one (reset before every step), on the heap (a 200-stage
+// workspace is megabytes), with their solutions and infos.
+template <class Traits>
+struct Replay {
+  std::unique_ptr<typename Traits::Workspace> ws = std::make_unique<typename Traits::Workspace>();
+  std::unique_ptr<typename Traits::Workspace> snapshot = std::make_unique<typename Traits::Workspace>();
+  std::unique_ptr<typename Traits::Workspace> cws = std::make_unique<typename Traits::Workspace>();
+  typename Traits::Solution sol{}, csol{};
+  typename Traits::Info info{}, cinfo{};
+  Replay() {
+    Traits::reset(*ws);
+    Traits::reset(*cws);
+  }
+};
+
 // One QP of the warm replay: the phases timed `repeats` times from the workspace the last QP left
-// (best[]: check, linearize, condense, solve_qp, recover, the step; each its minimum); ws ends as
-// the last repetition (or the advancing solve) leaves it. False if the input or the model is invalid.
+// (best[]: check, linearize, condense, solve_qp, recover, the step; each its minimum); the warm
+// workspace ends as the last repetition (or the advancing solve) leaves it. False if the input or
+// the model is invalid.
 template <class Traits>
 bool time_warm_qp(const typename Traits::Input& in, const typename Traits::Settings& settings, int repeats,
-                  typename Traits::Workspace& ws, typename Traits::Workspace& snapshot, typename Traits::Solution& sol,
-                  typename Traits::Info& info, double (&best)[6], typename Traits::Status& st) {
+                  Replay<Traits>& replay, double (&best)[6], typename Traits::Status& st) {
+  typename Traits::Workspace& ws = *replay.ws;
+  typename Traits::Workspace& snapshot = *replay.snapshot;
+  typename Traits::Solution& sol = replay.sol;
+  typename Traits::Info& info = replay.info;
   snapshot = ws;
   for (double& b : best) b = std::numeric_limits<double>::infinity();
   bool valid = true;
@@ -355,8 +375,10 @@ bool time_warm_qp(const typename Traits::Input& in, const typename Traits::Setti
 // receive the minima of solve_qp and of the whole step.
 template <class Traits>
 void time_cold_qp(const typename Traits::Input& in, const typename Traits::Settings& settings, int repeats,
-                  typename Traits::Workspace& cws, typename Traits::Solution& csol, typename Traits::Info& cinfo,
-                  double& qp, double& step, typename Traits::Status& cst) {
+                  Replay<Traits>& replay, double& qp, double& step, typename Traits::Status& cst) {
+  typename Traits::Workspace& cws = *replay.cws;
+  typename Traits::Solution& csol = replay.csol;
+  typename Traits::Info& cinfo = replay.cinfo;
   qp = step = std::numeric_limits<double>::infinity();
   for (int r = 0; r < repeats; ++r) {
     Traits::reset(cws);
@@ -381,23 +403,17 @@ class ReplayRetimer : public Retimer {
   ReplayRetimer(std::vector<typename Traits::Input> inputs, const AnalyseOptions& options, PhaseTimes times)
       : inputs_(std::move(inputs)), options_(options), times_(std::move(times)) {}
   void retime(VariantReport& rep) override {
-    auto ws = std::make_unique<typename Traits::Workspace>();
-    auto snapshot = std::make_unique<typename Traits::Workspace>();
-    auto cws = std::make_unique<typename Traits::Workspace>();
-    Traits::reset(*ws);
-    Traits::reset(*cws);
+    Replay<Traits> replay;
     const auto settings = replay_settings<Traits>(options_);
-    typename Traits::Solution sol{}, csol{};
-    typename Traits::Info info{}, cinfo{};
     typename Traits::Status st{}, cst{};
     const int repeats = std::max(1, options_.repeats);
     std::size_t k = 0;  // the valid QPs, as the analysis counted them
     for (const auto& in : inputs_) {
       double best[6];
-      if (!time_warm_qp<Traits>(in, settings, repeats, *ws, *snapshot, sol, info, best, st)) continue;
+      if (!time_warm_qp<Traits>(in, settings, repeats, replay, best, st)) continue;
       if (k >= times_.check.size()) break;  // (cannot happen: the replay is deterministic)
       double qp_cold = 0, step_cold = 0;
-      time_cold_qp<Traits>(in, settings, repeats, *cws, csol, cinfo, qp_cold, step_cold, cst);
+      time_cold_qp<Traits>(in, settings, repeats, replay, qp_cold, step_cold, cst);
       const auto keep = [](std::vector<double>& v, std::size_t at, double t) { v[at] = std::min(v[at], t); };
       keep(times_.check, k, best[0]);
       keep(times_.linearize, k, best[1]);
@@ -421,7 +437,6 @@ class ReplayRetimer : public Retimer {
 
 template <class Traits>
 VariantReport analyse_inputs(const std::vector<typename Traits::Input>& inputs, const AnalyseOptions& opt) {
-  using Workspace = typename Traits::Workspace;
   constexpr int n = Traits::kNumVariables;
   constexpr int num_slack = Traits::kNumVariables - Traits::kControlHorizon * Traits::kNumInputs;
   VariantReport rep;
@@ -437,17 +452,15 @@ VariantReport analyse_inputs(const std::vector<typename Traits::Input>& inputs, 
   if (every <= 0) every = 1;
   rep.ipopt_every = use_ipopt ? every : 0;
 
-  auto ws = std::make_unique<Workspace>();
-  auto snapshot = std::make_unique<Workspace>();
-  auto cws = std::make_unique<Workspace>();
-  Traits::reset(*ws);
-  Traits::reset(*cws);
+  Replay<Traits> replay;
+  const auto& ws = replay.ws;  // (the warm workspace, and the cold one below)
+  const auto& cws = replay.cws;
   const auto settings = replay_settings<Traits>(opt);
   // Only a solver whose QP carries its active set stage by stage shifts it (kShiftsWarmStart);
   // the others ignore the setting, and their runs are not labelled as shifted.
   rep.shift_warm_start = Traits::kShiftsWarmStart && settings.warm_start && settings.shift_warm_start;
-  typename Traits::Solution sol{}, csol{};
-  typename Traits::Info info{}, cinfo{};
+  const typename Traits::Info& info = replay.info;
+  const typename Traits::Info& cinfo = replay.cinfo;
   const std::string manifest = opt.dump_dir.empty() ? std::string() : manifest_block(Traits::kName);
 
   PhaseTimes times;
@@ -456,7 +469,7 @@ VariantReport analyse_inputs(const std::vector<typename Traits::Input>& inputs, 
     const auto& in = inputs[i];
     double best[6];
     typename Traits::Status st{};
-    if (!time_warm_qp<Traits>(in, settings, rep.repeats, *ws, *snapshot, sol, info, best, st)) {
+    if (!time_warm_qp<Traits>(in, settings, rep.repeats, replay, best, st)) {
       ++rep.nonoptimal_warm;
       ++rep.nonoptimal_cold;
       continue;
@@ -472,7 +485,7 @@ VariantReport analyse_inputs(const std::vector<typename Traits::Input>& inputs, 
 
     double cbest_qp = 0, cbest_step = 0;
     typename Traits::Status cst{};
-    time_cold_qp<Traits>(in, settings, rep.repeats, *cws, csol, cinfo, cbest_qp, cbest_step, cst);
+    time_cold_qp<Traits>(in, settings, rep.repeats, replay, cbest_qp, cbest_step, cst);
     if (static_cast<int>(cst) != 0) ++rep.nonoptimal_cold;
     times.qp_cold.push_back(cbest_qp);
     times.step_cold.push_back(cbest_step);
